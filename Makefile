@@ -1,0 +1,38 @@
+# The two commands of the README: `make serve` (build and serve the site) and
+# `make test` (every test). Each sets up what it needs first; set-up steps are stamped
+# so that running them again only redoes what changed.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+HOST ?= 127.0.0.1
+PORT ?= 5173
+
+.PHONY: serve test build setup update-goldens bench-clean
+
+serve: build
+	npx vite preview --config site/vite.config.mjs --host $(HOST) --port $(PORT) --strictPort
+
+build: node_modules/.installed
+	npx vite build --config site/vite.config.mjs
+
+test: setup node_modules/.installed
+	$(PY) -m pytest
+
+setup: .stamps/system $(VENV)/.installed
+
+update-goldens: setup
+	$(PY) -m py_reference goldens update
+
+.stamps/system: tools/setup-system.sh
+	bash tools/setup-system.sh
+	@mkdir -p .stamps && touch $@
+
+$(VENV)/.installed: pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	@touch $@
+
+node_modules/.installed: package.json package-lock.json
+	npm ci --no-audit --no-fund
+	@touch $@

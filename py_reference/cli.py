@@ -1,0 +1,165 @@
+"""Command line of the harness: `python -m py_reference --help`."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from . import pass_graph
+from .errors import HarnessError
+from .image_io import read_image, write_image
+from .manifest import load_manifest
+from .paths import SHADERS_DIR
+from .scene import load_scene
+
+DEFAULT_SIZE = "960x540"
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        raise HarnessError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 960x540") from None
+    if width < 1 or height < 1:
+        raise HarnessError(f"--size {text!r}: width and height must be at least 1")
+    return width, height
+
+
+def _pairs(items: list[str], flag: str) -> dict[str, str]:
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name or not value:
+            raise HarnessError(f"{flag} {item!r}: expected NAME=VALUE")
+        if name in out:
+            raise HarnessError(f"{flag}: {name} given twice")
+        out[name] = value
+    return out
+
+
+def _split_display(manifest, overrides: dict[str, str]) -> tuple[dict, dict]:
+    display = {k: v for k, v in overrides.items() if k in manifest.passes[pass_graph.DISPLAY_PASS].params}
+    return {k: v for k, v in overrides.items() if k not in display}, display
+
+
+def _executor(args):
+    if args.reference:
+        from .reference import ReferencePasses
+
+        return ReferencePasses(args.shaders)
+    from .gl_context import create_context
+    from .gl_passes import GLPasses
+
+    return GLPasses(create_context(), args.shaders)
+
+
+def _finish(executor, image, out: Path, display_overrides: dict[str, str]) -> None:
+    if out.suffix.lower() == ".png":
+        image = pass_graph.display(executor, image, display_overrides)
+    elif display_overrides:
+        raise HarnessError(f"{', '.join(display_overrides)} only apply to .png output")
+    write_image(out, image)
+
+
+def cmd_render(args) -> None:
+    out = Path(args.out)
+    write_check(out)
+    scene = load_scene(args.scene)
+    executor = _executor(args)
+    overrides, display = _split_display(executor.manifest, _pairs(args.set, "--set"))
+    image = pass_graph.render(executor, scene, _size(args.size), args.stage, overrides)
+    _finish(executor, image, out, display)
+
+
+def cmd_pass(args) -> None:
+    out = Path(args.out)
+    write_check(out)
+    manifest = load_manifest(Path(args.shaders) / "manifest.json")
+    pass_ = manifest.get_pass(args.pass_name)
+    if pass_.kind != "image":
+        raise HarnessError(
+            f"pass {pass_.name} draws scene geometry and takes no images; "
+            f"use `render SCENE --stage {pass_.outputs[0]}`"
+        )
+    overrides = _pairs(args.set, "--set")
+    if pass_.name != pass_graph.DISPLAY_PASS:
+        overrides, display = _split_display(manifest, overrides)
+    else:
+        display = {}
+    params = pass_graph.resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[pass_.name]
+    inputs = {slot: read_image(path) for slot, path in _pairs(args.inputs, "--in").items()}
+    executor = _executor(args)
+    image = pass_graph.run_image_pass(executor, pass_.name, inputs, params)
+    _finish(executor, image, out, display)
+
+
+def cmd_params(args) -> None:
+    manifest = load_manifest(Path(args.shaders) / "manifest.json")
+    print(f"{'parameter':18} {'pass':12} {'type':6} {'default':>12}  {'range':>16}  unit / meaning")
+    for p in manifest.params.values():
+        rng = "|".join(p.options) if p.type == "enum" else f"[{p.min:g}, {p.max:g}]"
+        default = ",".join(f"{v:g}" for v in p.default) if isinstance(p.default, list) else str(p.default)
+        print(f"{p.name:18} {p.pass_name:12} {p.type:6} {default:>12}  {rng:>16}  {p.unit}: {p.meaning}")
+
+
+def cmd_goldens(args) -> None:
+    from . import goldens
+
+    if args.action == "update":
+        goldens.update(args.shaders, args.scene)
+    else:
+        failures = goldens.check(args.shaders, args.scene)
+        if failures:
+            raise HarnessError(f"{len(failures)} golden image(s) differ: {', '.join(failures)}")
+
+
+def write_check(out: Path) -> None:
+    """Refuse a bad output path before any work is done."""
+    if out.suffix.lower() not in (".exr", ".png"):
+        raise HarnessError(f"output {out}: use .exr for data or .png for viewing")
+    if not out.parent.is_dir():
+        raise HarnessError(f"output folder {out.parent} does not exist")
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="python -m py_reference", description=__doc__)
+    top.add_argument("--shaders", type=Path, default=SHADERS_DIR, help="shader folder with manifest.json")
+    sub = top.add_subparsers(dest="command", required=True)
+
+    def common(p):
+        p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                       help="a parameter from the manifest (vectors as 0.4,0.6); repeatable")
+        p.add_argument("--out", required=True, help=".exr (float data) or .png (display step applied)")
+        p.add_argument("--reference", action="store_true", help="run the NumPy reference instead of GL")
+
+    render = sub.add_parser("render", help="a scene through the pass graph")
+    render.add_argument("scene", help="scene JSON file (see scenes/)")
+    render.add_argument("--size", default=DEFAULT_SIZE, help=f"WIDTHxHEIGHT (default {DEFAULT_SIZE})")
+    render.add_argument("--stage", default="composite", help="slot to write: scene, occlusion, rays, composite")
+    common(render)
+    render.set_defaults(run=cmd_render)
+
+    one = sub.add_parser("pass", help="one image pass on given images")
+    one.add_argument("pass_name", metavar="PASS")
+    one.add_argument("--in", dest="inputs", action="append", default=[], metavar="SLOT=IMAGE")
+    common(one)
+    one.set_defaults(run=cmd_pass)
+
+    params = sub.add_parser("params", help="list every parameter of the manifest")
+    params.set_defaults(run=cmd_params)
+
+    gold = sub.add_parser("goldens", help="check or update the golden images under tests/golden")
+    gold.add_argument("action", choices=["check", "update"])
+    gold.add_argument("--scene", action="append", help="only this scene (file stem); repeatable")
+    gold.set_defaults(run=cmd_goldens)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        args.run(args)
+    except HarnessError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    return 0

@@ -1,0 +1,191 @@
+"""Runs the manifest's passes in GL: programs built from shaders/ with the gl330
+prelude, float32 RGBA targets, bilinear clamp-to-edge inputs.
+
+Every active uniform of a program must be a manifest parameter of its pass, one of its
+input slots or a manifest binding; anything else is a manifest and shader that drifted.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import moderngl
+import numpy as np
+
+from .errors import HarnessError
+from .glsl_include import FlatSource, build_source
+from .manifest import Manifest, Pass, load_manifest
+from .meshes import unit_mesh
+from .paths import SHADERS_DIR
+from .scene import Scene
+
+DIALECT = "gl330"
+# Two triangles covering clip space; z is set by the vertex shader.
+QUAD = np.array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0], dtype=np.float32)
+
+
+def _write_uniform(program: moderngl.Program, name: str, value: Any) -> None:
+    if name not in program:
+        return  # declared but optimised out by this driver
+    array = np.asarray(value)
+    if array.ndim == 2:  # matrices: GL reads column-major, the transpose of NumPy's rows
+        program[name].write(np.ascontiguousarray(array.T, dtype=np.float32).tobytes())
+    elif array.ndim == 1:
+        program[name].value = tuple(float(v) for v in array)
+    else:
+        program[name].value = value
+
+
+class GLPasses:
+    """The GL executor of the pass graph (pass_graph.py); see reference/ for the NumPy one."""
+
+    def __init__(self, ctx: moderngl.Context, shaders_dir: Path = SHADERS_DIR):
+        self.ctx = ctx
+        self.shaders_dir = Path(shaders_dir)
+        self.manifest: Manifest = load_manifest(self.shaders_dir / "manifest.json")
+        self._programs: dict[tuple[str, str], moderngl.Program] = {}
+        self._quad = ctx.buffer(QUAD.tobytes())
+        self._meshes: dict[str, tuple[moderngl.Buffer, moderngl.Buffer, moderngl.Buffer]] = {}
+        self.max_size = ctx.info["GL_MAX_TEXTURE_SIZE"]
+
+    # -- programs -----------------------------------------------------------------------
+    def source(self, file: str) -> FlatSource:
+        return build_source(self.shaders_dir, file, DIALECT, self.manifest.glsl_defines())
+
+    def program(self, pass_name: str, role: str) -> moderngl.Program:
+        key = (pass_name, role)
+        if key not in self._programs:
+            pass_ = self.manifest.get_pass(pass_name)
+            spec = pass_.programs[role]
+            vertex, fragment = self.source(spec.vertex), self.source(spec.fragment)
+            try:
+                program = self.ctx.program(vertex_shader=vertex.text, fragment_shader=fragment.text)
+            except moderngl.Error as error:
+                message = str(error)
+                stage, flat = (spec.fragment, fragment) if "fragment_shader" in message else (spec.vertex, vertex)
+                raise HarnessError(
+                    f"shader {stage} (pass {pass_name}) does not build:\n{flat.remap_log(message)}"
+                ) from None
+            self._check_uniforms(pass_, program, spec.fragment)
+            self._programs[key] = program
+        return self._programs[key]
+
+    def _check_uniforms(self, pass_: Pass, program: moderngl.Program, file: str) -> None:
+        known = set(pass_.params) | set(pass_.inputs) | set(self.manifest.bindings)
+        for name in program:
+            if isinstance(program[name], moderngl.Uniform) and name not in known:
+                raise HarnessError(
+                    f"shader {file} (pass {pass_.name}) uses uniform {name!r}, which the "
+                    "manifest declares neither as a parameter, an input slot nor a binding"
+                )
+
+    # -- targets ------------------------------------------------------------------------
+    def _target(self, width: int, height: int, depth: bool):
+        for n, what in ((width, "width"), (height, "height")):
+            if not 1 <= n <= self.max_size:
+                raise HarnessError(f"image {what} {n} is outside 1..{self.max_size} on this GL driver")
+        color = self.ctx.texture((width, height), 4, dtype="f4")
+        depth_rb = self.ctx.depth_renderbuffer((width, height)) if depth else None
+        return self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth_rb), [color, depth_rb]
+
+    @staticmethod
+    def _read(fbo: moderngl.Framebuffer, width: int, height: int) -> np.ndarray:
+        data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
+        return np.flipud(data.reshape(height, width, 4)).copy()  # GL rows are bottom-up
+
+    def _texture(self, image: np.ndarray) -> moderngl.Texture:
+        height, width = image.shape[:2]
+        texture = self.ctx.texture(
+            (width, height), 4, np.ascontiguousarray(np.flipud(image), dtype=np.float32).tobytes(), dtype="f4"
+        )
+        texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        texture.repeat_x = texture.repeat_y = False  # clamp to edge
+        return texture
+
+    # -- passes -------------------------------------------------------------------------
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any]) -> np.ndarray:
+        pass_ = self.manifest.get_pass(pass_name)
+        program = self.program(pass_name, "main")
+        height, width = inputs[pass_.inputs[0]].shape[:2]
+        fbo, owned = self._target(width, height, depth=False)
+        textures = []
+        try:
+            for unit, slot in enumerate(pass_.inputs):
+                textures.append(self._texture(inputs[slot]))
+                textures[-1].use(location=unit)
+                if slot in program:
+                    program[slot].value = unit
+            for name, value in params.items():
+                _write_uniform(program, name, pass_.params[name].uniform_value(value))
+            fbo.use()
+            self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+            vao = self.ctx.vertex_array(program, [(self._quad, "3f", "position")])
+            vao.render(moderngl.TRIANGLES)
+            vao.release()
+            return self._read(fbo, width, height)
+        finally:
+            for resource in textures + owned:
+                if resource is not None:
+                    resource.release()
+            fbo.release()
+
+    def _mesh_buffers(self, kind: str):
+        if kind not in self._meshes:
+            mesh = unit_mesh(kind)
+            self._meshes[kind] = (
+                self.ctx.buffer(mesh.positions.tobytes()),
+                self.ctx.buffer(mesh.normals.tobytes()),
+                self.ctx.buffer(mesh.indices.tobytes()),
+            )
+        return self._meshes[kind]
+
+    def run_geometry(
+        self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict[str, Any]
+    ) -> np.ndarray:
+        pass_ = self.manifest.get_pass(pass_name)
+        width, height = size
+        fbo, owned = self._target(width, height, depth=True)
+        try:
+            fbo.use()
+            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            self.ctx.enable(moderngl.DEPTH_TEST)
+            self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)  # primitives are two-sided
+            bindings = scene.bindings(width, height)
+
+            geometry = self.program(pass_name, "geometry")
+            self._set_all(geometry, pass_, bindings, params)
+            self.ctx.depth_func = "<"
+            for primitive in scene.primitives:
+                _write_uniform(geometry, "modelMatrix", primitive.model)
+                _write_uniform(geometry, "worldNormalMatrix", primitive.normal_matrix)
+                _write_uniform(geometry, "albedo", primitive.color)
+                positions, normals, indices = self._mesh_buffers(primitive.type)
+                content = [(positions, "3f", "position")]
+                if "normal" in geometry:
+                    content.append((normals, "3f", "normal"))
+                vao = self.ctx.vertex_array(geometry, content, index_buffer=indices, index_element_size=4)
+                vao.render(moderngl.TRIANGLES)
+                vao.release()
+
+            # The background sits at depth 1 and passes LEQUAL only where nothing was drawn.
+            background = self.program(pass_name, "background")
+            self._set_all(background, pass_, bindings, params)
+            self.ctx.depth_func = "<="
+            vao = self.ctx.vertex_array(background, [(self._quad, "3f", "position")])
+            vao.render(moderngl.TRIANGLES)
+            vao.release()
+            self.ctx.depth_func = "<"
+            self.ctx.disable(moderngl.DEPTH_TEST)
+            return self._read(fbo, width, height)
+        finally:
+            for resource in owned:
+                if resource is not None:
+                    resource.release()
+            fbo.release()
+
+    @staticmethod
+    def _set_all(program, pass_: Pass, bindings: dict, params: dict) -> None:
+        for name, value in bindings.items():
+            _write_uniform(program, name, value)
+        for name, value in params.items():
+            _write_uniform(program, name, pass_.params[name].uniform_value(value))

@@ -1,0 +1,155 @@
+"""Golden images: each shipped scene rendered through every stage at a small size and
+kept as float EXR under tests/golden/SCENE/STAGE.exr. `check` compares the current
+render with them through OpenImageIO; only `update` (make update-goldens) writes them.
+
+Thresholds, declared here once, are fractions of the expected image's peak value, since
+the stages are HDR (a sun disc of 20 next to a sky of 0.01):
+- a pixel fails when any channel is off by more than FAIL_THRESHOLD: 1e-3, a hundred
+  times the float32 differences the passes show against their own float64 reference
+  (about 1e-5 of peak), and a quarter of one 8-bit step;
+- the comparison fails when more than FAIL_PERCENT of pixels fail: 0.1 %, as three.js's
+  screenshot tests allow, room for a GL driver that rasterises a few silhouette pixels
+  of tessellated shapes differently;
+- and it fails at once when any pixel is off by more than HARD_FAIL: 0.1 of peak, which
+  no rounding makes, only a changed shape or parameter.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import OpenImageIO as oiio
+
+from . import pass_graph
+from .errors import HarnessError
+from .image_io import read_image, write_image
+from .paths import GOLDEN_DIR, REPO_ROOT, SCENES_DIR
+from .scene import load_scene
+
+FAIL_THRESHOLD = 1e-3
+FAIL_PERCENT = 0.1
+HARD_FAIL = 0.1
+GOLDEN_SIZE = (160, 90)
+FINAL_STAGE = "composite"
+FAILURE_DIR = REPO_ROOT / "tests" / "output" / "golden"
+
+
+@dataclass(frozen=True)
+class Comparison:
+    fail_percent: float
+    max_error: float  # fraction of peak
+    rms_error: float  # fraction of peak
+    peak: float
+
+    @property
+    def passed(self) -> bool:
+        return self.fail_percent <= FAIL_PERCENT and self.max_error <= HARD_FAIL
+
+    def __str__(self) -> str:
+        return (
+            f"{self.fail_percent:.3f}% of pixels over {FAIL_THRESHOLD:g} of peak "
+            f"(limit {FAIL_PERCENT}%), max error {self.max_error:.3g} of peak "
+            f"(limit {HARD_FAIL}), rms {self.rms_error:.3g}, peak {self.peak:.4g}"
+        )
+
+
+def _buf(image: np.ndarray) -> oiio.ImageBuf:
+    buf = oiio.ImageBuf(oiio.ImageSpec(image.shape[1], image.shape[0], image.shape[2], oiio.FLOAT))
+    buf.set_pixels(oiio.ROI(), np.ascontiguousarray(image, dtype=np.float32))
+    return buf
+
+
+def compare(actual: np.ndarray, expected: np.ndarray) -> Comparison:
+    """OpenImageIO's compare of two images, both scaled by the expected image's peak."""
+    if actual.shape != expected.shape:
+        raise HarnessError(f"image sizes differ: {actual.shape[1::-1]} vs {expected.shape[1::-1]}")
+    peak = float(np.abs(expected[..., :3]).max())
+    if peak == 0:
+        raise HarnessError("the expected image is black; a golden image must show something")
+    scale = 1.0 / peak
+    result = oiio.ImageBufAlgo.compare(_buf(actual * scale), _buf(expected * scale), FAIL_THRESHOLD, FAIL_THRESHOLD)
+    pixels = actual.shape[0] * actual.shape[1]
+    return Comparison(100.0 * result.nfail / pixels, result.maxerror, result.rms_error, peak)
+
+
+def scene_files(only: list[str] | None = None) -> list[Path]:
+    files = sorted(SCENES_DIR.glob("*.json"))
+    if only:
+        known = {f.stem: f for f in files}
+        unknown = [name for name in only if name not in known]
+        if unknown:
+            raise HarnessError(f"no scene {unknown[0]!r}; scenes are {', '.join(known)}")
+        files = [known[name] for name in only]
+    return files
+
+
+def golden_path(scene_stem: str, stage: str) -> Path:
+    return GOLDEN_DIR / scene_stem / f"{stage}.exr"
+
+
+def render_stages(executor, scene_file: Path) -> dict[str, np.ndarray]:
+    """Every stage of a scene at the golden size, from one run of the graph."""
+    return pass_graph.render_slots(executor, load_scene(scene_file), GOLDEN_SIZE, FINAL_STAGE, {})
+
+
+def write_failure(name: str, actual: np.ndarray, expected: np.ndarray) -> Path:
+    """actual, expected and |difference| as EXR, and as PNG to look at."""
+    from .reference.display import display
+
+    folder = FAILURE_DIR / name
+    folder.mkdir(parents=True, exist_ok=True)
+    diff = np.abs(actual - expected)
+    diff[..., 3] = 1.0
+    for label, image in (("actual", actual), ("expected", expected), ("diff", diff)):
+        write_image(folder / f"{label}.exr", image)
+        write_image(folder / f"{label}.png", display(image, {"display_exposure": 0.0, "tonemap": "aces"}))
+    return folder
+
+
+def _gl():
+    from .gl_context import create_context
+    from .gl_passes import GLPasses
+
+    return create_context(), GLPasses
+
+
+def check(shaders_dir: Path, only: list[str] | None = None) -> list[str]:
+    """Names of the goldens that differ; artifacts for each go under tests/output/golden."""
+    ctx, GLPasses = _gl()
+    executor = GLPasses(ctx, shaders_dir)
+    failures = []
+    for file in scene_files(only):
+        for stage, image in render_stages(executor, file).items():
+            path = golden_path(file.stem, stage)
+            name = f"{file.stem}/{stage}"
+            if not path.is_file():
+                print(f"{name}: no golden image at {path}; run `make update-goldens`")
+                failures.append(name)
+                continue
+            expected = read_image(path)
+            result = compare(image, expected)
+            print(f"{name}: {'ok' if result.passed else 'DIFFERS'}: {result}")
+            if not result.passed:
+                print(f"  actual, expected, diff in {write_failure(name, image, expected)}")
+                failures.append(name)
+    return failures
+
+
+def update(shaders_dir: Path, only: list[str] | None = None) -> None:
+    """Render and write every golden, saying for each what changed."""
+    ctx, GLPasses = _gl()
+    executor = GLPasses(ctx, shaders_dir)
+    for file in scene_files(only):
+        for stage, image in render_stages(executor, file).items():
+            if float(np.abs(image[..., :3]).max()) == float(np.abs(image[..., :3]).min()):
+                raise HarnessError(f"{file.stem}/{stage} renders a constant image; refusing to keep it as golden")
+            path = golden_path(file.stem, stage)
+            if path.is_file():
+                result = compare(image, read_image(path))
+                state = f"{'unchanged' if result.max_error == 0 else 'replaced'}: {result}"
+            else:
+                state = "new"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            write_image(path, image)
+            print(f"{file.stem}/{stage}: {state}")

@@ -1,0 +1,223 @@
+"""The shader manifest (shaders/manifest.json): loading, validation and parameter values.
+
+Everything about a parameter (type, default, range, step, unit, meaning) is read from
+the manifest; nothing here repeats a value from it.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .errors import HarnessError
+
+SCALAR_TYPES = {"float", "int"}
+VECTOR_SIZES = {"vec2": 2, "vec3": 3}
+PARAM_TYPES = SCALAR_TYPES | set(VECTOR_SIZES) | {"enum"}
+PASS_KINDS = {"geometry", "image"}
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    pass_name: str
+    type: str
+    default: Any
+    meaning: str
+    unit: str
+    min: float | None = None
+    max: float | None = None
+    step: float | None = None
+    options: tuple[str, ...] = ()
+    from_scene: bool = False
+
+    def parse(self, text: str) -> Any:
+        """A value from command-line text ("0.5", "64", "0.4,0.6", "classic"), checked."""
+        try:
+            if self.type == "enum":
+                value: Any = text
+            elif self.type == "int":
+                value = int(text)
+            elif self.type == "float":
+                value = float(text)
+            else:
+                value = [float(part) for part in text.split(",")]
+        except ValueError:
+            raise HarnessError(f"parameter {self.name}: {text!r} is not a {self.type}") from None
+        return self.check(value)
+
+    def check(self, value: Any) -> Any:
+        """The value itself if it is valid for this parameter, else a HarnessError."""
+        where = f"parameter {self.name}"
+        if self.type == "enum":
+            if value not in self.options:
+                raise HarnessError(f"{where}: {value!r} is not one of {', '.join(self.options)}")
+            return value
+        if self.type in VECTOR_SIZES:
+            size = VECTOR_SIZES[self.type]
+            if not isinstance(value, (list, tuple)) or len(value) != size:
+                raise HarnessError(f"{where}: needs {size} comma-separated numbers, got {value!r}")
+            parts = [float(v) for v in value]
+        elif self.type == "int":
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise HarnessError(f"{where}: {value!r} is not an integer")
+            parts = [value]
+        else:
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise HarnessError(f"{where}: {value!r} is not a number")
+            parts = [float(value)]
+        for part in parts:
+            if not math.isfinite(part):
+                raise HarnessError(f"{where}: {value!r} is not finite")
+            if not (self.min <= part <= self.max):
+                raise HarnessError(
+                    f"{where}: {value!r} is outside its range [{self.min}, {self.max}]"
+                )
+        if self.type in VECTOR_SIZES:
+            return list(parts)
+        return parts[0]
+
+    def uniform_value(self, value: Any) -> Any:
+        """What the GL uniform receives: enums become their option index."""
+        if self.type == "enum":
+            return self.options.index(value)
+        if self.type in VECTOR_SIZES:
+            return tuple(value)
+        return value
+
+    def define_names(self) -> dict[str, int]:
+        """GLSL #defines for an enum's options, e.g. MODE_CLASSIC 0, MODE_INVARIANT 1."""
+        return {f"{self.name}_{option}".upper(): i for i, option in enumerate(self.options)}
+
+
+@dataclass(frozen=True)
+class Program:
+    vertex: str
+    fragment: str
+
+
+@dataclass(frozen=True)
+class Pass:
+    name: str
+    kind: str
+    meaning: str
+    programs: dict[str, Program]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    params: dict[str, Param]
+
+
+@dataclass(frozen=True)
+class Manifest:
+    path: Path
+    constants: dict[str, int | float]
+    passes: dict[str, Pass]
+    bindings: dict[str, str]  # uniform name -> GLSL type
+
+    @property
+    def params(self) -> dict[str, Param]:
+        """Every parameter of every pass, by its (globally unique) name."""
+        return {name: p for pass_ in self.passes.values() for name, p in pass_.params.items()}
+
+    def defaults(self, pass_name: str) -> dict[str, Any]:
+        return {name: p.default for name, p in self.get_pass(pass_name).params.items()}
+
+    def get_pass(self, name: str) -> Pass:
+        if name not in self.passes:
+            raise HarnessError(f"unknown pass {name!r}; passes are {', '.join(self.passes)}")
+        return self.passes[name]
+
+    def producer_of(self, slot: str) -> Pass:
+        for pass_ in self.passes.values():
+            if slot in pass_.outputs:
+                return pass_
+        raise HarnessError(f"no pass produces slot {slot!r}")
+
+    def glsl_defines(self) -> dict[str, int | float]:
+        """Constants and enum option indices, prepended to every shader as #defines."""
+        defines: dict[str, int | float] = dict(self.constants)
+        for param in self.params.values():
+            defines.update(param.define_names())
+        return defines
+
+
+def _param(pass_name: str, name: str, spec: dict) -> Param:
+    where = f"manifest: parameter {pass_name}.{name}"
+    ptype = spec.get("type")
+    if ptype not in PARAM_TYPES:
+        raise HarnessError(f"{where}: type {ptype!r} is not one of {sorted(PARAM_TYPES)}")
+    for key in ("default", "meaning", "unit"):
+        if key not in spec:
+            raise HarnessError(f"{where}: missing {key!r}")
+    param = Param(
+        name=name,
+        pass_name=pass_name,
+        type=ptype,
+        default=spec["default"],
+        meaning=spec["meaning"],
+        unit=spec["unit"],
+        min=spec.get("min"),
+        max=spec.get("max"),
+        step=spec.get("step"),
+        options=tuple(spec.get("options", ())),
+        from_scene=bool(spec.get("from_scene", False)),
+    )
+    if ptype == "enum":
+        if not param.options:
+            raise HarnessError(f"{where}: an enum needs options")
+    else:
+        for key in ("min", "max", "step"):
+            if not isinstance(spec.get(key), (int, float)):
+                raise HarnessError(f"{where}: missing numeric {key!r}")
+        if not param.min < param.max or param.step <= 0:
+            raise HarnessError(f"{where}: needs min < max and step > 0")
+    try:
+        param.check(param.default)
+    except HarnessError as error:
+        raise HarnessError(f"manifest: default of {error}") from None
+    return param
+
+
+def load_manifest(path: Path) -> Manifest:
+    try:
+        raw = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as error:
+        raise HarnessError(f"cannot read shader manifest {path}: {error}") from None
+    constants = {name: spec["value"] for name, spec in raw.get("constants", {}).items()}
+    bindings = {
+        name: spec["type"] for name, spec in raw.get("bindings", {}).items() if name != "about"
+    }
+    passes: dict[str, Pass] = {}
+    seen_params: dict[str, str] = {}
+    for pass_name, spec in raw["passes"].items():
+        if spec.get("kind") not in PASS_KINDS:
+            raise HarnessError(f"manifest: pass {pass_name}: kind must be one of {PASS_KINDS}")
+        params = {}
+        for name, pspec in spec.get("params", {}).items():
+            if name in seen_params:
+                raise HarnessError(
+                    f"manifest: parameter {name!r} is declared by both {seen_params[name]} "
+                    f"and {pass_name}; names must be unique so that --set NAME is unambiguous"
+                )
+            seen_params[name] = pass_name
+            params[name] = _param(pass_name, name, pspec)
+        programs = {
+            role: Program(vertex=p["vertex"], fragment=p["fragment"])
+            for role, p in spec["programs"].items()
+        }
+        for program in programs.values():
+            for file in (program.vertex, program.fragment):
+                if not (Path(path).parent / file).is_file():
+                    raise HarnessError(f"manifest: pass {pass_name}: no shader file {file}")
+        passes[pass_name] = Pass(
+            name=pass_name,
+            kind=spec["kind"],
+            meaning=spec["meaning"],
+            programs=programs,
+            inputs=tuple(spec["inputs"]),
+            outputs=tuple(spec["outputs"]),
+            params=params,
+        )
+    return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings)

@@ -1,0 +1,138 @@
+"""The pass graph, read from the manifest: a pass's input slots name the outputs of the
+passes it needs. Rendering a stage runs exactly the passes that stage depends on.
+
+    scene ----------------------------------+
+                                            +--> composite --> (display, for PNG)
+    occlusion --> radial_blur (rays) -------+
+
+Both executors, GL (gl_passes.GLPasses) and NumPy (reference.ReferencePasses), have
+the same two methods, run_geometry and run_image, so the graph logic is shared.
+"""
+from __future__ import annotations
+
+from typing import Any, Protocol
+
+import numpy as np
+
+from .errors import HarnessError
+from .manifest import Manifest, Pass
+from .scene import Scene
+
+DISPLAY_PASS = "display"
+
+
+class Executor(Protocol):
+    manifest: Manifest
+
+    def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray: ...
+
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict) -> np.ndarray: ...
+
+
+def stages(manifest: Manifest) -> list[str]:
+    """Slots that `render --stage` can write: every pass output but the display step's."""
+    return [slot for p in manifest.passes.values() if p.name != DISPLAY_PASS for slot in p.outputs]
+
+
+def passes_for(manifest: Manifest, slot: str) -> list[Pass]:
+    """The passes needed for `slot`, each after the passes it reads from."""
+    order: list[Pass] = []
+
+    def visit(s: str) -> None:
+        producer = manifest.producer_of(s)
+        for needed in producer.inputs:
+            visit(needed)
+        if producer not in order:
+            order.append(producer)
+
+    visit(slot)
+    return order
+
+
+def resolve_params(
+    manifest: Manifest, passes: list[Pass], overrides: dict[str, Any], from_scene_allowed: bool
+) -> dict[str, dict[str, Any]]:
+    """Manifest defaults of each pass with the user's checked overrides on top."""
+    resolved = {p.name: manifest.defaults(p.name) for p in passes}
+    for name, value in overrides.items():
+        param = manifest.params.get(name)
+        if param is None:
+            raise HarnessError(f"unknown parameter {name!r}; known: {', '.join(sorted(manifest.params))}")
+        if param.pass_name not in resolved:
+            ran = ", ".join(resolved)
+            raise HarnessError(f"parameter {name!r} belongs to pass {param.pass_name}, which is not run here ({ran})")
+        if param.from_scene and not from_scene_allowed:
+            raise HarnessError(
+                f"parameter {name!r} comes from the scene when rendering; "
+                "use `pass` to run the pass with a value of your own"
+            )
+        resolved[param.pass_name][name] = param.parse(value) if isinstance(value, str) else param.check(value)
+    return resolved
+
+
+def run_image_pass(executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict) -> np.ndarray:
+    """One image pass on given images, after checking the slots and sizes agree."""
+    pass_ = executor.manifest.get_pass(pass_name)
+    if pass_.kind != "image":
+        raise HarnessError(
+            f"pass {pass_name} draws scene geometry and takes no images; "
+            f"use `render SCENE --stage {pass_.outputs[0]}`"
+        )
+    unknown = set(inputs) - set(pass_.inputs)
+    if unknown:
+        raise HarnessError(f"pass {pass_name} has no input slot {sorted(unknown)[0]!r}; its slots: {', '.join(pass_.inputs)}")
+    missing = [s for s in pass_.inputs if s not in inputs]
+    if missing:
+        raise HarnessError(f"pass {pass_name} needs input slot {missing[0]!r} (--in {missing[0]}=IMAGE)")
+    sizes = {slot: inputs[slot].shape[1::-1] for slot in pass_.inputs}
+    if len(set(sizes.values())) > 1:
+        shown = ", ".join(f"{s} {w}x{h}" for s, (w, h) in sizes.items())
+        raise HarnessError(f"pass {pass_name}: input sizes differ ({shown})")
+    return executor.run_image(pass_name, inputs, params)
+
+
+def render(
+    executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any]
+) -> np.ndarray:
+    """A scene through the graph up to `stage` (a slot name), in linear HDR."""
+    return render_slots(executor, scene, size, stage, overrides)[stage]
+
+
+def render_slots(
+    executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any]
+) -> dict[str, np.ndarray]:
+    """Every slot computed on the way to `stage`: only the passes it needs are run."""
+    manifest = executor.manifest
+    if stage not in stages(manifest):
+        raise HarnessError(f"unknown stage {stage!r}; stages are {', '.join(stages(manifest))}")
+    order = passes_for(manifest, stage)
+    params = resolve_params(manifest, order, overrides, from_scene_allowed=False)
+    slots: dict[str, np.ndarray] = {}
+    for pass_ in order:
+        p = params[pass_.name]
+        if pass_.kind == "geometry":
+            image = executor.run_geometry(pass_.name, scene, size, p)
+        elif "light_uv" in p:
+            light_uv, w = scene.light_uv(*size)
+            if w <= 0:
+                # The sun is behind the camera: a screen-space blur toward its projected
+                # position would throw rays on the opposite side. Screen space has no
+                # answer here, so it adds nothing (the volumetric method does).
+                image = np.zeros(size[::-1] + (4,), np.float32)
+                image[..., 3] = 1.0
+            else:
+                p = dict(p, light_uv=[float(light_uv[0]), float(light_uv[1])])
+                image = executor.run_image(pass_.name, {s: slots[s] for s in pass_.inputs}, p)
+        else:
+            image = executor.run_image(pass_.name, {s: slots[s] for s in pass_.inputs}, p)
+        (out,) = pass_.outputs
+        slots[out] = image
+    return slots
+
+
+def display(executor: Executor, image: np.ndarray, overrides: dict[str, Any]) -> np.ndarray:
+    """The display step (tone map, sRGB) of a linear HDR image."""
+    manifest = executor.manifest
+    (pass_,) = [manifest.get_pass(DISPLAY_PASS)]
+    params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[DISPLAY_PASS]
+    return executor.run_image(DISPLAY_PASS, {pass_.inputs[0]: image}, params)

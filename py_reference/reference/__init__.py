@@ -1,0 +1,39 @@
+"""NumPy reference of every pass, float64 and vectorised. Each image pass's reference
+takes the same input images as its shader, so a comparison tests the pass's own
+arithmetic; the geometry passes ray-cast the analytic primitives."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..manifest import Manifest, load_manifest
+from ..paths import SHADERS_DIR
+from ..scene import Scene
+from .composite import composite
+from .display import display
+from .occlusion import occlusion
+from .radial_blur import radial_blur
+from .scene import scene_colour
+
+
+class ReferencePasses:
+    """The NumPy executor of the pass graph, twin of gl_passes.GLPasses."""
+
+    def __init__(self, shaders_dir: Path = SHADERS_DIR):
+        self.manifest: Manifest = load_manifest(Path(shaders_dir) / "manifest.json")
+
+    def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray:
+        run = {"occlusion": occlusion, "scene": scene_colour}[pass_name]
+        return run(scene, size, params)
+
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict) -> np.ndarray:
+        if pass_name == "radial_blur":
+            out = radial_blur(inputs["occlusion"], params, self.manifest.constants["REFERENCE_SAMPLES"])
+        elif pass_name == "composite":
+            out = composite(inputs["scene"], inputs["rays"])
+        elif pass_name == "display":
+            out = display(inputs["image"], params)
+        else:
+            raise KeyError(pass_name)
+        return out

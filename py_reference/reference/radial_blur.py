@@ -1,0 +1,41 @@
+"""Reference of the radial blur pass (radial_blur.frag, lib/radial_blur_sum.glsl),
+vectorised over pixels, one loop step per tap.
+
+Tap positions are stepped in float32 exactly as the listing does (`uv -= delta`): that
+drift is part of what the classic algorithm computes. In float64 positions the result
+moves by up to 1.8e-4 of the peak at 256 taps on a scene's occlusion map (4e-4 on HDR
+noise); with float32 positions the shader agrees to about 1e-5. Sampling, weights and
+sums are float64."""
+from __future__ import annotations
+
+import numpy as np
+
+from .sampling import bilinear, pixel_centres, rgba
+
+
+def tap_weight_and_decay(params: dict, reference_samples: int) -> tuple[float, float]:
+    """Per-tap weight and decay: as given in classic mode; in invariant mode scaled so
+    that `samples` taps span what reference_samples classic taps do."""
+    if params["mode"] == "classic":
+        return params["weight"], params["decay"]
+    ratio = reference_samples / params["samples"]
+    return params["weight"] * ratio, params["decay"] ** ratio
+
+
+def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int) -> np.ndarray:
+    height, width = occlusion.shape[:2]
+    image = occlusion[..., :3].astype(np.float64)
+    f32 = np.float32
+    u, v = (c.astype(f32) for c in pixel_centres(width, height))
+    samples = params["samples"]
+    light_u, light_v = (f32(c) for c in params["light_uv"])
+    du = (u - light_u) * f32(params["density"]) / f32(samples)
+    dv = (v - light_v) * f32(params["density"]) / f32(samples)
+    tap_weight, tap_decay = tap_weight_and_decay(params, reference_samples)
+    total = np.zeros((height, width, 3))
+    illumination = 1.0
+    for _ in range(samples):
+        u, v = u - du, v - dv
+        total += bilinear(image, u.astype(np.float64), v.astype(np.float64)) * (illumination * tap_weight)
+        illumination *= tap_decay
+    return rgba(total * params["exposure"])

@@ -1,0 +1,21 @@
+// Occlusion map, background: the sun disc at its full radiance, the open sky at `sky`
+// times the sun colour. Only pixels that no geometry covers get here.
+#include "lib/view_ray.glsl"
+#include "lib/sun_disc.glsl"
+
+uniform mat4 projectionMatrixInverse;
+uniform mat4 cameraMatrixWorld;
+uniform vec3 sunDirection;
+uniform float sunAngularDiameter;
+uniform vec3 sunColor;
+uniform float sunIntensity;
+uniform float sky;
+
+in vec2 vUv;
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    vec3 direction = viewRayDirection(vUv, projectionMatrixInverse, cameraMatrixWorld);
+    float disc = sunDisc(direction, normalize(sunDirection), sunAngularDiameter);
+    fragColor = vec4(sunColor * mix(sky, sunIntensity, disc), 1.0);
+}

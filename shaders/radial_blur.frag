@@ -1,0 +1,30 @@
+// Radial blur pass: light shafts from the occlusion map.
+// classic:   decay and weight apply per tap, so changing `samples` changes the look.
+// invariant: they are defined per 1/REFERENCE_SAMPLES of the ray, so `samples` taps use
+//            decay^(R/samples) and weight * R/samples. At samples == R this is classic
+//            exactly; as samples grows it converges to the continuous ray integral.
+#include "lib/radial_blur_sum.glsl"
+
+uniform sampler2D occlusion;
+uniform int mode;
+uniform int samples;
+uniform float density;
+uniform float weight;
+uniform float decay;
+uniform float exposure;
+uniform vec2 light_uv;
+
+in vec2 vUv;
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    float tapWeight = weight;
+    float tapDecay = decay;
+    if (mode == MODE_INVARIANT) {
+        float referenceTapsPerTap = float(REFERENCE_SAMPLES) / float(samples);
+        tapWeight = weight * referenceTapsPerTap;
+        tapDecay = pow(decay, referenceTapsPerTap);
+    }
+    vec3 rays = radialBlurSum(occlusion, vUv, light_uv, density, samples, tapWeight, tapDecay);
+    fragColor = vec4(rays * exposure, 1.0);
+}

@@ -1,0 +1,43 @@
+"""Fixtures: one GL context for the session (moderngl's own tests do the same), the GL
+and NumPy executors, the shipped scenes, and a GL error check after every test."""
+from __future__ import annotations
+
+import pytest
+
+from py_reference.gl_context import create_context
+from py_reference.gl_passes import GLPasses
+from py_reference.goldens import scene_files
+from py_reference.reference import ReferencePasses
+from py_reference.scene import load_scene
+
+SCENE_FILES = scene_files()
+
+
+@pytest.fixture(scope="session")
+def gl_ctx():
+    ctx = create_context()
+    yield ctx
+    ctx.release()
+
+
+@pytest.fixture(scope="session")
+def gl(gl_ctx) -> GLPasses:
+    return GLPasses(gl_ctx)
+
+
+@pytest.fixture(scope="session")
+def ref() -> ReferencePasses:
+    return ReferencePasses()
+
+
+@pytest.fixture(autouse=True)
+def no_gl_error(request):
+    yield
+    if "gl_ctx" in request.fixturenames or "gl" in request.fixturenames:
+        ctx = request.getfixturevalue("gl_ctx")
+        assert ctx.error == "GL_NO_ERROR", f"GL error left behind by {request.node.name}"
+
+
+@pytest.fixture(params=[f.stem for f in SCENE_FILES])
+def scene(request):
+    return load_scene(next(f for f in SCENE_FILES if f.stem == request.param))

@@ -1,0 +1,83 @@
+"""The manifest is well formed, and bad manifests or values are refused clearly."""
+from __future__ import annotations
+
+import json
+import shutil
+
+import pytest
+
+from py_reference.errors import HarnessError
+from py_reference.manifest import load_manifest
+from py_reference.paths import SHADERS_DIR
+
+MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
+
+
+def test_the_issue_passes_and_parameters_are_declared():
+    assert {"occlusion", "radial_blur", "composite"} <= set(MANIFEST.passes)
+    blur = MANIFEST.passes["radial_blur"]
+    assert {"density", "weight", "decay", "exposure", "samples", "light_uv", "mode"} <= set(blur.params)
+    assert blur.inputs == ("occlusion",)
+    assert blur.params["mode"].default == "invariant"
+    assert MANIFEST.constants["REFERENCE_SAMPLES"] == 64
+
+
+@pytest.mark.parametrize("param", list(MANIFEST.params.values()), ids=lambda p: p.name)
+def test_every_parameter_is_complete(param):
+    assert param.meaning and param.unit is not None
+    assert param.check(param.default) == param.default
+    if param.type != "enum":
+        assert param.min < param.max and param.step > 0
+
+
+def test_enum_options_become_glsl_defines():
+    defines = MANIFEST.glsl_defines()
+    assert defines["MODE_CLASSIC"] == 0 and defines["MODE_INVARIANT"] == 1
+    assert defines["TONEMAP_ACES"] == MANIFEST.params["tonemap"].options.index("aces")
+
+
+@pytest.mark.parametrize("name, text, message", [
+    ("samples", "0", "outside its range"),
+    ("samples", "1.5", "not a int"),
+    ("density", "nan", "not finite"),
+    ("light_uv", "0.5", "needs 2"),
+    ("light_uv", "0.5,x", "not a vec2"),
+    ("mode", "fast", "not one of classic, invariant"),
+])
+def test_bad_values_are_refused(name, text, message):
+    with pytest.raises(HarnessError, match=message):
+        MANIFEST.params[name].parse(text)
+
+
+def test_light_uv_may_lie_outside_the_screen():
+    assert MANIFEST.params["light_uv"].parse("-1.5,2.25") == [-1.5, 2.25]
+
+
+def edited(tmp_path, edit):
+    shutil.copytree(SHADERS_DIR, tmp_path / "shaders")
+    path = tmp_path / "shaders" / "manifest.json"
+    raw = json.loads(path.read_text())
+    edit(raw)
+    path.write_text(json.dumps(raw))
+    return path
+
+
+def test_duplicate_parameter_name_is_refused(tmp_path):
+    def edit(raw):
+        raw["passes"]["composite"]["params"]["decay"] = raw["passes"]["radial_blur"]["params"]["decay"]
+    with pytest.raises(HarnessError, match="declared by both radial_blur and composite"):
+        load_manifest(edited(tmp_path, edit))
+
+
+def test_default_outside_range_is_refused(tmp_path):
+    def edit(raw):
+        raw["passes"]["radial_blur"]["params"]["decay"]["default"] = 1.5
+    with pytest.raises(HarnessError, match="default of parameter decay"):
+        load_manifest(edited(tmp_path, edit))
+
+
+def test_missing_shader_file_is_refused(tmp_path):
+    def edit(raw):
+        raw["passes"]["composite"]["programs"]["main"]["fragment"] = "nope.frag"
+    with pytest.raises(HarnessError, match="no shader file nope.frag"):
+        load_manifest(edited(tmp_path, edit))

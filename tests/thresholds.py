@@ -1,0 +1,82 @@
+"""Every tolerance of the shader-vs-reference tests, declared once, each with the
+measurement or the float32 argument behind it. Figures are from Mesa llvmpipe 22.3.6
+(LLVM 15) on the 2-core CI machine; golden-image thresholds live in py_reference/goldens.py.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from py_reference.meshes import tessellation
+from py_reference.reference.radial_blur import tap_weight_and_decay
+
+F32_EPS = 2.0**-24  # unit roundoff of float32
+
+# Occlusion: shader and analytic ray cast may disagree only near silhouettes. A pixel
+# "differs" past 1e-3 of the peak (the sky/geometry step is 5e-4 of it, the sun/geometry
+# step all of it). Measured at 317x191 on the three scenes: 0 differing pixels.
+OCCLUSION_DIFFER = 1e-3
+OCCLUSION_MAX_DIFFERING_PERCENT = 0.5  # the issue's limit; each must be at an edge
+
+# Composite: one float32 addition of two float32 values, read with texelFetch.
+# Bound: 1 ulp of the sum. Measured: 6.0e-8 relative per pixel.
+COMPOSITE_RELATIVE = 2 * F32_EPS
+
+# Display: exp2, a rational tone curve and pow(1/2.4) in float32 on values in [0, 1];
+# each is accurate to a few ulps of 1, amplified at most by the slope of the sRGB curve
+# where pow takes over (about 13). Measured: 3.0e-7 absolute over every tone curve.
+DISPLAY_ABSOLUTE = 1e-6
+
+# invariant at REFERENCE_SAMPLES taps is classic with decay^1 computed by pow: a few ulps
+# per tap, compounded over 64 taps. Bound 64 * 4 ulp. Measured: 1.2e-6 of peak.
+INVARIANT_EQUALS_CLASSIC = 64 * 4 * F32_EPS
+
+# Convergence of invariant mode: 256 taps against 4096. The plain blur's error falls
+# about as 1/N (BRIEF section 3); measured 6.5e-3 of peak on window_wall at 160x90.
+# Classic mode's look changes with the tap count: measured 0.66 of peak apart.
+INVARIANT_CONVERGED = 1e-2
+CLASSIC_DIVERGES = 0.3
+
+# A tap's texel coordinate u * width carries a few float32 roundings (the stepped uv,
+# the sampler's scale and -0.5): COORD_ROUNDINGS ulps of the coordinate's magnitude.
+COORD_ROUNDINGS = 4
+
+
+def radial_blur_tolerance(occlusion: np.ndarray, params: dict, reference_samples: int) -> float:
+    """Absolute bound on |shader - reference| of the radial blur, from float32.
+
+    A tap displaced by d texels changes a bilinear sample by at most 2 d J, where J is
+    the largest step between neighbouring texels; the taps' weights sum to W_sum; and
+    the running sum of `samples` terms rounds by samples ulps of the result.
+    """
+    height, width = occlusion.shape[:2]
+    rgb = occlusion[..., :3].astype(np.float64)
+    jump = max(
+        float(np.abs(np.diff(rgb, axis=0)).max(initial=0)),
+        float(np.abs(np.diff(rgb, axis=1)).max(initial=0)),
+    )
+    tap_weight, tap_decay = tap_weight_and_decay(params, reference_samples)
+    samples = params["samples"]
+    weights = abs(tap_weight) * tap_decay ** np.arange(samples)
+    extent = 1.0 + max(abs(c) for c in params["light_uv"])  # how large uv gets
+    coordinate_error = COORD_ROUNDINGS * F32_EPS * max(width, height) * extent
+    interpolation = weights.sum() * 2.0 * coordinate_error * jump
+    summation = samples * F32_EPS * weights.sum() * float(np.abs(rgb).max())
+    return params["exposure"] * (interpolation + summation)
+
+
+def scene_shading_tolerance(scene) -> float:
+    """Absolute bound on |shader - analytic| of the lit scene colour away from edges.
+
+    The shader lights the tessellation's interpolated normals, the reference the exact
+    ones. Across a facet of a shape cut into segments of angle a, the two differ by at
+    most about a / 2 radians, which moves n.l (and the hemisphere term) by as much.
+    Measured: 3.2e-3 on forest, well inside the bound of 2.1e-2.
+    """
+    t = tessellation()
+    segments = min(t["sphere_height_segments"], t["sphere_width_segments"] / 2, t["cylinder_radial_segments"] / 2)
+    half_angle = math.pi / segments / 2
+    albedo = max(max(p.color) for p in scene.primitives)
+    light = float(scene.sun_color.max()) + 0.5 * float(scene.sky_color.max())
+    return albedo * light * half_angle
