@@ -47,6 +47,7 @@ class GLPasses:
         self._quad = ctx.buffer(QUAD.tobytes())
         self._meshes: dict[str, tuple[moderngl.Buffer, moderngl.Buffer, moderngl.Buffer]] = {}
         self.max_size = ctx.info["GL_MAX_TEXTURE_SIZE"]
+        self._idle_fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((1, 1))])
 
     # -- programs -----------------------------------------------------------------------
     def source(self, file: str) -> FlatSource:
@@ -88,6 +89,16 @@ class GLPasses:
         depth_rb = self.ctx.depth_renderbuffer((width, height)) if depth else None
         return self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth_rb), [color, depth_rb]
 
+    def _release(self, fbo: moderngl.Framebuffer, resources: list) -> None:
+        # Bind a framebuffer that lives as long as this object first: moderngl re-binds
+        # the framebuffer that was current when it creates the next one, and both a
+        # deleted one and the surfaceless context's default one are GL errors.
+        self._idle_fbo.use()
+        fbo.release()
+        for resource in resources:
+            if resource is not None:
+                resource.release()
+
     @staticmethod
     def _read(fbo: moderngl.Framebuffer, width: int, height: int) -> np.ndarray:
         data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
@@ -124,10 +135,7 @@ class GLPasses:
             vao.release()
             return self._read(fbo, width, height)
         finally:
-            for resource in textures + owned:
-                if resource is not None:
-                    resource.release()
-            fbo.release()
+            self._release(fbo, textures + owned)
 
     def _mesh_buffers(self, kind: str):
         if kind not in self._meshes:
@@ -178,10 +186,7 @@ class GLPasses:
             self.ctx.disable(moderngl.DEPTH_TEST)
             return self._read(fbo, width, height)
         finally:
-            for resource in owned:
-                if resource is not None:
-                    resource.release()
-            fbo.release()
+            self._release(fbo, owned)
 
     @staticmethod
     def _set_all(program, pass_: Pass, bindings: dict, params: dict) -> None:

@@ -6,10 +6,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from py_reference.meshes import tessellation
-from py_reference.reference.radial_blur import tap_weight_and_decay
 
 F32_EPS = 2.0**-24  # unit roundoff of float32
 
@@ -38,32 +35,15 @@ INVARIANT_EQUALS_CLASSIC = 64 * 4 * F32_EPS
 INVARIANT_CONVERGED = 1e-2
 CLASSIC_DIVERGES = 0.3
 
-# A tap's texel coordinate u * width carries a few float32 roundings (the stepped uv,
-# the sampler's scale and -0.5): COORD_ROUNDINGS ulps of the coordinate's magnitude.
-COORD_ROUNDINGS = 4
-
-
-def radial_blur_tolerance(occlusion: np.ndarray, params: dict, reference_samples: int) -> float:
-    """Absolute bound on |shader - reference| of the radial blur, from float32.
-
-    A tap displaced by d texels changes a bilinear sample by at most 2 d J, where J is
-    the largest step between neighbouring texels; the taps' weights sum to W_sum; and
-    the running sum of `samples` terms rounds by samples ulps of the result.
-    """
-    height, width = occlusion.shape[:2]
-    rgb = occlusion[..., :3].astype(np.float64)
-    jump = max(
-        float(np.abs(np.diff(rgb, axis=0)).max(initial=0)),
-        float(np.abs(np.diff(rgb, axis=1)).max(initial=0)),
-    )
-    tap_weight, tap_decay = tap_weight_and_decay(params, reference_samples)
-    samples = params["samples"]
-    weights = abs(tap_weight) * tap_decay ** np.arange(samples)
-    extent = 1.0 + max(abs(c) for c in params["light_uv"])  # how large uv gets
-    coordinate_error = COORD_ROUNDINGS * F32_EPS * max(width, height) * extent
-    interpolation = weights.sum() * 2.0 * coordinate_error * jump
-    summation = samples * F32_EPS * weights.sum() * float(np.abs(rgb).max())
-    return params["exposure"] * (interpolation + summation)
+# Radial blur against its reference (which steps tap positions in float32 as the listing
+# does), as a fraction of the output's peak. Typical: 1e-5. Worst measured over the
+# scenes, both modes, 1 to 256 taps and lights at the centre, a corner and outside the
+# frame at 317x191: 2.6e-4 (colonnade, invariant, 256 taps, light at the centre). The
+# cause is the sampler's float32 texel coordinate u * width - 0.5 (about 2e-5 texel of
+# rounding at this width) on taps that straddle the sun disc's edge, where the map
+# jumps by its whole peak within one texel. A real fault (a tap too many, a weight off
+# by a step) moves the result by a percent or more.
+RADIAL_BLUR_RELATIVE = 5e-4
 
 
 def scene_shading_tolerance(scene) -> float:
@@ -75,8 +55,11 @@ def scene_shading_tolerance(scene) -> float:
     Measured: 3.2e-3 on forest, well inside the bound of 2.1e-2.
     """
     t = tessellation()
-    segments = min(t["sphere_height_segments"], t["sphere_width_segments"] / 2, t["cylinder_radial_segments"] / 2)
-    half_angle = math.pi / segments / 2
+    segment_angle = max(
+        math.pi / t["sphere_height_segments"],
+        2 * math.pi / t["sphere_width_segments"],
+        2 * math.pi / t["cylinder_radial_segments"],
+    )
     albedo = max(max(p.color) for p in scene.primitives)
     light = float(scene.sun_color.max()) + 0.5 * float(scene.sky_color.max())
-    return albedo * light * half_angle
+    return albedo * light * segment_angle / 2

@@ -1,0 +1,48 @@
+"""Occlusion pass: the shader's rasterised tessellation against the NumPy ray cast of
+the analytic primitives, on every scene."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from py_reference import pass_graph
+from py_reference.reference.raycast import primary_hits, sun_disc
+from synthetic import ODD_SIZE, edge_classes
+from image_checks import assert_informative, peak
+from thresholds import OCCLUSION_DIFFER, OCCLUSION_MAX_DIFFERING_PERCENT
+
+
+
+
+def test_shader_matches_ray_cast_except_at_edges(gl, ref, scene):
+    width, height = ODD_SIZE
+    shader = pass_graph.render(gl, scene, ODD_SIZE, "occlusion", {})
+    expected = pass_graph.render(ref, scene, ODD_SIZE, "occlusion", {})
+    assert_informative(expected, "reference occlusion")
+    hits = primary_hits(scene, width, height)
+    edges = edge_classes(hits.index, sun_disc(hits.directions, scene))
+    error = np.abs(shader[..., :3] - expected[..., :3]).max(axis=-1) / peak(expected)
+    differing = error > OCCLUSION_DIFFER
+    percent = 100 * differing.mean()
+    assert percent <= OCCLUSION_MAX_DIFFERING_PERCENT, f"{percent:.3f}% of pixels differ"
+    assert not (differing & ~edges).any(), f"{int((differing & ~edges).sum())} differing pixels are off any edge"
+
+
+def test_sun_sky_and_occluders_all_appear(gl, scene):
+    occlusion = pass_graph.render(gl, scene, ODD_SIZE, "occlusion", {})
+    rgb = occlusion[..., :3]
+    sun = scene.sun_color * scene.sun_intensity
+    sky = scene.sun_color * gl.manifest.defaults("occlusion")["sky"]
+    assert np.isclose(rgb, sun, rtol=1e-6).all(axis=-1).any(), "the sun disc is not visible"
+    assert np.isclose(rgb, sky, rtol=1e-6).all(axis=-1).any(), "no open sky"
+    assert (rgb == 0).all(axis=-1).mean() > 0.1, "hardly any occluder"
+
+
+def test_sky_level_scales_only_the_open_sky(gl, scene):
+    low = pass_graph.render(gl, scene, (96, 54), "occlusion", {"sky": 0.0})
+    high = pass_graph.render(gl, scene, (96, 54), "occlusion", {"sky": 0.5})
+    sky_pixels = np.isclose(high[..., :3], scene.sun_color * 0.5, rtol=1e-6).all(axis=-1)
+    assert sky_pixels.any()
+    assert (low[sky_pixels][:, :3] == 0).all()
+    unchanged = ~sky_pixels
+    np.testing.assert_array_equal(low[unchanged], high[unchanged])
