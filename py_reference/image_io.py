@@ -44,6 +44,12 @@ def read_image(path: Path | str) -> np.ndarray:
     return image
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def quantize_8bit(display: np.ndarray) -> np.ndarray:
     """Display-encoded [0, 1] values to uint8, round to nearest."""
     return np.round(np.clip(display, 0.0, 1.0) * 255.0).astype(np.uint8)
@@ -75,6 +81,7 @@ def write_image(path: Path | str, image: np.ndarray) -> None:
         out.close()
         if not ok:
             raise HarnessError(f"cannot write {path}: {out.geterror()}")
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the file usual rights
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
