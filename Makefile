@@ -12,8 +12,16 @@ PORT ?= 5173
 serve: build
 	npx vite preview --config site/vite.config.mjs --host $(HOST) --port $(PORT) --strictPort
 
-build: node_modules/.installed
+build: node_modules/.installed site/public/stills/.made
 	npx vite build --config site/vite.config.mjs
+
+# Still images for browsers without WebGL2, rendered by the harness from the same shaders.
+STILL_SCENES := $(basename $(notdir $(wildcard scenes/*.json)))
+site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*.* shaders/lib/* scenes/*.json)
+	@mkdir -p site/public/stills
+	for s in $(STILL_SCENES); do $(PY) -m py_reference render scenes/$$s.json --size 960x540 --out site/public/stills/$$s.png; done
+	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --stage occlusion --out site/public/stills/window_wall_occlusion.png
+	@touch $@
 
 test: setup node_modules/.installed
 	$(PY) -m pytest

@@ -1,0 +1,124 @@
+// A WebGL2 view of the god-ray pipeline inside a page: it renders only on demand and
+// only while on screen, caps the pixel ratio, follows its size, survives a lost context,
+// and falls back to a still image with a one-line reason where WebGL2 is missing.
+import { LinearSRGBColorSpace, WebGLRenderer } from "three";
+import { Pipeline } from "../gl/pipeline.js";
+import { ScenePasses, makeCamera } from "../gl/scene_passes.js";
+import { explainShaderError } from "../gl/shader_library.js";
+
+export const MAX_PIXEL_RATIO = 2;
+export const reducedMotion = () => window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+
+export function webgl2Available() {
+  try {
+    return !!document.createElement("canvas").getContext("webgl2");
+  } catch {
+    return false;
+  }
+}
+
+export function showStill(container, still, alt) {
+  container.replaceChildren();
+  const img = document.createElement("img");
+  img.src = still;
+  img.alt = alt;
+  img.className = "still";
+  const reason = document.createElement("p");
+  reason.className = "reason";
+  reason.textContent = "WebGL2 is not available in this browser, so this is a still image rendered by the harness.";
+  container.append(img, reason);
+  container.dataset.fallback = "still";
+}
+
+export class DemoView {
+  /** draw(view) renders one frame; it is called only when something changed. */
+  constructor(container, { draw, label }) {
+    this.container = container;
+    this.drawFrame = draw;
+    this.canvas = document.createElement("canvas");
+    this.canvas.setAttribute("role", "img");
+    this.canvas.setAttribute("aria-label", label);
+    this.canvas.tabIndex = 0;
+    container.prepend(this.canvas);
+    this.visible = false;
+    this.dirty = true;
+    this.frames = 0;
+    this.contextLost = false;
+    this.createRenderer();
+    this.canvas.addEventListener("webglcontextlost", (event) => {
+      event.preventDefault(); // lets the browser restore it
+      this.contextLost = true;
+      this.container.dataset.context = "lost";
+    });
+    this.canvas.addEventListener("webglcontextrestored", () => {
+      // three.js re-creates its GL state; our targets and materials are re-uploaded on
+      // the next render, so one redraw brings the demo back without a reload.
+      this.contextLost = false;
+      this.container.dataset.context = "restored";
+      this.pipeline.dispose();
+      this.pipeline = new Pipeline(this.renderer);
+      this.requestRender();
+    });
+    new ResizeObserver(() => this.requestRender()).observe(container);
+    new IntersectionObserver((entries) => {
+      this.visible = entries.some((e) => e.isIntersecting);
+      if (this.visible) this.requestRender();
+    }).observe(container);
+  }
+
+  createRenderer() {
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: false, alpha: false, preserveDrawingBuffer: true });
+    this.renderer.outputColorSpace = LinearSRGBColorSpace; // the display pass encodes sRGB itself
+    this.renderer.autoClear = false;
+    this.renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
+      for (const [stage, shader] of [["vertex", vertexShader], ["fragment", fragmentShader]]) {
+        const log = gl.getShaderInfoLog(shader);
+        if (!log) continue;
+        console.error(`${stage} shader does not compile: ${explainShaderError(stage, log, gl.getShaderSource(shader))}`);
+      }
+    };
+    this.pipeline = new Pipeline(this.renderer);
+  }
+
+  setScene(json) {
+    this.scenePasses?.dispose();
+    this.scenePasses = new ScenePasses(json);
+    this.camera = makeCamera(json, this.aspect());
+    this.requestRender();
+  }
+
+  aspect() {
+    const { clientWidth: w, clientHeight: h } = this.canvas;
+    return w > 0 && h > 0 ? w / h : 16 / 9;
+  }
+
+  requestRender() {
+    this.dirty = true;
+    if (this.pending) return;
+    this.pending = requestAnimationFrame(() => {
+      this.pending = 0;
+      this.frame();
+    });
+  }
+
+  frame() {
+    if (!this.dirty || !this.visible || this.contextLost) return;
+    this.dirty = false;
+    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
+    const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
+    if (this.canvas.width !== width || this.canvas.height !== height) {
+      this.renderer.setPixelRatio(1);
+      this.renderer.setSize(width, height, false);
+    }
+    this.pipeline.resize(width, height);
+    if (this.camera) {
+      this.camera.aspect = width / height;
+      this.camera.updateProjectionMatrix();
+      this.camera.updateMatrixWorld();
+    }
+    this.drawFrame(this, width, height);
+    this.frames += 1;
+    this.container.dataset.frames = String(this.frames);
+  }
+}

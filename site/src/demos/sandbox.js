@@ -1,0 +1,223 @@
+// The sandbox: a scene from scenes/ orbited with OrbitControls, the screen-space passes
+// from shaders/, sliders from the manifest, a pass inspector, a split view against pinned
+// settings, and the whole state in the URL.
+import { Color, LinearSRGBColorSpace, Vector3 } from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { defaults } from "../gl/params.js";
+import { stages } from "../gl/pass_graph.js";
+import { paramControl, rangeControl } from "../ui/controls.js";
+import { readUrl, writeUrl } from "../ui/url_state.js";
+import { DemoView, reducedMotion } from "./demo_view.js";
+import { sceneNames, scenes } from "./scenes.js";
+
+// Passes whose parameters get sliders; light_uv is projected from the sun instead.
+const SLIDER_PASSES = ["radial_blur", "occlusion", "display"];
+const DERIVED = new Set(["light_uv"]);
+const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
+const DEG = Math.PI / 180;
+
+function sunAngles(direction) {
+  const d = new Vector3().fromArray(direction).normalize();
+  return [Math.atan2(d.x, -d.z) / DEG, Math.asin(d.y) / DEG];
+}
+
+function sunDirection(azimuth, elevation) {
+  const a = azimuth * DEG;
+  const e = elevation * DEG;
+  return new Vector3(Math.sin(a) * Math.cos(e), Math.sin(e), -Math.cos(a) * Math.cos(e));
+}
+
+export function mountSandbox(root) {
+  const view = root.querySelector(".demo-view");
+  const form = root.querySelector(".controls");
+  const notice = root.querySelector(".notice");
+  const status = root.querySelector(".status");
+  const allDefaults = Object.assign({}, ...SLIDER_PASSES.map(defaults), defaults("radial_blur"));
+  const state = readUrl(location.search, { scenes: sceneNames, stages });
+  if (state.notices.length) {
+    notice.hidden = false;
+    notice.textContent = `Some settings in the address were not valid and use their defaults: ${state.notices.join("; ")}.`;
+  }
+  const values = { ...allDefaults, ...state.values };
+  let sceneName = state.scene ?? (sceneNames.includes("window_wall") ? "window_wall" : sceneNames[0]);
+  let stage = state.stage ?? "composite";
+  let pinned = null;
+  let animating = false;
+  let controls;
+
+  const demo = new DemoView(view, {
+    label: "Interactive god-ray sandbox: drag to orbit, scroll or pinch to zoom, arrow keys to pan.",
+    draw: (v, width, height) => {
+      const full = [0, 0, width, height];
+      const ran = v.pipeline.compute(v.scenePasses, v.camera, values, stage);
+      if (pinned) {
+        const half = Math.floor(width / 2);
+        v.pipeline.display(stage, values, [0, 0, half, height]);
+        v.pipeline.compute(v.scenePasses, v.camera, pinned, stage);
+        v.pipeline.display(stage, pinned, [half, 0, width - half, height]);
+      } else {
+        v.pipeline.display(stage, values, full);
+      }
+      const light = v.pipeline.lastLight;
+      status.textContent = !light
+        ? `Showing the ${STAGE_LABELS[stage]}.`
+        : light.w <= 0
+          ? "The sun is behind the camera: screen-space rays have nothing to blur toward, so none are added."
+          : `Showing the ${STAGE_LABELS[stage]}; the sun is at screen position (${light.uv.map((x) => x.toFixed(2)).join(", ")})${
+              light.uv.some((x) => x < 0 || x > 1) ? ", off screen: its rays fade as only the sky near the frame's edge is blurred" : ""
+            }. Passes run: ${ran.join(", ")}.`;
+      root.dataset.passes = ran.join(",");
+    },
+  });
+
+  function saveUrl() {
+    const c = demo.camera;
+    const t = controls.target;
+    writeUrl({ scene: sceneName, stage, values, defaults: allDefaults, sun: [azimuth.input.value, elevation.input.value].map(Number),
+      camera: [c.position.x, c.position.y, c.position.z, t.x, t.y, t.z] });
+  }
+  let saveTimer = 0;
+  const changed = () => {
+    demo.requestRender();
+    clearTimeout(saveTimer);
+    saveTimer = setTimeout(saveUrl, 150);
+  };
+
+  // Scene picker and inspector.
+  const picker = document.createElement("select");
+  picker.id = "sandbox-scene";
+  for (const name of sceneNames) picker.add(new Option(scenes[name].name, name));
+  picker.value = sceneName;
+  const pickerRow = document.createElement("div");
+  pickerRow.className = "control";
+  pickerRow.append(Object.assign(document.createElement("label"), { htmlFor: picker.id, textContent: "scene" }), picker);
+  const inspector = document.createElement("fieldset");
+  inspector.className = "inspector";
+  inspector.append(Object.assign(document.createElement("legend"), { textContent: "Show" }));
+  for (const s of stages) {
+    const label = document.createElement("label");
+    const radio = Object.assign(document.createElement("input"), { type: "radio", name: "stage", value: s, checked: s === stage });
+    radio.addEventListener("change", () => {
+      stage = s;
+      changed();
+    });
+    label.append(radio, ` ${STAGE_LABELS[s] ?? s}`);
+    inspector.append(label);
+  }
+  form.append(pickerRow, inspector);
+
+  // Sun direction and colour (scene properties, not shader parameters).
+  const [az0, el0] = state.sun ?? sunAngles(scenes[sceneName].sun.direction);
+  const azimuth = rangeControl({ name: "sun-azimuth", label: "sun azimuth", min: -180, max: 180, step: 0.5, value: az0, unit: "°",
+    meaning: "compass direction of the sun, 0 straight ahead of the scene's camera" }, () => applySun());
+  const elevation = rangeControl({ name: "sun-elevation", label: "sun elevation", min: -30, max: 90, step: 0.5, value: el0, unit: "°",
+    meaning: "height of the sun above the horizon" }, () => applySun());
+  const colour = Object.assign(document.createElement("input"), { type: "color", id: "sun-colour" });
+  const colourRow = document.createElement("div");
+  colourRow.className = "control";
+  colourRow.append(Object.assign(document.createElement("label"), { htmlFor: colour.id, textContent: "sun colour" }), colour);
+  colour.addEventListener("input", () => applySun());
+  function applySun() {
+    const passes = demo.scenePasses;
+    passes.sun.direction.copy(sunDirection(+azimuth.input.value, +elevation.input.value));
+    const c = new Color(colour.value); // sRGB from the picker, stored linear
+    passes.sun.color.set(c.r, c.g, c.b);
+    changed();
+  }
+  form.append(azimuth.element, elevation.element, colourRow);
+
+  // One control per shader parameter, straight from the manifest.
+  const setters = {};
+  for (const passName of SLIDER_PASSES) {
+    for (const name of Object.keys(defaults(passName))) {
+      if (DERIVED.has(name)) continue;
+      const control = paramControl(name, values[name], (n, v) => {
+        values[n] = v;
+        changed();
+      });
+      setters[name] = control.set;
+      form.append(control.element);
+    }
+  }
+
+  // Split view, sun animation, reset.
+  const buttons = document.createElement("div");
+  buttons.className = "buttons";
+  const split = Object.assign(document.createElement("button"), { type: "button", textContent: "Pin these settings to the right half" });
+  split.setAttribute("aria-pressed", "false");
+  split.addEventListener("click", () => {
+    pinned = pinned ? null : { ...values };
+    split.setAttribute("aria-pressed", String(!!pinned));
+    split.textContent = pinned ? "Unpin the right half" : "Pin these settings to the right half";
+    root.dataset.split = pinned ? "on" : "off";
+    changed();
+  });
+  const play = Object.assign(document.createElement("button"), { type: "button" });
+  const setPlaying = (on) => {
+    animating = on;
+    play.textContent = on ? "Pause the sun" : "Move the sun";
+    play.setAttribute("aria-pressed", String(on));
+    if (on) requestAnimationFrame(tick);
+  };
+  // The sun sways around where it was when the motion started, so it stays in view.
+  let last = 0;
+  let phase = 0;
+  let swayCentre = 0;
+  function tick(time) {
+    if (!animating) return;
+    if (last && demo.visible) {
+      phase += ((time - last) / 1000) * 0.4;
+      azimuth.set((swayCentre + 12 * Math.sin(phase)).toFixed(1));
+      applySun();
+    }
+    last = time;
+    requestAnimationFrame(tick);
+  }
+  play.addEventListener("click", () => {
+    last = 0;
+    phase = 0;
+    swayCentre = +azimuth.input.value;
+    setPlaying(!animating);
+  });
+  const reset = Object.assign(document.createElement("button"), { type: "button", textContent: "Reset to defaults" });
+  reset.addEventListener("click", () => {
+    Object.assign(values, allDefaults);
+    for (const [name, set] of Object.entries(setters)) set(values[name]);
+    loadScene(sceneName, true);
+  });
+  buttons.append(split, play, reset);
+  form.append(buttons);
+
+  function loadScene(name, resetView) {
+    sceneName = name;
+    const json = scenes[name];
+    demo.setScene(json);
+    if (resetView || !state.sun) {
+      const [a, e] = sunAngles(json.sun.direction);
+      azimuth.set(a);
+      elevation.set(e);
+    }
+    colour.value = `#${new Color().setRGB(...json.sun.color, LinearSRGBColorSpace).getHexString()}`;
+    controls?.dispose();
+    controls = new OrbitControls(demo.camera, demo.canvas);
+    controls.target.fromArray(json.camera.target);
+    if (!resetView && state.camera) {
+      demo.camera.position.fromArray(state.camera.slice(0, 3));
+      controls.target.fromArray(state.camera.slice(3));
+      state.camera = null;
+    }
+    controls.enableDamping = false; // no motion after the hand stops: renders only on change
+    controls.listenToKeyEvents(demo.canvas);
+    controls.keyPanSpeed = 20;
+    controls.update();
+    controls.addEventListener("change", changed);
+    state.sun = null;
+    applySun();
+  }
+  picker.addEventListener("change", () => loadScene(picker.value, true));
+  loadScene(sceneName, false);
+  // Motion only for those who have not asked for less: otherwise start still.
+  swayCentre = +azimuth.input.value;
+  setPlaying(!reducedMotion());
+  return demo;
+}

@@ -1,0 +1,27 @@
+// The pass graph read from the manifest's slots, as py_reference/pass_graph.py does:
+// a pass's inputs name the outputs of the passes it needs.
+import { manifest } from "./shader_library.js";
+
+export const DISPLAY_PASS = "display";
+
+export function producerOf(slot) {
+  const entry = Object.entries(manifest.passes).find(([, p]) => p.outputs.includes(slot));
+  if (!entry) throw new Error(`no pass produces slot ${slot}`);
+  return entry[0];
+}
+
+/** Slots a viewer can look at: every pass output but the display step's. */
+export const stages = Object.entries(manifest.passes)
+  .filter(([name]) => name !== DISPLAY_PASS)
+  .flatMap(([, p]) => p.outputs);
+
+/** Names of the passes needed for `slot`, each after those it reads from. */
+export function passesFor(slot) {
+  const order = [];
+  (function visit(s) {
+    const name = producerOf(s);
+    for (const input of manifest.passes[name].inputs) visit(input);
+    if (!order.includes(name)) order.push(name);
+  })(slot);
+  return order;
+}

@@ -1,0 +1,138 @@
+// The geometry passes (scene colour and occlusion) for a scene file of scenes/: the same
+// primitives, transforms and tessellation as py_reference/scene.py and meshes.py, drawn
+// with the shared shaders, then the background quad at the far plane behind them.
+import {
+  BoxGeometry,
+  CylinderGeometry,
+  DoubleSide,
+  LessEqualDepth,
+  MathUtils,
+  Matrix3,
+  Mesh,
+  PerspectiveCamera,
+  PlaneGeometry,
+  Scene,
+  SphereGeometry,
+  Vector3,
+} from "three";
+import tessellation from "../../../scenes/format/tessellation.json";
+import { manifest, passMaterial } from "./shader_library.js";
+import { uniformValue } from "./params.js";
+
+const UNIT_GEOMETRY = {
+  box: () => new BoxGeometry(1, 1, 1),
+  sphere: () => new SphereGeometry(1, tessellation.sphere_width_segments, tessellation.sphere_height_segments),
+  cylinder: () => new CylinderGeometry(1, 1, 1, tessellation.cylinder_radial_segments),
+  plane: () => new PlaneGeometry(1, 1),
+};
+const SCALE = {
+  box: (p) => p.size,
+  sphere: (p) => [p.radius, p.radius, p.radius],
+  cylinder: (p) => [p.radius, p.height, p.radius],
+  plane: (p) => [p.size[0], p.size[1], 1],
+};
+const GEOMETRY_PASSES = Object.entries(manifest.passes).filter(([, p]) => p.kind === "geometry").map(([n]) => n);
+
+export function makeCamera(sceneJson, aspect) {
+  const c = sceneJson.camera;
+  const camera = new PerspectiveCamera(c.fov_y_deg, aspect, c.near, c.far);
+  camera.position.fromArray(c.position);
+  camera.up.fromArray(c.up ?? [0, 1, 0]);
+  camera.lookAt(new Vector3().fromArray(c.target));
+  camera.updateMatrixWorld();
+  return camera;
+}
+
+export class ScenePasses {
+  constructor(sceneJson) {
+    this.json = sceneJson;
+    this.geometries = {};
+    this.scenes = {};
+    this.backgrounds = {};
+    for (const passName of GEOMETRY_PASSES) this.scenes[passName] = this.build(passName);
+    this.sun = {
+      direction: new Vector3().fromArray(sceneJson.sun.direction).normalize(),
+      color: new Vector3().fromArray(sceneJson.sun.color),
+      intensity: sceneJson.sun.intensity,
+      angularDiameter: sceneJson.sun.angular_diameter_deg,
+    };
+    this.skyColor = new Vector3().fromArray(sceneJson.sky_color);
+  }
+
+  geometry(type) {
+    this.geometries[type] ??= UNIT_GEOMETRY[type]();
+    return this.geometries[type];
+  }
+
+  build(passName) {
+    const scene = new Scene();
+    for (const p of this.json.primitives) {
+      const material = passMaterial(passName, "geometry", { side: DoubleSide });
+      const mesh = new Mesh(this.geometry(p.type), material);
+      mesh.position.fromArray(p.position);
+      const r = p.rotation_deg ?? [0, 0, 0];
+      mesh.rotation.set(MathUtils.degToRad(r[0]), MathUtils.degToRad(r[1]), MathUtils.degToRad(r[2]), "XYZ");
+      mesh.scale.fromArray(SCALE[p.type](p));
+      mesh.updateMatrixWorld();
+      if (material.uniforms.worldNormalMatrix) {
+        material.uniforms.worldNormalMatrix.value = new Matrix3().getNormalMatrix(mesh.matrixWorld);
+      }
+      if (material.uniforms.albedo) material.uniforms.albedo.value = new Vector3().fromArray(p.color);
+      mesh.matrixAutoUpdate = false;
+      scene.add(mesh);
+    }
+    // Sky and sun: drawn last, at depth 1, passing LEQUAL only where nothing was drawn.
+    const background = new Mesh(
+      new PlaneGeometry(2, 2),
+      passMaterial(passName, "background", { depthFunc: LessEqualDepth, depthWrite: false }),
+    );
+    background.frustumCulled = false;
+    background.renderOrder = 1;
+    scene.add(background);
+    this.backgrounds[passName] = background;
+    return scene;
+  }
+
+  /** Draw a geometry pass into `target` with the scene's sun and the given values. */
+  render(renderer, passName, camera, values, target) {
+    const scene = this.scenes[passName];
+    const pass = manifest.passes[passName];
+    const bindings = {
+      projectionMatrixInverse: camera.projectionMatrixInverse,
+      cameraMatrixWorld: camera.matrixWorld,
+      sunDirection: this.sun.direction,
+      sunAngularDiameter: this.sun.angularDiameter,
+      sunColor: this.sun.color,
+      sunIntensity: this.sun.intensity,
+      skyColor: this.skyColor,
+    };
+    scene.traverse((object) => {
+      const uniforms = object.material?.uniforms;
+      if (!uniforms) return;
+      for (const [name, value] of Object.entries(bindings)) if (name in uniforms) uniforms[name].value = value;
+      for (const name of Object.keys(pass.params)) uniforms[name].value = uniformValue(name, values[name]);
+    });
+    renderer.setRenderTarget(target);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear(true, true, false);
+    renderer.render(scene, camera);
+  }
+
+  /** Screen UV of the sun and its clip w (<= 0: behind the camera), as scene.light_uv. */
+  lightUv(camera) {
+    const clip = new Vector3(); // x, y and w of the projected direction
+    const d = this.sun.direction;
+    const v = [d.x, d.y, d.z, 0];
+    const m = camera.projectionMatrix.clone().multiply(camera.matrixWorldInverse).elements;
+    const row = (i) => m[i] * v[0] + m[4 + i] * v[1] + m[8 + i] * v[2] + m[12 + i] * v[3];
+    clip.set(row(0), row(1), row(3));
+    return { uv: [(clip.x / clip.z) * 0.5 + 0.5, (clip.y / clip.z) * 0.5 + 0.5], w: clip.z };
+  }
+
+  dispose() {
+    for (const g of Object.values(this.geometries)) g.dispose();
+    for (const scene of Object.values(this.scenes)) {
+      scene.traverse((o) => o.material?.dispose());
+    }
+  }
+}

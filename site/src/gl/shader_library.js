@@ -1,0 +1,69 @@
+// The shared shader files and the manifest, bundled from shaders/ at build time (never
+// copied), turned into three.js materials with the WebGL2 prelude.
+import { GLSL3, RawShaderMaterial } from "three";
+import manifest from "../../../shaders/manifest.json";
+import { DIALECT_HEADERS, buildSource, glslDefines } from "./glsl_include.js";
+
+const raw = import.meta.glob("../../../shaders/**/*.{glsl,vert,frag}", {
+  query: "?raw",
+  import: "default",
+  eager: true,
+});
+export const shaderFiles = Object.fromEntries(
+  Object.entries(raw).map(([path, text]) => [path.replace(/^(\.\.\/)+shaders\//, ""), text]),
+);
+export { manifest };
+
+const defines = glslDefines(manifest);
+const THREE_BUILT_INS = new Set(["projectionMatrix", "viewMatrix", "modelMatrix"]);
+const VERSION_LINE = DIALECT_HEADERS.webgl2[0];
+
+/** Source for three.js: it writes the `#version 300 es` line itself (glslVersion GLSL3)
+ * followed by its own #define lines, so the prelude's version line is left out here. */
+export function webglSource(file) {
+  const source = buildSource(shaderFiles, file, "webgl2", defines);
+  const lines = source.text.split("\n");
+  if (lines[0] !== VERSION_LINE) throw new Error(`prelude of ${file} does not start with ${VERSION_LINE}`);
+  return { text: lines.slice(1).join("\n"), source };
+}
+
+/** A RawShaderMaterial for one program of a pass, with a uniform object for every
+ * parameter, input slot and binding that its files name. */
+export function passMaterial(passName, role, options = {}) {
+  const pass = manifest.passes[passName];
+  if (!pass) throw new Error(`unknown pass ${passName}`);
+  const program = pass.programs[role];
+  const vertex = webglSource(program.vertex);
+  const fragment = webglSource(program.fragment);
+  // three.js fills its own matrices itself; a uniform no program uses is ignored.
+  const uniforms = {};
+  const names = [...Object.keys(pass.params), ...pass.inputs, ...Object.keys(manifest.bindings)];
+  for (const name of names) if (!THREE_BUILT_INS.has(name) && name !== "about") uniforms[name] = { value: null };
+  const material = new RawShaderMaterial({
+    glslVersion: GLSL3,
+    vertexShader: vertex.text,
+    fragmentShader: fragment.text,
+    uniforms,
+    ...options,
+  });
+  material.name = `${passName}.${role}`;
+  built.push({ vertex, fragment });
+  return material;
+}
+
+const built = []; // every program text handed to three.js, to explain compile errors
+
+/** A compile log of one of our shaders in original file:line terms. `compiledText` is
+ * what the driver got: three.js's version and #define lines, then our text. */
+export function explainShaderError(stage, log, compiledText) {
+  const match = built.find((b) => compiledText.endsWith(b[stage].text));
+  if (!match) return log;
+  const { source, text } = match[stage];
+  // Our text lacks the prelude's version line, so its line k is the source's line k + 1.
+  const offset = compiledText.split("\n").length - text.split("\n").length - 1;
+  return log.replace(/(?<![\w.:])0:(\d+)/g, (whole, line) => {
+    const origin = source.lineMap[Number(line) - offset - 1];
+    return origin ? `${origin[0]}:${origin[1]}` : whole;
+  });
+}
+

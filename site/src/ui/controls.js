@@ -1,0 +1,88 @@
+// Form controls built from the manifest: a labelled range input (with its value shown)
+// for each number, a select for each enum. Every one works from the keyboard as native
+// inputs do, and says its unit and meaning.
+import { params } from "../gl/params.js";
+
+let counter = 0;
+
+function labelled(name, control, extra = null) {
+  const p = params[name];
+  const row = document.createElement("div");
+  row.className = "control";
+  const id = `${name}-${(counter += 1)}`;
+  control.id = id;
+  control.name = name;
+  const label = document.createElement("label");
+  label.htmlFor = id;
+  label.textContent = name.replace(/_/g, " ");
+  label.title = p.meaning;
+  const help = document.createElement("span");
+  help.className = "help";
+  help.id = `${id}-help`;
+  help.textContent = p.unit ? `${p.meaning} (${p.unit})` : p.meaning;
+  control.setAttribute("aria-describedby", help.id);
+  row.append(label, control);
+  if (extra) row.append(extra);
+  row.append(help);
+  return row;
+}
+
+/** A control for a manifest parameter; onInput(name, value) on every change. */
+export function paramControl(name, value, onInput) {
+  const p = params[name];
+  if (p.type === "enum") {
+    const select = document.createElement("select");
+    for (const option of p.options) select.add(new Option(option, option));
+    select.value = value;
+    select.addEventListener("input", () => onInput(name, select.value));
+    return { element: labelled(name, select), set: (v) => (select.value = v) };
+  }
+  if (p.type !== "float" && p.type !== "int") throw new Error(`no control for ${p.type} parameter ${name}`);
+  const input = document.createElement("input");
+  input.type = "range";
+  input.min = p.min;
+  input.max = p.max;
+  input.step = p.step;
+  input.value = value;
+  const output = document.createElement("output");
+  output.htmlFor = input.id;
+  const show = () => (output.textContent = input.value);
+  show();
+  input.addEventListener("input", () => {
+    show();
+    onInput(name, p.type === "int" ? parseInt(input.value, 10) : parseFloat(input.value));
+  });
+  const row = labelled(name, input, output);
+  return {
+    element: row,
+    set: (v) => {
+      input.value = v;
+      show();
+    },
+  };
+}
+
+/** A plain labelled range input for a control that is not a shader parameter. */
+export function rangeControl({ name, label, min, max, step, value, unit, meaning }, onInput) {
+  const row = document.createElement("div");
+  row.className = "control";
+  const id = `${name}-${(counter += 1)}`;
+  const lab = document.createElement("label");
+  lab.htmlFor = id;
+  lab.textContent = label;
+  const input = Object.assign(document.createElement("input"), { type: "range", id, name, min, max, step, value });
+  const output = document.createElement("output");
+  const show = () => (output.textContent = `${input.value}${unit}`);
+  show();
+  const help = document.createElement("span");
+  help.className = "help";
+  help.id = `${id}-help`;
+  help.textContent = meaning;
+  input.setAttribute("aria-describedby", help.id);
+  input.addEventListener("input", () => {
+    show();
+    onInput(parseFloat(input.value));
+  });
+  row.append(lab, input, output, help);
+  return { element: row, input, set: (v) => ((input.value = v), show()) };
+}

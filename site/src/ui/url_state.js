@@ -1,0 +1,44 @@
+// Shareable state: parameter values, scene, stage and camera in the URL's query string.
+// Values read back are checked against the manifest; anything invalid falls back to its
+// default, and the caller shows the returned notices.
+import { params, parse, format } from "../gl/params.js";
+
+export function readUrl(search, { scenes, stages }) {
+  const query = new URLSearchParams(search);
+  const state = { values: {}, notices: [] };
+  for (const [key, text] of query) {
+    if (key === "scene") {
+      if (scenes.includes(text)) state.scene = text;
+      else state.notices.push(`scene "${text}" is not one of ${scenes.join(", ")}`);
+    } else if (key === "stage") {
+      if (stages.includes(text)) state.stage = text;
+      else state.notices.push(`stage "${text}" is not one of ${stages.join(", ")}`);
+    } else if (key === "camera" || key === "sun") {
+      const numbers = text.split(",").map(Number);
+      const size = key === "camera" ? 6 : 2;
+      if (numbers.length === size && numbers.every(Number.isFinite)) state[key] = numbers;
+      else state.notices.push(`${key} needs ${size} numbers`);
+    } else if (key in params) {
+      try {
+        state.values[key] = parse(key, text);
+      } catch (error) {
+        state.notices.push(`${error.message}; using the default`);
+      }
+    } else {
+      state.notices.push(`unknown setting "${key}" ignored`);
+    }
+  }
+  return state;
+}
+
+export function writeUrl({ scene, stage, values, defaults, camera, sun }) {
+  const query = new URLSearchParams();
+  query.set("scene", scene);
+  if (stage !== "composite") query.set("stage", stage);
+  for (const [name, value] of Object.entries(values)) {
+    if (format(name, value) !== format(name, defaults[name])) query.set(name, format(name, value));
+  }
+  if (sun) query.set("sun", sun.map((x) => +x.toFixed(2)).join(","));
+  if (camera) query.set("camera", camera.map((x) => +x.toFixed(3)).join(","));
+  history.replaceState(null, "", `${location.pathname}?${query}`);
+}
