@@ -7,7 +7,7 @@ PY := $(VENV)/bin/python
 HOST ?= 127.0.0.1
 PORT ?= 5173
 
-.PHONY: serve test build setup update-goldens bench-clean
+.PHONY: serve test build setup update-goldens site-metrics
 
 serve: build
 	npx vite preview --config site/vite.config.mjs --host $(HOST) --port $(PORT) --strictPort
@@ -23,7 +23,7 @@ site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*
 	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --stage occlusion --out site/public/stills/window_wall_occlusion.png
 	@touch $@
 
-test: setup node_modules/.installed
+test: setup node_modules/.installed site/public/stills/.made
 	$(PY) -m pytest
 
 setup: .stamps/system $(VENV)/.installed
@@ -44,3 +44,6 @@ $(VENV)/.installed: pyproject.toml
 node_modules/.installed: package.json package-lock.json
 	npm ci --no-audit --no-fund
 	@touch $@
+
+site-metrics: setup node_modules/.installed site/public/stills/.made
+	$(PY) tools/site_metrics.py

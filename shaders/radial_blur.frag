@@ -14,10 +14,13 @@ uniform float decay;
 uniform float exposure;
 uniform vec2 light_uv;
 
-in vec2 vUv;
 layout(location = 0) out vec4 fragColor;
 
 void main() {
+    // The pixel centre from the fragment position rather than an interpolated varying:
+    // exact, and the same whichever way a runtime splits its full-screen quad into
+    // triangles (the output has the occlusion map's size).
+    vec2 uv = gl_FragCoord.xy / vec2(textureSize(occlusion, 0));
     float tapWeight = weight;
     float tapDecay = decay;
     if (mode == MODE_INVARIANT) {
@@ -25,6 +28,6 @@ void main() {
         tapWeight = weight * referenceTapsPerTap;
         tapDecay = pow(decay, referenceTapsPerTap);
     }
-    vec3 rays = radialBlurSum(occlusion, vUv, light_uv, density, samples, tapWeight, tapDecay);
+    vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, tapWeight, tapDecay);
     fragColor = vec4(rays * exposure, 1.0);
 }

@@ -41,3 +41,49 @@ def no_gl_error(request):
 @pytest.fixture(params=[f.stem for f in SCENE_FILES])
 def scene(request):
     return load_scene(next(f for f in SCENE_FILES if f.stem == request.param))
+
+
+# -- the site, in headless Chromium -------------------------------------------------------
+@pytest.fixture(scope="session")
+def site_origin(tmp_path_factory):
+    from browser import StaticServer, build_site
+
+    server = StaticServer(build_site(tmp_path_factory.mktemp("dist")))
+    yield server.origin
+    server.close()
+
+
+@pytest.fixture(scope="session")
+def playwright_instance():
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        yield p
+
+
+def _launch(playwright_instance, backend: str, extra=()):
+    from browser import BACKENDS, CHROMIUM, QUIET
+
+    assert CHROMIUM.exists(), "Debian's chromium is missing: run `make test`, which installs it"
+    return playwright_instance.chromium.launch(executable_path=str(CHROMIUM), args=QUIET + BACKENDS[backend] + list(extra))
+
+
+@pytest.fixture(scope="session")
+def chromium(playwright_instance):
+    browser = _launch(playwright_instance, "swiftshader")
+    yield browser
+    browser.close()
+
+
+@pytest.fixture(scope="session")
+def launch(playwright_instance):
+    """Start another Chromium: launch(backend, extra_args)."""
+    started = []
+
+    def start(backend: str, extra=()):
+        started.append(_launch(playwright_instance, backend, extra))
+        return started[-1]
+
+    yield start
+    for browser in started:
+        browser.close()

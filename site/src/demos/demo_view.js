@@ -51,12 +51,10 @@ export class DemoView {
       this.container.dataset.context = "lost";
     });
     this.canvas.addEventListener("webglcontextrestored", () => {
-      // three.js re-creates its GL state; our targets and materials are re-uploaded on
-      // the next render, so one redraw brings the demo back without a reload.
+      // three.js starts its GL state afresh and re-creates every target, texture and
+      // program on first use, so one redraw brings the demo back without a reload.
       this.contextLost = false;
       this.container.dataset.context = "restored";
-      this.pipeline.dispose();
-      this.pipeline = new Pipeline(this.renderer);
       this.requestRender();
     });
     new ResizeObserver(() => this.requestRender()).observe(container);
@@ -120,5 +118,6 @@ export class DemoView {
     this.drawFrame(this, width, height);
     this.frames += 1;
     this.container.dataset.frames = String(this.frames);
+    if (this.frames === 1) this.container.dataset.firstFrameMs = performance.now().toFixed(0);
   }
 }

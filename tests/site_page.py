@@ -1,0 +1,56 @@
+"""Helpers to open the article in Chromium and read what its canvases show."""
+from __future__ import annotations
+
+import base64
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from py_reference.image_io import read_image
+from py_reference.paths import REPO_ROOT
+
+SCREENSHOTS = REPO_ROOT / "tests" / "output" / "site"
+# Chromium's own GL driver chatter (ANGLE reporting a ReadPixels stall when a canvas is
+# read), not a message of the page's.
+BROWSER_CHATTER = ("GL Driver Message",)
+
+
+class OpenedPage:
+    def __init__(self, browser, url: str, reduced_motion: str = "reduce", viewport=(1000, 1700)):
+        self.context = browser.new_context(viewport={"width": viewport[0], "height": viewport[1]}, reduced_motion=reduced_motion)
+        self.page = self.context.new_page()
+        self.messages: list[str] = []
+        self.requests: list[str] = []
+        self.page.on("console", lambda m: self.messages.append(f"{m.type}: {m.text}"))
+        self.page.on("pageerror", lambda e: self.messages.append(f"pageerror: {e}"))
+        self.page.on("request", lambda r: self.requests.append(r.url))
+        self.page.goto(url)
+
+    def own_messages(self, kinds=("error", "warning", "pageerror")) -> list[str]:
+        return [m for m in self.messages if m.split(":")[0] in kinds and not any(c in m for c in BROWSER_CHATTER)]
+
+    def frames(self, selector: str) -> int:
+        return int(self.page.eval_on_selector(selector, "e => e.dataset.frames || 0"))
+
+    def wait_frames(self, selector: str, at_least: int = 1, timeout: float = 20000) -> None:
+        self.page.wait_for_function(
+            "([s, n]) => Number(document.querySelector(s)?.dataset.frames || 0) >= n", arg=[selector, at_least], timeout=timeout
+        )
+
+    def canvas(self, selector: str) -> np.ndarray:
+        """What a canvas shows, as float RGB in [0, 1] (rows top-down)."""
+        url = self.page.eval_on_selector(selector, "c => c.toDataURL('image/png')")
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "canvas.png"
+            path.write_bytes(base64.b64decode(url.split(",", 1)[1]))
+            return read_image(path)[..., :3]
+
+    def screenshot(self, selector: str, name: str) -> Path:
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        path = SCREENSHOTS / f"{name}.png"
+        self.page.locator(selector).screenshot(path=str(path))
+        return path
+
+    def close(self) -> None:
+        self.context.close()

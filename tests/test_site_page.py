@@ -1,0 +1,241 @@
+"""The article in headless Chromium: it loads cleanly, every demo draws, the controls
+act, state survives in the URL, a lost context comes back, and people who ask for less
+motion or have no WebGL2 are served."""
+from __future__ import annotations
+
+import json
+from urllib.parse import parse_qs, urlparse
+
+import numpy as np
+import pytest
+
+from py_reference.manifest import load_manifest
+from py_reference.paths import SHADERS_DIR
+from image_checks import assert_informative
+from site_page import OpenedPage
+
+MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
+SANDBOX = "#sandbox .demo-view"
+SANDBOX_CANVAS = "#sandbox canvas"
+TAPS = "#taps .demo-view"
+
+
+@pytest.fixture
+def article(chromium, site_origin):
+    opened = OpenedPage(chromium, f"{site_origin}/index.html")
+    opened.wait_frames(SANDBOX)
+    yield opened
+    opened.close()
+
+
+def test_loads_without_messages_and_with_webgl2(article, site_origin):
+    assert article.page.evaluate("!!document.createElement('canvas').getContext('webgl2')")
+    article.page.wait_for_timeout(300)
+    assert article.own_messages() == []
+    foreign = [u for u in article.requests if not (u.startswith(site_origin) or u.startswith("data:"))]
+    assert foreign == [], f"fetched from another origin: {foreign}"
+
+
+def test_equations_are_typeset_at_build_time(article):
+    assert article.page.locator(".katex").count() > 20
+    scripts = article.page.eval_on_selector_all("script[src]", "s => s.map(e => e.src)")
+    assert not any("katex" in s for s in scripts)
+    assert article.page.locator("text=$$").count() == 0
+
+
+def test_every_demo_draws_a_real_picture(article):
+    image = article.canvas(SANDBOX_CANVAS)
+    assert_informative(image, "sandbox canvas")
+    article.screenshot("#sandbox", "sandbox")
+    article.page.locator("#taps").scroll_into_view_if_needed()
+    article.wait_frames(TAPS)
+    assert_informative(article.canvas("#taps canvas"), "taps canvas")
+    article.screenshot("#taps", "taps")
+    for figure in ("#transmittance-figure", "#phase-figure"):
+        article.page.locator(figure).scroll_into_view_if_needed()
+        assert_informative(article.canvas(f"{figure} canvas"), figure)
+        label = article.page.eval_on_selector(f"{figure} canvas", "c => c.getAttribute('aria-label')")
+        assert len(label) > 40, "figure without a text alternative"
+        article.screenshot(figure, figure.lstrip("#"))
+
+
+def test_sliders_change_the_picture_and_work_from_the_keyboard(article):
+    before = article.canvas(SANDBOX_CANVAS)
+    frames = article.frames(SANDBOX)
+    slider = article.page.locator("#sandbox input[name=decay]")
+    slider.focus()
+    for _ in range(30):
+        article.page.keyboard.press("ArrowLeft")
+    article.wait_frames(SANDBOX, frames + 1)
+    article.page.wait_for_timeout(200)
+    after = article.canvas(SANDBOX_CANVAS)
+    assert float(slider.input_value()) < MANIFEST.params["decay"].default
+    assert np.abs(after - before).max() > 0.05, "moving decay left the picture as it was"
+    labels = article.page.eval_on_selector_all("#sandbox .controls input, #sandbox .controls select",
+                                              "els => els.map(e => e.labels && e.labels.length)")
+    assert all(labels), "a control without a label"
+
+
+def test_every_shader_parameter_has_a_control(article):
+    names = set(article.page.eval_on_selector_all("#sandbox .controls [name]", "els => els.map(e => e.name)"))
+    for pass_name in ("radial_blur", "occlusion", "display"):
+        for name, param in MANIFEST.passes[pass_name].params.items():
+            if not param.from_scene:
+                assert name in names, f"no control for {name}"
+    ranges = article.page.eval_on_selector("#sandbox input[name=samples]", "e => [e.min, e.max, e.step, e.value]")
+    p = MANIFEST.params["samples"]
+    assert [float(x) for x in ranges] == [p.min, p.max, p.step, p.default]
+
+
+def test_inspector_shows_each_stage_and_runs_only_what_it_needs(article):
+    seen = {}
+    for stage in ("occlusion", "rays", "scene", "composite"):
+        frames = article.frames(SANDBOX)
+        article.page.locator(f"#sandbox input[name=stage][value={stage}]").check()
+        article.wait_frames(SANDBOX, frames + 1)
+        seen[stage] = article.canvas(SANDBOX_CANVAS)
+        assert_informative(seen[stage], f"stage {stage}")
+    passes = article.page.eval_on_selector("#sandbox", "e => e.dataset.passes")
+    assert passes == "scene,occlusion,radial_blur,composite"
+    article.page.locator("#sandbox input[name=stage][value=scene]").check()
+    article.page.wait_for_timeout(300)
+    assert article.page.eval_on_selector("#sandbox", "e => e.dataset.passes") == "scene"
+    assert np.abs(seen["occlusion"] - seen["composite"]).max() > 0.1
+
+
+def test_split_view_compares_two_settings(article):
+    page = article.page
+    before = article.canvas(SANDBOX_CANVAS)
+    frames = article.frames(SANDBOX)
+    page.locator("#sandbox button", has_text="Pin these settings").click()
+    slider = page.locator("#sandbox input[name=exposure]")
+    slider.focus()
+    page.keyboard.press("End")
+    article.wait_frames(SANDBOX, frames + 2)
+    page.wait_for_timeout(300)
+    after = article.canvas(SANDBOX_CANVAS)
+    half = after.shape[1] // 2
+    # Right: the pinned settings, as before. Left: the live ones, at maximum exposure.
+    assert np.abs(after[:, half + 1:] - before[:, half + 1:]).max() <= 1 / 255
+    assert after[:, :half].mean() > before[:, :half].mean() + 0.02
+    article.screenshot("#sandbox .demo-view", "sandbox-split")
+
+
+def test_url_keeps_the_state(chromium, site_origin, article):
+    page = article.page
+    page.locator("#sandbox select[name=mode]").select_option("classic")
+    page.locator("#sandbox-scene").select_option("forest")
+    page.wait_for_function("location.search.includes('scene=forest') && location.search.includes('mode=classic')")
+    query = parse_qs(urlparse(page.url).query)
+    assert query["mode"] == ["classic"] and query["scene"] == ["forest"] and len(query["camera"][0].split(",")) == 6
+    again = OpenedPage(chromium, page.url)
+    again.wait_frames(SANDBOX)
+    assert again.page.locator("#sandbox select[name=mode]").input_value() == "classic"
+    assert again.page.locator("#sandbox-scene").input_value() == "forest"
+    assert again.page.locator("#sandbox .notice").is_hidden()
+    again.close()
+
+
+def test_invalid_url_values_fall_back_to_defaults_with_a_notice(chromium, site_origin):
+    opened = OpenedPage(chromium, f"{site_origin}/index.html?decay=7&samples=abc&mode=fast&scene=moon&bogus=1")
+    opened.wait_frames(SANDBOX)
+    notice = opened.page.locator("#sandbox .notice")
+    assert notice.is_visible()
+    text = notice.inner_text()
+    for word in ("decay", "samples", "mode", "moon", "bogus"):
+        assert word in text
+    assert float(opened.page.locator("#sandbox input[name=decay]").input_value()) == MANIFEST.params["decay"].default
+    assert int(opened.page.locator("#sandbox input[name=samples]").input_value()) == MANIFEST.params["samples"].default
+    assert_informative(opened.canvas(SANDBOX_CANVAS), "sandbox after a bad URL")
+    opened.close()
+
+
+def test_orbit_by_dragging_moves_the_camera(article):
+    page = article.page
+    before = parse_qs(urlparse(page.url).query).get("camera")
+    box = page.locator(SANDBOX_CANVAS).bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.down()
+    page.mouse.move(box["x"] + box["width"] / 2 + 120, box["y"] + box["height"] / 2 + 30, steps=6)
+    page.mouse.up()
+    page.mouse.wheel(0, 300)
+    page.wait_for_function("([b]) => new URLSearchParams(location.search).get('camera') !== b", arg=[before and before[0]])
+    after = parse_qs(urlparse(page.url).query)["camera"]
+    assert after != before
+
+
+def test_lost_context_is_restored_without_reload(article):
+    page = article.page
+    frames = article.frames(SANDBOX)
+    page.evaluate("""() => {
+        const gl = document.querySelector('#sandbox canvas').getContext('webgl2');
+        window.__lose = gl.getExtension('WEBGL_lose_context');
+        window.__lose.loseContext();
+    }""")
+    page.wait_for_function("document.querySelector('#sandbox .demo-view').dataset.context === 'lost'")
+    page.evaluate("window.__lose.restoreContext()")
+    page.wait_for_function("document.querySelector('#sandbox .demo-view').dataset.context === 'restored'")
+    article.wait_frames(SANDBOX, frames + 1)
+    assert_informative(article.canvas(SANDBOX_CANVAS), "sandbox after context restore")
+    assert [m for m in article.own_messages() if "CONTEXT_LOST" not in m] == []
+
+
+def test_reduced_motion_renders_only_on_change(article):
+    frames = article.frames(SANDBOX)
+    article.page.wait_for_timeout(1000)
+    assert article.frames(SANDBOX) == frames, "frames drawn while nothing changed"
+    assert article.page.locator("#sandbox button", has_text="Move the sun").is_visible()
+
+
+def test_without_reduced_motion_the_sun_moves(chromium, site_origin):
+    opened = OpenedPage(chromium, f"{site_origin}/index.html", reduced_motion="no-preference")
+    opened.wait_frames(SANDBOX)
+    frames = opened.frames(SANDBOX)
+    opened.page.wait_for_timeout(1500)
+    assert opened.frames(SANDBOX) > frames + 2
+    opened.page.locator("#sandbox button", has_text="Pause the sun").click()
+    opened.close()
+
+
+def test_offscreen_demo_pauses(article):
+    frames_taps = article.frames(TAPS)
+    assert frames_taps == 0, "the taps figure drew before it was on screen"
+
+
+def test_taps_figure_answers_a_click(article):
+    page = article.page
+    page.locator("#taps").scroll_into_view_if_needed()
+    article.wait_frames(TAPS)
+    box = page.locator("#taps canvas").bounding_box()
+    page.mouse.click(box["x"] + box["width"] * 0.1, box["y"] + box["height"] * 0.9)
+    page.wait_for_timeout(300)
+    caption = page.locator("#taps .live").inner_text()
+    assert "Pixel at (0.10, 0.10)" in caption, caption
+    assert page.eval_on_selector("#taps", "e => e.dataset.taps") == str(24)
+    assert page.locator("#taps .overlay .tap").count() == 24
+
+
+def test_without_webgl2_each_demo_shows_a_still_and_a_reason(launch, site_origin):
+    browser = launch("swiftshader", ["--disable-webgl", "--disable-3d-apis"])
+    opened = OpenedPage(browser, f"{site_origin}/index.html")
+    opened.page.wait_for_selector("#sandbox img.still")
+    for demo in ("#sandbox", "#taps"):
+        assert opened.page.locator(f"{demo} .reason").inner_text().startswith("WebGL2 is not available")
+        assert opened.page.eval_on_selector(f"{demo} img.still", "i => i.complete && i.naturalWidth > 0")
+    assert opened.own_messages() == []
+    opened.close()
+
+
+def test_pixel_ratio_is_capped_and_resizing_redraws(chromium, site_origin):
+    context = chromium.new_context(viewport={"width": 900, "height": 1400}, device_scale_factor=3, reduced_motion="reduce")
+    page = context.new_page()
+    page.goto(f"{site_origin}/index.html")
+    page.wait_for_function("Number(document.querySelector('#sandbox .demo-view').dataset.frames || 0) >= 1")
+    width, css = page.eval_on_selector(SANDBOX_CANVAS, "c => [c.width, c.clientWidth]")
+    assert width == round(css * 2), f"drawing buffer {width} for {css} CSS px at ratio 3: not capped at 2"
+    frames = int(page.eval_on_selector(SANDBOX, "e => e.dataset.frames"))
+    page.set_viewport_size({"width": 600, "height": 1400})
+    page.wait_for_function("([n]) => Number(document.querySelector('#sandbox .demo-view').dataset.frames) > n", arg=[frames])
+    new_width, new_css = page.eval_on_selector(SANDBOX_CANVAS, "c => [c.width, c.clientWidth]")
+    assert new_css < css and new_width == round(new_css * 2)
+    context.close()

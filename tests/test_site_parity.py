@@ -1,0 +1,78 @@
+"""The browser runs the same passes as the harness: radial blur and composite, read back
+from float render targets in Chromium for the same input images and parameters, against
+moderngl. Through ANGLE on Mesa (the harness's own driver) they must be bit-identical;
+on SwiftShader within SWIFTSHADER_RELATIVE of the peak."""
+from __future__ import annotations
+
+import base64
+
+import numpy as np
+import pytest
+
+from conftest import SCENE_FILES
+from py_reference import pass_graph
+from py_reference.scene import load_scene
+from synthetic import ODD_SIZE, hdr_noise
+
+# The issue's bound for SwiftShader, whose sampler and arithmetic are its own; 1.4e-6 was
+# seen in the brief's trial.
+SWIFTSHADER_RELATIVE = 1e-5
+
+CASES = [
+    ("radial_blur", {"mode": "classic", "samples": 64}),
+    ("radial_blur", {"mode": "invariant", "samples": 200, "light_uv": [-0.4, 1.3], "density": 1.2}),
+    ("radial_blur", {"mode": "invariant", "samples": 16, "light_uv": [0.7, 0.2], "decay": 0.9}),
+    ("composite", {}),
+]
+
+
+def encode(image: np.ndarray) -> dict:
+    rows_up = np.ascontiguousarray(np.flipud(image), dtype="<f4")  # GL order, bottom row first
+    return {"width": image.shape[1], "height": image.shape[0], "data": base64.b64encode(rows_up.tobytes()).decode()}
+
+
+def decode(result: dict) -> np.ndarray:
+    data = np.frombuffer(base64.b64decode(result["data"]), dtype="<f4")
+    return np.flipud(data.reshape(result["height"], result["width"], 4))
+
+
+@pytest.fixture(scope="module")
+def inputs(gl):
+    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", {})
+    return {"occlusion": slots["occlusion"], "scene": slots["scene"], "rays": slots["rays"], "noise": hdr_noise(5, peak=30.0)}
+
+
+@pytest.mark.parametrize("backend", ["mesa", "swiftshader"])
+def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, backend):
+    browser = launch(backend)
+    page = browser.new_page()
+    messages = []
+    page.on("console", lambda m: messages.append(m.text) if m.type == "error" else None)
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    info = page.evaluate("passLab.info()")
+    assert info["webgl2"] and info["floatTargets"], info
+    if backend == "mesa":
+        assert "llvmpipe" in info["renderer"].lower(), f"ANGLE did not reach Mesa: {info['renderer']}"
+    for occlusion_name in ("occlusion", "noise"):
+        for pass_name, overrides in CASES:
+            if pass_name == "composite":
+                images = {"scene": inputs["scene"], "rays": inputs["rays"] if occlusion_name == "occlusion" else inputs["noise"]}
+            else:
+                images = {"occlusion": inputs[occlusion_name]}
+            params = dict(gl.manifest.defaults(pass_name), **overrides)
+            browser_out = decode(page.evaluate(
+                "([p, i, v]) => passLab.run(p, i, v)", [pass_name, {k: encode(v) for k, v in images.items()}, params]))
+            harness_out = pass_graph.run_image_pass(gl, pass_name, images, params)
+            name = f"{backend}/{pass_name}/{occlusion_name}/{overrides}"
+            peak = float(np.abs(harness_out[..., :3]).max())
+            assert peak > 0 and harness_out[..., :3].max() > harness_out[..., :3].min(), f"{name}: trivial output"
+            if backend == "mesa":
+                assert np.array_equal(browser_out, harness_out), (
+                    f"{name}: not bit-identical, max difference {np.abs(browser_out - harness_out).max() / peak:.3g} of peak")
+            else:
+                error = float(np.abs(browser_out - harness_out)[..., :3].max()) / peak
+                assert error <= SWIFTSHADER_RELATIVE, f"{name}: {error:.3g} of peak apart"
+    assert messages == []
+    page.close()
