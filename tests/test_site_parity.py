@@ -14,8 +14,9 @@ from py_reference import pass_graph
 from py_reference.scene import load_scene
 from synthetic import ODD_SIZE, hdr_noise
 
-# The bound for SwiftShader, whose sampler and arithmetic are its own; 1.4e-6 was
-# seen in the brief's trial.
+# The bound for SwiftShader, whose sampler and arithmetic are its own. Measured
+# here: worst 4.7e-6 of peak (invariant, 200 taps, light outside the frame, HDR noise);
+# composite exact.
 SWIFTSHADER_RELATIVE = 1e-5
 
 CASES = [
@@ -73,6 +74,7 @@ def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, bac
                     f"{name}: not bit-identical, max difference {np.abs(browser_out - harness_out).max() / peak:.3g} of peak")
             else:
                 error = float(np.abs(browser_out - harness_out)[..., :3].max()) / peak
+                print(f"{name}: {error:.3g} of peak")
                 assert error <= SWIFTSHADER_RELATIVE, f"{name}: {error:.3g} of peak apart"
     assert messages == []
     page.close()
