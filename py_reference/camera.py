@@ -40,6 +40,23 @@ def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> np.
     )
 
 
+def orthographic(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
+    """The GL orthographic projection (three.js OrthographicCamera.projectionMatrix)."""
+    return np.array(
+        [
+            [2 / (right - left), 0.0, 0.0, -(right + left) / (right - left)],
+            [0.0, 2 / (top - bottom), 0.0, -(top + bottom) / (top - bottom)],
+            [0.0, 0.0, -2 / (far - near), -(far + near) / (far - near)],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
+
+
+def any_up(direction) -> np.ndarray:
+    """An up vector not parallel to `direction`."""
+    return np.array([1.0, 0.0, 0.0]) if abs(normalized(direction)[1]) > 0.99 else np.array([0.0, 1.0, 0.0])
+
+
 def euler_xyz(rotation_deg) -> np.ndarray:
     """Rotation matrix of three.js Euler angles in its default 'XYZ' order: Rx @ Ry @ Rz."""
     x, y, z = (math.radians(a) for a in rotation_deg)

@@ -12,6 +12,7 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from .blue_noise import load_noise
 from .errors import HarnessError
 from .glsl_include import FlatSource, build_source
 from .manifest import Manifest, Pass, load_manifest
@@ -89,7 +90,7 @@ class GLPasses:
         depth_rb = self.ctx.depth_renderbuffer((width, height)) if depth else None
         return self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth_rb), [color, depth_rb]
 
-    def _release(self, fbo: moderngl.Framebuffer, resources: list) -> None:
+    def release(self, fbo: moderngl.Framebuffer, resources: list) -> None:
         # Bind a framebuffer that lives as long as this object first: moderngl re-binds
         # the framebuffer that was current when it creates the next one, and both a
         # deleted one and the surfaceless context's default one are GL errors.
@@ -114,7 +115,12 @@ class GLPasses:
         return texture
 
     # -- passes -------------------------------------------------------------------------
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any]) -> np.ndarray:
+    def load_data(self, slot: str) -> np.ndarray:
+        return load_noise(self.manifest.path.parent / self.manifest.data[slot])
+
+    def run_image(
+        self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any], bindings: dict | None = None
+    ) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
         program = self.program(pass_name, "main")
         height, width = inputs[pass_.inputs[0]].shape[:2]
@@ -126,8 +132,7 @@ class GLPasses:
                 textures[-1].use(location=unit)
                 if slot in program:
                     program[slot].value = unit
-            for name, value in params.items():
-                _write_uniform(program, name, pass_.params[name].uniform_value(value))
+            self._set_all(program, pass_, bindings or {}, params)
             fbo.use()
             self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
             vao = self.ctx.vertex_array(program, [(self._quad, "3f", "position")])
@@ -135,7 +140,7 @@ class GLPasses:
             vao.release()
             return self._read(fbo, width, height)
         finally:
-            self._release(fbo, textures + owned)
+            self.release(fbo, textures + owned)
 
     def _mesh_buffers(self, kind: str):
         if kind not in self._meshes:
@@ -159,6 +164,8 @@ class GLPasses:
             self.ctx.enable(moderngl.DEPTH_TEST)
             self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)  # primitives are two-sided
             bindings = scene.bindings(width, height)
+            view, projection = scene.camera(pass_.camera, width, height)
+            bindings.update(viewMatrix=view, projectionMatrix=projection)
 
             geometry = self.program(pass_name, "geometry")
             self._set_all(geometry, pass_, bindings, params)
@@ -175,18 +182,19 @@ class GLPasses:
                 vao.render(moderngl.TRIANGLES)
                 vao.release()
 
-            # The background sits at depth 1 and passes LEQUAL only where nothing was drawn.
-            background = self.program(pass_name, "background")
-            self._set_all(background, pass_, bindings, params)
-            self.ctx.depth_func = "<="
-            vao = self.ctx.vertex_array(background, [(self._quad, "3f", "position")])
-            vao.render(moderngl.TRIANGLES)
-            vao.release()
-            self.ctx.depth_func = "<"
+            if "background" in pass_.programs:
+                # The background sits at depth 1 and passes LEQUAL only where nothing was drawn.
+                background = self.program(pass_name, "background")
+                self._set_all(background, pass_, bindings, params)
+                self.ctx.depth_func = "<="
+                vao = self.ctx.vertex_array(background, [(self._quad, "3f", "position")])
+                vao.render(moderngl.TRIANGLES)
+                vao.release()
+                self.ctx.depth_func = "<"
             self.ctx.disable(moderngl.DEPTH_TEST)
             return self._read(fbo, width, height)
         finally:
-            self._release(fbo, owned)
+            self.release(fbo, owned)
 
     @staticmethod
     def _set_all(program, pass_: Pass, bindings: dict, params: dict) -> None:

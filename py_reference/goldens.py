@@ -32,6 +32,10 @@ FAIL_PERCENT = 0.1
 HARD_FAIL = 0.1
 GOLDEN_SIZE = (160, 90)
 FINAL_STAGE = "composite"
+# Everything the composite can add, so every stage is rendered; shadow maps (1024^2)
+# are checked through the volumetric stage that reads them.
+GOLDEN_SETTINGS = {"method": "both"}
+GOLDEN_STAGES = ("scene", "occlusion", "rays", "depth", "volumetric", "composite")
 FAILURE_DIR = REPO_ROOT / "tests" / "output" / "golden"
 
 
@@ -89,8 +93,9 @@ def golden_path(scene_stem: str, stage: str) -> Path:
 
 
 def render_stages(executor, scene_file: Path) -> dict[str, np.ndarray]:
-    """Every stage of a scene at the golden size, from one run of the graph."""
-    return pass_graph.render_slots(executor, load_scene(scene_file), GOLDEN_SIZE, FINAL_STAGE, {})
+    """Every golden stage of a scene at the golden size, from one run of the graph."""
+    slots = pass_graph.render_slots(executor, load_scene(scene_file), GOLDEN_SIZE, FINAL_STAGE, GOLDEN_SETTINGS)
+    return {stage: slots[stage] for stage in GOLDEN_STAGES}
 
 
 def write_failure(name: str, actual: np.ndarray, expected: np.ndarray) -> Path:

@@ -107,6 +107,15 @@ class Pass:
     inputs: tuple[str, ...]
     outputs: tuple[str, ...]
     params: dict[str, Param]
+    needs_scene: bool = False  # image passes that read scene bindings (camera, lights)
+    camera: str = "scene"  # geometry passes: the scene camera, or a light's ("sun", "spot")
+    size: str | None = None  # a constant naming a fixed target size; None: the image's size
+    input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
+
+    def needs(self, slot: str, params: dict) -> bool:
+        """Whether this pass reads `slot` with these parameter values."""
+        condition = (self.input_when or {}).get(slot)
+        return condition is None or all(params[name] in values for name, values in condition.items())
 
 
 @dataclass(frozen=True)
@@ -115,6 +124,7 @@ class Manifest:
     constants: dict[str, int | float]
     passes: dict[str, Pass]
     bindings: dict[str, str]  # uniform name -> GLSL type
+    data: dict[str, str]  # slot -> file (relative to the manifest) that fills it
 
     @property
     def params(self) -> dict[str, Param]:
@@ -129,11 +139,20 @@ class Manifest:
             raise HarnessError(f"unknown pass {name!r}; passes are {', '.join(self.passes)}")
         return self.passes[name]
 
-    def producer_of(self, slot: str) -> Pass:
+    def producer_of(self, slot: str) -> Pass | None:
+        """The pass that writes `slot`; None for a data slot, filled from a file."""
         for pass_ in self.passes.values():
             if slot in pass_.outputs:
                 return pass_
+        if slot in self.data:
+            return None
         raise HarnessError(f"no pass produces slot {slot!r}")
+
+    def fixed_size(self, pass_: Pass) -> tuple[int, int] | None:
+        if pass_.size is None:
+            return None
+        n = int(self.constants[pass_.size])
+        return n, n
 
     def glsl_defines(self) -> dict[str, int | float]:
         """Constants and enum option indices, prepended to every shader as #defines."""
@@ -211,6 +230,15 @@ def load_manifest(path: Path) -> Manifest:
             for file in (program.vertex, program.fragment):
                 if not (Path(path).parent / file).is_file():
                     raise HarnessError(f"manifest: pass {pass_name}: no shader file {file}")
+        input_when = {
+            slot: {name: tuple(values) for name, values in condition.items()}
+            for slot, condition in spec.get("input_when", {}).items()
+        }
+        for slot, condition in input_when.items():
+            if slot not in spec["inputs"] or not set(condition) <= set(params):
+                raise HarnessError(f"manifest: pass {pass_name}: input_when names an unknown slot or parameter")
+        if spec.get("size") is not None and spec["size"] not in constants:
+            raise HarnessError(f"manifest: pass {pass_name}: size {spec['size']!r} is not a constant")
         passes[pass_name] = Pass(
             name=pass_name,
             kind=spec["kind"],
@@ -219,5 +247,10 @@ def load_manifest(path: Path) -> Manifest:
             inputs=tuple(spec["inputs"]),
             outputs=tuple(spec["outputs"]),
             params=params,
+            needs_scene=bool(spec.get("needs_scene", False)),
+            camera=spec.get("camera", "scene"),
+            size=spec.get("size"),
+            input_when=input_when or None,
         )
-    return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings)
+    data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
+    return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)

@@ -1,12 +1,13 @@
 """The pass graph, read from the manifest: a pass's input slots name the outputs of the
-passes it needs. Rendering a stage runs exactly the passes that stage depends on.
+passes it needs (or a data file), and `input_when` says which inputs its parameters make
+it read. Rendering a stage runs exactly the passes that stage needs with those values.
 
-    scene ----------------------------------+
-                                            +--> composite --> (display, for PNG)
-    occlusion --> radial_blur (rays) -------+
+    scene ------------------------------------------------+
+    occlusion --> radial_blur (rays) ---------------------+--> composite --> (display)
+    depth, sun_shadow, spot_shadow, blue_noise --> volumetric
 
 Both executors, GL (gl_passes.GLPasses) and NumPy (reference.ReferencePasses), have
-the same two methods, run_geometry and run_image, so the graph logic is shared.
+the same methods, run_geometry, run_image and load_data, so the graph logic is shared.
 """
 from __future__ import annotations
 
@@ -26,7 +27,9 @@ class Executor(Protocol):
 
     def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray: ...
 
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict) -> np.ndarray: ...
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None) -> np.ndarray: ...
+
+    def load_data(self, slot: str) -> np.ndarray: ...
 
 
 def stages(manifest: Manifest) -> list[str]:
@@ -34,14 +37,18 @@ def stages(manifest: Manifest) -> list[str]:
     return [slot for p in manifest.passes.values() if p.name != DISPLAY_PASS for slot in p.outputs]
 
 
-def passes_for(manifest: Manifest, slot: str) -> list[Pass]:
-    """The passes needed for `slot`, each after the passes it reads from."""
+def passes_for(manifest: Manifest, slot: str, params: dict[str, dict] | None = None) -> list[Pass]:
+    """The passes needed for `slot`, each after the passes it reads from. With `params`
+    (per pass), inputs that those values do not read are left out."""
     order: list[Pass] = []
 
     def visit(s: str) -> None:
         producer = manifest.producer_of(s)
+        if producer is None:
+            return  # a data slot
         for needed in producer.inputs:
-            visit(needed)
+            if params is None or producer.needs(needed, params[producer.name]):
+                visit(needed)
         if producer not in order:
             order.append(producer)
 
@@ -70,25 +77,58 @@ def resolve_params(
     return resolved
 
 
-def run_image_pass(executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict) -> np.ndarray:
-    """One image pass on given images, after checking the slots and sizes agree."""
-    pass_ = executor.manifest.get_pass(pass_name)
+def _free_size(manifest: Manifest, slot: str) -> bool:
+    """Inputs of their own size: shadow maps, data textures."""
+    if slot in manifest.data:
+        return True
+    return any(slot in p.outputs and p.size is not None for p in manifest.passes.values())
+
+
+def run_image_pass(
+    executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict, scene: Scene | None = None
+) -> np.ndarray:
+    """One image pass on given images, after checking the slots and sizes agree. Inputs
+    the parameters do not read may be left out; they are filled with black."""
+    manifest = executor.manifest
+    pass_ = manifest.get_pass(pass_name)
     if pass_.kind != "image":
         raise HarnessError(
             f"pass {pass_name} draws scene geometry and takes no images; "
             f"use `render SCENE --stage {pass_.outputs[0]}`"
         )
+    if pass_.needs_scene and scene is None:
+        raise HarnessError(
+            f"pass {pass_name} needs a scene's camera and lights; use `render SCENE --stage {pass_.outputs[0]}`"
+        )
     unknown = set(inputs) - set(pass_.inputs)
     if unknown:
         raise HarnessError(f"pass {pass_name} has no input slot {sorted(unknown)[0]!r}; its slots: {', '.join(pass_.inputs)}")
-    missing = [s for s in pass_.inputs if s not in inputs]
+    inputs = dict(inputs)
+    for slot in pass_.inputs:
+        if slot not in inputs and slot in manifest.data:
+            inputs[slot] = executor.load_data(slot)
+    missing = [s for s in pass_.inputs if s not in inputs and pass_.needs(s, params)]
     if missing:
         raise HarnessError(f"pass {pass_name} needs input slot {missing[0]!r} (--in {missing[0]}=IMAGE)")
-    sizes = {slot: inputs[slot].shape[1::-1] for slot in pass_.inputs}
+    sized = [s for s in pass_.inputs if s in inputs and not _free_size(manifest, s)]
+    sizes = {slot: inputs[slot].shape[1::-1] for slot in sized}
     if len(set(sizes.values())) > 1:
         shown = ", ".join(f"{s} {w}x{h}" for s, (w, h) in sizes.items())
         raise HarnessError(f"pass {pass_name}: input sizes differ ({shown})")
-    return executor.run_image(pass_name, inputs, params)
+    if not sizes:
+        raise HarnessError(f"pass {pass_name} needs at least one of {', '.join(pass_.inputs)}")
+    width, height = next(iter(sizes.values()))
+    for slot in pass_.inputs:
+        if slot not in inputs:
+            inputs[slot] = black(width, height)
+    bindings = scene.bindings(width, height) if pass_.needs_scene else None
+    return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings)
+
+
+def black(width: int, height: int) -> np.ndarray:
+    image = np.zeros((height, width, 4), np.float32)
+    image[..., 3] = 1.0
+    return image
 
 
 def render(
@@ -105,34 +145,34 @@ def render_slots(
     manifest = executor.manifest
     if stage not in stages(manifest):
         raise HarnessError(f"unknown stage {stage!r}; stages are {', '.join(stages(manifest))}")
-    order = passes_for(manifest, stage)
-    params = resolve_params(manifest, order, overrides, from_scene_allowed=False)
+    params = resolve_params(manifest, passes_for(manifest, stage), overrides, from_scene_allowed=False)
     slots: dict[str, np.ndarray] = {}
-    for pass_ in order:
+    for pass_ in passes_for(manifest, stage, params):
         p = params[pass_.name]
+        (out,) = pass_.outputs
         if pass_.kind == "geometry":
-            image = executor.run_geometry(pass_.name, scene, size, p)
-        elif "light_uv" in p:
+            if not scene.has_camera(pass_.camera):
+                slots[out] = black(1, 1)  # e.g. no spot light: nothing reads this map
+                continue
+            slots[out] = executor.run_geometry(pass_.name, scene, manifest.fixed_size(pass_) or size, p)
+            continue
+        inputs = {s: slots[s] for s in pass_.inputs if s in slots}
+        if "light_uv" in p:
             light_uv, w = scene.light_uv(*size)
             if w <= 0:
                 # The sun is behind the camera: a screen-space blur toward its projected
                 # position would throw rays on the opposite side. Screen space has no
                 # answer here, so it adds nothing (the volumetric method does).
-                image = np.zeros(size[::-1] + (4,), np.float32)
-                image[..., 3] = 1.0
-            else:
-                p = dict(p, light_uv=[float(light_uv[0]), float(light_uv[1])])
-                image = executor.run_image(pass_.name, {s: slots[s] for s in pass_.inputs}, p)
-        else:
-            image = executor.run_image(pass_.name, {s: slots[s] for s in pass_.inputs}, p)
-        (out,) = pass_.outputs
-        slots[out] = image
+                slots[out] = black(*size)
+                continue
+            p = dict(p, light_uv=[float(light_uv[0]), float(light_uv[1])])
+        slots[out] = run_image_pass(executor, pass_.name, inputs, p, scene)
     return slots
 
 
 def display(executor: Executor, image: np.ndarray, overrides: dict[str, Any]) -> np.ndarray:
     """The display step (tone map, sRGB) of a linear HDR image."""
     manifest = executor.manifest
-    (pass_,) = [manifest.get_pass(DISPLAY_PASS)]
+    pass_ = manifest.get_pass(DISPLAY_PASS)
     params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[DISPLAY_PASS]
     return executor.run_image(DISPLAY_PASS, {pass_.inputs[0]: image}, params)

@@ -68,6 +68,22 @@ class Primitive:
 
 
 @dataclass(frozen=True)
+class SpotLight:
+    position: np.ndarray
+    direction: np.ndarray  # unit, along the cone's axis
+    cone_angle_deg: float  # half-angle
+    color: np.ndarray
+    intensity: float
+    range: float  # how far its shadow map reaches
+
+
+# Corners of each unit shape's bounding box (meshes.py), for the sun's shadow camera.
+UNIT_EXTENT = {"box": 0.5, "cylinder": 0.5, "plane": 0.5, "sphere": 1.0}
+SPOT_SHADOW_MARGIN_DEG = 2.0  # the spot's shadow camera sees a little past its cone
+SPOT_SHADOW_NEAR = 0.05
+
+
+@dataclass(frozen=True)
 class Scene:
     name: str
     path: Path
@@ -83,6 +99,7 @@ class Scene:
     sun_intensity: float
     sky_color: np.ndarray
     primitives: tuple[Primitive, ...]
+    spot: SpotLight | None = None
 
     def camera_to_world(self) -> np.ndarray:
         return cam.look_at(self.camera_position, self.camera_target, self.camera_up)
@@ -97,10 +114,68 @@ class Scene:
         """Screen UV of the sun and its clip w (<= 0: behind the camera)."""
         return cam.screen_position(self.sun_direction, self.view(), self.projection(width, height))
 
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        corners = []
+        for p in self.primitives:
+            e = UNIT_EXTENT[p.type]
+            cube = np.array([[x, y, z, 1.0] for x in (-e, e) for y in (-e, e) for z in (-e, e)])
+            corners.append((cube @ p.model.T)[:, :3])
+        if not corners:
+            return np.full(3, -1.0), np.full(3, 1.0)
+        points = np.vstack(corners)
+        return points.min(axis=0), points.max(axis=0)
+
+    def sun_shadow_camera(self) -> tuple[np.ndarray, np.ndarray]:
+        """View and orthographic projection of the sun looking at the scene's bounds."""
+        low, high = self.bounds()
+        centre = (low + high) / 2
+        radius = max(float(np.linalg.norm(high - low)) / 2, 1e-3)
+        eye = centre + self.sun_direction * 2 * radius
+        view = np.linalg.inv(cam.look_at(eye, centre, cam.any_up(self.sun_direction)))
+        cube = np.array([[x, y, z, 1.0] for x in (low[0], high[0]) for y in (low[1], high[1]) for z in (low[2], high[2])])
+        seen = cube @ view.T
+        near, far = -seen[:, 2].max(), -seen[:, 2].min()
+        pad = 1e-3 * radius
+        projection = cam.orthographic(seen[:, 0].min() - pad, seen[:, 0].max() + pad, seen[:, 1].min() - pad,
+                                      seen[:, 1].max() + pad, max(near - pad, 1e-3), far + pad)
+        return view, projection
+
+    def spot_shadow_camera(self) -> tuple[np.ndarray, np.ndarray]:
+        spot = self.spot
+        if spot is None:
+            return np.eye(4), np.eye(4)
+        view = np.linalg.inv(cam.look_at(spot.position, spot.position + spot.direction, cam.any_up(spot.direction)))
+        fov = 2 * (spot.cone_angle_deg + SPOT_SHADOW_MARGIN_DEG)
+        return view, cam.perspective(fov, 1.0, SPOT_SHADOW_NEAR, spot.range)
+
+    def has_camera(self, which: str) -> bool:
+        return which != "spot" or self.spot is not None
+
+    def camera(self, which: str, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
+        """View and projection of the scene camera or of a light's shadow camera."""
+        if which == "sun":
+            return self.sun_shadow_camera()
+        if which == "spot":
+            return self.spot_shadow_camera()
+        return self.view(), self.projection(width, height)
+
     def bindings(self, width: int, height: int) -> dict[str, np.ndarray | float]:
         """Values of the manifest's scene-wide bindings for an image of this size."""
         projection = self.projection(width, height)
+        sun_view, sun_projection = self.sun_shadow_camera()
+        spot_view, spot_projection = self.spot_shadow_camera()
+        spot = self.spot
         return {
+            "cameraPosition": self.camera_position,
+            "sunShadowViewMatrix": sun_view,
+            "sunShadowProjectionMatrix": sun_projection,
+            "spotPosition": spot.position if spot else np.zeros(3),
+            "spotDirection": spot.direction if spot else np.array([0.0, -1.0, 0.0]),
+            "spotColor": spot.color if spot else np.zeros(3),
+            "spotIntensity": spot.intensity if spot else 0.0,
+            "spotConeAngle": spot.cone_angle_deg if spot else 0.0,
+            "spotShadowViewMatrix": spot_view,
+            "spotShadowProjectionMatrix": spot_projection,
             "projectionMatrix": projection,
             "viewMatrix": self.view(),
             "projectionMatrixInverse": np.linalg.inv(projection),
@@ -160,7 +235,23 @@ def load_scene(path: Path | str) -> Scene:
         )
         color = tuple(_vector(p, "color", 3, nonnegative=True))
         primitives.append(Primitive(p["type"], model, color))
+    spot = None
+    spots = raw.get("spot_lights", [])
+    if not isinstance(spots, list) or len(spots) > 1:
+        raise HarnessError(f"{path.name}: 'spot_lights' must be a list of at most one light")
+    for spec in spots:
+        spec = dict(spec, _where=f"{path.name}: spot light")
+        spot_position, spot_target = np.array(_vector(spec, "position", 3)), np.array(_vector(spec, "target", 3))
+        if np.linalg.norm(spot_target - spot_position) == 0:
+            raise HarnessError(f"{path.name}: spot light target equals its position")
+        cone = _number(spec, "cone_angle_deg", positive=True)
+        if cone >= 80:
+            raise HarnessError(f"{path.name}: spot light cone_angle_deg must be below 80")
+        spot = SpotLight(spot_position, cam.normalized(spot_target - spot_position), cone,
+                         np.array(_vector(spec, "color", 3, nonnegative=True)),
+                         _number(spec, "intensity", nonnegative=True), _number(spec, "range", positive=True))
     return Scene(
+        spot=spot,
         name=str(raw.get("name", path.stem)),
         path=path,
         camera_position=position,

@@ -11,8 +11,11 @@ uniform mat4 modelMatrix;
 uniform mat3 worldNormalMatrix;
 
 out vec3 vWorldNormal;
+out vec3 vWorldPosition;
 
 void main() {
+    vec4 world = modelMatrix * vec4(position, 1.0);
     vWorldNormal = worldNormalMatrix * normal;
-    gl_Position = projectionMatrix * viewMatrix * modelMatrix * vec4(position, 1.0);
+    vWorldPosition = world.xyz;
+    gl_Position = projectionMatrix * viewMatrix * world;
 }

@@ -81,6 +81,6 @@ def test_uniform_unknown_to_manifest_is_refused(gl_ctx, tmp_path):
     frag = tmp_path / "shaders" / "composite.frag"
     frag.write_text(frag.read_text().replace(
         "uniform sampler2D rays;", "uniform sampler2D rays;\nuniform float gain;"
-    ).replace("texel, 0).rgb, 1.0)", "texel, 0).rgb * gain, 1.0)"))
+    ).replace("fragColor = vec4(color, 1.0);", "fragColor = vec4(color * gain, 1.0);"))
     with pytest.raises(HarnessError, match="uniform 'gain'"):
         GLPasses(gl_ctx, tmp_path / "shaders").program("composite", "main")

@@ -63,3 +63,29 @@ def scene_shading_tolerance(scene) -> float:
     albedo = max(max(p.color) for p in scene.primitives)
     light = float(scene.sun_color.max()) + 0.5 * float(scene.sky_color.max())
     return albedo * light * segment_angle / 2
+
+# Volumetric against its same-inputs reference, as fractions of the peak. Nearly every
+# pixel agrees to float32 rounding: measured 99.9th percentile 1.6e-6 over the scenes,
+# with and without the spot light, noise and jitter. A few pixels differ by one step's
+# share, where a step's point falls on a shadow-map texel edge and float32 and float64
+# pick different texels: measured worst 1.3e-2 at 64 steps, under 1/steps.
+VOLUMETRIC_RELATIVE = 1e-5
+VOLUMETRIC_OUTLIER_PERCENT = 0.2
+VOLUMETRIC_OUTLIER_STEPS = 1.0  # outliers within this many steps' share of the peak
+
+# Homogeneous fog without occluders against the closed form: the issue's 0.1 %, for any
+# step count (the analytic step integral is exact for a uniform medium). Measured: 4e-6.
+CLOSED_FORM_RELATIVE = 1e-3
+
+# Phase function normalisation (issue: 1e-4 for |g| <= 0.999), from the shader's float32
+# values integrated in float64 over log-spaced 1 - cos theta. Measured: 1.5e-6.
+PHASE_NORMALISATION = 1e-4
+
+# Shader (256 steps, shadow maps, tessellation) against the ground truth (exact shadow
+# rays, 256 midpoint steps), RMSE as a fraction of peak, window_wall at 48x27: measured
+# 1.47e-2 with the sun behind the camera, where the centre column's rays run along the
+# thin shadow sheet of a 7 cm mullion that the 1024^2 sun map (4 cm texels over the
+# scene's bounds) resolves only coarsely; the NumPy march on the same shadow map is off
+# by the same 1.47e-2, so the shadow map, not the march, is the cause. Bound: 2e-2. A
+# march that ignored shadows would be off by a large part of the peak.
+GROUND_TRUTH_RMSE = 2e-2

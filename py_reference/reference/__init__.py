@@ -15,6 +15,8 @@ from .display import display
 from .occlusion import occlusion
 from .radial_blur import radial_blur
 from .scene import scene_colour
+from .volumetric import volumetric
+from ..blue_noise import load_noise
 
 
 class ReferencePasses:
@@ -24,14 +26,23 @@ class ReferencePasses:
         self.manifest: Manifest = load_manifest(Path(shaders_dir) / "manifest.json")
 
     def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray:
+        if pass_name in ("depth", "sun_shadow", "spot_shadow"):
+            # Rasterised depth and shadow maps: the reference of the passes that read them
+            # takes the harness's own maps as inputs; the ground truth ray-casts instead.
+            raise NotImplementedError(f"the NumPy reference takes {pass_name} from the GL harness")
         run = {"occlusion": occlusion, "scene": scene_colour}[pass_name]
         return run(scene, size, params)
 
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict) -> np.ndarray:
+    def load_data(self, slot: str) -> np.ndarray:
+        return load_noise(self.manifest.path.parent / self.manifest.data[slot])
+
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None) -> np.ndarray:
         if pass_name == "radial_blur":
             out = radial_blur(inputs["occlusion"], params, self.manifest.constants["REFERENCE_SAMPLES"])
+        elif pass_name == "volumetric":
+            out = volumetric(inputs, params, bindings, self.manifest.constants)
         elif pass_name == "composite":
-            out = composite(inputs["scene"], inputs["rays"])
+            out = composite(inputs["scene"], inputs["rays"], inputs["volumetric"], params["method"])
         elif pass_name == "display":
             out = display(inputs["image"], params)
         else:

@@ -23,23 +23,29 @@ class Hits:
 
 def view_directions(scene: Scene, width: int, height: int) -> np.ndarray:
     """As background.vert/view_ray.glsl: unproject the far-plane point, rotate to world."""
+    return view_directions_from(np.linalg.inv(scene.projection(width, height)), scene.camera_to_world(), width, height)
+
+
+def view_directions_from(projection_inverse, camera_to_world, width: int, height: int) -> np.ndarray:
     u, v = pixel_centres(width, height)
     ndc = np.stack([u * 2 - 1, v * 2 - 1, np.ones_like(u), np.ones_like(u)], axis=-1)
-    far_point = ndc @ np.linalg.inv(scene.projection(width, height)).T
+    far_point = ndc @ np.asarray(projection_inverse).T
     view_dir = far_point[..., :3] / far_point[..., 3:]
-    world = view_dir @ scene.camera_to_world()[:3, :3].T
+    world = view_dir @ np.asarray(camera_to_world)[:3, :3].T
     return world / np.linalg.norm(world, axis=-1, keepdims=True)
 
 
 def _crossings(kind: str, o: np.ndarray, d: np.ndarray):
     """Candidate (t, local outward normal, valid) surface crossings of a unit shape
-    along o + t d; o is (3,), d is (n, 3)."""
+    along o + t d; o and d are (n, 3) or broadcast to it."""
+    o, d = np.broadcast_arrays(np.atleast_2d(o), np.atleast_2d(d))
+    dot = lambda a, b: np.einsum("ij,ij->i", a, b)  # noqa: E731
     out = []
     with np.errstate(divide="ignore", invalid="ignore"):
         if kind == "sphere":
-            a = np.einsum("ij,ij->i", d, d)
-            b = 2 * d @ o
-            c = o @ o - 1
+            a = dot(d, d)
+            b = 2 * dot(d, o)
+            c = dot(o, o) - 1
             disc = b * b - 4 * a * c
             root = np.sqrt(np.maximum(disc, 0))
             for t in ((-b - root) / (2 * a), (-b + root) / (2 * a)):
@@ -47,7 +53,7 @@ def _crossings(kind: str, o: np.ndarray, d: np.ndarray):
         elif kind == "box":
             for axis in range(3):
                 for sign in (-1.0, 1.0):
-                    t = (0.5 * sign - o[axis]) / d[:, axis]
+                    t = (0.5 * sign - o[:, axis]) / d[:, axis]
                     p = o + t[:, None] * d
                     others = [k for k in range(3) if k != axis]
                     inside = np.all(np.abs(p[:, others]) <= 0.5, axis=1)
@@ -56,8 +62,8 @@ def _crossings(kind: str, o: np.ndarray, d: np.ndarray):
                     out.append((t, n, inside & np.isfinite(t)))
         elif kind == "cylinder":
             a = d[:, 0] ** 2 + d[:, 2] ** 2
-            b = 2 * (o[0] * d[:, 0] + o[2] * d[:, 2])
-            c = o[0] ** 2 + o[2] ** 2 - 1
+            b = 2 * (o[:, 0] * d[:, 0] + o[:, 2] * d[:, 2])
+            c = o[:, 0] ** 2 + o[:, 2] ** 2 - 1
             disc = b * b - 4 * a * c
             root = np.sqrt(np.maximum(disc, 0))
             for t in ((-b - root) / (2 * a), (-b + root) / (2 * a)):
@@ -65,13 +71,13 @@ def _crossings(kind: str, o: np.ndarray, d: np.ndarray):
                 n = p * np.array([1.0, 0.0, 1.0])
                 out.append((t, n, (disc >= 0) & (a > 0) & (np.abs(p[:, 1]) <= 0.5)))
             for sign in (-1.0, 1.0):
-                t = (0.5 * sign - o[1]) / d[:, 1]
+                t = (0.5 * sign - o[:, 1]) / d[:, 1]
                 p = o + t[:, None] * d
                 n = np.zeros_like(p)
                 n[:, 1] = sign
                 out.append((t, n, (p[:, 0] ** 2 + p[:, 2] ** 2 <= 1) & np.isfinite(t)))
         elif kind == "plane":
-            t = -o[2] / d[:, 2]
+            t = -o[:, 2] / d[:, 2]
             p = o + t[:, None] * d
             n = np.zeros_like(p)
             n[:, 2] = 1.0
@@ -79,6 +85,40 @@ def _crossings(kind: str, o: np.ndarray, d: np.ndarray):
         else:
             raise ValueError(kind)
     return out
+
+
+def occluded(scene: Scene, points: np.ndarray, directions: np.ndarray, max_t: np.ndarray | float) -> np.ndarray:
+    """Whether anything lies on each segment points + t directions, 0 < t < max_t:
+    exact shadow rays for the ground truth."""
+    points = np.atleast_2d(points)
+    directions = np.broadcast_to(directions, points.shape)
+    blocked = np.zeros(len(points), bool)
+    for primitive in scene.primitives:
+        inverse = np.linalg.inv(primitive.model)
+        o = points @ inverse[:3, :3].T + inverse[:3, 3]
+        d = directions @ inverse[:3, :3].T
+        for t, _, valid in _crossings(primitive.type, o, d):
+            blocked |= valid & (t > 1e-6) & (t < max_t)
+    return blocked
+
+
+def primary_distances(scene: Scene, width: int, height: int) -> np.ndarray:
+    """Distance from the camera to the nearest surface through each pixel (inf: none),
+    with the same near/far rule as primary_hits."""
+    directions = view_directions(scene, width, height).reshape(-1, 3)
+    forward = -scene.camera_to_world()[:3, 2]
+    depth_per_t = directions @ forward
+    best = np.full(len(directions), np.inf)
+    origin = np.append(scene.camera_position, 1.0)
+    for primitive in scene.primitives:
+        inverse = np.linalg.inv(primitive.model)
+        o = (inverse @ origin)[:3]
+        d = directions @ inverse[:3, :3].T
+        for t, _, valid in _crossings(primitive.type, o, d):
+            depth = t * depth_per_t
+            take = valid & (depth >= scene.near) & (depth <= scene.far) & (t < best)
+            best[take] = t[take]
+    return best.reshape(height, width)
 
 
 def primary_hits(scene: Scene, width: int, height: int) -> Hits:

@@ -1,0 +1,108 @@
+"""Reference of the volumetric pass (volumetric.frag): the same march over the same
+inputs (scene depth, shadow maps, blue noise, frame), float64, vectorised over pixels.
+`march` is shared with the ground truth (ground_truth.py), which swaps the shadow-map
+visibility for exact shadow rays and the depth image for the analytic ray cast."""
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from .participating_media import fog_density, henyey_greenstein, step_integral
+from .raycast import view_directions_from
+from .sampling import rgba
+
+
+def march(origin, directions, ray_end, offsets, params, light_at: Callable, steps: int | None = None,
+          cutoff: float | None = None):
+    """In-scattered radiance and transmittance (n, 3) of rays origin + t directions,
+    t in [0, ray_end], sampled at (i + offset) dt. light_at(points, active) -> (n, 3)."""
+    steps = params["steps"] if steps is None else steps
+    cutoff = params["transmittance_cutoff"] if cutoff is None else cutoff
+    sigma_s, sigma_a = np.asarray(params["sigma_s"], float), np.asarray(params["sigma_a"], float)
+    dt = ray_end / steps
+    transmittance = np.ones((len(directions), 3))
+    inscattered = np.zeros((len(directions), 3))
+    for i in range(steps):
+        active = transmittance.max(axis=1) >= cutoff
+        if not active.any():
+            break
+        points = origin + ((i + offsets) * dt)[:, None] * directions
+        density = fog_density(points, params)[:, None]
+        extinction = (sigma_s + sigma_a) * density
+        light = light_at(points, active)
+        add = transmittance * (sigma_s * density) * light * step_integral(extinction, dt[:, None])
+        inscattered += np.where(active[:, None], add, 0.0)
+        transmittance = np.where(active[:, None], transmittance * np.exp(-extinction * dt[:, None]), transmittance)
+    return inscattered, transmittance
+
+
+def shadow_visibility(shadow_map: np.ndarray, view: np.ndarray, projection: np.ndarray, points, bias: float):
+    """As lib/shadow_lookup.glsl: nearest texel of a linear-depth shadow map."""
+    view_points = points @ view[:3, :3].T + view[:3, 3]
+    clip = view_points @ projection[:3, :3].T + projection[:3, 3]
+    w = view_points @ projection[3, :3] + projection[3, 3]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        uv = clip[:, :2] / w[:, None] * 0.5 + 0.5
+    height, width = shadow_map.shape[:2]
+    outside = (w <= 0) | np.any(~np.isfinite(uv) | (uv < 0) | (uv >= 1), axis=1)
+    ix = np.clip(np.floor(np.nan_to_num(uv[:, 0]) * width), 0, width - 1).astype(np.intp)
+    iy = np.clip(np.floor(np.nan_to_num(uv[:, 1]) * height), 0, height - 1).astype(np.intp)
+    occluder = shadow_map[height - 1 - iy, ix, 0].astype(np.float64)
+    return (outside | (occluder <= 0) | (-view_points[:, 2] <= occluder + bias)).astype(np.float64)
+
+
+def jitter_offsets(params: dict, noise: np.ndarray, width: int, height: int, golden: float) -> np.ndarray:
+    """Per-pixel step offset, rows top-down, flattened."""
+    if params["jitter"] == "none":
+        return np.full(width * height, 0.5)
+    size = noise.shape[0]
+    y_gl = np.arange(height)[::-1]  # GL row of each image row
+    rows = noise[size - 1 - (y_gl % size)][:, np.arange(width) % size, 0].astype(np.float64)
+    return np.mod(rows + params["frame"] * golden, 1.0).reshape(-1)
+
+
+def lights(bindings: dict, params: dict, directions: np.ndarray, max_anisotropy: float,
+           sun_visible: Callable, spot_visible: Callable) -> Callable:
+    """light_at(points, active): sun and spot radiance arriving at points, phase applied."""
+    to_sun = bindings["sunDirection"] / np.linalg.norm(bindings["sunDirection"])
+    sun_phase = henyey_greenstein(params["g"], to_sun, directions, max_anisotropy)[:, None]
+    sun = np.asarray(bindings["sunColor"], float) * sun_phase
+    spot_on = params["spot_light"] == "on" and bindings["spotIntensity"] > 0
+    axis = bindings["spotDirection"] / np.linalg.norm(bindings["spotDirection"])
+    cos_cone = np.cos(np.radians(bindings["spotConeAngle"]))
+
+    def light_at(points, active):
+        light = sun * sun_visible(points)[:, None]
+        if spot_on:
+            to_spot = bindings["spotPosition"] - points
+            distance2 = np.einsum("ij,ij->i", to_spot, to_spot)
+            unit = to_spot / np.sqrt(distance2)[:, None]
+            inside = (-unit @ axis) >= cos_cone
+            phase = henyey_greenstein(params["g"], unit, directions, max_anisotropy)
+            strength = np.where(inside, bindings["spotIntensity"] / distance2 * phase, 0.0)
+            if inside.any():
+                strength = strength * np.where(inside, spot_visible(points, to_spot, distance2), 0.0)
+            light = light + np.asarray(bindings["spotColor"], float) * strength[:, None]
+        return light
+
+    return light_at
+
+
+def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
+    depth = inputs["depth"][..., 0].astype(np.float64)
+    height, width = depth.shape
+    directions = view_directions_from(bindings["projectionMatrixInverse"], bindings["cameraMatrixWorld"], width, height)
+    directions = directions.reshape(-1, 3)
+    surface = depth.reshape(-1)
+    ray_end = np.where(surface > 0, np.minimum(surface, params["max_distance"]), params["max_distance"])
+    offsets = jitter_offsets(params, inputs["blue_noise"], width, height, constants["GOLDEN_RATIO_FRACTION"])
+    bias = constants["SHADOW_BIAS"]
+    light_at = lights(
+        bindings, params, directions, constants["HG_MAX_ANISOTROPY"],
+        lambda p: shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"], p, bias),
+        lambda p, _to, _d2: shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"], bindings["spotShadowProjectionMatrix"], p, bias),
+    )
+    inscattered, transmittance = march(bindings["cameraPosition"], directions, ray_end, offsets, params, light_at)
+    out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
+    return out.reshape(height, width, 4)

@@ -1,0 +1,97 @@
+// Volumetric pass: single scattering by ray marching (the volume rendering equation with
+// shadow-map visibility). Each camera ray is marched from the eye to the scene depth
+// (never past it) or max_distance in `steps` equal steps; each step adds the light that
+// the sun and the spot light scatter into the ray, integrated over the step against
+// Beer-Lambert, and dims the running transmittance. Output: in-scattered radiance (rgb)
+// and the channel-mean transmittance (a), which dims the scene in the composite.
+#include "lib/view_ray.glsl"
+#include "lib/henyey_greenstein.glsl"
+#include "lib/step_integral.glsl"
+#include "lib/fog_density.glsl"
+#include "lib/shadow_lookup.glsl"
+
+uniform sampler2D depth;
+uniform sampler2D sun_shadow;
+uniform sampler2D spot_shadow;
+uniform sampler2D blue_noise;
+
+uniform mat4 projectionMatrixInverse;
+uniform mat4 cameraMatrixWorld;
+uniform vec3 cameraPosition;
+uniform vec3 sunDirection;
+uniform vec3 sunColor;
+uniform mat4 sunShadowViewMatrix;
+uniform mat4 sunShadowProjectionMatrix;
+uniform vec3 spotPosition;
+uniform vec3 spotDirection;
+uniform vec3 spotColor;
+uniform float spotIntensity;
+uniform float spotConeAngle;
+uniform mat4 spotShadowViewMatrix;
+uniform mat4 spotShadowProjectionMatrix;
+
+uniform vec3 sigma_s;
+uniform vec3 sigma_a;
+uniform float g;
+uniform int steps;
+uniform float height_falloff;
+uniform float noise_amount;
+uniform float noise_scale;
+uniform float max_distance;
+uniform float transmittance_cutoff;
+uniform int jitter;
+uniform int frame;
+uniform int spot_light;
+
+layout(location = 0) out vec4 fragColor;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec2 uv = gl_FragCoord.xy / vec2(textureSize(depth, 0));
+    vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
+    float surface = texelFetch(depth, pixel, 0).r;
+    float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
+    float dt = rayEnd / float(steps);
+
+    // Where in each step the medium is sampled: its middle, or a blue-noise offset that
+    // moves on by the golden ratio each frame (banding becomes fine, shifting noise).
+    float offset = 0.5;
+    if (jitter == JITTER_BLUE_NOISE) {
+        ivec2 cell = pixel % textureSize(blue_noise, 0);
+        offset = fract(texelFetch(blue_noise, cell, 0).r + float(frame) * GOLDEN_RATIO_FRACTION);
+    }
+
+    vec3 toSun = normalize(sunDirection);
+    float sunPhase = henyeyGreenstein(g, toSun, direction);
+    vec3 spotAxis = normalize(spotDirection);
+    float spotCosCone = cos(radians(spotConeAngle));
+    bool spotOn = spot_light == SPOT_LIGHT_ON && spotIntensity > 0.0;
+
+    vec3 transmittance = vec3(1.0);
+    vec3 inscattered = vec3(0.0);
+    for (int i = 0; i < steps; ++i) {
+        if (max(transmittance.r, max(transmittance.g, transmittance.b)) < transmittance_cutoff) {
+            break;  // nothing further along can be seen
+        }
+        vec3 p = cameraPosition + (float(i) + offset) * dt * direction;
+        float density = fogDensity(p, height_falloff, noise_amount, noise_scale);
+        vec3 scattering = sigma_s * density;
+        vec3 extinction = (sigma_s + sigma_a) * density;
+
+        vec3 light = sunColor * (sunPhase
+            * shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS));
+        if (spotOn) {
+            vec3 toSpot = spotPosition - p;
+            float distance2 = dot(toSpot, toSpot);
+            vec3 toSpotUnit = toSpot * inversesqrt(distance2);
+            if (dot(-toSpotUnit, spotAxis) >= spotCosCone) {
+                float visible = shadowVisibility(spot_shadow, spotShadowViewMatrix, spotShadowProjectionMatrix, p, SHADOW_BIAS);
+                light += spotColor * (spotIntensity / distance2 * visible
+                    * henyeyGreenstein(g, toSpotUnit, direction));
+            }
+        }
+        inscattered += transmittance * scattering * light * stepIntegral(extinction, dt);
+        transmittance *= exp(-extinction * dt);
+    }
+    fragColor = vec4(inscattered, (transmittance.r + transmittance.g + transmittance.b) / 3.0);
+}

@@ -1,0 +1,229 @@
+"""Volumetric pass (ray-marched single scattering): against its same-inputs reference on
+every scene, against the closed form of homogeneous fog, against the ground truth with
+the sun behind the camera, and the phase function's normalisation in GLSL."""
+from __future__ import annotations
+
+import json
+
+import moderngl
+import numpy as np
+import pytest
+
+from conftest import SCENE_FILES
+from py_reference import pass_graph
+from py_reference.glsl_include import flatten, prelude_lines
+from py_reference.paths import SHADERS_DIR
+from py_reference.reference.ground_truth import ground_truth
+from py_reference.reference.participating_media import henyey_greenstein
+from py_reference.scene import load_scene
+from image_checks import assert_informative, peak
+from thresholds import (
+    CLOSED_FORM_RELATIVE,
+    GROUND_TRUTH_RMSE,
+    PHASE_NORMALISATION,
+    VOLUMETRIC_OUTLIER_PERCENT,
+    VOLUMETRIC_OUTLIER_STEPS,
+    VOLUMETRIC_RELATIVE,
+)
+
+SIZE = (96, 54)
+SLOTS = ("depth", "sun_shadow", "spot_shadow")
+CONFIGS = {
+    "sun+spot": {},
+    "sun only, noisy, no jitter": {"spot_light": "off", "noise_amount": 0.8, "jitter": "none"},
+    "7 steps, frame 3": {"steps": 7, "frame": 3},
+}
+
+
+def volumetric_params(gl, overrides):
+    return dict(gl.manifest.defaults("volumetric"), **overrides)
+
+
+@pytest.mark.parametrize("config", list(CONFIGS))
+def test_matches_same_inputs_reference(gl, ref, scene, config):
+    overrides = CONFIGS[config]
+    slots = pass_graph.render_slots(gl, scene, SIZE, "volumetric", overrides)
+    params = volumetric_params(gl, overrides)
+    expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots}, params, scene)
+    shader = slots["volumetric"]
+    assert_informative(expected, "reference in-scattering")
+    error = np.abs(shader - expected)[..., :3].max(axis=-1) / peak(expected)
+    outliers = 100 * (error > VOLUMETRIC_RELATIVE).mean()
+    assert outliers <= VOLUMETRIC_OUTLIER_PERCENT, f"{outliers:.2f}% of pixels off by more than {VOLUMETRIC_RELATIVE}"
+    assert error.max() <= VOLUMETRIC_OUTLIER_STEPS / params["steps"], f"worst {error.max():.3g} of peak"
+    assert np.abs(shader[..., 3] - expected[..., 3]).max() <= 1e-5
+
+
+def test_spot_light_adds_light(gl, scene):
+    if scene.spot is None:
+        pytest.skip("scene without a spot light")
+    on = pass_graph.render(gl, scene, SIZE, "volumetric", {})
+    off = pass_graph.render(gl, scene, SIZE, "volumetric", {"spot_light": "off"})
+    assert (on[..., :3] - off[..., :3]).max() > 0.05 * peak(on)
+    assert (on[..., :3] >= off[..., :3] - 1e-6).all()
+
+
+@pytest.fixture
+def open_sky(tmp_path):
+    """No primitives at all: nothing casts a shadow and every ray escapes."""
+    raw = json.loads(SCENE_FILES[0].read_text())
+    raw["primitives"] = []
+    raw.pop("spot_lights", None)
+    path = tmp_path / "open_sky.json"
+    path.write_text(json.dumps(raw))
+    return load_scene(path)
+
+
+@pytest.mark.parametrize("steps", [1, 3, 64, 1000])
+def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
+    sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
+    overrides = {"steps": steps, "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(), "height_falloff": 0.0,
+                 "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance}
+    width, height = 48, 27
+    shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
+    from py_reference.reference.raycast import view_directions
+
+    directions = view_directions(open_sky, width, height)
+    params = volumetric_params(gl, overrides)
+    phase = henyey_greenstein(params["g"], open_sky.sun_direction, directions,
+                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    sigma_t = sigma_s + sigma_a
+    closed = open_sky.sun_color * phase * sigma_s / sigma_t * (1 - np.exp(-sigma_t * distance))
+    transmittance = np.exp(-sigma_t * distance).mean()
+    np.testing.assert_allclose(shader[..., :3], closed, rtol=CLOSED_FORM_RELATIVE, atol=0)
+    np.testing.assert_allclose(shader[..., 3], transmittance, rtol=CLOSED_FORM_RELATIVE)
+
+
+@pytest.mark.parametrize("sigma", [1e-9, 1e-6])
+def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
+    """sigma_t * step -> 0: the series takes over where (1 - exp(-x)) / sigma loses all."""
+    overrides = {"steps": 64, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
+                 "jitter": "none", "max_distance": 50.0}
+    shader = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
+    from py_reference.reference.raycast import view_directions
+
+    phase = henyey_greenstein(volumetric_params(gl, {})["g"], open_sky.sun_direction, view_directions(open_sky, 16, 9),
+                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    first_order = open_sky.sun_color * phase * sigma * 50.0
+    np.testing.assert_allclose(shader[..., :3], first_order, rtol=CLOSED_FORM_RELATIVE)
+
+
+def phase_in_glsl(gl, g_values, theta) -> np.ndarray:
+    """lib/henyey_greenstein.glsl evaluated by the GL driver for each g and each angle
+    theta between a = +z and b = (sin theta, 0, cos theta), vectors made in float64."""
+    from py_reference.manifest import load_manifest
+
+    defines = load_manifest(SHADERS_DIR / "manifest.json").glsl_defines()
+    body = flatten(SHADERS_DIR, "lib/henyey_greenstein.glsl").text
+    source = "\n".join(prelude_lines("gl330", defines)) + "\n" + body + """
+uniform sampler2D grid;
+layout(location = 0) out vec4 fragColor;
+void main() {
+    vec4 q = texelFetch(grid, ivec2(gl_FragCoord.xy), 0);
+    fragColor = vec4(henyeyGreenstein(q.x, vec3(0.0, 0.0, 1.0), vec3(q.y, 0.0, q.z)), 0.0, 0.0, 1.0);
+}"""
+    gl_ctx = gl.ctx
+    vertex = "#version 330 core\nin vec2 p;\nvoid main() { gl_Position = vec4(p, 0.0, 1.0); }"
+    program = gl_ctx.program(vertex_shader=vertex, fragment_shader=source)
+    g_grid, t_grid = np.meshgrid(np.asarray(g_values, np.float64), np.asarray(theta, np.float64), indexing="ij")
+    data = np.zeros(g_grid.shape + (4,), np.float32)
+    data[..., 0], data[..., 1], data[..., 2] = g_grid, np.sin(t_grid), np.cos(t_grid)
+    height, width = g_grid.shape
+    texture = gl_ctx.texture((width, height), 4, data.tobytes(), dtype="f4")
+    target = gl_ctx.texture((width, height), 4, dtype="f4")
+    fbo = gl_ctx.framebuffer(color_attachments=[target])
+    quad = gl_ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], np.float32).tobytes())
+    vao = gl_ctx.vertex_array(program, [(quad, "2f", "p")])
+    fbo.use()
+    texture.use(0)
+    program["grid"].value = 0
+    vao.render(moderngl.TRIANGLES)
+    out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(height, width, 4)[..., 0].copy()
+    gl.release(fbo, [vao, quad, target, texture, program])
+    return out
+
+
+def test_phase_function_integrates_to_one(gl):
+    """2 pi times the integral of p(theta) sin(theta) over [0, pi], on angles log-spaced
+    toward both ends, where the lobes of |g| -> 1 live."""
+    near = np.geomspace(1e-7, np.pi / 2, 3000)
+    theta = np.unique(np.concatenate([[0.0], near, np.pi - near, [np.pi]]))
+    g_values = [-0.999, -0.99, -0.9, -0.5, 0.0, 0.3, 0.9, 0.99, 0.999]
+    values = phase_in_glsl(gl, g_values, theta).astype(np.float64)
+    for g, row in zip(g_values, values):
+        total = 2 * np.pi * np.trapezoid(row * np.sin(theta), theta)
+        assert abs(total - 1) <= PHASE_NORMALISATION, f"g = {g}: integrates to {total!r}"
+
+
+def test_phase_function_is_finite_at_the_extremes(gl):
+    g_values = [-1.0, -0.9999, -0.99, 0.0, 0.99, 0.9999, 1.0]
+    theta = [0.0, 1e-6, np.pi / 2, np.pi - 1e-6, np.pi]
+    values = phase_in_glsl(gl, g_values, theta)
+    assert np.isfinite(values).all() and (values >= 0).all(), values
+    # Forward peak at g = 0.9999 and the mirrored backward one at g = -0.9999, against float64.
+    a, b = np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, 1.0])
+    expected = henyey_greenstein(0.9999, a, b, 0.9999)
+    assert abs(values[5, 0] / expected - 1) < 1e-3
+    assert abs(values[1, 4] / expected - 1) < 1e-3
+
+
+def turned(tmp_path, edit) -> object:
+    raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    edit(raw)
+    path = tmp_path / "turned.json"
+    path.write_text(json.dumps(raw))
+    return load_scene(path)
+
+
+@pytest.mark.parametrize("where", ["behind the camera", "outside the frame"])
+def test_off_screen_sun_still_lights_the_fog(gl, tmp_path, where):
+    """Ray marching lights the fog where the ground truth says it is lit, with the sun
+    behind the camera or beside the frame; the screen-space method adds nothing there."""
+    def edit(raw):
+        cam = raw["camera"]
+        if where == "behind the camera":
+            cam["position"], cam["target"] = [0.0, 2.0, -2.0], [0.0, 2.0, 6.0]  # back to the windows
+        else:
+            cam["position"], cam["target"] = [0.0, 2.0, 3.0], [6.0, 2.0, -1.0]  # the sun left of the frame
+        raw.pop("spot_lights", None)
+    scene = turned(tmp_path, edit)
+    size = (48, 27)
+    uv, w = scene.light_uv(*size)
+    assert (w <= 0) if where == "behind the camera" else (w > 0 and not ((0 <= uv) & (uv <= 1)).all())
+    # Enough steps that what remains is the shadow map's and the tessellation's error.
+    params = volumetric_params(gl, {"jitter": "none", "steps": 256})
+    slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both", "jitter": "none", "steps": 256})
+    truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
+    assert_informative(truth, "ground truth")
+    rmse = float(np.sqrt(((slots["volumetric"] - truth)[..., :3] ** 2).mean())) / peak(truth)
+    assert rmse <= GROUND_TRUTH_RMSE, f"{rmse:.3g} of peak from the ground truth"
+    if where == "behind the camera":
+        assert (slots["rays"][..., :3] == 0).all(), "screen space should add nothing"
+
+
+def test_more_steps_approach_the_ground_truth(gl):
+    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    size = (48, 27)
+    truth = ground_truth(scene, size, volumetric_params(gl, {"jitter": "none"}), gl.manifest.constants, steps=256)
+    errors = []
+    for steps in (8, 64):
+        shader = pass_graph.render(gl, scene, size, "volumetric", {"steps": steps, "jitter": "none"})
+        errors.append(float(np.sqrt(((shader - truth)[..., :3] ** 2).mean())))
+    assert errors[1] < 0.7 * errors[0], errors
+
+
+def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
+    """Past the point where transmittance T_c < cutoff, the rest of the ray adds at most
+    T_c * sigma_s / sigma_t * E_sun * p(theta): the bound, per pixel, on what stopping costs."""
+    from py_reference.reference.raycast import view_directions
+
+    thick = {"sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "spot_light": "off", "jitter": "none"}
+    size = (48, 27)
+    full = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.0))
+    cut = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.01))
+    phase = henyey_greenstein(volumetric_params(gl, {})["g"], scene.sun_direction, view_directions(scene, *size),
+                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    bound = 0.01 * 0.3 / 0.4 * scene.sun_color * phase
+    assert_informative(full, "thick fog")
+    assert (np.abs(full - cut)[..., :3] <= bound * (1 + 1e-5) + 1e-7).all()
+    assert (np.abs(full - cut)[..., :3] > 0).any(), "the cutoff never fired: the test proves nothing"
