@@ -113,6 +113,13 @@ def cmd_goldens(args) -> None:
             raise HarnessError(f"{len(failures)} golden image(s) differ: {', '.join(failures)}")
 
 
+def cmd_blue_noise(args) -> None:
+    from .blue_noise import NOISE_FILE, write_noise_file
+
+    write_noise_file()
+    print(f"wrote {NOISE_FILE}")
+
+
 def write_check(out: Path) -> None:
     """Refuse a bad output path before any work is done."""
     if out.suffix.lower() not in (".exr", ".png"):
@@ -135,7 +142,8 @@ def parser() -> argparse.ArgumentParser:
     render = sub.add_parser("render", help="a scene through the pass graph")
     render.add_argument("scene", help="scene JSON file (see scenes/)")
     render.add_argument("--size", default=DEFAULT_SIZE, help=f"WIDTHxHEIGHT (default {DEFAULT_SIZE})")
-    render.add_argument("--stage", default="composite", help="slot to write: scene, occlusion, rays, composite")
+    render.add_argument("--stage", default="composite",
+                        help="slot to write: scene, occlusion, rays, depth, sun_shadow, spot_shadow, volumetric, composite")
     common(render)
     render.set_defaults(run=cmd_render)
 
@@ -147,6 +155,9 @@ def parser() -> argparse.ArgumentParser:
 
     params = sub.add_parser("params", help="list every parameter of the manifest")
     params.set_defaults(run=cmd_params)
+
+    noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")
+    noise.set_defaults(run=cmd_blue_noise)
 
     gold = sub.add_parser("goldens", help="check or update the golden images under tests/golden")
     gold.add_argument("action", choices=["check", "update"])

@@ -4,6 +4,7 @@
 import { Color, LinearSRGBColorSpace, Vector3 } from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults } from "../gl/params.js";
+import { manifest } from "../gl/shader_library.js";
 import { stages } from "../gl/pass_graph.js";
 import { paramControl, rangeControl } from "../ui/controls.js";
 import { readUrl, writeUrl } from "../ui/url_state.js";
@@ -14,6 +15,8 @@ import { sceneNames, scenes } from "./scenes.js";
 const SLIDER_PASSES = ["radial_blur", "occlusion", "display"];
 const DERIVED = new Set(["light_uv"]);
 const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
+// The screen-space stages; the ray-marching stages join with their own demo.
+const SANDBOX_STAGES = stages.filter((s) => s in STAGE_LABELS);
 const DEG = Math.PI / 180;
 
 function sunAngles(direction) {
@@ -32,8 +35,10 @@ export function mountSandbox(root) {
   const form = root.querySelector(".controls");
   const notice = root.querySelector(".notice");
   const status = root.querySelector(".status");
-  const allDefaults = Object.assign({}, ...SLIDER_PASSES.map(defaults), defaults("radial_blur"));
-  const state = readUrl(location.search, { scenes: sceneNames, stages });
+  // Every pass's defaults: the composite's method, say, has no slider here yet but must
+  // have its value (screen space: the ray-marching demo is not on this page yet).
+  const allDefaults = Object.assign({}, ...Object.keys(manifest.passes).map(defaults));
+  const state = readUrl(location.search, { scenes: sceneNames, stages: SANDBOX_STAGES });
   if (state.notices.length) {
     notice.hidden = false;
     notice.textContent = `Some settings in the address were not valid and use their defaults: ${state.notices.join("; ")}.`;
@@ -94,14 +99,14 @@ export function mountSandbox(root) {
   const inspector = document.createElement("fieldset");
   inspector.className = "inspector";
   inspector.append(Object.assign(document.createElement("legend"), { textContent: "Show" }));
-  for (const s of stages) {
+  for (const s of SANDBOX_STAGES) {
     const label = document.createElement("label");
     const radio = Object.assign(document.createElement("input"), { type: "radio", name: "stage", value: s, checked: s === stage });
     radio.addEventListener("change", () => {
       stage = s;
       changed();
     });
-    label.append(radio, ` ${STAGE_LABELS[s] ?? s}`);
+    label.append(radio, ` ${STAGE_LABELS[s]}`);
     inspector.append(label);
   }
   form.append(pickerRow, inspector);

@@ -31,7 +31,7 @@ export function tapsOf(uv, lightUv, values) {
 export function mountTaps(root, sceneName = "window_wall") {
   const view = root.querySelector(".demo-view");
   const caption = root.querySelector(".live");
-  const values = { ...defaults("radial_blur"), ...defaults("occlusion"), ...defaults("display"), samples: 24 };
+  const values = { ...Object.assign({}, ...Object.keys(manifest.passes).map(defaults)), samples: 24 };
   let pixel = [0.2, 0.25];
   const overlay = document.createElementNS(SVG, "svg");
   overlay.setAttribute("class", "overlay");

@@ -1,8 +1,7 @@
 // Runs the image passes (radial_blur, composite, display) on a full-screen quad with the
 // shared shaders: fullscreen.vert ignores the camera, so any camera will do.
-import { Mesh, OrthographicCamera, PlaneGeometry, Scene } from "three";
-import { manifest } from "./shader_library.js";
-import { passMaterial } from "./shader_library.js";
+import { DataTexture, FloatType, Mesh, OrthographicCamera, PlaneGeometry, RGBAFormat, Scene } from "three";
+import { manifest, passMaterial } from "./shader_library.js";
 import { uniformValue } from "./params.js";
 
 export class ImagePasses {
@@ -14,6 +13,9 @@ export class ImagePasses {
     this.scene = new Scene();
     this.scene.add(this.quad);
     this.materials = {};
+    // Bound to inputs a pass's parameters make it skip (its shader never reads them).
+    this.black = new DataTexture(new Float32Array([0, 0, 0, 1]), 1, 1, RGBAFormat, FloatType);
+    this.black.needsUpdate = true;
   }
 
   material(passName) {
@@ -25,7 +27,7 @@ export class ImagePasses {
   run(passName, inputs, values, target, viewport = null) {
     const pass = manifest.passes[passName];
     const material = this.material(passName);
-    for (const slot of pass.inputs) material.uniforms[slot].value = inputs[slot];
+    for (const slot of pass.inputs) material.uniforms[slot].value = inputs[slot] ?? this.black;
     for (const name of Object.keys(pass.params)) material.uniforms[name].value = uniformValue(name, values[name]);
     this.quad.material = material;
     const renderer = this.renderer;
@@ -41,6 +43,7 @@ export class ImagePasses {
 
   dispose() {
     this.quad.geometry.dispose();
+    this.black.dispose();
     for (const m of Object.values(this.materials)) m.dispose();
   }
 }

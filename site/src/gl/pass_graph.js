@@ -15,12 +15,20 @@ export const stages = Object.entries(manifest.passes)
   .filter(([name]) => name !== DISPLAY_PASS)
   .flatMap(([, p]) => p.outputs);
 
-/** Names of the passes needed for `slot`, each after those it reads from. */
-export function passesFor(slot) {
+/** Whether a pass reads `slot` with these parameter values (the manifest's input_when). */
+export function needs(passName, slot, values) {
+  const condition = manifest.passes[passName].input_when?.[slot];
+  return !condition || Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
+}
+
+/** Names of the passes needed for `slot`, each after those it reads from; with `values`,
+ * inputs those values do not read are left out. Data slots (files) have no pass. */
+export function passesFor(slot, values = null) {
   const order = [];
   (function visit(s) {
+    if (manifest.data?.[s]) return;
     const name = producerOf(s);
-    for (const input of manifest.passes[name].inputs) visit(input);
+    for (const input of manifest.passes[name].inputs) if (!values || needs(name, input, values)) visit(input);
     if (!order.includes(name)) order.push(name);
   })(slot);
   return order;

@@ -1,7 +1,7 @@
 // One frame of the screen-space god-ray graph in three.js: the passes a stage needs,
 // into float targets, then the display step onto the canvas.
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, passesFor } from "./pass_graph.js";
+import { DISPLAY_PASS, needs, passesFor } from "./pass_graph.js";
 import { manifest } from "./shader_library.js";
 import { makeTarget } from "./targets.js";
 
@@ -30,7 +30,7 @@ export class Pipeline {
   /** Compute `stage` (a slot) for the camera and values; returns what was run. */
   compute(scenePasses, camera, values, stage) {
     const ran = [];
-    for (const passName of passesFor(stage)) {
+    for (const passName of passesFor(stage, values)) {
       const pass = manifest.passes[passName];
       const out = this.target(pass.outputs[0]);
       if (pass.kind === "geometry") {
@@ -47,15 +47,19 @@ export class Pipeline {
           ran.push(`${passName} (skipped: sun behind the camera)`);
           continue;
         }
-        const inputs = Object.fromEntries(pass.inputs.map((s) => [s, this.target(s).texture]));
-        this.images.run(passName, inputs, { ...values, light_uv: light.uv }, out);
+        this.images.run(passName, this.inputsOf(passName, values), { ...values, light_uv: light.uv }, out);
       } else {
-        const inputs = Object.fromEntries(pass.inputs.map((s) => [s, this.target(s).texture]));
-        this.images.run(passName, inputs, values, out);
+        this.images.run(passName, this.inputsOf(passName, values), values, out);
       }
       ran.push(passName);
     }
     return ran;
+  }
+
+  inputsOf(passName, values) {
+    const inputs = {};
+    for (const slot of manifest.passes[passName].inputs) if (needs(passName, slot, values)) inputs[slot] = this.target(slot).texture;
+    return inputs;
   }
 
   /** Display step of a computed stage onto the canvas, in a viewport if given. */

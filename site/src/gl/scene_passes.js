@@ -31,7 +31,6 @@ const SCALE = {
   cylinder: (p) => [p.radius, p.height, p.radius],
   plane: (p) => [p.size[0], p.size[1], 1],
 };
-const GEOMETRY_PASSES = Object.entries(manifest.passes).filter(([, p]) => p.kind === "geometry").map(([n]) => n);
 
 export function makeCamera(sceneJson, aspect) {
   const c = sceneJson.camera;
@@ -47,9 +46,7 @@ export class ScenePasses {
   constructor(sceneJson) {
     this.json = sceneJson;
     this.geometries = {};
-    this.scenes = {};
-    this.backgrounds = {};
-    for (const passName of GEOMETRY_PASSES) this.scenes[passName] = this.build(passName);
+    this.scenes = {}; // built on first use, per geometry pass
     this.sun = {
       direction: new Vector3().fromArray(sceneJson.sun.direction).normalize(),
       color: new Vector3().fromArray(sceneJson.sun.color),
@@ -81,20 +78,22 @@ export class ScenePasses {
       mesh.matrixAutoUpdate = false;
       scene.add(mesh);
     }
-    // Sky and sun: drawn last, at depth 1, passing LEQUAL only where nothing was drawn.
-    const background = new Mesh(
-      new PlaneGeometry(2, 2),
-      passMaterial(passName, "background", { depthFunc: LessEqualDepth, depthWrite: false }),
-    );
-    background.frustumCulled = false;
-    background.renderOrder = 1;
-    scene.add(background);
-    this.backgrounds[passName] = background;
+    if (manifest.passes[passName].programs.background) {
+      // Sky and sun: drawn last, at depth 1, passing LEQUAL only where nothing was drawn.
+      const background = new Mesh(
+        new PlaneGeometry(2, 2),
+        passMaterial(passName, "background", { depthFunc: LessEqualDepth, depthWrite: false }),
+      );
+      background.frustumCulled = false;
+      background.renderOrder = 1;
+      scene.add(background);
+    }
     return scene;
   }
 
   /** Draw a geometry pass into `target` with the scene's sun and the given values. */
   render(renderer, passName, camera, values, target) {
+    this.scenes[passName] ??= this.build(passName);
     const scene = this.scenes[passName];
     const pass = manifest.passes[passName];
     const bindings = {
