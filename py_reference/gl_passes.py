@@ -119,11 +119,12 @@ class GLPasses:
         return load_noise(self.manifest.path.parent / self.manifest.data[slot])
 
     def run_image(
-        self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any], bindings: dict | None = None
+        self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any], bindings: dict | None = None,
+        size: tuple[int, int] | None = None,
     ) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
         program = self.program(pass_name, "main")
-        height, width = inputs[pass_.inputs[0]].shape[:2]
+        width, height = size or inputs[pass_.inputs[0]].shape[1::-1]
         fbo, owned = self._target(width, height, depth=False)
         textures = []
         try:

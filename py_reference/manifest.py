@@ -111,6 +111,14 @@ class Pass:
     camera: str = "scene"  # geometry passes: the scene camera, or a light's ("sun", "spot")
     size: str | None = None  # a constant naming a fixed target size; None: the image's size
     input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
+    output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
+
+    def divisor(self, params: dict) -> int:
+        """How many times smaller than its first input this pass's output is."""
+        if self.output_divisor is None:
+            return 1
+        name, values = self.output_divisor
+        return values[params[name]]
 
     def needs(self, slot: str, params: dict) -> bool:
         """Whether this pass reads `slot` with these parameter values."""
@@ -251,6 +259,8 @@ def load_manifest(path: Path) -> Manifest:
             camera=spec.get("camera", "scene"),
             size=spec.get("size"),
             input_when=input_when or None,
+            output_divisor=(spec["output_divisor"]["param"], spec["output_divisor"]["values"])
+            if "output_divisor" in spec else None,
         )
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)

@@ -27,7 +27,8 @@ class Executor(Protocol):
 
     def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray: ...
 
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None) -> np.ndarray: ...
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict,
+                  bindings: dict | None = None, size: tuple[int, int] | None = None) -> np.ndarray: ...
 
     def load_data(self, slot: str) -> np.ndarray: ...
 
@@ -78,10 +79,10 @@ def resolve_params(
 
 
 def _free_size(manifest: Manifest, slot: str) -> bool:
-    """Inputs of their own size: shadow maps, data textures."""
+    """Inputs of their own size: shadow maps, data textures, reduced-resolution results."""
     if slot in manifest.data:
         return True
-    return any(slot in p.outputs and p.size is not None for p in manifest.passes.values())
+    return any(slot in p.outputs and (p.size is not None or p.output_divisor) for p in manifest.passes.values())
 
 
 def run_image_pass(
@@ -122,7 +123,9 @@ def run_image_pass(
         if slot not in inputs:
             inputs[slot] = black(width, height)
     bindings = scene.bindings(width, height) if pass_.needs_scene else None
-    return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings)
+    divisor = pass_.divisor(params)
+    size = (-(-width // divisor), -(-height // divisor))
+    return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings, size)
 
 
 def black(width: int, height: int) -> np.ndarray:
@@ -175,4 +178,4 @@ def display(executor: Executor, image: np.ndarray, overrides: dict[str, Any]) ->
     manifest = executor.manifest
     pass_ = manifest.get_pass(DISPLAY_PASS)
     params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[DISPLAY_PASS]
-    return executor.run_image(DISPLAY_PASS, {pass_.inputs[0]: image}, params)
+    return executor.run_image(DISPLAY_PASS, {pass_.inputs[0]: image}, params, None, image.shape[1::-1])

@@ -9,6 +9,7 @@
 #include "lib/step_integral.glsl"
 #include "lib/fog_density.glsl"
 #include "lib/shadow_lookup.glsl"
+#include "lib/march_depth.glsl"
 
 uniform sampler2D depth;
 uniform sampler2D sun_shadow;
@@ -42,14 +43,18 @@ uniform float transmittance_cutoff;
 uniform int jitter;
 uniform int frame;
 uniform int spot_light;
+uniform int resolution;
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
+    // At half resolution this pixel covers 2x2 of the depth map; its ray goes through
+    // the centre of that block.
+    int divisor = resolution == RESOLUTION_HALF ? 2 : 1;
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec2 uv = gl_FragCoord.xy / vec2(textureSize(depth, 0));
+    vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(depth, 0));
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
-    float surface = texelFetch(depth, pixel, 0).r;
+    float surface = marchDepth(depth, pixel, divisor);
     float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
     float dt = rayEnd / float(steps);
 

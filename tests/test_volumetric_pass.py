@@ -29,10 +29,11 @@ from thresholds import (
 SIZE = (96, 54)
 SLOTS = ("depth", "sun_shadow", "spot_shadow")
 CONFIGS = {
-    "sun+spot": {},
-    "sun only, noisy, no jitter": {"spot_light": "off", "noise_amount": 0.8, "jitter": "none"},
+    "sun+spot, half resolution": {},
+    "sun only, noisy, no jitter, full resolution": {"spot_light": "off", "noise_amount": 0.8, "jitter": "none", "resolution": "full"},
     "7 steps, frame 3": {"steps": 7, "frame": 3},
 }
+FULL = {"resolution": "full"}  # for the tests of the march itself
 
 
 def volumetric_params(gl, overrides):
@@ -45,7 +46,7 @@ def test_matches_same_inputs_reference(gl, ref, scene, config):
     slots = pass_graph.render_slots(gl, scene, SIZE, "volumetric", overrides)
     params = volumetric_params(gl, overrides)
     expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots}, params, scene)
-    shader = slots["volumetric"]
+    shader = slots["volumetric_raw"]
     assert_informative(expected, "reference in-scattering")
     error = np.abs(shader - expected)[..., :3].max(axis=-1) / peak(expected)
     outliers = 100 * (error > VOLUMETRIC_RELATIVE).mean()
@@ -77,7 +78,7 @@ def open_sky(tmp_path):
 @pytest.mark.parametrize("steps", [1, 3, 64, 1000])
 def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
-    overrides = {"steps": steps, "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(), "height_falloff": 0.0,
+    overrides = {**FULL, "steps": steps, "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(), "height_falloff": 0.0,
                  "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance}
     width, height = 48, 27
     shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
@@ -97,7 +98,7 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
 @pytest.mark.parametrize("sigma", [1e-9, 1e-6])
 def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
     """sigma_t * step -> 0: the series takes over where (1 - exp(-x)) / sigma loses all."""
-    overrides = {"steps": 64, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
+    overrides = {**FULL, "steps": 64, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
                  "jitter": "none", "max_distance": 50.0}
     shader = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
@@ -191,8 +192,8 @@ def test_off_screen_sun_still_lights_the_fog(gl, tmp_path, where):
     uv, w = scene.light_uv(*size)
     assert (w <= 0) if where == "behind the camera" else (w > 0 and not ((0 <= uv) & (uv <= 1)).all())
     # Enough steps that what remains is the shadow map's and the tessellation's error.
-    params = volumetric_params(gl, {"jitter": "none", "steps": 256})
-    slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both", "jitter": "none", "steps": 256})
+    params = volumetric_params(gl, {**FULL, "jitter": "none", "steps": 256})
+    slots = pass_graph.render_slots(gl, scene, size, "composite", {**FULL, "method": "both", "jitter": "none", "steps": 256})
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
     assert_informative(truth, "ground truth")
     rmse = float(np.sqrt(((slots["volumetric"] - truth)[..., :3] ** 2).mean())) / peak(truth)
@@ -207,7 +208,7 @@ def test_more_steps_approach_the_ground_truth(gl):
     truth = ground_truth(scene, size, volumetric_params(gl, {"jitter": "none"}), gl.manifest.constants, steps=256)
     errors = []
     for steps in (8, 64):
-        shader = pass_graph.render(gl, scene, size, "volumetric", {"steps": steps, "jitter": "none"})
+        shader = pass_graph.render(gl, scene, size, "volumetric", {**FULL, "steps": steps, "jitter": "none"})
         errors.append(float(np.sqrt(((shader - truth)[..., :3] ** 2).mean())))
     assert errors[1] < 0.7 * errors[0], errors
 
@@ -217,7 +218,7 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
     T_c * sigma_s / sigma_t * E_sun * p(theta): the bound, per pixel, on what stopping costs."""
     from py_reference.reference.raycast import view_directions
 
-    thick = {"sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "spot_light": "off", "jitter": "none"}
+    thick = {**FULL, "sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "spot_light": "off", "jitter": "none"}
     size = (48, 27)
     full = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.0))
     cut = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.01))
@@ -227,3 +228,36 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
     assert_informative(full, "thick fog")
     assert (np.abs(full - cut)[..., :3] <= bound * (1 + 1e-5) + 1e-7).all()
     assert (np.abs(full - cut)[..., :3] > 0).any(), "the cutoff never fired: the test proves nothing"
+
+
+def test_upsample_matches_reference(gl, ref, scene):
+    slots = pass_graph.render_slots(gl, scene, (97, 55), "volumetric", {})  # odd: edge blocks clamp
+    for mode in ("bilateral", "bilinear"):
+        inputs = {"depth": slots["depth"], "volumetric_raw": slots["volumetric_raw"]}
+        shader = pass_graph.run_image_pass(gl, "volumetric_upsample", inputs, {"upsample": mode})
+        expected = pass_graph.run_image_pass(ref, "volumetric_upsample", inputs, {"upsample": mode})
+        assert_informative(expected, "upsampled")
+        error = np.abs(shader - expected).max(axis=-1) / peak(expected)
+        # Weights are float32 exp() of the same depths. Measured: 1.3e-7 of peak.
+        assert error.max() <= 1e-5, f"{mode}: {error.max():.3g}"
+
+
+def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):
+    """Against the full-resolution march, on pixels next to a depth edge, the bilateral
+    upsample is closer than plain bilinear."""
+    size = (160, 90)
+    common = {"jitter": "none", "steps": 48}
+    full = pass_graph.render_slots(gl, scene, size, "volumetric", {**common, "resolution": "full"})
+    depth = full["depth"][..., 0]
+    padded = np.pad(np.where(depth > 0, depth, 1e6), 1, mode="edge")
+    ratio = np.ones_like(depth)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            ratio = np.maximum(ratio, padded[1 + dy:1 + dy + depth.shape[0], 1 + dx:1 + dx + depth.shape[1]] / padded[1:-1, 1:-1])
+    edges = ratio > 1.3
+    assert edges.mean() > 0.01
+    errors = {}
+    for mode in ("bilateral", "bilinear"):
+        half = pass_graph.render(gl, scene, size, "volumetric", {**common, "upsample": mode})
+        errors[mode] = float(np.sqrt(((half - full["volumetric"])[..., :3][edges] ** 2).mean()))
+    assert errors["bilateral"] < errors["bilinear"], errors

@@ -15,7 +15,7 @@ from .display import display
 from .occlusion import occlusion
 from .radial_blur import radial_blur
 from .scene import scene_colour
-from .volumetric import volumetric
+from .volumetric import upsample, volumetric
 from ..blue_noise import load_noise
 
 
@@ -36,11 +36,14 @@ class ReferencePasses:
     def load_data(self, slot: str) -> np.ndarray:
         return load_noise(self.manifest.path.parent / self.manifest.data[slot])
 
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None) -> np.ndarray:
+    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None,
+                  size: tuple[int, int] | None = None) -> np.ndarray:
         if pass_name == "radial_blur":
             out = radial_blur(inputs["occlusion"], params, self.manifest.constants["REFERENCE_SAMPLES"])
         elif pass_name == "volumetric":
             out = volumetric(inputs, params, bindings, self.manifest.constants)
+        elif pass_name == "volumetric_upsample":
+            out = upsample(inputs["volumetric_raw"], inputs["depth"], params, self.manifest.constants)
         elif pass_name == "composite":
             out = composite(inputs["scene"], inputs["rays"], inputs["volumetric"], params["method"])
         elif pass_name == "display":

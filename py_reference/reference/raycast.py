@@ -26,8 +26,16 @@ def view_directions(scene: Scene, width: int, height: int) -> np.ndarray:
     return view_directions_from(np.linalg.inv(scene.projection(width, height)), scene.camera_to_world(), width, height)
 
 
-def view_directions_from(projection_inverse, camera_to_world, width: int, height: int) -> np.ndarray:
+def view_directions_from(projection_inverse, camera_to_world, width: int, height: int,
+                         scale: int = 1, full_size: tuple[int, int] | None = None) -> np.ndarray:
+    """Rays through pixel centres; at reduced resolution (scale > 1) through the centres
+    of scale x scale blocks of a full_size image, as volumetric.frag computes them."""
     u, v = pixel_centres(width, height)
+    if scale > 1:
+        full_w, full_h = full_size
+        x = (np.arange(width) + 0.5) * scale / full_w
+        y = (np.arange(height)[::-1] + 0.5) * scale / full_h
+        u, v = np.broadcast_to(x[None, :], (height, width)), np.broadcast_to(y[:, None], (height, width))
     ndc = np.stack([u * 2 - 1, v * 2 - 1, np.ones_like(u), np.ones_like(u)], axis=-1)
     far_point = ndc @ np.asarray(projection_inverse).T
     view_dir = far_point[..., :3] / far_point[..., 3:]

@@ -89,10 +89,69 @@ def lights(bindings: dict, params: dict, directions: np.ndarray, max_anisotropy:
     return light_at
 
 
-def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
-    depth = inputs["depth"][..., 0].astype(np.float64)
+DIVISORS = {"full": 1, "half": 2}
+
+
+def march_depth(depth: np.ndarray, divisor: int) -> np.ndarray:
+    """As lib/march_depth.glsl: per low-resolution pixel, the nearest surface among the
+    full-resolution texels it covers (0, sky, loses to any surface). Image rows top-down;
+    blocks are counted from the bottom row, as GL counts them."""
+    if divisor == 1:
+        return depth
     height, width = depth.shape
-    directions = view_directions_from(bindings["projectionMatrixInverse"], bindings["cameraMatrixWorld"], width, height)
+    low_w, low_h = -(-width // divisor), -(-height // divisor)
+    gl = np.flipud(depth)  # GL rows, bottom first
+    nearest = np.zeros((low_h, low_w))
+    for dy in range(divisor):
+        for dx in range(divisor):
+            ys = np.minimum(np.arange(low_h) * divisor + dy, height - 1)
+            xs = np.minimum(np.arange(low_w) * divisor + dx, width - 1)
+            d = gl[np.ix_(ys, xs)]
+            take = (d > 0) & ((nearest == 0) | (d < nearest))
+            nearest = np.where(take, d, nearest)
+    return np.flipud(nearest)
+
+
+def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) -> np.ndarray:
+    """As volumetric_upsample.frag: depth-weighted bilinear from the low-resolution march."""
+    full_h, full_w = depth.shape[:2]
+    low_h, low_w = raw.shape[:2]
+    if (low_h, low_w) == (full_h, full_w):
+        return raw.astype(np.float64)
+    divisor = -(-full_w // low_w)
+    full = np.flipud(depth[..., 0].astype(np.float64))  # GL rows
+    low_depth = np.flipud(march_depth(depth[..., 0].astype(np.float64), divisor))
+    values = np.flipud(raw.astype(np.float64))
+    x = (np.arange(full_w) + 0.5) / divisor - 0.5
+    y = (np.arange(full_h) + 0.5) / divisor - 0.5
+    bx, by = np.floor(x).astype(int), np.floor(y).astype(int)
+    fx, fy = x - bx, y - by
+    taps, gaps, weights = [], [], []
+    for j in (0, 1):
+        for i in (0, 1):
+            lx = np.clip(bx + i, 0, low_w - 1)
+            ly = np.clip(by + j, 0, low_h - 1)
+            there = low_depth[np.ix_(ly, lx)]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                gaps.append(np.where((full <= 0) | (there <= 0), np.where(full == there, 0.0, 1e30),
+                                     np.abs(there - full) / full))
+            weights.append(np.outer(fy if j else 1 - fy, fx if i else 1 - fx))
+            taps.append(values[np.ix_(ly, lx)])
+    best = np.minimum.reduce(gaps)
+    if params["upsample"] == "bilateral":
+        weights = [w * np.exp(-(g - best) / constants["BILATERAL_DEPTH_SIGMA"]) for w, g in zip(weights, gaps)]
+    total = sum(weights)
+    out = sum(w[..., None] * t for w, t in zip(weights, taps)) / total[..., None]
+    return np.flipud(out)
+
+
+def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
+    divisor = DIVISORS[params["resolution"]]
+    full_depth = inputs["depth"][..., 0].astype(np.float64)
+    depth = march_depth(full_depth, divisor)
+    height, width = depth.shape
+    directions = view_directions_from(bindings["projectionMatrixInverse"], bindings["cameraMatrixWorld"], width, height,
+                                      scale=divisor, full_size=full_depth.shape[::-1])
     directions = directions.reshape(-1, 3)
     surface = depth.reshape(-1)
     ray_end = np.where(surface > 0, np.minimum(surface, params["max_distance"]), params["max_distance"])
