@@ -38,8 +38,9 @@ def test_matches_golden(rendered, scene_name, stage):
 def test_every_stage_is_covered(gl):
     from py_reference import pass_graph
 
-    shadow_maps = {"sun_shadow", "spot_shadow"}  # read by the volumetric stage
-    assert set(STAGES) | shadow_maps == set(pass_graph.stages(gl.manifest))
+    # Checked through the volumetric stage that reads them: shadow maps, the raw march.
+    intermediate = {"sun_shadow", "spot_shadow", "volumetric_raw"}
+    assert set(STAGES) | intermediate == set(pass_graph.stages(gl.manifest))
 
 
 def test_compare_catches_a_changed_parameter(gl, rendered):
