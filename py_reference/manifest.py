@@ -112,6 +112,7 @@ class Pass:
     size: str | None = None  # a constant naming a fixed target size; None: the image's size
     input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
     output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
+    history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
 
     def divisor(self, params: dict) -> int:
         """How many times smaller than its first input this pass's output is."""
@@ -152,9 +153,14 @@ class Manifest:
         for pass_ in self.passes.values():
             if slot in pass_.outputs:
                 return pass_
-        if slot in self.data:
+        if slot in self.data or slot in self.history_slots:
             return None
         raise HarnessError(f"no pass produces slot {slot!r}")
+
+    @property
+    def history_slots(self) -> dict[str, str]:
+        """Slots that carry a slot of the previous frame, e.g. history -> volumetric."""
+        return {k: v for p in self.passes.values() for k, v in (p.history or {}).items()}
 
     def fixed_size(self, pass_: Pass) -> tuple[int, int] | None:
         if pass_.size is None:
@@ -261,6 +267,7 @@ def load_manifest(path: Path) -> Manifest:
             input_when=input_when or None,
             output_divisor=(spec["output_divisor"]["param"], spec["output_divisor"]["values"])
             if "output_divisor" in spec else None,
+            history=spec.get("history"),
         )
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)

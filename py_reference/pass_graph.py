@@ -86,7 +86,8 @@ def _free_size(manifest: Manifest, slot: str) -> bool:
 
 
 def run_image_pass(
-    executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict, scene: Scene | None = None
+    executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict, scene: Scene | None = None,
+    extra_bindings: dict | None = None,
 ) -> np.ndarray:
     """One image pass on given images, after checking the slots and sizes agree. Inputs
     the parameters do not read may be left out; they are filled with black."""
@@ -108,7 +109,8 @@ def run_image_pass(
     for slot in pass_.inputs:
         if slot not in inputs and slot in manifest.data:
             inputs[slot] = executor.load_data(slot)
-    missing = [s for s in pass_.inputs if s not in inputs and pass_.needs(s, params)]
+    # A missing history is the first frame of a shot: black, with historyValid 0.
+    missing = [s for s in pass_.inputs if s not in inputs and pass_.needs(s, params) and s not in manifest.history_slots]
     if missing:
         raise HarnessError(f"pass {pass_name} needs input slot {missing[0]!r} (--in {missing[0]}=IMAGE)")
     sized = [s for s in pass_.inputs if s in inputs and not _free_size(manifest, s)]
@@ -122,7 +124,7 @@ def run_image_pass(
     for slot in pass_.inputs:
         if slot not in inputs:
             inputs[slot] = black(width, height)
-    bindings = scene.bindings(width, height) if pass_.needs_scene else None
+    bindings = dict(scene.bindings(width, height), **(extra_bindings or {})) if pass_.needs_scene else None
     divisor = pass_.divisor(params)
     size = (-(-width // divisor), -(-height // divisor))
     return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings, size)
@@ -142,14 +144,24 @@ def render(
 
 
 def render_slots(
-    executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any]
+    executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any],
+    previous: tuple[Scene, dict[str, np.ndarray]] | None = None,
 ) -> dict[str, np.ndarray]:
-    """Every slot computed on the way to `stage`: only the passes it needs are run."""
+    """Every slot computed on the way to `stage`: only the passes it needs are run.
+    `previous` (the scene and slots of the frame before, same shot) feeds history slots."""
     manifest = executor.manifest
     if stage not in stages(manifest):
         raise HarnessError(f"unknown stage {stage!r}; stages are {', '.join(stages(manifest))}")
     params = resolve_params(manifest, passes_for(manifest, stage), overrides, from_scene_allowed=False)
     slots: dict[str, np.ndarray] = {}
+    extra: dict = {}
+    if previous is not None:
+        previous_scene, previous_slots = previous
+        for slot, source in manifest.history_slots.items():
+            if source in previous_slots:
+                slots[slot] = previous_slots[source]
+        extra = {"previousViewMatrix": previous_scene.view(),
+                 "previousProjectionMatrix": previous_scene.projection(*size), "historyValid": 1}
     for pass_ in passes_for(manifest, stage, params):
         p = params[pass_.name]
         (out,) = pass_.outputs
@@ -169,8 +181,21 @@ def render_slots(
                 slots[out] = black(*size)
                 continue
             p = dict(p, light_uv=[float(light_uv[0]), float(light_uv[1])])
-        slots[out] = run_image_pass(executor, pass_.name, inputs, p, scene)
+        slots[out] = run_image_pass(executor, pass_.name, inputs, p, scene, extra)
     return slots
+
+
+def render_sequence(
+    executor: Executor, shots: list[Scene], size: tuple[int, int], stage: str, overrides: dict[str, Any],
+    cuts: set[int] = frozenset(),
+) -> list[dict[str, np.ndarray]]:
+    """Frames of a camera path (one scene per frame, differing in camera): frame i jitters
+    with frame number i and, unless i is a cut, inherits the history of frame i - 1."""
+    frames: list[dict[str, np.ndarray]] = []
+    for i, scene in enumerate(shots):
+        previous = None if i == 0 or i in cuts else (shots[i - 1], frames[-1])
+        frames.append(render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous))
+    return frames
 
 
 def display(executor: Executor, image: np.ndarray, overrides: dict[str, Any]) -> np.ndarray:

@@ -166,6 +166,10 @@ class Scene:
         spot_view, spot_projection = self.spot_shadow_camera()
         spot = self.spot
         return {
+            # A single frame has no history; render_sequence sets these for the frames after it.
+            "previousViewMatrix": self.view(),
+            "previousProjectionMatrix": projection,
+            "historyValid": 0,
             "cameraPosition": self.camera_position,
             "sunShadowViewMatrix": sun_view,
             "sunShadowProjectionMatrix": sun_projection,

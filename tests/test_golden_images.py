@@ -39,7 +39,7 @@ def test_every_stage_is_covered(gl):
     from py_reference import pass_graph
 
     # Checked through the volumetric stage that reads them: shadow maps, the raw march.
-    intermediate = {"sun_shadow", "spot_shadow", "volumetric_raw"}
+    intermediate = {"sun_shadow", "spot_shadow", "volumetric_raw", "volumetric_frame"}
     assert set(STAGES) | intermediate == set(pass_graph.stages(gl.manifest))
 
 

@@ -55,13 +55,14 @@ def test_matches_same_inputs_reference(gl, ref, scene, config):
     assert np.abs(shader[..., 3] - expected[..., 3]).max() <= 1e-5
 
 
-def test_spot_light_adds_light(gl, scene):
-    if scene.spot is None:
-        pytest.skip("scene without a spot light")
-    on = pass_graph.render(gl, scene, SIZE, "volumetric", {})
-    off = pass_graph.render(gl, scene, SIZE, "volumetric", {"spot_light": "off"})
-    assert (on[..., :3] - off[..., :3]).max() > 0.05 * peak(on)
-    assert (on[..., :3] >= off[..., :3] - 1e-6).all()
+def test_spot_light_adds_light(gl):
+    lit = [s for s in map(load_scene, SCENE_FILES) if s.spot is not None]
+    assert lit, "no shipped scene has a spot light"
+    for scene in lit:
+        on = pass_graph.render(gl, scene, SIZE, "volumetric", FULL)
+        off = pass_graph.render(gl, scene, SIZE, "volumetric", dict(FULL, spot_light="off"))
+        assert (on[..., :3] - off[..., :3]).max() > 0.05 * peak(on)
+        assert (on[..., :3] >= off[..., :3] - 1e-6).all()
 
 
 @pytest.fixture

@@ -15,6 +15,7 @@ from .display import display
 from .occlusion import occlusion
 from .radial_blur import radial_blur
 from .scene import scene_colour
+from .temporal import temporal
 from .volumetric import upsample, volumetric
 from ..blue_noise import load_noise
 
@@ -42,6 +43,8 @@ class ReferencePasses:
             out = radial_blur(inputs["occlusion"], params, self.manifest.constants["REFERENCE_SAMPLES"])
         elif pass_name == "volumetric":
             out = volumetric(inputs, params, bindings, self.manifest.constants)
+        elif pass_name == "temporal":
+            out = temporal(inputs["volumetric_frame"], inputs["history"], inputs["depth"], params, bindings)
         elif pass_name == "volumetric_upsample":
             out = upsample(inputs["volumetric_raw"], inputs["depth"], params, self.manifest.constants)
         elif pass_name == "composite":

@@ -1,0 +1,69 @@
+"""Temporal accumulation: against its reference, toward the ground truth on a held
+camera, and a camera cut that leaves no trace of the old view."""
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from conftest import SCENE_FILES
+from py_reference import pass_graph
+from py_reference.reference.ground_truth import ground_truth
+from py_reference.scene import load_scene
+from image_checks import assert_informative, peak
+
+SIZE = (64, 36)
+FEW_STEPS = {"steps": 8, "resolution": "full"}
+
+
+@pytest.fixture(scope="module")
+def colonnade():
+    return load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+
+
+def moved(scene, dx):
+    return dataclasses.replace(scene, camera_position=scene.camera_position + np.array([dx, 0.0, 0.0]))
+
+
+def test_shader_matches_reference(gl, ref, colonnade):
+    shots = [moved(colonnade, 0.0), moved(colonnade, 0.1)]
+    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
+    last, before = frames[-1], frames[0]
+    bindings = {"previousViewMatrix": shots[0].view(), "previousProjectionMatrix": shots[0].projection(*SIZE),
+                "historyValid": 1}
+    inputs = {"volumetric_frame": last["volumetric_frame"], "history": before["volumetric"], "depth": last["depth"]}
+    expected = pass_graph.run_image_pass(ref, "temporal", inputs, gl.manifest.defaults("temporal"), shots[1], bindings)
+    assert_informative(expected, "temporal reference")
+    # Reprojection, a bilinear history tap, clamp and blend in float32: measured 2.6e-6.
+    assert np.abs(last["volumetric"] - expected).max() <= 1e-5 * peak(expected)
+    assert np.abs(last["volumetric"] - last["volumetric_frame"]).max() > 1e-3 * peak(expected), "history had no effect"
+
+
+def test_accumulated_jitter_approaches_the_ground_truth(gl, colonnade):
+    """8 jittered steps per frame, 32 frames on a held camera: closer to the 256-step
+    ground truth than one frame of 8 steps, and than one frame of 64 steps. Measured
+    RMSE, fractions of peak: 2.5e-2 one frame, 4.3e-3 at 64 steps, 3.7e-3 accumulated."""
+    params = dict(gl.manifest.defaults("volumetric"), jitter="none", resolution="full")
+    truth = ground_truth(colonnade, SIZE, params, gl.manifest.constants, steps=256)
+    error = lambda image: float(np.sqrt(((image - truth)[..., :3] ** 2).mean())) / peak(truth)  # noqa: E731
+    frames = pass_graph.render_sequence(gl, [colonnade] * 32, SIZE, "volumetric", FEW_STEPS)
+    single = error(frames[-1]["volumetric_frame"])
+    dense = error(pass_graph.render(gl, colonnade, SIZE, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"}))
+    accumulated = error(frames[-1]["volumetric"])
+    assert accumulated < 0.25 * single and accumulated < dense, (single, dense, accumulated)
+
+
+def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
+    other = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    other = dataclasses.replace(other, primitives=colonnade.primitives)  # same world, another view
+    shots = [colonnade] * 4 + [other]
+    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS, cuts={4})
+    fresh = pass_graph.render(gl, other, SIZE, "volumetric", dict(FEW_STEPS, frame=4))
+    assert_informative(fresh, "after the cut")
+    np.testing.assert_array_equal(frames[-1]["volumetric"], fresh)
+
+
+def test_temporal_off_passes_the_frame_through(gl, colonnade):
+    frames = pass_graph.render_sequence(gl, [colonnade] * 3, SIZE, "volumetric", dict(FEW_STEPS, temporal="off"))
+    np.testing.assert_array_equal(frames[-1]["volumetric"], frames[-1]["volumetric_frame"])
