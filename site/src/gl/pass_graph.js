@@ -4,6 +4,9 @@ import { manifest } from "./shader_library.js";
 
 export const DISPLAY_PASS = "display";
 
+/** Slots that carry a slot of the previous frame (e.g. history -> volumetric). */
+export const historySlots = Object.assign({}, ...Object.values(manifest.passes).map((p) => p.history ?? {}));
+
 export function producerOf(slot) {
   const entry = Object.entries(manifest.passes).find(([, p]) => p.outputs.includes(slot));
   if (!entry) throw new Error(`no pass produces slot ${slot}`);
@@ -22,11 +25,12 @@ export function needs(passName, slot, values) {
 }
 
 /** Names of the passes needed for `slot`, each after those it reads from; with `values`,
- * inputs those values do not read are left out. Data slots (files) have no pass. */
+ * inputs those values do not read are left out. Data slots (files) and history slots
+ * (the previous frame) have no pass. */
 export function passesFor(slot, values = null) {
   const order = [];
   (function visit(s) {
-    if (manifest.data?.[s]) return;
+    if (manifest.data?.[s] || s in historySlots) return;
     const name = producerOf(s);
     for (const input of manifest.passes[name].inputs) if (!values || needs(name, input, values)) visit(input);
     if (!order.includes(name)) order.push(name);

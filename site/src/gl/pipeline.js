@@ -1,7 +1,7 @@
 // One frame of the screen-space god-ray graph in three.js: the passes a stage needs,
 // into float targets, then the display step onto the canvas.
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, needs, passesFor } from "./pass_graph.js";
+import { DISPLAY_PASS, needs, passesFor, producerOf } from "./pass_graph.js";
 import { manifest } from "./shader_library.js";
 import { makeTarget } from "./targets.js";
 
@@ -22,7 +22,7 @@ export class Pipeline {
   }
 
   target(slot) {
-    const kind = manifest.passes[passesFor(slot).at(-1)].kind;
+    const kind = manifest.passes[producerOf(slot)].kind;
     this.targets[slot] ??= makeTarget(this.renderer, this.size[0], this.size[1], kind === "geometry");
     return this.targets[slot];
   }
