@@ -21,6 +21,7 @@ site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*
 	@mkdir -p site/public/stills
 	for s in $(STILL_SCENES); do $(PY) -m py_reference render scenes/$$s.json --size 960x540 --out site/public/stills/$$s.png; done
 	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --stage occlusion --out site/public/stills/window_wall_occlusion.png
+	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --set method=both --out site/public/stills/window_wall_fog.png
 	@touch $@
 
 test: setup node_modules/.installed site/public/stills/.made

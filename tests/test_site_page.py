@@ -239,3 +239,4 @@ def test_pixel_ratio_is_capped_and_resizing_redraws(chromium, site_origin):
     new_width, new_css = page.eval_on_selector(SANDBOX_CANVAS, "c => [c.width, c.clientWidth]")
     assert new_css < css and new_width == round(new_css * 2)
     context.close()
+

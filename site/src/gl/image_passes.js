@@ -23,12 +23,14 @@ export class ImagePasses {
     return this.materials[passName];
   }
 
-  /** Draw one pass into `target` (null: the canvas); inputs are textures by slot. */
-  run(passName, inputs, values, target, viewport = null) {
+  /** Draw one pass into `target` (null: the canvas); inputs are textures by slot;
+   * bindings (camera, lights) for the passes that read the scene. */
+  run(passName, inputs, values, target, viewport = null, bindings = null) {
     const pass = manifest.passes[passName];
     const material = this.material(passName);
     for (const slot of pass.inputs) material.uniforms[slot].value = inputs[slot] ?? this.black;
     for (const name of Object.keys(pass.params)) material.uniforms[name].value = uniformValue(name, values[name]);
+    for (const [name, value] of Object.entries(bindings ?? {})) if (name in material.uniforms) material.uniforms[name].value = value;
     this.quad.material = material;
     const renderer = this.renderer;
     renderer.setRenderTarget(target);

@@ -1,9 +1,15 @@
-// One frame of the screen-space god-ray graph in three.js: the passes a stage needs,
-// into float targets, then the display step onto the canvas.
+// One frame of the god-ray pass graph in three.js, as py_reference/pass_graph.py runs it:
+// the passes a stage needs with these values, into float targets, then the display step
+// onto the canvas. It keeps the previous frame's output of any slot that a history slot
+// carries (temporal accumulation), with that frame's camera.
+import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, needs, passesFor, producerOf } from "./pass_graph.js";
+import { DISPLAY_PASS, historySlots, needs, passesFor } from "./pass_graph.js";
+import { blueNoiseTexture } from "./data_textures.js";
 import { manifest } from "./shader_library.js";
 import { makeTarget } from "./targets.js";
+
+const HISTORY_SOURCES = new Set(Object.values(historySlots));
 
 export class Pipeline {
   constructor(renderer) {
@@ -12,6 +18,9 @@ export class Pipeline {
     this.targets = {};
     this.size = [0, 0];
     this.lastLight = null;
+    this.produced = {};
+    this.frame = 0;
+    this.previous = null; // {camera matrices, textures by slot, shot}
   }
 
   resize(width, height) {
@@ -19,23 +28,60 @@ export class Pipeline {
     for (const t of Object.values(this.targets)) t.dispose();
     this.targets = {};
     this.size = [width, height];
+    this.previous = null; // a new size is a cut
   }
 
-  target(slot) {
-    const kind = manifest.passes[producerOf(slot)].kind;
-    this.targets[slot] ??= makeTarget(this.renderer, this.size[0], this.size[1], kind === "geometry");
-    return this.targets[slot];
+  target(key, [width, height], depth) {
+    const t = this.targets[key];
+    if (t && t.width === width && t.height === height) return t;
+    t?.dispose();
+    this.targets[key] = makeTarget(this.renderer, width, height, depth);
+    return this.targets[key];
   }
 
-  /** Compute `stage` (a slot) for the camera and values; returns what was run. */
-  compute(scenePasses, camera, values, stage) {
+  sizeOf(pass, values) {
+    if (pass.size) {
+      const n = manifest.constants[pass.size].value;
+      return [n, n];
+    }
+    const divisor = pass.output_divisor ? pass.output_divisor.values[values[pass.output_divisor.param]] : 1;
+    return this.size.map((n) => Math.ceil(n / divisor));
+  }
+
+  /** Forget the history: the next frame starts a new shot (a camera cut). */
+  cut() {
+    this.previous = null;
+  }
+
+  /** Compute `stage` (a slot) for the camera and values; returns the passes it ran.
+   * `shot` names what is being looked at; history carries over only within one shot. */
+  compute(scenePasses, camera, values, stage, shot = scenePasses) {
     const ran = [];
-    for (const passName of passesFor(stage, values)) {
+    const parity = this.frame % 2;
+    const history = this.previous && this.previous.shot === shot ? this.previous : null;
+    const bindings = scenePasses.bindings(camera);
+    if (history) Object.assign(bindings, history.bindings, { historyValid: 1 });
+    const frameValues = { ...values, frame: this.frame };
+    this.produced = {};
+    for (const passName of passesFor(stage, frameValues)) {
       const pass = manifest.passes[passName];
-      const out = this.target(pass.outputs[0]);
+      const slot = pass.outputs[0];
+      const key = HISTORY_SOURCES.has(slot) ? `${slot}:${parity}` : slot;
       if (pass.kind === "geometry") {
-        scenePasses.render(this.renderer, passName, camera, values, out);
-      } else if ("light_uv" in pass.params) {
+        if (!scenePasses.hasCamera(pass.camera)) {
+          this.produced[slot] = this.images.black; // e.g. no spot light: nothing reads it
+          ran.push(`${passName} (skipped: no such light)`);
+          continue;
+        }
+        const out = this.target(key, this.sizeOf(pass, frameValues), true);
+        scenePasses.render(this.renderer, passName, camera, frameValues, out);
+        this.produced[slot] = out.texture;
+        ran.push(passName);
+        continue;
+      }
+      const out = this.target(key, this.sizeOf(pass, frameValues), false);
+      let passValues = frameValues;
+      if ("light_uv" in pass.params) {
         const light = scenePasses.lightUv(camera);
         this.lastLight = light;
         if (light.w <= 0) {
@@ -44,28 +90,38 @@ export class Pipeline {
           this.renderer.setRenderTarget(out);
           this.renderer.setClearColor(0x000000, 1);
           this.renderer.clear(true, false, false);
+          this.produced[slot] = out.texture;
           ran.push(`${passName} (skipped: sun behind the camera)`);
           continue;
         }
-        this.images.run(passName, this.inputsOf(passName, values), { ...values, light_uv: light.uv }, out);
-      } else {
-        this.images.run(passName, this.inputsOf(passName, values), values, out);
+        passValues = { ...frameValues, light_uv: light.uv };
       }
+      const inputs = {};
+      for (const input of pass.inputs) {
+        if (!needs(passName, input, frameValues)) continue;
+        if (manifest.data?.[input]) inputs[input] = blueNoiseTexture();
+        else if (input in historySlots) inputs[input] = history?.textures[historySlots[input]];
+        else inputs[input] = this.produced[input];
+      }
+      this.images.run(passName, inputs, passValues, out, null, pass.needs_scene ? bindings : null);
+      this.produced[slot] = out.texture;
       ran.push(passName);
     }
+    const textures = {};
+    for (const slot of HISTORY_SOURCES) if (this.produced[slot]) textures[slot] = this.produced[slot];
+    this.previous = {
+      shot,
+      textures,
+      bindings: { previousViewMatrix: new Matrix4().copy(camera.matrixWorldInverse), previousProjectionMatrix: new Matrix4().copy(camera.projectionMatrix) },
+    };
+    this.frame += 1;
     return ran;
-  }
-
-  inputsOf(passName, values) {
-    const inputs = {};
-    for (const slot of manifest.passes[passName].inputs) if (needs(passName, slot, values)) inputs[slot] = this.target(slot).texture;
-    return inputs;
   }
 
   /** Display step of a computed stage onto the canvas, in a viewport if given. */
   display(stage, values, viewport = null) {
     const slot = manifest.passes[DISPLAY_PASS].inputs[0];
-    this.images.run(DISPLAY_PASS, { [slot]: this.target(stage).texture }, values, null, viewport);
+    this.images.run(DISPLAY_PASS, { [slot]: this.produced[stage] }, values, null, viewport);
   }
 
   dispose() {

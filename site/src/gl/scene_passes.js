@@ -8,9 +8,13 @@ import {
   LessEqualDepth,
   MathUtils,
   Matrix3,
+  Matrix4,
   Mesh,
+  OrthographicCamera,
   PerspectiveCamera,
   PlaneGeometry,
+  Quaternion,
+  Euler,
   Scene,
   SphereGeometry,
   Vector3,
@@ -25,6 +29,11 @@ const UNIT_GEOMETRY = {
   cylinder: () => new CylinderGeometry(1, 1, 1, tessellation.cylinder_radial_segments),
   plane: () => new PlaneGeometry(1, 1),
 };
+// As py_reference/scene.py: the unit shapes' extents, the spot shadow camera's margin.
+const UNIT_EXTENT = { box: 0.5, cylinder: 0.5, plane: 0.5, sphere: 1 };
+const SPOT_SHADOW_MARGIN_DEG = 2;
+const SPOT_SHADOW_NEAR = 0.05;
+const anyUp = (d) => (Math.abs(d.clone().normalize().y) > 0.99 ? new Vector3(1, 0, 0) : new Vector3(0, 1, 0));
 const SCALE = {
   box: (p) => p.size,
   sphere: (p) => [p.radius, p.radius, p.radius],
@@ -54,6 +63,108 @@ export class ScenePasses {
       angularDiameter: sceneJson.sun.angular_diameter_deg,
     };
     this.skyColor = new Vector3().fromArray(sceneJson.sky_color);
+    const spot = sceneJson.spot_lights?.[0];
+    this.spot = spot && {
+      position: new Vector3().fromArray(spot.position),
+      direction: new Vector3().fromArray(spot.target).sub(new Vector3().fromArray(spot.position)).normalize(),
+      color: new Vector3().fromArray(spot.color),
+      intensity: spot.intensity,
+      coneAngle: spot.cone_angle_deg,
+      range: spot.range,
+    };
+    this.bounds = this.computeBounds();
+  }
+
+  /** Bounds of every primitive's unit-shape box, as Scene.bounds in the harness. */
+  computeBounds() {
+    const low = new Vector3(Infinity, Infinity, Infinity);
+    const high = new Vector3(-Infinity, -Infinity, -Infinity);
+    for (const p of this.json.primitives) {
+      const e = UNIT_EXTENT[p.type];
+      const m = new Matrix4().compose(
+        new Vector3().fromArray(p.position),
+        new Quaternion().setFromEuler(new Euler(...(p.rotation_deg ?? [0, 0, 0]).map(MathUtils.degToRad), "XYZ")),
+        new Vector3().fromArray(SCALE[p.type](p)),
+      );
+      for (const x of [-e, e]) for (const y of [-e, e]) for (const z of [-e, e]) {
+        const c = new Vector3(x, y, z).applyMatrix4(m);
+        low.min(c);
+        high.max(c);
+      }
+    }
+    if (!this.json.primitives.length) return [new Vector3(-1, -1, -1), new Vector3(1, 1, 1)];
+    return [low, high];
+  }
+
+  /** The sun's orthographic shadow camera over the scene's bounds (Scene.sun_shadow_camera). */
+  sunCamera() {
+    const [low, high] = this.bounds;
+    const centre = low.clone().add(high).multiplyScalar(0.5);
+    const radius = Math.max(high.clone().sub(low).length() / 2, 1e-3);
+    const camera = new OrthographicCamera();
+    camera.position.copy(centre).addScaledVector(this.sun.direction, 2 * radius);
+    camera.up.copy(anyUp(this.sun.direction));
+    camera.lookAt(centre);
+    camera.updateMatrixWorld();
+    const seen = [];
+    for (const x of [low.x, high.x]) for (const y of [low.y, high.y]) for (const z of [low.z, high.z]) {
+      seen.push(new Vector3(x, y, z).applyMatrix4(camera.matrixWorldInverse));
+    }
+    const pad = 1e-3 * radius;
+    const xs = seen.map((v) => v.x), ys = seen.map((v) => v.y), zs = seen.map((v) => v.z);
+    camera.left = Math.min(...xs) - pad;
+    camera.right = Math.max(...xs) + pad;
+    camera.bottom = Math.min(...ys) - pad;
+    camera.top = Math.max(...ys) + pad;
+    camera.near = Math.max(-Math.max(...zs) - pad, 1e-3);
+    camera.far = -Math.min(...zs) + pad;
+    camera.updateProjectionMatrix();
+    return camera;
+  }
+
+  /** The spot light's perspective shadow camera (Scene.spot_shadow_camera). */
+  spotCamera() {
+    if (!this.spot) return null;
+    const s = this.spot;
+    const camera = new PerspectiveCamera(2 * (s.coneAngle + SPOT_SHADOW_MARGIN_DEG), 1, SPOT_SHADOW_NEAR, s.range);
+    camera.position.copy(s.position);
+    camera.up.copy(anyUp(s.direction));
+    camera.lookAt(s.position.clone().add(s.direction));
+    camera.updateMatrixWorld();
+    return camera;
+  }
+
+  /** Scene-wide bindings of the manifest for a view camera (Scene.bindings). */
+  bindings(camera) {
+    const sun = this.sunCamera();
+    const spot = this.spotCamera();
+    const s = this.spot;
+    return {
+      projectionMatrixInverse: camera.projectionMatrixInverse,
+      cameraMatrixWorld: camera.matrixWorld,
+      cameraPosition: new Vector3().setFromMatrixPosition(camera.matrixWorld),
+      sunDirection: this.sun.direction,
+      sunAngularDiameter: this.sun.angularDiameter,
+      sunColor: this.sun.color,
+      sunIntensity: this.sun.intensity,
+      skyColor: this.skyColor,
+      sunShadowViewMatrix: sun.matrixWorldInverse,
+      sunShadowProjectionMatrix: sun.projectionMatrix,
+      spotPosition: s ? s.position : new Vector3(),
+      spotDirection: s ? s.direction : new Vector3(0, -1, 0),
+      spotColor: s ? s.color : new Vector3(),
+      spotIntensity: s ? s.intensity : 0,
+      spotConeAngle: s ? s.coneAngle : 0,
+      spotShadowViewMatrix: spot ? spot.matrixWorldInverse : new Matrix4(),
+      spotShadowProjectionMatrix: spot ? spot.projectionMatrix : new Matrix4(),
+      previousViewMatrix: camera.matrixWorldInverse,
+      previousProjectionMatrix: camera.projectionMatrix,
+      historyValid: 0,
+    };
+  }
+
+  hasCamera(which) {
+    return which !== "spot" || !!this.spot;
   }
 
   geometry(type) {
@@ -96,15 +207,8 @@ export class ScenePasses {
     this.scenes[passName] ??= this.build(passName);
     const scene = this.scenes[passName];
     const pass = manifest.passes[passName];
-    const bindings = {
-      projectionMatrixInverse: camera.projectionMatrixInverse,
-      cameraMatrixWorld: camera.matrixWorld,
-      sunDirection: this.sun.direction,
-      sunAngularDiameter: this.sun.angularDiameter,
-      sunColor: this.sun.color,
-      sunIntensity: this.sun.intensity,
-      skyColor: this.skyColor,
-    };
+    const bindings = this.bindings(camera);
+    const view = pass.camera === "sun" ? this.sunCamera() : pass.camera === "spot" ? this.spotCamera() : camera;
     scene.traverse((object) => {
       const uniforms = object.material?.uniforms;
       if (!uniforms) return;
@@ -114,7 +218,7 @@ export class ScenePasses {
     renderer.setRenderTarget(target);
     renderer.setClearColor(0x000000, 0);
     renderer.clear(true, true, false);
-    renderer.render(scene, camera);
+    renderer.render(scene, view);
   }
 
   /** Screen UV of the sun and its clip w (<= 0: behind the camera), as scene.light_uv. */

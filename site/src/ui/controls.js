@@ -86,3 +86,41 @@ export function rangeControl({ name, label, min, max, step, value, unit, meaning
   row.append(lab, input, output, help);
   return { element: row, input, set: (v) => ((input.value = v), show()) };
 }
+
+/** Three labelled sliders (red, green, blue) for a vec3 manifest parameter. */
+export function vectorControl(name, value, onInput) {
+  const p = params[name];
+  const group = document.createElement("fieldset");
+  group.className = "control vector";
+  const legend = document.createElement("legend");
+  legend.textContent = `${name.replace(/_/g, " ")} (${p.unit})`;
+  legend.title = p.meaning;
+  group.append(legend);
+  const current = [...value];
+  const inputs = ["red", "green", "blue"].map((channel, i) => {
+    const id = `${name}-${channel}-${(counter += 1)}`;
+    const label = Object.assign(document.createElement("label"), { htmlFor: id, textContent: channel });
+    const input = Object.assign(document.createElement("input"), { type: "range", id, name: `${name}.${channel}`, min: p.min, max: p.max, step: p.step, value: value[i] });
+    const output = document.createElement("output");
+    output.textContent = input.value;
+    input.addEventListener("input", () => {
+      current[i] = parseFloat(input.value);
+      output.textContent = input.value;
+      onInput(name, [...current]);
+    });
+    const row = Object.assign(document.createElement("div"), { className: "channel" });
+    row.append(label, input, output);
+    group.append(row);
+    return { input, output };
+  });
+  const help = Object.assign(document.createElement("span"), { className: "help", textContent: p.meaning });
+  group.append(help);
+  return {
+    element: group,
+    set: (v) => v.forEach((x, i) => {
+      current[i] = x;
+      inputs[i].input.value = x;
+      inputs[i].output.textContent = String(x);
+    }),
+  };
+}

@@ -1,0 +1,137 @@
+// The ray-marching demo: the same scenes with the volumetric passes of shaders/, every
+// fog parameter and optimisation as a control (from the manifest), the frame time, and
+// a side-by-side with screen space while the sun moves off screen.
+import { Vector3 } from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { defaults } from "../gl/params.js";
+import { manifest } from "../gl/shader_library.js";
+import { paramControl, rangeControl, vectorControl } from "../ui/controls.js";
+import { DemoView, reducedMotion } from "./demo_view.js";
+import { scenes } from "./scenes.js";
+
+// Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
+const CONTROLLED = {
+  volumetric: ["sigma_s", "sigma_a", "g", "steps", "height_falloff", "noise_amount", "noise_scale", "max_distance",
+    "transmittance_cutoff", "jitter", "resolution", "spot_light"],
+  volumetric_upsample: ["upsample"],
+  temporal: ["temporal", "temporal_blend"],
+  composite: ["method"],
+};
+const SETTLE_FRAMES = 32; // frames drawn after a change while temporal accumulation settles
+const DEG = Math.PI / 180;
+
+export function mountRaymarch(root, sceneName = "window_wall") {
+  const view = root.querySelector(".demo-view");
+  const form = root.querySelector(".controls");
+  const status = root.querySelector(".status");
+  const values = Object.assign({}, ...Object.keys(manifest.passes).map(defaults), { method: "both" });
+  let compare = false;
+  let settle = 0;
+  let lastMs = 0;
+  const json = scenes[sceneName];
+
+  const demo = new DemoView(view, {
+    label: "Ray-marched fog in the window wall scene, lit by the sun through the windows and by a spot light.",
+    draw: (v, width, height) => {
+      const gl = v.renderer.getContext();
+      const start = performance.now();
+      if (compare) {
+        const half = Math.floor(width / 2);
+        v.pipeline.compute(v.scenePasses, v.camera, { ...values, method: "screen" }, "composite", "screen");
+        v.pipeline.display("composite", values, [0, 0, half, height]);
+        v.pipeline.compute(v.scenePasses, v.camera, { ...values, method: "volumetric" }, "composite", v.scenePasses);
+        v.pipeline.display("composite", values, [half, 0, width - half, height]);
+      } else {
+        v.pipeline.compute(v.scenePasses, v.camera, values, "composite", v.scenePasses);
+        v.pipeline.display("composite", values, [0, 0, width, height]);
+      }
+      gl.finish(); // so that the time below includes the GPU's work
+      lastMs = performance.now() - start;
+      root.dataset.frameMs = lastMs.toFixed(1);
+      const light = v.scenePasses.lightUv(v.camera);
+      const where = light.w <= 0 ? "behind the camera" : light.uv.some((x) => x < 0 || x > 1) ? "off screen" : "on screen";
+      status.textContent = `Frame ${lastMs.toFixed(1)} ms (wall time, rendering finished); the sun is ${where}.${
+        compare ? " Left: screen-space rays. Right: ray-marched fog." : ""}`;
+      if (values.temporal === "on" && settle > 0) {
+        settle -= 1;
+        v.requestRender(); // let the jittered frames accumulate, then stop
+      }
+    },
+  });
+
+  const changed = ({ cut = false } = {}) => {
+    if (cut) demo.pipeline.cut();
+    settle = SETTLE_FRAMES;
+    demo.requestRender();
+  };
+
+  for (const [passName, names] of Object.entries(CONTROLLED)) {
+    for (const name of names) {
+      const p = manifest.passes[passName].params[name];
+      const onInput = (n, v) => {
+        values[n] = v;
+        changed();
+      };
+      form.append((p.type === "vec3" ? vectorControl : paramControl)(name, values[name], onInput).element);
+    }
+  }
+
+  const sunBase = new Vector3().fromArray(json.sun.direction).normalize();
+  const baseAzimuth = Math.atan2(sunBase.x, -sunBase.z) / DEG;
+  const elevation = Math.asin(sunBase.y) / DEG;
+  const azimuth = rangeControl({ name: "fog-sun-azimuth", label: "sun azimuth", min: -180, max: 180, step: 0.5, value: baseAzimuth, unit: "°",
+    meaning: "turn the sun; past about 35° it leaves the screen, and screen space loses it" }, (a) => setSun(a));
+  function setSun(a) {
+    const d = demo.scenePasses.sun.direction;
+    d.set(Math.sin(a * DEG) * Math.cos(elevation * DEG), Math.sin(elevation * DEG), -Math.cos(a * DEG) * Math.cos(elevation * DEG));
+    demo.pipeline.cut(); // shadows moved: old history is of another light
+    changed();
+  }
+  form.append(azimuth.element);
+
+  const buttons = document.createElement("div");
+  buttons.className = "buttons";
+  const side = Object.assign(document.createElement("button"), { type: "button", textContent: "Compare with screen space" });
+  side.setAttribute("aria-pressed", "false");
+  side.addEventListener("click", () => {
+    compare = !compare;
+    side.setAttribute("aria-pressed", String(compare));
+    root.dataset.compare = compare ? "on" : "off";
+    changed({ cut: true });
+  });
+  const sweep = Object.assign(document.createElement("button"), { type: "button", textContent: "Sweep the sun off screen" });
+  let sweeping = false;
+  let phase = 0;
+  let last = 0;
+  function tick(time) {
+    if (!sweeping) return;
+    if (last && demo.visible) {
+      phase += ((time - last) / 1000) * 0.5;
+      const a = baseAzimuth + 70 * Math.sin(phase);
+      azimuth.set(a.toFixed(1));
+      setSun(a);
+    }
+    last = time;
+    requestAnimationFrame(tick);
+  }
+  sweep.addEventListener("click", () => {
+    sweeping = !sweeping;
+    last = 0;
+    sweep.textContent = sweeping ? "Stop the sun" : "Sweep the sun off screen";
+    sweep.setAttribute("aria-pressed", String(sweeping));
+    if (sweeping) requestAnimationFrame(tick);
+  });
+  sweep.setAttribute("aria-pressed", "false");
+  buttons.append(side, sweep);
+  form.append(buttons);
+
+  demo.setScene(json);
+  const controls = new OrbitControls(demo.camera, demo.canvas);
+  controls.target.fromArray(json.camera.target);
+  controls.enableDamping = false;
+  controls.listenToKeyEvents(demo.canvas);
+  controls.update();
+  controls.addEventListener("change", () => changed()); // history is reprojected, not cut
+  root.dataset.motion = reducedMotion() ? "reduced" : "allowed";
+  return demo;
+}
