@@ -44,6 +44,7 @@ uniform int jitter;
 uniform int frame;
 uniform int spot_light;
 uniform int resolution;
+uniform int march_view;
 
 layout(location = 0) out vec4 fragColor;
 
@@ -74,6 +75,7 @@ void main() {
 
     vec3 transmittance = vec3(1.0);
     vec3 inscattered = vec3(0.0);
+    int taken = 0;
     for (int i = 0; i < steps; ++i) {
         if (max(transmittance.r, max(transmittance.g, transmittance.b)) < transmittance_cutoff) {
             break;  // nothing further along can be seen
@@ -97,6 +99,11 @@ void main() {
         }
         inscattered += transmittance * scattering * light * stepIntegral(extinction, dt);
         transmittance *= exp(-extinction * dt);
+        taken = i + 1;
+    }
+    if (march_view == MARCH_VIEW_STEPS) {
+        fragColor = vec4(vec3(float(taken) / float(steps)), 1.0);
+        return;
     }
     fragColor = vec4(inscattered, (transmittance.r + transmittance.g + transmittance.b) / 3.0);
 }

@@ -43,6 +43,9 @@ def test_each_optimisation_changes_the_picture(demo):
         after = change(demo, name, value)
         assert np.abs(after - before).max() > 1 / 255, f"{name}={value} changed nothing"
         before = after
+    after = change(demo, "march_view", "steps")
+    assert np.abs(after - before).max() > 0.05, "the steps view looks like the light"
+    before = change(demo, "march_view", "light")
     after = change(demo, "method", "screen")
     assert np.abs(after - before).max() > 0.05
     assert demo.own_messages() == []

@@ -54,6 +54,19 @@ def test_accumulated_jitter_approaches_the_ground_truth(gl, colonnade):
     assert accumulated < 0.25 * single and accumulated < dense, (single, dense, accumulated)
 
 
+def test_accumulation_on_a_short_camera_path(gl, colonnade):
+    """32 frames sliding 5 mm each: still well under one frame's error, though above the
+    held camera's. Measured RMSE: 2.5e-2 one frame, 1.1e-2 accumulated. (Reprojecting
+    in-scattered light by the surface depth is only approximate: shafts float in front
+    of the surfaces; see the note on the issue.)"""
+    shots = [moved(colonnade, 0.005 * (i - 31)) for i in range(32)]
+    params = dict(gl.manifest.defaults("volumetric"), jitter="none", resolution="full")
+    truth = ground_truth(shots[-1], SIZE, params, gl.manifest.constants, steps=256)
+    error = lambda image: float(np.sqrt(((image - truth)[..., :3] ** 2).mean())) / peak(truth)  # noqa: E731
+    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
+    assert error(frames[-1]["volumetric"]) < 0.6 * error(frames[-1]["volumetric_frame"])
+
+
 def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
     other = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
     other = dataclasses.replace(other, primitives=colonnade.primitives)  # same world, another view

@@ -262,3 +262,15 @@ def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):
         half = pass_graph.render(gl, scene, size, "volumetric", {**common, "upsample": mode})
         errors[mode] = float(np.sqrt(((half - full["volumetric"])[..., :3][edges] ** 2).mean()))
     assert errors["bilateral"] < errors["bilinear"], errors
+
+
+def test_steps_view_shows_early_termination(gl, ref, scene):
+    thick = {**FULL, "sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "march_view": "steps"}
+    slots = pass_graph.render_slots(gl, scene, (48, 27), "volumetric", thick)
+    shader = slots["volumetric_raw"]
+    expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots},
+                                         volumetric_params(gl, thick), scene)
+    assert_informative(shader, "steps taken")
+    assert shader[..., :3].min() < 0.5 and shader[..., :3].max() == 1.0  # some rays stop early, some do not
+    # Counts of whole steps agree except where a step's transmittance sits at the cutoff.
+    assert (np.abs(shader - expected)[..., :3] > 1.5 / 64).mean() < 0.01

@@ -23,10 +23,12 @@ def march(origin, directions, ray_end, offsets, params, light_at: Callable, step
     dt = ray_end / steps
     transmittance = np.ones((len(directions), 3))
     inscattered = np.zeros((len(directions), 3))
+    taken = np.zeros(len(directions))
     for i in range(steps):
         active = transmittance.max(axis=1) >= cutoff
         if not active.any():
             break
+        taken += active
         points = origin + ((i + offsets) * dt)[:, None] * directions
         density = fog_density(points, params)[:, None]
         extinction = (sigma_s + sigma_a) * density
@@ -34,6 +36,7 @@ def march(origin, directions, ray_end, offsets, params, light_at: Callable, step
         add = transmittance * (sigma_s * density) * light * step_integral(extinction, dt[:, None])
         inscattered += np.where(active[:, None], add, 0.0)
         transmittance = np.where(active[:, None], transmittance * np.exp(-extinction * dt[:, None]), transmittance)
+    march.taken = taken  # steps each ray took, for the steps view
     return inscattered, transmittance
 
 
@@ -163,5 +166,8 @@ def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict) -> n
         lambda p, _to, _d2: shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"], bindings["spotShadowProjectionMatrix"], p, bias),
     )
     inscattered, transmittance = march(bindings["cameraPosition"], directions, ray_end, offsets, params, light_at)
+    if params["march_view"] == "steps":
+        fraction = (march.taken / params["steps"])[:, None]
+        return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(height, width, 4)
     out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
     return out.reshape(height, width, 4)

@@ -12,7 +12,7 @@ import { scenes } from "./scenes.js";
 // Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
 const CONTROLLED = {
   volumetric: ["sigma_s", "sigma_a", "g", "steps", "height_falloff", "noise_amount", "noise_scale", "max_distance",
-    "transmittance_cutoff", "jitter", "resolution", "spot_light"],
+    "transmittance_cutoff", "jitter", "resolution", "spot_light", "march_view"],
   volumetric_upsample: ["upsample"],
   temporal: ["temporal", "temporal_blend"],
   composite: ["method"],
@@ -42,8 +42,10 @@ export function mountRaymarch(root, sceneName = "window_wall") {
         v.pipeline.compute(v.scenePasses, v.camera, { ...values, method: "volumetric" }, "composite", v.scenePasses);
         v.pipeline.display("composite", values, [half, 0, width - half, height]);
       } else {
-        v.pipeline.compute(v.scenePasses, v.camera, values, "composite", v.scenePasses);
-        v.pipeline.display("composite", values, [0, 0, width, height]);
+        // The steps view shows the march's own output: the fraction of steps taken.
+        const stage = values.march_view === "steps" ? "volumetric" : "composite";
+        v.pipeline.compute(v.scenePasses, v.camera, values, stage, v.scenePasses);
+        v.pipeline.display(stage, { ...values, tonemap: values.march_view === "steps" ? "clamp" : values.tonemap }, [0, 0, width, height]);
       }
       gl.finish(); // so that the time below includes the GPU's work
       lastMs = performance.now() - start;
