@@ -67,7 +67,15 @@ def cmd_render(args) -> None:
     scene = load_scene(args.scene)
     executor = _executor(args)
     overrides, display = _split_display(executor.manifest, _pairs(args.set, "--set"))
-    image = pass_graph.render(executor, scene, _size(args.size), args.stage, overrides)
+    if args.frames < 1:
+        raise HarnessError(f"--frames {args.frames}: at least 1")
+    if args.frames == 1:
+        image = pass_graph.render(executor, scene, _size(args.size), args.stage, overrides)
+    else:
+        if "frame" in overrides:
+            raise HarnessError("--frames numbers the frames itself; leave out --set frame")
+        frames = pass_graph.render_sequence(executor, [scene] * args.frames, _size(args.size), args.stage, overrides)
+        image = frames[-1][args.stage]
     _finish(executor, image, out, display)
 
 
@@ -142,6 +150,9 @@ def parser() -> argparse.ArgumentParser:
     render = sub.add_parser("render", help="a scene through the pass graph")
     render.add_argument("scene", help="scene JSON file (see scenes/)")
     render.add_argument("--size", default=DEFAULT_SIZE, help=f"WIDTHxHEIGHT (default {DEFAULT_SIZE})")
+    render.add_argument("--frames", type=int, default=1,
+                        help="render this many frames of a held camera (jitter moving on, temporal history "
+                             "accumulating) and write the last")
     render.add_argument("--stage", default="composite",
                         help="slot to write: scene, occlusion, rays, depth, sun_shadow, spot_shadow, volumetric, composite")
     common(render)

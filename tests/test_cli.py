@@ -97,6 +97,15 @@ def test_set_changes_the_output(tmp_path, capsys):
     assert np.abs(read_image(a) - read_image(b)).max() > 1e-3
 
 
+def test_frames_accumulate_the_jittered_march(tmp_path, capsys):
+    one, many = tmp_path / "one.exr", tmp_path / "many.exr"
+    common = ["render", SCENE, "--size", "48x27", "--stage", "volumetric", "--set", "steps=4"]
+    run_ok(common + ["--out", str(one)], capsys)
+    run_ok(common + ["--frames", "6", "--out", str(many)], capsys)
+    assert_informative(read_image(many), "accumulated fog")
+    assert np.abs(read_image(one) - read_image(many)).max() > 1e-4
+
+
 def test_params_lists_every_parameter(capsys):
     out = run_ok(["params"], capsys).out
     for name in ("density", "weight", "decay", "exposure", "samples", "light_uv", "mode", "sky", "tonemap"):
@@ -126,6 +135,9 @@ def test_params_lists_every_parameter(capsys):
     (lambda i: ["render", str(i["good"].parent / "none.json")], "cannot read scene"),
     (lambda i: ["render", str(i["text"])], "not valid JSON"),
     (lambda i: ["render", SCENE, "--stage", "rays", "--set", "tonemap=aces"], "only apply to .png"),
+    (lambda i: ["render", SCENE, "--frames", "0"], "at least 1"),
+    (lambda i: ["render", SCENE, "--reference", "--stage", "volumetric"], "does not rasterise"),
+    (lambda i: ["pass", "volumetric", "--in", f"depth={i['good']}"], "needs a scene"),
 ])
 def test_bad_input_is_refused_without_output(images, tmp_path, capsys, case, message):
     out = tmp_path / "out.exr"

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import HarnessError
 from ..manifest import Manifest, load_manifest
 from ..paths import SHADERS_DIR
 from ..scene import Scene
@@ -30,7 +31,10 @@ class ReferencePasses:
         if pass_name in ("depth", "sun_shadow", "spot_shadow"):
             # Rasterised depth and shadow maps: the reference of the passes that read them
             # takes the harness's own maps as inputs; the ground truth ray-casts instead.
-            raise NotImplementedError(f"the NumPy reference takes {pass_name} from the GL harness")
+            raise HarnessError(
+                f"the NumPy reference does not rasterise {pass_name}; its passes take it from GL "
+                "(run without --reference for the volumetric stages)"
+            )
         run = {"occlusion": occlusion, "scene": scene_colour}[pass_name]
         return run(scene, size, params)
 

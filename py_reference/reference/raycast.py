@@ -19,6 +19,7 @@ class Hits:
     directions: np.ndarray  # (h, w, 3) unit world directions of the pixel rays
     index: np.ndarray  # (h, w) primitive index, BACKGROUND where nothing is hit
     normal: np.ndarray  # (h, w, 3) unit world normal facing the camera, where hit
+    distance: np.ndarray  # (h, w) distance to the hit along the ray, inf where none
 
 
 def view_directions(scene: Scene, width: int, height: int) -> np.ndarray:
@@ -111,22 +112,8 @@ def occluded(scene: Scene, points: np.ndarray, directions: np.ndarray, max_t: np
 
 
 def primary_distances(scene: Scene, width: int, height: int) -> np.ndarray:
-    """Distance from the camera to the nearest surface through each pixel (inf: none),
-    with the same near/far rule as primary_hits."""
-    directions = view_directions(scene, width, height).reshape(-1, 3)
-    forward = -scene.camera_to_world()[:3, 2]
-    depth_per_t = directions @ forward
-    best = np.full(len(directions), np.inf)
-    origin = np.append(scene.camera_position, 1.0)
-    for primitive in scene.primitives:
-        inverse = np.linalg.inv(primitive.model)
-        o = (inverse @ origin)[:3]
-        d = directions @ inverse[:3, :3].T
-        for t, _, valid in _crossings(primitive.type, o, d):
-            depth = t * depth_per_t
-            take = valid & (depth >= scene.near) & (depth <= scene.far) & (t < best)
-            best[take] = t[take]
-    return best.reshape(height, width)
+    """Distance from the camera to the nearest surface through each pixel (inf: none)."""
+    return primary_hits(scene, width, height).distance
 
 
 def primary_hits(scene: Scene, width: int, height: int) -> Hits:
@@ -153,7 +140,7 @@ def primary_hits(scene: Scene, width: int, height: int) -> Hits:
     facing_away = np.einsum("ij,ij->i", normal, flat) > 0
     normal[facing_away] *= -1
     h, w = height, width
-    return Hits(directions, index.reshape(h, w), normal.reshape(h, w, 3))
+    return Hits(directions, index.reshape(h, w), normal.reshape(h, w, 3), best_t.reshape(h, w))
 
 
 def sun_disc(directions: np.ndarray, scene: Scene) -> np.ndarray:

@@ -1,6 +1,7 @@
 // Figure: a polar plot of the Henyey-Greenstein phase function with a g slider. Uses the
 // float-stable form of BRIEF section 3: denominator (1 - g)^2 + 2 g (1 - cos theta),
 // with d * sqrt(d) for the 3/2 power.
+import { prepareCanvas } from "../ui/canvas2d.js";
 import { rangeControl } from "../ui/controls.js";
 
 export function henyeyGreenstein(g, cosTheta) {
@@ -20,14 +21,7 @@ export function mountPhase(root) {
   root.querySelector(".controls").append(control.element);
 
   function draw() {
-    const ratio = Math.min(window.devicePixelRatio || 1, 2);
-    const w = canvas.clientWidth || 480;
-    const h = canvas.clientHeight || 240;
-    canvas.width = w * ratio;
-    canvas.height = h * ratio;
-    const c = canvas.getContext("2d");
-    c.setTransform(ratio, 0, 0, ratio, 0, 0);
-    c.clearRect(0, 0, w, h);
+    const { context: c, width: w, height: h } = prepareCanvas(canvas);
     const cx = w / 2;
     const cy = h / 2;
     // Log radius: the forward lobe at g = 0.95 is ~10^5 times the backward value.

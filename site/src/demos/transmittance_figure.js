@@ -1,5 +1,6 @@
 // Figure: Beer-Lambert transmittance T(d) = exp(-sigma_t d) against distance, with a
 // sigma_t slider. Drawn in 2D; the text alternative says what the curve shows.
+import { prepareCanvas } from "../ui/canvas2d.js";
 import { rangeControl } from "../ui/controls.js";
 
 const MAX_DISTANCE = 10; // metres shown on the axis
@@ -16,17 +17,10 @@ export function mountTransmittance(root) {
   root.querySelector(".controls").append(control.element);
 
   function draw() {
-    const ratio = Math.min(window.devicePixelRatio || 1, 2);
-    const w = canvas.clientWidth || 480;
-    const h = canvas.clientHeight || 240;
-    canvas.width = w * ratio;
-    canvas.height = h * ratio;
-    const g = canvas.getContext("2d");
-    g.setTransform(ratio, 0, 0, ratio, 0, 0);
+    const { context: g, width: w, height: h } = prepareCanvas(canvas);
     const pad = 36;
     const x = (d) => pad + ((w - 2 * pad) * d) / MAX_DISTANCE;
     const y = (t) => h - pad - (h - 2 * pad) * t;
-    g.clearRect(0, 0, w, h);
     g.strokeStyle = "#8899aa";
     g.fillStyle = "#c8d0d8";
     g.font = "12px sans-serif";
