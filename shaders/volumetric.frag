@@ -73,6 +73,10 @@ void main() {
     float spotCosCone = cos(radians(spotConeAngle));
     bool spotOn = spot_light == SPOT_LIGHT_ON && spotIntensity > 0.0;
 
+    // Transmittance from the summed optical depth, not a running product: a product of
+    // `steps` factors near 1 gathers steps ulps of error (6e-5 at 1024 steps), while
+    // exp(-depth) of the sum stays within a few ulps however many steps there are.
+    vec3 opticalDepth = vec3(0.0);
     vec3 transmittance = vec3(1.0);
     vec3 inscattered = vec3(0.0);
     int taken = 0;
@@ -98,7 +102,8 @@ void main() {
             }
         }
         inscattered += transmittance * scattering * light * stepIntegral(extinction, dt);
-        transmittance *= exp(-extinction * dt);
+        opticalDepth += extinction * dt;
+        transmittance = exp(-opticalDepth);
         taken = i + 1;
     }
     if (march_view == MARCH_VIEW_STEPS) {

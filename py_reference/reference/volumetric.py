@@ -22,6 +22,7 @@ def march(origin, directions, ray_end, offsets, params, light_at: Callable, step
     sigma_s, sigma_a = np.asarray(params["sigma_s"], float), np.asarray(params["sigma_a"], float)
     dt = ray_end / steps
     transmittance = np.ones((len(directions), 3))
+    optical_depth = np.zeros((len(directions), 3))
     inscattered = np.zeros((len(directions), 3))
     taken = np.zeros(len(directions))
     for i in range(steps):
@@ -35,7 +36,8 @@ def march(origin, directions, ray_end, offsets, params, light_at: Callable, step
         light = light_at(points, active)
         add = transmittance * (sigma_s * density) * light * step_integral(extinction, dt[:, None])
         inscattered += np.where(active[:, None], add, 0.0)
-        transmittance = np.where(active[:, None], transmittance * np.exp(-extinction * dt[:, None]), transmittance)
+        optical_depth = np.where(active[:, None], optical_depth + extinction * dt[:, None], optical_depth)
+        transmittance = np.exp(-optical_depth)
     march.taken = taken  # steps each ray took, for the steps view
     return inscattered, transmittance
 

@@ -1,0 +1,119 @@
+"""Stress: every pass at the corners of its parameter ranges and a little beyond, at odd
+and extreme sizes, with HDR inputs up to 1e4. Each output must be finite, non-negative,
+within what its inputs allow, and still agree with the NumPy reference."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from conftest import SCENE_FILES
+from py_reference import pass_graph
+from py_reference.reference.radial_blur import tap_weight_and_decay
+from py_reference.scene import load_scene
+from synthetic import hdr_noise
+from image_checks import assert_close_to_peak
+from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
+
+HDR_PEAK = 1e4
+
+
+def blur_bound(params, reference_samples, peak_in):
+    """No pixel can exceed exposure * (sum of tap weights) * the brightest input texel."""
+    weight, decay = tap_weight_and_decay(params, reference_samples)
+    return params["exposure"] * weight * float(np.sum(decay ** np.arange(params["samples"]))) * peak_in
+
+
+BLUR_CORNERS = [
+    {"decay": 0.0}, {"decay": 1.0}, {"density": 0.0}, {"density": 2.0}, {"density": 2.5},
+    {"samples": 1}, {"samples": 4096}, {"weight": 0.0}, {"weight": 4.0}, {"exposure": 0.0}, {"exposure": 4.0},
+    {"light_uv": [-8.0, 8.0]}, {"light_uv": [0.0, 0.0]}, {"light_uv": [1.0, 1.0]}, {"light_uv": [0.5, 0.5], "density": 1.0},
+]
+
+
+@pytest.mark.parametrize("mode", ["classic", "invariant"])
+@pytest.mark.parametrize("corner", BLUR_CORNERS, ids=lambda c: ",".join(f"{k}={v}" for k, v in c.items()))
+def test_radial_blur_at_the_corners(gl, ref, mode, corner):
+    image = hdr_noise(21, size=(40, 23), peak=HDR_PEAK)
+    params = dict(gl.manifest.defaults("radial_blur"), mode=mode, **corner)
+    shader = gl.run_image("radial_blur", {"occlusion": image}, params)  # past the manifest's range on purpose
+    assert np.isfinite(shader).all() and (shader[..., :3] >= 0).all()
+    bound = blur_bound(params, gl.manifest.constants["REFERENCE_SAMPLES"], HDR_PEAK)
+    assert shader[..., :3].max() <= bound * (1 + 1e-5) + 1e-30
+    expected = ref.run_image("radial_blur", {"occlusion": image}, params)
+    if np.abs(expected[..., :3]).max() == 0:
+        assert shader[..., :3].max() == 0
+    else:
+        assert_close_to_peak(shader, expected, RADIAL_BLUR_RELATIVE, f"stress/blur-{mode}-{corner}")
+
+
+def test_rays_fall_as_decay_falls(gl):
+    image = hdr_noise(22, size=(40, 23), peak=100.0)
+    totals = [gl.run_image("radial_blur", {"occlusion": image}, dict(gl.manifest.defaults("radial_blur"), decay=d))[..., :3].sum()
+              for d in (0.0, 0.5, 0.9, 0.99, 1.0)]
+    assert all(a < b for a, b in zip(totals, totals[1:])), totals
+
+
+@pytest.mark.parametrize("size", [(1, 1), (3, 7), (4096, 16), (1024, 1024)])
+def test_every_stage_at_extreme_sizes(gl, size):
+    scene = load_scene(SCENE_FILES[0])
+    slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both", "steps": 8, "samples": 16})
+    for slot, image in slots.items():
+        assert np.isfinite(image).all(), f"{slot} at {size}"
+        assert (image[..., :3] >= 0).all(), f"{slot} at {size}"
+    assert slots["composite"].shape[:2] == size[::-1]
+
+
+@pytest.fixture
+def open_sky(tmp_path):
+    raw = json.loads(SCENE_FILES[0].read_text())
+    raw["primitives"] = []
+    raw.pop("spot_lights", None)
+    path = tmp_path / "open_sky.json"
+    path.write_text(json.dumps(raw))
+    return load_scene(path)
+
+
+@pytest.mark.parametrize("sigma", [0.0, 1e-9, 1e-6, 1.0, 1e3])
+@pytest.mark.parametrize("steps", [1, 7, 1024])
+def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
+    """sigma_t from none to opaque (1e3 /m is past the manifest's range) and 1 to 1024
+    steps: light finite, non-negative, never above sigma_s / sigma_t * E * p_max;
+    transmittance in [0, 1]; the reference agrees."""
+    overrides = {"sigma_s": [sigma] * 3, "sigma_a": [sigma / 2] * 3, "steps": steps, "height_falloff": 0.0,
+                 "resolution": "full", "jitter": "none"}
+    params = dict(gl.manifest.defaults("volumetric"), **overrides)
+    size = (24, 14)
+    depth = pass_graph.render(gl, open_sky, size, "depth", {})
+    inputs = {"depth": depth, "sun_shadow": pass_graph.black(1, 1), "spot_shadow": pass_graph.black(1, 1)}
+    shader = pass_graph.run_image_pass(gl, "volumetric", inputs, params, open_sky)
+    expected = pass_graph.run_image_pass(ref, "volumetric", inputs, params, open_sky)
+    assert np.isfinite(shader).all() and (shader >= 0).all()
+    assert (shader[..., 3] <= 1).all()
+    g = params["g"]
+    p_max = (1 - g * g) / (4 * np.pi * (1 - abs(g)) ** 3)
+    if sigma > 0:
+        assert shader[..., :3].max() <= float(open_sky.sun_color.max()) * p_max / 1.5 * (1 + 1e-5)
+    scale = max(float(np.abs(expected[..., :3]).max()), 1e-30)
+    # A float32 running sum of `steps` terms: up to 2 ulps per term (measured 4e-5 of the
+    # value at 1024 steps and sigma 1e-9).
+    relative = max(VOLUMETRIC_RELATIVE, 2 * steps * 2.0**-24)
+    assert np.abs(shader - expected)[..., :3].max() <= relative * scale
+    # Transmittance as exp(-summed optical depth): a few ulps at any step count. (As a
+    # running product it was 6e-5 off at 1024 steps; the stress suite found that.)
+    assert np.abs(shader - expected)[..., 3].max() <= 1e-6
+
+
+def test_sun_behind_the_camera_throws_no_rays(gl, tmp_path):
+    """The projected position of a sun behind the camera lies on the opposite side of the
+    screen; blurring toward it would draw rays there. Screen space must add nothing."""
+    raw = json.loads(SCENE_FILES[0].read_text())
+    raw["camera"]["position"], raw["camera"]["target"] = [0.0, 2.0, -2.0], [0.0, 2.0, 6.0]
+    path = tmp_path / "turned.json"
+    path.write_text(json.dumps(raw))
+    scene = load_scene(path)
+    assert scene.light_uv(64, 36)[1] <= 0
+    slots = pass_graph.render_slots(gl, scene, (64, 36), "composite", {"method": "screen"})
+    assert (slots["rays"][..., :3] == 0).all()
+    np.testing.assert_array_equal(slots["composite"][..., :3], slots["scene"][..., :3])
