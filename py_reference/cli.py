@@ -121,6 +121,14 @@ def cmd_goldens(args) -> None:
             raise HarnessError(f"{len(failures)} golden image(s) differ: {', '.join(failures)}")
 
 
+def cmd_bench_skips(args) -> None:
+    from . import bench_skips
+
+    if args.repeats < 1:
+        raise HarnessError("--repeats: at least 1")
+    bench_skips.main(_size(args.size), args.repeats)
+
+
 def cmd_blue_noise(args) -> None:
     from .blue_noise import NOISE_FILE, write_noise_file
 
@@ -166,6 +174,11 @@ def parser() -> argparse.ArgumentParser:
 
     params = sub.add_parser("params", help="list every parameter of the manifest")
     params.set_defaults(run=cmd_params)
+
+    skips = sub.add_parser("bench-skips", help="time each skipped case against the scene-only frame")
+    skips.add_argument("--size", default="640x360", help="WIDTHxHEIGHT")
+    skips.add_argument("--repeats", type=int, default=5)
+    skips.set_defaults(run=cmd_bench_skips)
 
     noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")
     noise.set_defaults(run=cmd_blue_noise)

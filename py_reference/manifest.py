@@ -113,6 +113,13 @@ class Pass:
     input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
     output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
     history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
+    skip_when: tuple[dict, ...] = ()  # any of these parameter values: the output is skip_output
+    skip_output: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)
+    passes_constant: str | None = None  # an input whose constant value this pass passes on
+
+    def skipped(self, params: dict) -> bool:
+        """Whether these values make the pass's output a constant (see skip_when)."""
+        return any(all(params[k] == v for k, v in condition.items()) for condition in self.skip_when)
 
     def divisor(self, params: dict) -> int:
         """How many times smaller than its first input this pass's output is."""
@@ -268,6 +275,9 @@ def load_manifest(path: Path) -> Manifest:
             output_divisor=(spec["output_divisor"]["param"], spec["output_divisor"]["values"])
             if "output_divisor" in spec else None,
             history=spec.get("history"),
+            skip_when=tuple(spec.get("skip_when", {}).get("any", ())),
+            skip_output=tuple(spec.get("skip_when", {}).get("output", (0.0, 0.0, 0.0, 1.0))),
+            passes_constant=spec.get("passes_constant"),
         )
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)

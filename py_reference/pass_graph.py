@@ -131,9 +131,23 @@ def run_image_pass(
 
 
 def black(width: int, height: int) -> np.ndarray:
-    image = np.zeros((height, width, 4), np.float32)
-    image[..., 3] = 1.0
-    return image
+    return constant(width, height, (0.0, 0.0, 0.0, 1.0))
+
+
+def constant(width: int, height: int, value) -> np.ndarray:
+    return np.broadcast_to(np.asarray(value, np.float32), (height, width, 4)).copy()
+
+
+# Shadow maps depend on the lights and the geometry alone: a sequence redraws them only
+# when either changed.
+LIGHT_CAMERAS = ("sun", "spot")
+
+
+def _light_key(scene: Scene, which: str):
+    light = (tuple(scene.sun_direction),) if which == "sun" else (
+        (tuple(scene.spot.position), tuple(scene.spot.direction), scene.spot.cone_angle_deg, scene.spot.range)
+        if scene.spot else None,)
+    return light + tuple((p.type, p.model.tobytes()) for p in scene.primitives)
 
 
 def render(
@@ -146,6 +160,7 @@ def render(
 def render_slots(
     executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any],
     previous: tuple[Scene, dict[str, np.ndarray]] | None = None,
+    shadow_cache: dict | None = None,
 ) -> dict[str, np.ndarray]:
     """Every slot computed on the way to `stage`: only the passes it needs are run.
     `previous` (the scene and slots of the frame before, same shot) feeds history slots."""
@@ -162,27 +177,82 @@ def render_slots(
                 slots[slot] = previous_slots[source]
         extra = {"previousViewMatrix": previous_scene.view(),
                  "previousProjectionMatrix": previous_scene.projection(*size), "historyValid": 1}
-    for pass_ in passes_for(manifest, stage, params):
+    order, constants = plan(manifest, scene, size, stage, params)
+    for pass_ in order:
         p = params[pass_.name]
         (out,) = pass_.outputs
         if pass_.kind == "geometry":
             if not scene.has_camera(pass_.camera):
                 slots[out] = black(1, 1)  # e.g. no spot light: nothing reads this map
                 continue
-            slots[out] = executor.run_geometry(pass_.name, scene, manifest.fixed_size(pass_) or size, p)
-            continue
-        inputs = {s: slots[s] for s in pass_.inputs if s in slots}
-        if "light_uv" in p:
-            light_uv, w = scene.light_uv(*size)
-            if w <= 0:
-                # The sun is behind the camera: a screen-space blur toward its projected
-                # position would throw rays on the opposite side. Screen space has no
-                # answer here, so it adds nothing (the volumetric method does).
-                slots[out] = black(*size)
+            key = _light_key(scene, pass_.camera) if pass_.camera in LIGHT_CAMERAS else None
+            if shadow_cache is not None and key is not None and shadow_cache.get(out, (None,))[0] == key:
+                slots[out] = shadow_cache[out][1]
                 continue
+            slots[out] = executor.run_geometry(pass_.name, scene, manifest.fixed_size(pass_) or size, p)
+            if shadow_cache is not None and key is not None:
+                shadow_cache[out] = (key, slots[out])
+            continue
+        for slot, (value, divisor) in constants.items():
+            if slot in pass_.inputs and slot not in slots:
+                slots[slot] = constant(-(-size[0] // divisor), -(-size[1] // divisor), value)
+        inputs = {s: slots[s] for s in pass_.inputs if s in slots}
+        if pass_.name == "radial_blur" and not np.any(inputs["occlusion"][..., :3]):
+            # Nothing bright to blur (the sun hidden or off screen, no sky): no rays. The
+            # harness sees the map on the CPU anyway; the site would need a reduction.
+            slots[out] = black(*size)
+            continue
+        if "light_uv" in p:
+            light_uv, _ = scene.light_uv(*size)
             p = dict(p, light_uv=[float(light_uv[0]), float(light_uv[1])])
         slots[out] = run_image_pass(executor, pass_.name, inputs, p, scene, extra)
+    for slot, (value, divisor) in constants.items():
+        slots.setdefault(slot, constant(-(-size[0] // divisor), -(-size[1] // divisor), value))
     return slots
+
+
+def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, params: dict):
+    """The passes to run for `stage`, in order, and the slots known to be constant
+    without running anything: (order, {slot: (rgba, divisor)}). A pass is constant when
+    its skip_when matches, when it blurs toward a sun behind the camera, or when it passes
+    on a constant input (passes_constant); the inputs of a constant pass are not needed."""
+    order: list[Pass] = []
+    constants: dict[str, tuple[tuple[float, ...], int]] = {}
+    decided: dict[str, tuple | None] = {}
+
+    def own_constant(pass_: Pass):
+        p = params[pass_.name]
+        if pass_.kind == "image" and pass_.skipped(p):
+            return pass_.skip_output  # e.g. exposure 0: no rays at all
+        if "light_uv" in p and scene.light_uv(*size)[1] <= 0:
+            # The sun is behind the camera: a screen-space blur toward its projected
+            # position would throw rays on the opposite side. Screen space has no answer
+            # here, so it adds nothing (the volumetric method does).
+            return (0.0, 0.0, 0.0, 1.0)
+        return None
+
+    def visit(slot: str):
+        producer = manifest.producer_of(slot)
+        if producer is None:
+            return None  # a data or history slot
+        if producer.name in decided:
+            return decided[producer.name]
+        value = own_constant(producer)
+        if value is None and producer.passes_constant:
+            value = visit(producer.passes_constant)
+        if value is not None:
+            decided[producer.name] = value
+            constants[producer.outputs[0]] = (tuple(value), producer.divisor(params[producer.name]))
+            return value
+        for needed in producer.inputs:
+            if producer.needs(needed, params[producer.name]):
+                visit(needed)
+        decided[producer.name] = None
+        order.append(producer)
+        return None
+
+    visit(stage)
+    return order, constants
 
 
 def render_sequence(
@@ -192,9 +262,10 @@ def render_sequence(
     """Frames of a camera path (one scene per frame, differing in camera): frame i jitters
     with frame number i and, unless i is a cut, inherits the history of frame i - 1."""
     frames: list[dict[str, np.ndarray]] = []
+    shadow_cache: dict = {}
     for i, scene in enumerate(shots):
         previous = None if i == 0 or i in cuts else (shots[i - 1], frames[-1])
-        frames.append(render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous))
+        frames.append(render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous, shadow_cache))
     return frames
 
 

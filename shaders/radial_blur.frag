@@ -12,6 +12,7 @@ uniform float density;
 uniform float weight;
 uniform float decay;
 uniform float exposure;
+uniform float tap_cutoff;
 uniform vec2 light_uv;
 
 layout(location = 0) out vec4 fragColor;
@@ -28,6 +29,13 @@ void main() {
         tapWeight = weight * referenceTapsPerTap;
         tapDecay = pow(decay, referenceTapsPerTap);
     }
-    vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, tapWeight, tapDecay);
+    // After k taps the weight still to come is tapDecay^k of the whole (a geometric
+    // tail), so once that is below tap_cutoff the remaining taps cannot show.
+    int taps = samples;
+    if (tap_cutoff > 0.0 && tapDecay < 1.0) {
+        float needed = tapDecay > 0.0 ? ceil(log(tap_cutoff) / log(tapDecay)) : 1.0;
+        taps = clamp(int(needed), 1, samples);
+    }
+    vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, taps, tapWeight, tapDecay);
     fragColor = vec4(rays * exposure, 1.0);
 }

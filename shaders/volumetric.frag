@@ -72,6 +72,8 @@ void main() {
     vec3 spotAxis = normalize(spotDirection);
     float spotCosCone = cos(radians(spotConeAngle));
     bool spotOn = spot_light == SPOT_LIGHT_ON && spotIntensity > 0.0;
+    // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
+    bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
 
     // Transmittance from the summed optical depth, not a running product: a product of
     // `steps` factors near 1 gathers steps ulps of error (6e-5 at 1024 steps), while
@@ -89,9 +91,12 @@ void main() {
         vec3 scattering = sigma_s * density;
         vec3 extinction = (sigma_s + sigma_a) * density;
 
-        vec3 light = sunColor * (sunPhase
-            * shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS));
-        if (spotOn) {
+        vec3 light = vec3(0.0);
+        if (scatters) {
+            light = sunColor * (sunPhase
+                * shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS));
+        }
+        if (scatters && spotOn) {
             vec3 toSpot = spotPosition - p;
             float distance2 = dot(toSpot, toSpot);
             vec3 toSpotUnit = toSpot * inversesqrt(distance2);

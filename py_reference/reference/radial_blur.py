@@ -22,6 +22,16 @@ def tap_weight_and_decay(params: dict, reference_samples: int) -> tuple[float, f
     return params["weight"] * ratio, params["decay"] ** ratio
 
 
+def taps_to_take(params: dict, tap_decay: float) -> int:
+    """Taps before the decayed tail falls under tap_cutoff of the whole weight."""
+    samples, cutoff = params["samples"], params["tap_cutoff"]
+    if cutoff <= 0 or tap_decay >= 1:
+        return samples
+    if tap_decay <= 0:
+        return 1
+    return int(np.clip(np.ceil(np.log(np.float32(cutoff)) / np.log(np.float32(tap_decay))), 1, samples))
+
+
 def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int) -> np.ndarray:
     height, width = occlusion.shape[:2]
     image = occlusion[..., :3].astype(np.float64)
@@ -34,7 +44,7 @@ def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int) -> 
     tap_weight, tap_decay = tap_weight_and_decay(params, reference_samples)
     total = np.zeros((height, width, 3))
     illumination = 1.0
-    for _ in range(samples):
+    for _ in range(taps_to_take(params, tap_decay)):
         u, v = u - du, v - dv
         total += bilinear(image, u.astype(np.float64), v.astype(np.float64)) * (illumination * tap_weight)
         illumination *= tap_decay

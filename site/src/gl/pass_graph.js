@@ -37,3 +37,11 @@ export function passesFor(slot, values = null) {
   })(slot);
   return order;
 }
+
+const same = (a, b) => (Array.isArray(a) ? a.length === b.length && a.every((x, i) => x === b[i]) : a === b);
+
+/** Whether these values make a pass's output a constant (the manifest's skip_when). */
+export function skipped(passName, values) {
+  const skip = manifest.passes[passName].skip_when;
+  return !!skip && skip.any.some((condition) => Object.entries(condition).every(([k, v]) => same(values[k], v)));
+}

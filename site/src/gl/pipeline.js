@@ -2,9 +2,9 @@
 // the passes a stage needs with these values, into float targets, then the display step
 // onto the canvas. It keeps the previous frame's output of any slot that a history slot
 // carries (temporal accumulation), with that frame's camera.
-import { Matrix4 } from "three";
+import { Color, Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, historySlots, needs, passesFor } from "./pass_graph.js";
+import { DISPLAY_PASS, historySlots, needs, passesFor, skipped } from "./pass_graph.js";
 import { blueNoiseTexture } from "./data_textures.js";
 import { manifest } from "./shader_library.js";
 import { makeTarget } from "./targets.js";
@@ -21,6 +21,7 @@ export class Pipeline {
     this.produced = {};
     this.frame = 0;
     this.previous = null; // {camera matrices, textures by slot, shot}
+    this.shadowKeys = {}; // shadow-map slot -> what it was drawn for
   }
 
   resize(width, height) {
@@ -74,12 +75,30 @@ export class Pipeline {
           continue;
         }
         const out = this.target(key, this.sizeOf(pass, frameValues), true);
+        // A shadow map depends on its light and the geometry alone: drawn again only when
+        // either changed (targets are per size, so a new target also has no key).
+        const lightKey = pass.camera === "sun" || pass.camera === "spot" ? scenePasses.lightKey(pass.camera) : null;
+        if (lightKey && this.shadowKeys[slot]?.key === lightKey && this.shadowKeys[slot].target === out) {
+          this.produced[slot] = out.texture;
+          ran.push(`${passName} (kept)`);
+          continue;
+        }
         scenePasses.render(this.renderer, passName, camera, frameValues, out);
+        if (lightKey) this.shadowKeys[slot] = { key: lightKey, target: out };
         this.produced[slot] = out.texture;
         ran.push(passName);
         continue;
       }
       const out = this.target(key, this.sizeOf(pass, frameValues), false);
+      if (skipped(passName, frameValues)) {
+        const [r, g, b, a] = pass.skip_when.output;
+        this.renderer.setRenderTarget(out);
+        this.renderer.setClearColor(new Color(r, g, b), a); // e.g. exposure 0: no rays at all
+        this.renderer.clear(true, false, false);
+        this.produced[slot] = out.texture;
+        ran.push(`${passName} (skipped)`);
+        continue;
+      }
       let passValues = frameValues;
       if ("light_uv" in pass.params) {
         const light = scenePasses.lightUv(camera);

@@ -53,6 +53,7 @@ export function makeCamera(sceneJson, aspect) {
 
 export class ScenePasses {
   constructor(sceneJson) {
+    this.id = (ScenePasses.count = (ScenePasses.count ?? 0) + 1); // tells shadow maps of two loads apart
     this.json = sceneJson;
     this.geometries = {};
     this.scenes = {}; // built on first use, per geometry pass
@@ -161,6 +162,14 @@ export class ScenePasses {
       previousProjectionMatrix: camera.projectionMatrix,
       historyValid: 0,
     };
+  }
+
+  /** What a light's shadow map depends on, as a string: it changes when the light does
+   * (the geometry of a ScenePasses never changes). */
+  lightKey(which) {
+    if (which === "sun") return `${this.id}:sun:${this.sun.direction.toArray().join(",")}`;
+    const s = this.spot;
+    return s ? `${this.id}:spot:${s.position.toArray()}:${s.direction.toArray()}:${s.coneAngle}:${s.range}` : `${this.id}:spot:none`;
   }
 
   hasCamera(which) {

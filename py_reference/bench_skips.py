@@ -1,0 +1,69 @@
+"""What a skipped case costs: `python -m py_reference bench-skips` renders one scene's
+composite in each case where a pass is skipped, and prints the median wall time of a
+frame (repeated after a warm-up, the whole graph in the harness, read-backs included) as
+a ratio to the frame that draws the scene alone. Ratios measured in one run only: the
+machines are shared and noisy."""
+from __future__ import annotations
+
+import dataclasses
+import statistics
+import time
+
+import numpy as np
+
+from . import pass_graph
+from .goldens import scene_files
+from .scene import load_scene
+
+
+def cases(scene):
+    behind = dataclasses.replace(scene, camera_target=2 * scene.camera_position - scene.camera_target)
+    pillar = np.array([0.6, 0.3, -1.0])
+    hidden = dataclasses.replace(scene, sun_direction=pillar / np.linalg.norm(pillar))
+    return [
+        ("scene only (baseline)", scene, "scene", {}),
+        ("screen space, nothing skipped", scene, "composite", {"method": "screen"}),
+        ("screen space, sun behind the camera", behind, "composite", {"method": "screen"}),
+        ("screen space, exposure 0", scene, "composite", {"method": "screen", "exposure": 0.0}),
+        ("screen space, sun hidden, no sky", hidden, "composite", {"method": "screen", "sky": 0.0}),
+        ("ray marching, nothing skipped", scene, "composite", {"method": "volumetric"}),
+        ("ray marching, no medium", scene, "composite", {"method": "volumetric", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}),
+    ]
+
+
+def main(size=(640, 360), repeats=5) -> None:
+    from .gl_context import create_context, renderer
+    from .gl_passes import GLPasses
+
+    gl = GLPasses(create_context())
+    scene = load_scene(next(f for f in scene_files() if f.stem == "window_wall"))
+    print(f"window_wall at {size[0]}x{size[1]}, {repeats} runs after a warm-up, on {renderer(gl.ctx)}\n")
+    print("| case | passes run | median ms | spread ms | ratio to scene only |\n|---|---|---:|---:|---:|")
+    baseline = None
+    for name, shot, stage, overrides in cases(scene):
+        ran = []
+
+        class Counting:
+            manifest = gl.manifest
+
+            def run_geometry(self, pass_name, *args):
+                ran.append(pass_name)
+                return gl.run_geometry(pass_name, *args)
+
+            def run_image(self, pass_name, *args):
+                ran.append(pass_name)
+                return gl.run_image(pass_name, *args)
+
+            def load_data(self, slot):
+                return gl.load_data(slot)
+
+        pass_graph.render(Counting(), shot, size, stage, overrides)  # warm-up, and the passes it runs
+        passes = list(ran)
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            pass_graph.render(gl, shot, size, stage, overrides)
+            times.append(1000 * (time.perf_counter() - start))
+        median = statistics.median(times)
+        baseline = baseline or median
+        print(f"| {name} | {', '.join(passes)} | {median:.1f} | {min(times):.1f}-{max(times):.1f} | {median / baseline:.2f} |")

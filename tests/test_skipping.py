@@ -1,0 +1,138 @@
+"""Work a frame does not need is not done, and skipping never changes the picture: each
+skip is checked against the unskipped result."""
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from conftest import SCENE_FILES
+from py_reference import pass_graph
+from py_reference.reference.radial_blur import tap_weight_and_decay
+from py_reference.scene import load_scene
+from image_checks import assert_informative
+
+SIZE = (64, 36)
+
+
+class Recording:
+    """An executor that forwards to another and notes each pass it runs."""
+
+    def __init__(self, inner):
+        self.inner, self.manifest, self.ran = inner, inner.manifest, []
+
+    def run_geometry(self, pass_name, *args):
+        self.ran.append(pass_name)
+        return self.inner.run_geometry(pass_name, *args)
+
+    def run_image(self, pass_name, *args):
+        self.ran.append(pass_name)
+        return self.inner.run_image(pass_name, *args)
+
+    def load_data(self, slot):
+        return self.inner.load_data(slot)
+
+
+@pytest.fixture
+def window_wall():
+    return load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+
+
+@pytest.mark.parametrize("stage, expected", [
+    ("occlusion", ["occlusion"]),
+    ("rays", ["occlusion", "radial_blur"]),
+    ("scene", ["scene"]),
+])
+def test_a_stage_runs_only_what_it_needs(gl, window_wall, stage, expected):
+    recording = Recording(gl)
+    pass_graph.render(recording, window_wall, SIZE, stage, {})
+    assert recording.ran == expected
+
+
+def test_screen_method_runs_no_march(gl, window_wall):
+    recording = Recording(gl)
+    pass_graph.render(recording, window_wall, SIZE, "composite", {"method": "screen"})
+    assert not {"volumetric", "sun_shadow", "spot_shadow", "depth"} & set(recording.ran)
+
+
+def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
+    behind = dataclasses.replace(window_wall, camera_target=2 * window_wall.camera_position - window_wall.camera_target)
+    recording = Recording(gl)
+    slots = pass_graph.render_slots(recording, behind, SIZE, "composite", {"method": "screen"})
+    assert recording.ran == ["scene", "composite"]
+    assert not slots["rays"][..., :3].any()
+
+
+@pytest.mark.parametrize("setting", [{"exposure": 0.0}, {"weight": 0.0}])
+def test_no_blur_when_it_adds_nothing(gl, window_wall, setting):
+    recording = Recording(gl)
+    slots = pass_graph.render_slots(recording, window_wall, SIZE, "rays", setting)
+    assert recording.ran == [], "neither the blur nor the occlusion map it would read should run"
+    occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
+    unskipped = gl.run_image("radial_blur", {"occlusion": occlusion},
+                             dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.5], **setting))
+    np.testing.assert_array_equal(slots["rays"], unskipped)
+
+
+def test_no_blur_for_a_black_occlusion_map(gl, window_wall):
+    behind_pillar = np.array([0.6, 0.3, -1.0])  # onto the solid wall right of the windows
+    hidden = dataclasses.replace(window_wall, sun_direction=behind_pillar / np.linalg.norm(behind_pillar))
+    recording = Recording(gl)
+    slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0})
+    assert not slots["occlusion"][..., :3].any(), "the sun should be behind the wall"
+    assert "radial_blur" not in recording.ran
+    unskipped = gl.run_image("radial_blur", {"occlusion": slots["occlusion"]},
+                             dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6]))
+    np.testing.assert_array_equal(slots["rays"], unskipped)
+
+
+def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):
+    """Stopping once the remaining weight is below tap_cutoff of the whole changes a
+    pixel by at most tap_cutoff * exposure * (total weight) * (brightest texel)."""
+    occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
+    for mode, decay, samples in (("classic", 0.9, 256), ("invariant", 0.8, 128)):
+        params = dict(gl.manifest.defaults("radial_blur"), mode=mode, decay=decay, samples=samples, light_uv=[0.5, 0.6])
+        cut = gl.run_image("radial_blur", {"occlusion": occlusion}, params)
+        full = gl.run_image("radial_blur", {"occlusion": occlusion}, dict(params, tap_cutoff=0.0))
+        assert_informative(full, "rays")
+        weight, tap_decay = tap_weight_and_decay(params, gl.manifest.constants["REFERENCE_SAMPLES"])
+        total = weight * float(np.sum(tap_decay ** np.arange(samples)))
+        bound = params["tap_cutoff"] * params["exposure"] * total * float(occlusion[..., :3].max())
+        assert np.abs(cut - full).max() <= bound * 1.01
+        assert np.abs(cut - full).max() > 0, f"{mode}: the cutoff took every tap anyway"
+
+
+def test_no_march_without_a_medium(gl, window_wall):
+    clear = {"sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3, "resolution": "full"}
+    recording = Recording(gl)
+    slots = pass_graph.render_slots(recording, window_wall, SIZE, "volumetric", clear)
+    assert recording.ran == [], "no march, no shadow maps, no depth, no upsample, no history"
+    params = dict(gl.manifest.defaults("volumetric"), **clear)
+    maps = {k: pass_graph.render(gl, window_wall, SIZE, k, {}) for k in ("depth", "sun_shadow", "spot_shadow")}
+    unskipped = pass_graph.run_image_pass(gl, "volumetric", maps, params, window_wall)
+    np.testing.assert_array_equal(slots["volumetric_raw"], unskipped)
+    np.testing.assert_array_equal(slots["volumetric"], unskipped)  # upsample and temporal pass it on
+
+
+def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, window_wall):
+    absorbing = {"sigma_s": [0.0] * 3, "sigma_a": [0.05, 0.1, 0.2], "resolution": "full"}
+    slots = pass_graph.render_slots(gl, window_wall, SIZE, "volumetric", absorbing)
+    raw = slots["volumetric_raw"]
+    assert (raw[..., :3] == 0).all() and raw[..., 3].min() < 0.5
+    expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")},
+                                         dict(gl.manifest.defaults("volumetric"), **absorbing), window_wall)
+    assert np.abs(raw[..., 3] - expected[..., 3]).max() <= 1e-6
+
+
+def test_shadow_maps_are_drawn_again_only_when_a_light_moves(gl, window_wall):
+    still = [window_wall] * 3
+    turned = dataclasses.replace(window_wall, sun_direction=np.array([0.2, 0.3, -1.0]) / np.linalg.norm([0.2, 0.3, -1.0]))
+    for shots, sun_maps in ((still, 1), (still[:2] + [turned], 2)):
+        recording = Recording(gl)
+        frames = pass_graph.render_sequence(recording, shots, SIZE, "volumetric", {"steps": 8})
+        assert recording.ran.count("sun_shadow") == sun_maps
+        assert recording.ran.count("spot_shadow") == 1
+        fresh = pass_graph.render_slots(gl, shots[-1], SIZE, "volumetric", {"steps": 8, "frame": 2})
+        np.testing.assert_array_equal(frames[-1]["sun_shadow"], fresh["sun_shadow"])
