@@ -116,6 +116,7 @@ class Pass:
     skip_when: tuple[dict, ...] = ()  # any of these parameter values: the output is skip_output
     skip_output: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)
     passes_constant: str | None = None  # an input whose constant value this pass passes on
+    identity_when: dict | None = None  # {"input": slot, "constants": {slot: rgba}}: output = input
 
     def skipped(self, params: dict) -> bool:
         """Whether these values make the pass's output a constant (see skip_when)."""
@@ -278,6 +279,7 @@ def load_manifest(path: Path) -> Manifest:
             skip_when=tuple(spec.get("skip_when", {}).get("any", ())),
             skip_output=tuple(spec.get("skip_when", {}).get("output", (0.0, 0.0, 0.0, 1.0))),
             passes_constant=spec.get("passes_constant"),
+            identity_when=spec.get("identity_when"),
         )
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)

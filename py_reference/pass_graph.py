@@ -135,7 +135,9 @@ def black(width: int, height: int) -> np.ndarray:
 
 
 def constant(width: int, height: int, value) -> np.ndarray:
-    return np.broadcast_to(np.asarray(value, np.float32), (height, width, 4)).copy()
+    """A constant image as a read-only broadcast view: it costs nothing until a pass
+    that reads it uploads it."""
+    return np.broadcast_to(np.asarray(value, np.float32), (height, width, 4))
 
 
 # Shadow maps depend on the lights and the geometry alone: a sequence redraws them only
@@ -192,6 +194,13 @@ def render_slots(
             slots[out] = executor.run_geometry(pass_.name, scene, manifest.fixed_size(pass_) or size, p)
             if shadow_cache is not None and key is not None:
                 shadow_cache[out] = (key, slots[out])
+            continue
+        identity = pass_.identity_when
+        if identity and all(
+            not pass_.needs(s, p) or constants.get(s, (None,))[0] == tuple(v)
+            for s, v in identity["constants"].items()
+        ):
+            slots[out] = slots[identity["input"]]  # e.g. no rays and no fog: the scene itself
             continue
         for slot, (value, divisor) in constants.items():
             if slot in pass_.inputs and slot not in slots:

@@ -61,8 +61,11 @@ def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
     behind = dataclasses.replace(window_wall, camera_target=2 * window_wall.camera_position - window_wall.camera_target)
     recording = Recording(gl)
     slots = pass_graph.render_slots(recording, behind, SIZE, "composite", {"method": "screen"})
-    assert recording.ran == ["scene", "composite"]
+    assert recording.ran == ["scene"], "the composite of the scene and nothing is the scene"
     assert not slots["rays"][..., :3].any()
+    unskipped = gl.run_image("composite", {"scene": slots["scene"], "rays": slots["rays"],
+                                           "volumetric": pass_graph.black(*SIZE)}, {"method": "screen"})
+    np.testing.assert_array_equal(slots["composite"], unskipped)
 
 
 @pytest.mark.parametrize("setting", [{"exposure": 0.0}, {"weight": 0.0}])

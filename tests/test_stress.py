@@ -3,6 +3,7 @@ and extreme sizes, with HDR inputs up to 1e4. Each output must be finite, non-ne
 within what its inputs allow, and still agree with the NumPy reference."""
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -117,3 +118,16 @@ def test_sun_behind_the_camera_throws_no_rays(gl, tmp_path):
     slots = pass_graph.render_slots(gl, scene, (64, 36), "composite", {"method": "screen"})
     assert (slots["rays"][..., :3] == 0).all()
     np.testing.assert_array_equal(slots["composite"][..., :3], slots["scene"][..., :3])
+
+
+def test_sun_in_the_camera_plane(gl):
+    """A sun at right angles to the view projects with clip w = 0 (at the camera, in
+    screen terms): no division by zero, no rays, and the rest of the frame intact."""
+    scene = load_scene(SCENE_FILES[0])
+    right = scene.camera_to_world()[:3, 0]
+    edge = dataclasses.replace(scene, sun_direction=right / np.linalg.norm(right))
+    assert abs(edge.light_uv(64, 36)[1]) < 1e-12
+    slots = pass_graph.render_slots(gl, edge, (64, 36), "composite", {"method": "both", "steps": 8})
+    for slot, image in slots.items():
+        assert np.isfinite(image).all(), slot
+    assert not slots["rays"][..., :3].any()
