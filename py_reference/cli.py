@@ -13,6 +13,7 @@ from .paths import SHADERS_DIR
 from .scene import load_scene
 
 DEFAULT_SIZE = "960x540"
+_opened: list = []  # GL executors this command made
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -50,7 +51,8 @@ def _executor(args):
     from .gl_context import create_context
     from .gl_passes import GLPasses
 
-    return GLPasses(create_context(), args.shaders)
+    _opened.append(GLPasses(create_context(), args.shaders))
+    return _opened[-1]
 
 
 def _finish(executor, image, out: Path, display_overrides: dict[str, str]) -> None:
@@ -197,4 +199,8 @@ def main(argv: list[str] | None = None) -> int:
     except HarnessError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
+    finally:
+        for executor in _opened:
+            executor.ctx.release()  # a command's GL context ends with it
+        _opened.clear()
     return 0

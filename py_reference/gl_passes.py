@@ -42,6 +42,7 @@ class GLPasses:
 
     def __init__(self, ctx: moderngl.Context, shaders_dir: Path = SHADERS_DIR):
         self.ctx = ctx
+        self.make_current()
         self.shaders_dir = Path(shaders_dir)
         self.manifest: Manifest = load_manifest(self.shaders_dir / "manifest.json")
         self._programs: dict[tuple[str, str], moderngl.Program] = {}
@@ -50,11 +51,21 @@ class GLPasses:
         self.max_size = ctx.info["GL_MAX_TEXTURE_SIZE"]
         self._idle_fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((1, 1))])
 
+    def make_current(self) -> None:
+        """Make this executor's context the current one. A process may hold several (the
+        CLI's own beside a test session's); GL calls go to whichever is current, so every
+        entry point here claims its own first."""
+        self.ctx.__enter__()
+
     # -- programs -----------------------------------------------------------------------
     def source(self, file: str) -> FlatSource:
         return build_source(self.shaders_dir, file, DIALECT, self.manifest.glsl_defines())
 
     def program(self, pass_name: str, role: str) -> moderngl.Program:
+        self.make_current()
+        return self._program(pass_name, role)
+
+    def _program(self, pass_name: str, role: str) -> moderngl.Program:
         key = (pass_name, role)
         if key not in self._programs:
             pass_ = self.manifest.get_pass(pass_name)
@@ -91,6 +102,10 @@ class GLPasses:
         return self.ctx.framebuffer(color_attachments=[color], depth_attachment=depth_rb), [color, depth_rb]
 
     def release(self, fbo: moderngl.Framebuffer, resources: list) -> None:
+        self.make_current()
+        self._release(fbo, resources)
+
+    def _release(self, fbo: moderngl.Framebuffer, resources: list) -> None:
         # Bind a framebuffer that lives as long as this object first: moderngl re-binds
         # the framebuffer that was current when it creates the next one, and both a
         # deleted one and the surfaceless context's default one are GL errors.
@@ -122,6 +137,10 @@ class GLPasses:
         self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any], bindings: dict | None = None,
         size: tuple[int, int] | None = None,
     ) -> np.ndarray:
+        self.make_current()
+        return self._run_image(pass_name, inputs, params, bindings, size)
+
+    def _run_image(self, pass_name, inputs, params, bindings, size) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
         program = self.program(pass_name, "main")
         width, height = size or inputs[pass_.inputs[0]].shape[1::-1]
@@ -141,7 +160,7 @@ class GLPasses:
             vao.release()
             return self._read(fbo, width, height)
         finally:
-            self.release(fbo, textures + owned)
+            self._release(fbo, textures + owned)
 
     def _mesh_buffers(self, kind: str):
         if kind not in self._meshes:
@@ -156,6 +175,10 @@ class GLPasses:
     def run_geometry(
         self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict[str, Any]
     ) -> np.ndarray:
+        self.make_current()
+        return self._run_geometry(pass_name, scene, size, params)
+
+    def _run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict[str, Any]) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
         width, height = size
         fbo, owned = self._target(width, height, depth=True)
@@ -195,7 +218,7 @@ class GLPasses:
             self.ctx.disable(moderngl.DEPTH_TEST)
             return self._read(fbo, width, height)
         finally:
-            self.release(fbo, owned)
+            self._release(fbo, owned)
 
     @staticmethod
     def _set_all(program, pass_: Pass, bindings: dict, params: dict) -> None:

@@ -233,11 +233,15 @@ def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, pa
         p = params[pass_.name]
         if pass_.kind == "image" and pass_.skipped(p):
             return pass_.skip_output  # e.g. exposure 0: no rays at all
-        if "light_uv" in p and scene.light_uv(*size)[1] <= 0:
-            # The sun is behind the camera: a screen-space blur toward its projected
-            # position would throw rays on the opposite side. Screen space has no answer
-            # here, so it adds nothing (the volumetric method does).
-            return (0.0, 0.0, 0.0, 1.0)
+        if "light_uv" in p:
+            uv, w = scene.light_uv(*size)
+            limit = pass_.params["light_uv"]
+            if w <= 0 or not all(limit.min <= c <= limit.max for c in uv):
+                # The sun is behind the camera (its projected position would throw rays
+                # on the opposite side) or so far to the side that its screen position
+                # leaves the manifest's light_uv range (at 90 degrees it is at infinity).
+                # Screen space has no answer here, so it adds nothing; ray marching does.
+                return (0.0, 0.0, 0.0, 1.0)
         return None
 
     def visit(slot: str):

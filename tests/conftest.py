@@ -35,6 +35,7 @@ def no_gl_error(request):
     yield
     if "gl_ctx" in request.fixturenames or "gl" in request.fixturenames:
         ctx = request.getfixturevalue("gl_ctx")
+        ctx.__enter__()  # the test may have made another context current (the CLI's own)
         assert ctx.error == "GL_NO_ERROR", f"GL error left behind by {request.node.name}"
 
 

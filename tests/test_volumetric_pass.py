@@ -124,6 +124,7 @@ void main() {
     vec4 q = texelFetch(grid, ivec2(gl_FragCoord.xy), 0);
     fragColor = vec4(henyeyGreenstein(q.x, vec3(0.0, 0.0, 1.0), vec3(q.y, 0.0, q.z)), 0.0, 0.0, 1.0);
 }"""
+    gl.make_current()
     gl_ctx = gl.ctx
     vertex = "#version 330 core\nin vec2 p;\nvoid main() { gl_Position = vec4(p, 0.0, 1.0); }"
     program = gl_ctx.program(vertex_shader=vertex, fragment_shader=source)

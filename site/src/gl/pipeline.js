@@ -103,9 +103,11 @@ export class Pipeline {
       if ("light_uv" in pass.params) {
         const light = scenePasses.lightUv(camera);
         this.lastLight = light;
-        if (light.w <= 0) {
-          // Sun behind the camera: screen space has no answer, so it adds nothing rather
-          // than rays thrown to the opposite side (the harness does the same).
+        const range = pass.params.light_uv;
+        if (light.w <= 0 || light.uv.some((c) => !(c >= range.min && c <= range.max))) {
+          // Sun behind the camera, or so far aside that its screen position leaves the
+          // manifest's light_uv range: screen space has no answer, so it adds nothing
+          // rather than rays thrown the wrong way (the harness does the same).
           this.renderer.setRenderTarget(out);
           this.renderer.setClearColor(0x000000, 1);
           this.renderer.clear(true, false, false);
