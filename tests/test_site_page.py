@@ -137,12 +137,12 @@ def test_url_keeps_the_state(chromium, site_origin, article):
 
 
 def test_invalid_url_values_fall_back_to_defaults_with_a_notice(chromium, site_origin):
-    opened = OpenedPage(chromium, f"{site_origin}/index.html?decay=7&samples=abc&mode=fast&scene=moon&bogus=1")
+    opened = OpenedPage(chromium, f"{site_origin}/index.html?decay=7&samples=abc&density=NaN&mode=fast&scene=moon&bogus=1")
     opened.wait_frames(SANDBOX)
     notice = opened.page.locator("#sandbox .notice")
     assert notice.is_visible()
     text = notice.inner_text()
-    for word in ("decay", "samples", "mode", "moon", "bogus"):
+    for word in ("decay", "samples", "density", "mode", "moon", "bogus"):
         assert word in text
     assert float(opened.page.locator("#sandbox input[name=decay]").input_value()) == MANIFEST.params["decay"].default
     assert int(opened.page.locator("#sandbox input[name=samples]").input_value()) == MANIFEST.params["samples"].default
