@@ -39,6 +39,20 @@ def no_gl_error(request):
         assert ctx.error == "GL_NO_ERROR", f"GL error left behind by {request.node.name}"
 
 
+@pytest.fixture
+def open_sky(tmp_path):
+    """The first scene with no primitives and no spot light: nothing casts a shadow and
+    every ray escapes, for tests against closed forms."""
+    import json
+
+    raw = json.loads(SCENE_FILES[0].read_text())
+    raw["primitives"] = []
+    raw.pop("spot_lights", None)
+    path = tmp_path / "open_sky.json"
+    path.write_text(json.dumps(raw))
+    return load_scene(path)
+
+
 @pytest.fixture(params=[f.stem for f in SCENE_FILES])
 def scene(request):
     return load_scene(next(f for f in SCENE_FILES if f.stem == request.param))

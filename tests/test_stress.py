@@ -66,16 +66,6 @@ def test_every_stage_at_extreme_sizes(gl, size):
     assert slots["composite"].shape[:2] == size[::-1]
 
 
-@pytest.fixture
-def open_sky(tmp_path):
-    raw = json.loads(SCENE_FILES[0].read_text())
-    raw["primitives"] = []
-    raw.pop("spot_lights", None)
-    path = tmp_path / "open_sky.json"
-    path.write_text(json.dumps(raw))
-    return load_scene(path)
-
-
 @pytest.mark.parametrize("sigma", [0.0, 1e-9, 1e-6, 1.0, 1e3])
 @pytest.mark.parametrize("steps", [1, 7, 1024])
 def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):

@@ -65,17 +65,6 @@ def test_spot_light_adds_light(gl):
         assert (on[..., :3] >= off[..., :3] - 1e-6).all()
 
 
-@pytest.fixture
-def open_sky(tmp_path):
-    """No primitives at all: nothing casts a shadow and every ray escapes."""
-    raw = json.loads(SCENE_FILES[0].read_text())
-    raw["primitives"] = []
-    raw.pop("spot_lights", None)
-    path = tmp_path / "open_sky.json"
-    path.write_text(json.dumps(raw))
-    return load_scene(path)
-
-
 @pytest.mark.parametrize("steps", [1, 3, 64, 1000])
 def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0

@@ -97,6 +97,16 @@ export class ScenePasses {
     return [low, high];
   }
 
+  /** A light's shadow camera, made again only when the light changed (lightKey). */
+  lightCamera(which) {
+    const key = this.lightKey(which);
+    this.cameras ??= {};
+    if (this.cameras[which]?.key !== key) {
+      this.cameras[which] = { key, camera: which === "sun" ? this.sunCamera() : this.spotCamera() };
+    }
+    return this.cameras[which].camera;
+  }
+
   /** The sun's orthographic shadow camera over the scene's bounds (Scene.sun_shadow_camera). */
   sunCamera() {
     const [low, high] = this.bounds;
@@ -137,8 +147,8 @@ export class ScenePasses {
 
   /** Scene-wide bindings of the manifest for a view camera (Scene.bindings). */
   bindings(camera) {
-    const sun = this.sunCamera();
-    const spot = this.spotCamera();
+    const sun = this.lightCamera("sun");
+    const spot = this.lightCamera("spot");
     const s = this.spot;
     return {
       projectionMatrixInverse: camera.projectionMatrixInverse,
@@ -217,7 +227,7 @@ export class ScenePasses {
     const scene = this.scenes[passName];
     const pass = manifest.passes[passName];
     const bindings = this.bindings(camera);
-    const view = pass.camera === "sun" ? this.sunCamera() : pass.camera === "spot" ? this.spotCamera() : camera;
+    const view = pass.camera === "sun" || pass.camera === "spot" ? this.lightCamera(pass.camera) : camera;
     scene.traverse((object) => {
       const uniforms = object.material?.uniforms;
       if (!uniforms) return;
