@@ -78,3 +78,24 @@ def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, bac
                 assert error <= SWIFTSHADER_RELATIVE, f"{name}: {error:.3g} of peak apart"
     assert messages == []
     page.close()
+
+
+def test_half_float_targets_hold_the_demos_hdr_values(chromium, site_origin, gl, inputs):
+    """Where a context cannot filter float32 the site's targets are half float (largest
+    value 65504). At the brightest settings the sliders allow on a scene's occlusion map
+    (sun radiance 20), the blur still fits and agrees with the float32 harness to half
+    precision: 2^-11 relative per stored value, in and out, so 2e-3 of peak."""
+    page = chromium.new_page()
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    image = inputs["occlusion"]
+    params = dict(gl.manifest.defaults("radial_blur"), mode="classic", samples=64, decay=1.0, weight=4.0, exposure=4.0,
+                  density=1.0, light_uv=[0.5, 0.55])
+    browser_out = decode(page.evaluate("([p, i, v]) => passLab.run(p, i, v, {half: true})",
+                                       ["radial_blur", {"occlusion": encode(image)}, params]))
+    harness_out = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": image}, params)
+    assert np.isfinite(browser_out).all(), "half float overflowed"
+    peak = float(np.abs(harness_out[..., :3]).max())
+    assert 1000 < peak < 65504, peak
+    assert float(np.abs(browser_out - harness_out)[..., :3].max()) <= 2e-3 * peak
+    page.close()

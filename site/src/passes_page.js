@@ -1,7 +1,17 @@
 // The pass lab: runs one image pass of shaders/ on float images handed in by a caller
 // (the browser tests), and hands back the float render target. Rows are bottom-up, as GL
 // stores them; values are base64 of little-endian float32 RGBA.
-import { ClampToEdgeWrapping, DataTexture, FloatType, LinearFilter, RGBAFormat, WebGLRenderer } from "three";
+import {
+  ClampToEdgeWrapping,
+  DataTexture,
+  DataUtils,
+  FloatType,
+  HalfFloatType,
+  LinearFilter,
+  RGBAFormat,
+  WebGLRenderTarget,
+  WebGLRenderer,
+} from "three";
 import { ImagePasses } from "./gl/image_passes.js";
 import { defaults } from "./gl/params.js";
 import { makeTarget, floatType } from "./gl/targets.js";
@@ -33,21 +43,34 @@ window.passLab = {
       renderer: debug ? gl.getParameter(debug.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER),
     };
   },
-  run(passName, inputs, values) {
+  /** One pass; with {half: true} inputs and output are half float, as the site's
+   * targets are where a context cannot filter float32. */
+  run(passName, inputs, values, { half = false } = {}) {
     const textures = {};
     let size = null;
     for (const [slot, image] of Object.entries(inputs)) {
-      const texture = new DataTexture(decode(image.data), image.width, image.height, RGBAFormat, FloatType);
+      const floats = decode(image.data);
+      const texture = half
+        ? new DataTexture(Uint16Array.from(floats, (x) => DataUtils.toHalfFloat(x)), image.width, image.height, RGBAFormat, HalfFloatType)
+        : new DataTexture(floats, image.width, image.height, RGBAFormat, FloatType);
       texture.minFilter = texture.magFilter = LinearFilter;
       texture.wrapS = texture.wrapT = ClampToEdgeWrapping;
       texture.needsUpdate = true;
       textures[slot] = texture;
       size = [image.width, image.height];
     }
-    const target = makeTarget(renderer, size[0], size[1], false);
+    const target = half
+      ? new WebGLRenderTarget(size[0], size[1], { type: HalfFloatType, format: RGBAFormat, depthBuffer: false })
+      : makeTarget(renderer, size[0], size[1], false);
     passes.run(passName, textures, { ...defaults(passName), ...values }, target, [0, 0, size[0], size[1]]);
-    const out = new Float32Array(size[0] * size[1] * 4);
-    renderer.readRenderTargetPixels(target, 0, 0, size[0], size[1], out);
+    let out = new Float32Array(size[0] * size[1] * 4);
+    if (half) {
+      const raw = new Uint16Array(size[0] * size[1] * 4);
+      renderer.readRenderTargetPixels(target, 0, 0, size[0], size[1], raw);
+      out = Float32Array.from(raw, (h) => DataUtils.fromHalfFloat(h));
+    } else {
+      renderer.readRenderTargetPixels(target, 0, 0, size[0], size[1], out);
+    }
     target.dispose();
     for (const t of Object.values(textures)) t.dispose();
     return { width: size[0], height: size[1], data: encode(out) };
