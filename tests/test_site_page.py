@@ -213,6 +213,17 @@ def test_taps_figure_answers_a_click(article):
     assert "Pixel at (0.10, 0.10)" in caption, caption
     assert page.eval_on_selector("#taps", "e => e.dataset.taps") == str(24)
     assert page.locator("#taps .overlay .tap").count() == 24
+    # At a steep decay the blur stops early (tap_cutoff); the figure draws what it takes.
+    from py_reference.reference.radial_blur import tap_weight_and_decay, taps_to_take
+
+    decay = page.locator("#taps input[name=decay]")
+    decay.focus()
+    for _ in range(500):  # 0.5 in steps of 0.001
+        page.keyboard.press("ArrowLeft")
+    params = dict(MANIFEST.defaults("radial_blur"), samples=24, decay=float(decay.input_value()))
+    taken = taps_to_take(params, tap_weight_and_decay(params, MANIFEST.constants["REFERENCE_SAMPLES"])[1])
+    assert taken < 24
+    page.wait_for_function("([n]) => document.querySelector('#taps').dataset.taps === String(n)", arg=[taken])
 
 
 def test_without_webgl2_each_demo_shows_a_still_and_a_reason(launch, site_origin):

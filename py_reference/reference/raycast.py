@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..scene import Primitive, Scene
+from ..scene import Scene
 from .sampling import pixel_centres
 
 BACKGROUND = -1
@@ -153,5 +153,3 @@ def sun_disc(directions: np.ndarray, scene: Scene) -> np.ndarray:
 def primitive_colors(scene: Scene) -> np.ndarray:
     return np.array([p.color for p in scene.primitives] or [[0.0, 0.0, 0.0]])
 
-
-__all__ = ["Hits", "BACKGROUND", "primary_hits", "sun_disc", "view_directions", "Primitive"]

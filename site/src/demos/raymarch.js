@@ -1,11 +1,11 @@
 // The ray-marching demo: the same scenes with the volumetric passes of shaders/, every
 // fog parameter and optimisation as a control (from the manifest), the frame time, and
 // a side-by-side with screen space while the sun moves off screen.
-import { Vector3 } from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
 import { paramControl, rangeControl, vectorControl } from "../ui/controls.js";
+import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
 import { scenes } from "./scenes.js";
 
@@ -18,7 +18,6 @@ const CONTROLLED = {
   composite: ["method"],
 };
 const SETTLE_FRAMES = 32; // frames drawn after a change while temporal accumulation settles
-const DEG = Math.PI / 180;
 
 export function mountRaymarch(root, sceneName = "window_wall") {
   const view = root.querySelector(".demo-view");
@@ -78,14 +77,11 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     }
   }
 
-  const sunBase = new Vector3().fromArray(json.sun.direction).normalize();
-  const baseAzimuth = Math.atan2(sunBase.x, -sunBase.z) / DEG;
-  const elevation = Math.asin(sunBase.y) / DEG;
+  const [baseAzimuth, elevation] = sunAngles(json.sun.direction);
   const azimuth = rangeControl({ name: "fog-sun-azimuth", label: "sun azimuth", min: -180, max: 180, step: 0.5, value: baseAzimuth, unit: "°",
     meaning: "turn the sun; past about 35° it leaves the screen, and screen space loses it" }, (a) => setSun(a));
   function setSun(a) {
-    const d = demo.scenePasses.sun.direction;
-    d.set(Math.sin(a * DEG) * Math.cos(elevation * DEG), Math.sin(elevation * DEG), -Math.cos(a * DEG) * Math.cos(elevation * DEG));
+    demo.scenePasses.sun.direction.copy(sunDirection(a, elevation));
     demo.pipeline.cut(); // shadows moved: old history is of another light
     changed();
   }
@@ -102,26 +98,15 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     changed({ cut: true });
   });
   const sweep = Object.assign(document.createElement("button"), { type: "button", textContent: "Sweep the sun off screen" });
-  let sweeping = false;
-  let phase = 0;
-  let last = 0;
-  function tick(time) {
-    if (!sweeping) return;
-    if (last && demo.visible) {
-      phase += ((time - last) / 1000) * 0.5;
-      const a = baseAzimuth + 70 * Math.sin(phase);
-      azimuth.set(a.toFixed(1));
-      setSun(a);
-    }
-    last = time;
-    requestAnimationFrame(tick);
-  }
+  const sway = createSway({ amplitude: 70, speed: 0.5, isVisible: () => demo.visible, onAzimuth: (a) => {
+    azimuth.set(a.toFixed(1));
+    setSun(a);
+  } });
   sweep.addEventListener("click", () => {
-    sweeping = !sweeping;
-    last = 0;
-    sweep.textContent = sweeping ? "Stop the sun" : "Sweep the sun off screen";
-    sweep.setAttribute("aria-pressed", String(sweeping));
-    if (sweeping) requestAnimationFrame(tick);
+    if (sway.running) sway.stop();
+    else sway.start(baseAzimuth);
+    sweep.textContent = sway.running ? "Stop the sun" : "Sweep the sun off screen";
+    sweep.setAttribute("aria-pressed", String(sway.running));
   });
   sweep.setAttribute("aria-pressed", "false");
   buttons.append(side, sweep);

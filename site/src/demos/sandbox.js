@@ -1,12 +1,13 @@
 // The sandbox: a scene from scenes/ orbited with OrbitControls, the screen-space passes
 // from shaders/, sliders from the manifest, a pass inspector, a split view against pinned
 // settings, and the whole state in the URL.
-import { Color, LinearSRGBColorSpace, Vector3 } from "three";
+import { Color, LinearSRGBColorSpace } from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
 import { stages } from "../gl/pass_graph.js";
 import { paramControl, rangeControl } from "../ui/controls.js";
+import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { readUrl, writeUrl } from "../ui/url_state.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
 import { sceneNames, scenes } from "./scenes.js";
@@ -17,18 +18,6 @@ const DERIVED = new Set(["light_uv"]);
 const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
 // The screen-space stages; the ray-marching stages join with their own demo.
 const SANDBOX_STAGES = stages.filter((s) => s in STAGE_LABELS);
-const DEG = Math.PI / 180;
-
-function sunAngles(direction) {
-  const d = new Vector3().fromArray(direction).normalize();
-  return [Math.atan2(d.x, -d.z) / DEG, Math.asin(d.y) / DEG];
-}
-
-function sunDirection(azimuth, elevation) {
-  const a = azimuth * DEG;
-  const e = elevation * DEG;
-  return new Vector3(Math.sin(a) * Math.cos(e), Math.sin(e), -Math.cos(a) * Math.cos(e));
-}
 
 export function mountSandbox(root) {
   const view = root.querySelector(".demo-view");
@@ -47,7 +36,6 @@ export function mountSandbox(root) {
   let sceneName = state.scene ?? (sceneNames.includes("window_wall") ? "window_wall" : sceneNames[0]);
   let stage = state.stage ?? "composite";
   let pinned = null;
-  let animating = false;
   let controls;
 
   const demo = new DemoView(view, {
@@ -158,32 +146,18 @@ export function mountSandbox(root) {
     changed();
   });
   const play = Object.assign(document.createElement("button"), { type: "button" });
+  // The sun sways around where it was when the motion started, so it stays in view.
+  const sway = createSway({ amplitude: 12, speed: 0.4, isVisible: () => demo.visible, onAzimuth: (a) => {
+    azimuth.set(a.toFixed(1));
+    applySun();
+  } });
   const setPlaying = (on) => {
-    animating = on;
+    if (on) sway.start(+azimuth.input.value);
+    else sway.stop();
     play.textContent = on ? "Pause the sun" : "Move the sun";
     play.setAttribute("aria-pressed", String(on));
-    if (on) requestAnimationFrame(tick);
   };
-  // The sun sways around where it was when the motion started, so it stays in view.
-  let last = 0;
-  let phase = 0;
-  let swayCentre = 0;
-  function tick(time) {
-    if (!animating) return;
-    if (last && demo.visible) {
-      phase += ((time - last) / 1000) * 0.4;
-      azimuth.set((swayCentre + 12 * Math.sin(phase)).toFixed(1));
-      applySun();
-    }
-    last = time;
-    requestAnimationFrame(tick);
-  }
-  play.addEventListener("click", () => {
-    last = 0;
-    phase = 0;
-    swayCentre = +azimuth.input.value;
-    setPlaying(!animating);
-  });
+  play.addEventListener("click", () => setPlaying(!sway.running));
   const reset = Object.assign(document.createElement("button"), { type: "button", textContent: "Reset to defaults" });
   reset.addEventListener("click", () => {
     Object.assign(values, allDefaults);
@@ -222,7 +196,6 @@ export function mountSandbox(root) {
   picker.addEventListener("change", () => loadScene(picker.value, true));
   loadScene(sceneName, false);
   // Motion only for those who have not asked for less: otherwise start still.
-  swayCentre = +azimuth.input.value;
   setPlaying(!reducedMotion());
   return demo;
 }

@@ -9,7 +9,9 @@ import { scenes } from "./scenes.js";
 const SVG = "http://www.w3.org/2000/svg";
 const REFERENCE_SAMPLES = manifest.constants.REFERENCE_SAMPLES.value;
 
-/** Tap positions (uv) and weights of one pixel, as lib/radial_blur_sum.glsl walks them. */
+/** Tap positions (uv) and weights of one pixel, as radial_blur.frag and
+ * lib/radial_blur_sum.glsl walk them: per-tap scaling of the invariant mode, and no taps
+ * past the point where tap_cutoff says the rest cannot show. */
 export function tapsOf(uv, lightUv, values) {
   const { samples, density, mode } = values;
   let weight = values.weight;
@@ -18,10 +20,15 @@ export function tapsOf(uv, lightUv, values) {
     weight *= REFERENCE_SAMPLES / samples;
     decay **= REFERENCE_SAMPLES / samples;
   }
+  let count = samples;
+  if (values.tap_cutoff > 0 && decay < 1) {
+    const needed = decay > 0 ? Math.ceil(Math.log(values.tap_cutoff) / Math.log(decay)) : 1;
+    count = Math.min(Math.max(needed, 1), samples);
+  }
   const delta = [((uv[0] - lightUv[0]) * density) / samples, ((uv[1] - lightUv[1]) * density) / samples];
   const taps = [];
   let illumination = 1;
-  for (let i = 1; i <= samples; i += 1) {
+  for (let i = 1; i <= count; i += 1) {
     taps.push({ uv: [uv[0] - i * delta[0], uv[1] - i * delta[1]], weight: illumination * weight });
     illumination *= decay;
   }
