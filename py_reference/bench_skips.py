@@ -27,6 +27,8 @@ def cases(scene):
         ("screen space, exposure 0", scene, "composite", {"method": "screen", "exposure": 0.0}),
         ("screen space, sun hidden, no sky", hidden, "composite", {"method": "screen", "sky": 0.0}),
         ("ray marching, nothing skipped", scene, "composite", {"method": "volumetric"}),
+        ("ray marching, ground fog below the eye (rays that climb skip)", scene, "composite",
+         {"method": "volumetric", "fog_top": 1.0}),
         ("ray marching, no medium", scene, "composite", {"method": "volumetric", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}),
     ]
 

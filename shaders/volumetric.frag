@@ -8,6 +8,7 @@
 #include "lib/henyey_greenstein.glsl"
 #include "lib/step_integral.glsl"
 #include "lib/fog_density.glsl"
+#include "lib/fog_segment.glsl"
 #include "lib/shadow_lookup.glsl"
 #include "lib/march_depth.glsl"
 
@@ -35,6 +36,7 @@ uniform vec3 sigma_s;
 uniform vec3 sigma_a;
 uniform float g;
 uniform int steps;
+uniform float fog_top;
 uniform float height_falloff;
 uniform float noise_amount;
 uniform float noise_scale;
@@ -57,7 +59,15 @@ void main() {
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
     float surface = marchDepth(depth, pixel, divisor);
     float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
-    float dt = rayEnd / float(steps);
+    // March only the part of the ray inside the fog layer: the steps are shorter where
+    // the ray leaves it early, and a ray that never enters it takes none.
+    vec2 segment = fogSegment(cameraPosition, direction, rayEnd, fog_top);
+    if (segment.x >= segment.y) {
+        // Nothing scattered, all transmitted; in the steps view, no steps taken.
+        fragColor = vec4(vec3(0.0), 1.0);
+        return;
+    }
+    float dt = (segment.y - segment.x) / float(steps);
 
     // Where in each step the medium is sampled: its middle, or a blue-noise offset that
     // moves on by the golden ratio each frame (banding becomes fine, shifting noise).
@@ -86,8 +96,8 @@ void main() {
         if (max(transmittance.r, max(transmittance.g, transmittance.b)) < transmittance_cutoff) {
             break;  // nothing further along can be seen
         }
-        vec3 p = cameraPosition + (float(i) + offset) * dt * direction;
-        float density = fogDensity(p, height_falloff, noise_amount, noise_scale);
+        vec3 p = cameraPosition + (segment.x + (float(i) + offset) * dt) * direction;
+        float density = fogDensity(p, fog_top, height_falloff, noise_amount, noise_scale);
         vec3 scattering = sigma_s * density;
         vec3 extinction = (sigma_s + sigma_a) * density;
 

@@ -13,6 +13,7 @@ from py_reference import pass_graph
 from py_reference.reference.radial_blur import tap_weight_and_decay
 from py_reference.scene import load_scene
 from image_checks import assert_informative
+from thresholds import FOG_CLIP_CONVERGED_STEPS, FOG_CLIP_GAIN, FOG_CLIP_TRANSMITTANCE
 
 SIZE = (64, 36)
 
@@ -117,6 +118,36 @@ def test_no_march_without_a_medium(gl, window_wall):
     unskipped = pass_graph.run_image_pass(gl, "volumetric", maps, params, window_wall)
     np.testing.assert_array_equal(slots["volumetric_raw"], unskipped)
     np.testing.assert_array_equal(slots["volumetric"], unskipped)  # upsample and temporal pass it on
+
+
+def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
+    """Ground fog under the eye: rays that climb never enter it and take no steps, and
+    clipping each ray to the layer gives the integral of the unclipped march."""
+    from py_reference.reference.volumetric import volumetric
+
+    low = {"fog_top": 1.0, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0}
+    steps_view = pass_graph.render(gl, window_wall, SIZE, "volumetric", dict(low, march_view="steps"))
+    missed = steps_view[..., 0] == 0
+    assert 0.3 < missed.mean() < 0.9, f"{missed.mean():.0%} of rays missed the layer"
+    slots = pass_graph.render_slots(gl, window_wall, SIZE, "volumetric", low)
+    clipped = slots["volumetric_raw"].astype(np.float64)
+    assert (clipped[missed] == [0, 0, 0, 1]).all()
+    assert_informative(clipped[~missed], "ground fog")
+    # The clip only moves the steps: against the converged unclipped march, the clipped
+    # march is closer than the unclipped one of the same step count.
+    params = dict(gl.manifest.defaults("volumetric"), **low)
+    maps = {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")}
+    maps["blue_noise"] = gl.load_data("blue_noise")
+    bindings, constants = window_wall.bindings(*SIZE), gl.manifest.constants
+    converged = volumetric(maps, dict(params, steps=FOG_CLIP_CONVERGED_STEPS), bindings, constants, clip_to_fog=False)
+    unclipped = volumetric(maps, params, bindings, constants, clip_to_fog=False)
+    peak = converged[..., :3].max()
+
+    def rmse(image):
+        return float(np.sqrt(np.mean((image - converged)[..., :3] ** 2)) / peak)
+
+    assert rmse(clipped) <= FOG_CLIP_GAIN * rmse(unclipped), f"clipped {rmse(clipped):.3g}, unclipped {rmse(unclipped):.3g}"
+    assert np.abs(clipped[..., 3] - converged[..., 3]).max() <= FOG_CLIP_TRANSMITTANCE
 
 
 def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, window_wall):

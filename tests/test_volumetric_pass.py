@@ -14,13 +14,15 @@ from py_reference import pass_graph
 from py_reference.glsl_include import flatten, prelude_lines
 from py_reference.paths import SHADERS_DIR
 from py_reference.reference.ground_truth import ground_truth
-from py_reference.reference.participating_media import henyey_greenstein
+from py_reference.reference.participating_media import henyey_greenstein, step_integral
 from py_reference.scene import load_scene
+from glsl_eval import evaluate_glsl
 from image_checks import assert_informative, peak
 from thresholds import (
     CLOSED_FORM_RELATIVE,
     GROUND_TRUTH_RMSE,
     PHASE_NORMALISATION,
+    STEP_INTEGRAL_RELATIVE,
     VOLUMETRIC_OUTLIER_PERCENT,
     VOLUMETRIC_OUTLIER_STEPS,
     VOLUMETRIC_RELATIVE,
@@ -32,6 +34,7 @@ CONFIGS = {
     "sun+spot, half resolution": {},
     "sun only, noisy, no jitter, full resolution": {"spot_light": "off", "noise_amount": 0.8, "jitter": "none", "resolution": "full"},
     "7 steps, frame 3": {"steps": 7, "frame": 3},
+    "ground fog below the eye": {"fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
 }
 FULL = {"resolution": "full"}  # for the tests of the march itself
 
@@ -67,9 +70,13 @@ def test_spot_light_adds_light(gl):
 
 @pytest.mark.parametrize("steps", [1, 3, 64, 1000])
 def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
+    """A uniform fog layer with its top a few metres above the eye: rays that climb leave
+    it early, so the closed form's path length is each ray's own (the layer clip)."""
     sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
+    fog_top = open_sky.camera_position[1] + 3.0
     overrides = {**FULL, "steps": steps, "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(), "height_falloff": 0.0,
-                 "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance}
+                 "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance,
+                 "fog_top": fog_top}
     width, height = 48, 27
     shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
@@ -78,9 +85,13 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     params = volumetric_params(gl, overrides)
     phase = henyey_greenstein(params["g"], open_sky.sun_direction, directions,
                               gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    climb = directions[..., 1]
+    with np.errstate(divide="ignore"):
+        length = np.where(climb > 0, np.minimum(distance, 3.0 / climb), distance)[..., None]
+    assert (length < distance).mean() > 0.2, "the layer's top should cut some rays short"
     sigma_t = sigma_s + sigma_a
-    closed = open_sky.sun_color * phase * sigma_s / sigma_t * (1 - np.exp(-sigma_t * distance))
-    transmittance = np.exp(-sigma_t * distance).mean()
+    closed = open_sky.sun_color * phase * sigma_s / sigma_t * (1 - np.exp(-sigma_t * length))
+    transmittance = np.exp(-sigma_t * length).mean(axis=-1)
     np.testing.assert_allclose(shader[..., :3], closed, rtol=CLOSED_FORM_RELATIVE, atol=0)
     np.testing.assert_allclose(shader[..., 3], transmittance, rtol=CLOSED_FORM_RELATIVE)
 
@@ -89,7 +100,7 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
 def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
     """sigma_t * step -> 0: the series takes over where (1 - exp(-x)) / sigma loses all."""
     overrides = {**FULL, "steps": 64, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
-                 "jitter": "none", "max_distance": 50.0}
+                 "jitter": "none", "max_distance": 50.0, "fog_top": 500.0}  # no ray leaves the layer
     shader = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
 
@@ -102,37 +113,25 @@ def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
 def phase_in_glsl(gl, g_values, theta) -> np.ndarray:
     """lib/henyey_greenstein.glsl evaluated by the GL driver for each g and each angle
     theta between a = +z and b = (sin theta, 0, cos theta), vectors made in float64."""
-    from py_reference.manifest import load_manifest
-
-    defines = load_manifest(SHADERS_DIR / "manifest.json").glsl_defines()
-    body = flatten(SHADERS_DIR, "lib/henyey_greenstein.glsl").text
-    source = "\n".join(prelude_lines("gl330", defines)) + "\n" + body + """
-uniform sampler2D grid;
-layout(location = 0) out vec4 fragColor;
-void main() {
-    vec4 q = texelFetch(grid, ivec2(gl_FragCoord.xy), 0);
-    fragColor = vec4(henyeyGreenstein(q.x, vec3(0.0, 0.0, 1.0), vec3(q.y, 0.0, q.z)), 0.0, 0.0, 1.0);
-}"""
-    gl.make_current()
-    gl_ctx = gl.ctx
-    vertex = "#version 330 core\nin vec2 p;\nvoid main() { gl_Position = vec4(p, 0.0, 1.0); }"
-    program = gl_ctx.program(vertex_shader=vertex, fragment_shader=source)
     g_grid, t_grid = np.meshgrid(np.asarray(g_values, np.float64), np.asarray(theta, np.float64), indexing="ij")
     data = np.zeros(g_grid.shape + (4,), np.float32)
     data[..., 0], data[..., 1], data[..., 2] = g_grid, np.sin(t_grid), np.cos(t_grid)
-    height, width = g_grid.shape
-    texture = gl_ctx.texture((width, height), 4, data.tobytes(), dtype="f4")
-    target = gl_ctx.texture((width, height), 4, dtype="f4")
-    fbo = gl_ctx.framebuffer(color_attachments=[target])
-    quad = gl_ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], np.float32).tobytes())
-    vao = gl_ctx.vertex_array(program, [(quad, "2f", "p")])
-    fbo.use()
-    texture.use(0)
-    program["grid"].value = 0
-    vao.render(moderngl.TRIANGLES)
-    out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(height, width, 4)[..., 0].copy()
-    gl.release(fbo, [vao, quad, target, texture, program])
-    return out
+    return evaluate_glsl(gl, "lib/henyey_greenstein.glsl",
+                         "henyeyGreenstein(q.x, vec3(0.0, 0.0, 1.0), vec3(q.y, 0.0, q.z))", data)
+
+
+def test_step_integral_keeps_its_digits_for_any_optical_depth(gl):
+    """(1 - exp(-x)) / sigma in float32 cancels for small x = sigma dt (6e-5 relative at
+    x = 1e-3, where a ground fog's steps live); the series must cover that range."""
+    x = np.geomspace(1e-9, 50.0, 4000).astype(np.float32)
+    dt = np.float32(0.25)
+    data = np.zeros((1, len(x), 4), np.float32)
+    data[..., 0], data[..., 1] = x / dt, dt
+    shader = evaluate_glsl(gl, "lib/step_integral.glsl", "stepIntegral(vec3(q.x), q.y).r", data)[0].astype(np.float64)
+    sigma = data[0, :, 0].astype(np.float64)
+    exact = step_integral(sigma, float(dt))
+    relative = np.abs(shader / exact - 1)
+    assert relative.max() <= STEP_INTEGRAL_RELATIVE, f"{relative.max():.3g} at x = {x[relative.argmax()]:.3g}"
 
 
 def test_phase_function_integrates_to_one(gl):

@@ -77,6 +77,23 @@ VOLUMETRIC_OUTLIER_STEPS = 1.0  # outliers within this many steps' share of the 
 # step count (the analytic step integral is exact for a uniform medium). Measured: 4e-6.
 CLOSED_FORM_RELATIVE = 1e-3
 
+# The fog-layer clip (window_wall 64x36, ground fog 1 m deep under an eye at 1.6 m, 64
+# steps, no jitter), against the unclipped march at 4096 steps where density is zero
+# above the top. Measured RMSE (fraction of peak): clipped 3.5e-3, unclipped at 64 steps
+# 5.6e-3 (most of its steps fall above the layer); so the clip must gain at least a
+# factor FOG_CLIP_GAIN. Transmittance needs no shadows, only the midpoint rule on a
+# density that falls with height: measured 1.7e-5 absolute; bound 1e-4.
+FOG_CLIP_CONVERGED_STEPS = 4096
+FOG_CLIP_GAIN = 0.8
+FOG_CLIP_TRANSMITTANCE = 1e-4
+
+# lib/step_integral.glsl against float64 expm1, x = sigma dt log-spaced over 1e-9..50:
+# float32 holds the closed form to ~6e-8 / x and the series' truncation is x^5/720, so
+# the switch at x = 0.1 bounds both near 6e-7 (plus the division's and exp's own ulps):
+# measured 1.2e-6 at x = 0.10. With the old switch at x = 1e-3 it was 7.5e-5 (at x =
+# 1.5e-3), which the ground-fog comparison found.
+STEP_INTEGRAL_RELATIVE = 2e-6
+
 # Phase function normalisation (issue: 1e-4 for |g| <= 0.999), from the shader's float32
 # values integrated in float64 over log-spaced 1 - cos theta. Measured: 1.5e-6.
 PHASE_NORMALISATION = 1e-4
@@ -89,3 +106,5 @@ PHASE_NORMALISATION = 1e-4
 # by the same 1.47e-2, so the shadow map, not the march, is the cause. Bound: 2e-2. A
 # march that ignored shadows would be off by a large part of the peak.
 GROUND_TRUTH_RMSE = 2e-2
+
+SITE_SKIP_ABSOLUTE = 0.0

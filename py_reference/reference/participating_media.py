@@ -47,9 +47,26 @@ def value_noise3(p: np.ndarray) -> np.ndarray:
 
 
 def fog_density(p: np.ndarray, params: dict) -> np.ndarray:
-    """Relative density: exp(-falloff * height above y = 0), times 1 + a (2 noise - 1)."""
+    """Relative density: exp(-falloff * height above y = 0) up to fog_top (0 above it),
+    times 1 + a (2 noise - 1)."""
     height = np.exp(-params["height_falloff"] * np.maximum(p[..., 1], 0))
+    height = np.where(p[..., 1] > params["fog_top"], 0.0, height)
     amount = params["noise_amount"]
     if amount <= 0:
         return height
     return height * (1 + amount * (2 * value_noise3(p * params["noise_scale"]) - 1))
+
+
+def fog_segment(origin, directions, ray_end, fog_top):
+    """As lib/fog_segment.glsl: (enter, exit) of each ray's part inside y <= fog_top,
+    within [0, ray_end]; enter >= exit where the ray misses the layer."""
+    above = origin[1] - fog_top
+    dy = directions[:, 1]
+    level = np.abs(dy) < 1e-12
+    with np.errstate(divide="ignore", invalid="ignore"):
+        crossing = np.where(level, np.inf, -above / np.where(level, 1.0, dy))
+    if above > 0:
+        enter = np.where(~level & (dy < 0), np.minimum(crossing, ray_end), ray_end)
+        return enter, np.broadcast_to(np.asarray(ray_end, float), enter.shape).copy()
+    exit_ = np.where(~level & (dy > 0), np.minimum(crossing, ray_end), ray_end)
+    return np.zeros_like(exit_), exit_

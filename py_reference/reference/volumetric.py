@@ -8,29 +8,38 @@ from typing import Callable
 
 import numpy as np
 
-from .participating_media import fog_density, henyey_greenstein, step_integral
+from .participating_media import fog_density, fog_segment, henyey_greenstein, step_integral
 from .raycast import view_directions_from
 from .sampling import rgba
 
 
 def march(origin, directions, ray_end, offsets, params, light_at: Callable, steps: int | None = None,
-          cutoff: float | None = None):
+          cutoff: float | None = None, clip_to_fog: bool = True):
     """In-scattered radiance and transmittance (n, 3) of rays origin + t directions,
-    t in [0, ray_end], sampled at (i + offset) dt. light_at(points, active) -> (n, 3)."""
+    t in [enter, exit], sampled at enter + (i + offset) dt. [enter, exit] is the part of
+    [0, ray_end] inside the fog layer (as the shader marches), or all of it when
+    clip_to_fog is False (the same integral, for checking the clip).
+    light_at(points, active) -> (n, 3)."""
     steps = params["steps"] if steps is None else steps
     cutoff = params["transmittance_cutoff"] if cutoff is None else cutoff
     sigma_s, sigma_a = np.asarray(params["sigma_s"], float), np.asarray(params["sigma_a"], float)
-    dt = ray_end / steps
+    ray_end = np.asarray(ray_end, float)
+    if clip_to_fog:
+        enter, exit_ = fog_segment(origin, directions, ray_end, params["fog_top"])
+    else:
+        enter, exit_ = np.zeros_like(ray_end), ray_end
+    missed = enter >= exit_  # the shader returns before its loop
+    dt = np.where(missed, 0.0, exit_ - enter) / steps
     transmittance = np.ones((len(directions), 3))
     optical_depth = np.zeros((len(directions), 3))
     inscattered = np.zeros((len(directions), 3))
     taken = np.zeros(len(directions))
     for i in range(steps):
-        active = transmittance.max(axis=1) >= cutoff
+        active = (transmittance.max(axis=1) >= cutoff) & ~missed
         if not active.any():
             break
         taken += active
-        points = origin + ((i + offsets) * dt)[:, None] * directions
+        points = origin + (enter + (i + offsets) * dt)[:, None] * directions
         density = fog_density(points, params)[:, None]
         extinction = (sigma_s + sigma_a) * density
         light = light_at(points, active)
@@ -150,7 +159,7 @@ def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) 
     return np.flipud(out)
 
 
-def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
+def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict, clip_to_fog: bool = True) -> np.ndarray:
     divisor = DIVISORS[params["resolution"]]
     full_depth = inputs["depth"][..., 0].astype(np.float64)
     depth = march_depth(full_depth, divisor)
@@ -167,7 +176,8 @@ def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict) -> n
         lambda p: shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"], p, bias),
         lambda p, _to, _d2: shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"], bindings["spotShadowProjectionMatrix"], p, bias),
     )
-    inscattered, transmittance = march(bindings["cameraPosition"], directions, ray_end, offsets, params, light_at)
+    inscattered, transmittance = march(bindings["cameraPosition"], directions, ray_end, offsets, params, light_at,
+                                       clip_to_fog=clip_to_fog)
     if params["march_view"] == "steps":
         fraction = (march.taken / params["steps"])[:, None]
         return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(height, width, 4)

@@ -1,10 +1,13 @@
 // Integral of the transmittance over one march step of length dt through a medium of
-// extinction sigmaT (per channel): (1 - exp(-sigmaT dt)) / sigmaT (Hillaire 2015). As
-// x = sigmaT dt -> 0 the division loses every digit in float32, so below x = 1e-3 the
-// series dt (1 - x/2 + x^2/6) takes over (its truncation error, x^3/24, is under 1e-10).
+// extinction sigmaT (per channel): (1 - exp(-sigmaT dt)) / sigmaT (Hillaire 2015).
+// In float32, 1 - exp(-x) keeps only a relative precision of about 6e-8 / x: every digit
+// is gone as x -> 0, and at x = 1e-3 it is still 6e-5 (a thin fog's usual step). So
+// below x = 0.1 the Taylor series dt (1 - x/2 + x^2/6 - x^3/24 + x^4/120) takes over;
+// its truncation error, x^5/720, is under 1.4e-8 there, and above 0.1 the closed
+// form is within 6e-7: at most about 6e-7 relative error for any x.
 vec3 stepIntegral(vec3 sigmaT, float dt) {
     vec3 x = sigmaT * dt;
-    vec3 series = dt * (1.0 - x * (0.5 - x / 6.0));
+    vec3 series = dt * (1.0 - x * (1.0 / 2.0 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x / 120.0))));
     vec3 exact = (1.0 - exp(-x)) / max(sigmaT, vec3(1e-30));
-    return mix(exact, series, vec3(lessThan(x, vec3(1e-3))));
+    return mix(exact, series, vec3(lessThan(x, vec3(0.1))));
 }
