@@ -152,7 +152,12 @@ def update(shaders_dir: Path, only: list[str] | None = None) -> None:
             path = golden_path(file.stem, stage)
             if path.is_file():
                 result = compare(image, read_image(path))
-                state = f"{'unchanged' if result.max_error == 0 else 'replaced'}: {result}"
+                if result.max_error == 0:
+                    # Not rewritten: a fresh file differs in its header (time stamp), and a
+                    # diff that lists untouched goldens hides the ones that changed.
+                    print(f"{file.stem}/{stage}: unchanged, kept: {result}")
+                    continue
+                state = f"replaced: {result}"
             else:
                 state = "new"
             path.parent.mkdir(parents=True, exist_ok=True)
