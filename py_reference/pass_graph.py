@@ -78,6 +78,15 @@ def resolve_params(
     return resolved
 
 
+def _reduced_sizes(manifest: Manifest, slot: str, width: int, height: int) -> list[tuple[int, int]]:
+    """The sizes a reduced-resolution slot may have next to full-size inputs (none for
+    other slots)."""
+    for producer in manifest.passes.values():
+        if slot in producer.outputs and producer.output_divisor:
+            return [(-(-width // d), -(-height // d)) for d in producer.output_divisor[1].values()]
+    return []
+
+
 def _free_size(manifest: Manifest, slot: str) -> bool:
     """Inputs of their own size: shadow maps, data textures, reduced-resolution results."""
     if slot in manifest.data:
@@ -121,6 +130,13 @@ def run_image_pass(
     if not sizes:
         raise HarnessError(f"pass {pass_name} needs at least one of {', '.join(pass_.inputs)}")
     width, height = next(iter(sizes.values()))
+    for slot in pass_.inputs:
+        reduced = _reduced_sizes(manifest, slot, width, height)
+        if slot in inputs and reduced and inputs[slot].shape[1::-1] not in reduced:
+            w, h = inputs[slot].shape[1::-1]
+            allowed = " or ".join(f"{a}x{b}" for a, b in sorted(set(reduced)))
+            raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
+                               f"inputs take {allowed})")
     for slot in pass_.inputs:
         if slot not in inputs:
             inputs[slot] = black(width, height)

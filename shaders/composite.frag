@@ -1,12 +1,17 @@
 // Composite pass: the scene colour seen through the fog (dimmed by its transmittance,
 // plus the light it scatters in) and the screen-space rays, all linear HDR. `method`
-// picks what is added; tone mapping comes later, in the display pass. Inputs and output
-// share one size, so each pixel reads its own texel exactly; a bilinear texture() at the
-// texel centre would blend in up to 2e-5 of a neighbour (float32 rounding of u * width).
+// picks what is added; tone mapping comes later, in the display pass. Full-resolution
+// inputs are read texel for texel (a bilinear texture() at the texel centre would blend
+// in up to 2e-5 of a neighbour, from float32 rounding of u * width); rays made at a
+// lower resolution are upsampled here, which costs no pass of its own.
+#include "lib/upsample_rays.glsl"
+
 uniform sampler2D scene;
 uniform sampler2D rays;
 uniform sampler2D volumetric;
+uniform sampler2D depth;
 uniform int method;
+uniform int rays_upsample;
 
 layout(location = 0) out vec4 fragColor;
 
@@ -18,7 +23,7 @@ void main() {
         color = color * fog.a + fog.rgb;
     }
     if (method != METHOD_VOLUMETRIC) {
-        color += texelFetch(rays, texel, 0).rgb;
+        color += upsampleRays(rays, depth, textureSize(scene, 0), gl_FragCoord.xy, rays_upsample == RAYS_UPSAMPLE_DEPTH_AWARE);
     }
     fragColor = vec4(color, 1.0);
 }

@@ -14,14 +14,17 @@ uniform float decay;
 uniform float exposure;
 uniform float tap_cutoff;
 uniform vec2 light_uv;
+uniform int rays_resolution;
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
     // The pixel centre from the fragment position rather than an interpolated varying:
     // exact, and the same whichever way a runtime splits its full-screen quad into
-    // triangles (the output has the occlusion map's size).
-    vec2 uv = gl_FragCoord.xy / vec2(textureSize(occlusion, 0));
+    // triangles. At a reduced resolution this pixel covers divisor^2 of the occlusion
+    // map's texels and its ray starts at the centre of that block.
+    int divisor = rays_resolution == RAYS_RESOLUTION_QUARTER ? 4 : (rays_resolution == RAYS_RESOLUTION_HALF ? 2 : 1);
+    vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(occlusion, 0));
     float tapWeight = weight;
     float tapDecay = decay;
     if (mode == MODE_INVARIANT) {

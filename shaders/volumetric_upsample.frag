@@ -4,20 +4,13 @@
 // of the background does not bleed over a foreground edge as a halo. At full resolution
 // (same sizes) it reads its own texel.
 #include "lib/march_depth.glsl"
+#include "lib/depth_gap.glsl"
 
 uniform sampler2D volumetric_raw;
 uniform sampler2D depth;
 uniform int upsample;
 
 layout(location = 0) out vec4 fragColor;
-
-// Relative depth difference; sky (0) is infinitely far: alike with sky, unlike anything else.
-float depthGap(float there, float here) {
-    if (here <= 0.0 || there <= 0.0) {
-        return here == there ? 0.0 : 1e30;
-    }
-    return abs(there - here) / here;
-}
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);

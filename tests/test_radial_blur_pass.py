@@ -110,3 +110,16 @@ def test_rays_point_toward_the_light(gl):
     bottom_half = slice(40, 64)
     assert toward_top[bottom_half, :, 0].min() > 0.01
     assert toward_bottom[bottom_half, :, 0].max() == 0
+
+
+@pytest.mark.parametrize("resolution", ["half", "quarter"])
+@pytest.mark.parametrize("light", ["centre", "outside"])
+def test_reduced_resolution_matches_reference(gl, ref, occlusion_maps, resolution, light):
+    """Each pixel of a half or quarter resolution blur starts its ray at the centre of
+    the block of occlusion texels it covers (ODD_SIZE leaves a partial last block)."""
+    for name, occlusion in occlusion_maps.items():
+        params = blur_params(gl, samples=64, light_uv=LIGHTS[light], rays_resolution=resolution)
+        shader = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
+        divisor = {"half": 2, "quarter": 4}[resolution]
+        assert shader.shape[:2] == tuple(-(-n // divisor) for n in occlusion.shape[:2])
+        check_against_reference(gl, ref, occlusion, params, f"radial_blur/{name}-{resolution}-{light}")

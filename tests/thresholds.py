@@ -94,6 +94,12 @@ FOG_CLIP_TRANSMITTANCE = 1e-4
 # 1.5e-3), which the ground-fog comparison found.
 STEP_INTEGRAL_RELATIVE = 2e-6
 
+# Rays at half or quarter resolution upsampled in the composite, shader against the
+# NumPy reference, as a fraction of the rays' peak (157x91, the three scenes): measured
+# at most 1.1e-6, float32 rounding of the sum with a scene colour of up to 20 (its ulp is
+# 2e-7 of this peak) and of the sampler's bilinear weights.
+RAYS_UPSAMPLE_RELATIVE = 3e-6
+
 # Phase function normalisation (issue: 1e-4 for |g| <= 0.999), from the shader's float32
 # values integrated in float64 over log-spaced 1 - cos theta. Measured: 1.5e-6.
 PHASE_NORMALISATION = 1e-4
@@ -107,4 +113,12 @@ PHASE_NORMALISATION = 1e-4
 # march that ignored shadows would be off by a large part of the peak.
 GROUND_TRUTH_RMSE = 2e-2
 
-SITE_SKIP_ABSOLUTE = 0.0
+# The site's shortcuts against its own frame with none (test_site_skipping.py), as a
+# fraction of the unskipped image's peak over RGBA (alpha, the transmittance, is 1 where
+# there is no fog, so the peak is at least 1). Each skip stands for exact arithmetic
+# (rays * 0, scene + 0, scene * 1 + 0, a constant passed through texelFetch) but one:
+# the bilateral upsample of a constant divides its weighted sum by the same sum, which
+# GLSL ES 3.00 allows 2.5 ulp; the composite multiplies the scene by it. Bound 4 ulp.
+# Measured at 64x36 over every case, on SwiftShader and on ANGLE over Mesa llvmpipe:
+# 0, bit-identical.
+SITE_SKIP_RELATIVE = 4 * F32_EPS

@@ -52,7 +52,8 @@ class ReferencePasses:
         elif pass_name == "volumetric_upsample":
             out = upsample(inputs["volumetric_raw"], inputs["depth"], params, self.manifest.constants)
         elif pass_name == "composite":
-            out = composite(inputs["scene"], inputs["rays"], inputs["volumetric"], params["method"])
+            out = composite(inputs["scene"], inputs["rays"], inputs["volumetric"], inputs.get("depth"), params,
+                            self.manifest.constants)
         elif pass_name == "display":
             out = display(inputs["image"], params)
         else:

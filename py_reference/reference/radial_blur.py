@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .sampling import bilinear, pixel_centres, rgba
+from .sampling import bilinear, rgba
 
 
 def tap_weight_and_decay(params: dict, reference_samples: int) -> tuple[float, float]:
@@ -32,11 +32,20 @@ def taps_to_take(params: dict, tap_decay: float) -> int:
     return int(np.clip(np.ceil(np.log(np.float32(cutoff)) / np.log(np.float32(tap_decay))), 1, samples))
 
 
+RAYS_DIVISORS = {"full": 1, "half": 2, "quarter": 4}
+
+
 def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int) -> np.ndarray:
-    height, width = occlusion.shape[:2]
+    """At 1/divisor resolution each output pixel's ray starts at the centre of the block
+    of occlusion texels it covers: u = (i + 0.5) divisor / width."""
+    full_h, full_w = occlusion.shape[:2]
     image = occlusion[..., :3].astype(np.float64)
     f32 = np.float32
-    u, v = (c.astype(f32) for c in pixel_centres(width, height))
+    divisor = RAYS_DIVISORS[params["rays_resolution"]]
+    width, height = -(-full_w // divisor), -(-full_h // divisor)
+    u = (np.arange(width) + 0.5) * divisor / full_w
+    v = (np.arange(height)[::-1] + 0.5) * divisor / full_h
+    u, v = (c.astype(f32) for c in np.broadcast_arrays(u[None, :], v[:, None]))
     samples = params["samples"]
     light_u, light_v = (f32(c) for c in params["light_uv"])
     du = (u - light_u) * f32(params["density"]) / f32(samples)

@@ -8,6 +8,7 @@ from typing import Callable
 
 import numpy as np
 
+from .depth_gap import depth_gap
 from .participating_media import fog_density, fog_segment, henyey_greenstein, step_integral
 from .raycast import view_directions_from
 from .sampling import rgba
@@ -146,9 +147,7 @@ def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) 
             lx = np.clip(bx + i, 0, low_w - 1)
             ly = np.clip(by + j, 0, low_h - 1)
             there = low_depth[np.ix_(ly, lx)]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                gaps.append(np.where((full <= 0) | (there <= 0), np.where(full == there, 0.0, 1e30),
-                                     np.abs(there - full) / full))
+            gaps.append(depth_gap(there, full))
             weights.append(np.outer(fy if j else 1 - fy, fx if i else 1 - fx))
             taps.append(values[np.ix_(ly, lx)])
     best = np.minimum.reduce(gaps)
