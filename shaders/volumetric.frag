@@ -42,6 +42,7 @@ uniform float noise_amount;
 uniform float noise_scale;
 uniform float max_distance;
 uniform float transmittance_cutoff;
+uniform int step_integration;
 uniform int jitter;
 uniform int frame;
 uniform int spot_light;
@@ -116,7 +117,10 @@ void main() {
                     * henyeyGreenstein(g, toSpotUnit, direction));
             }
         }
-        inscattered += transmittance * scattering * light * stepIntegral(extinction, dt);
+        // naive: the light at the sample times the whole step, as if nothing dimmed it
+        // within the step (too bright by about tau / 2n); analytic: Hillaire's integral.
+        vec3 weight = step_integration == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt);
+        inscattered += transmittance * scattering * light * weight;
         opticalDepth += extinction * dt;
         transmittance = exp(-opticalDepth);
         taken = i + 1;

@@ -34,6 +34,7 @@ CONFIGS = {
     "sun+spot, half resolution": {},
     "sun only, noisy, no jitter, full resolution": {"spot_light": "off", "noise_amount": 0.8, "jitter": "none", "resolution": "full"},
     "7 steps, frame 3": {"steps": 7, "frame": 3},
+    "7 steps, naive step integration": {"steps": 7, "step_integration": "naive", "resolution": "full"},
     "ground fog below the eye": {"fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
 }
 FULL = {"resolution": "full"}  # for the tests of the march itself
@@ -94,6 +95,24 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     transmittance = np.exp(-sigma_t * length).mean(axis=-1)
     np.testing.assert_allclose(shader[..., :3], closed, rtol=CLOSED_FORM_RELATIVE, atol=0)
     np.testing.assert_allclose(shader[..., 3], transmittance, rtol=CLOSED_FORM_RELATIVE)
+
+
+def test_naive_step_integration_overestimates_as_predicted(gl, open_sky):
+    """Light at the sample times the step, dimmed by the transmittance at the step's
+    start: each step adds S T(t0) dt where the exact integral is S T(t0) (1 - e^-x) / sigma.
+    In uniform fog every step is off by the same factor x / (1 - e^-x) - 1 ~ x / 2, so
+    the whole ray is too bright by about tau / (2n) (BRIEF section 3)."""
+    sigma, distance, steps = 0.1, 40.0, 8
+    overrides = {**FULL, "steps": steps, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
+                 "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance,
+                 "fog_top": 500.0}
+    analytic = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
+    naive = pass_graph.render(gl, open_sky, (16, 9), "volumetric", dict(overrides, step_integration="naive"))
+    x = sigma * distance / steps
+    per_step = x / -np.expm1(-x) - 1
+    ratio = naive[..., :3] / analytic[..., :3] - 1
+    np.testing.assert_allclose(ratio, per_step, rtol=1e-3, atol=1e-5)
+    np.testing.assert_array_equal(naive[..., 3], analytic[..., 3])  # the transmittance is the same
 
 
 @pytest.mark.parametrize("sigma", [1e-9, 1e-6])

@@ -44,7 +44,8 @@ def march(origin, directions, ray_end, offsets, params, light_at: Callable, step
         density = fog_density(points, params)[:, None]
         extinction = (sigma_s + sigma_a) * density
         light = light_at(points, active)
-        add = transmittance * (sigma_s * density) * light * step_integral(extinction, dt[:, None])
+        weight = dt[:, None] if params["step_integration"] == "naive" else step_integral(extinction, dt[:, None])
+        add = transmittance * (sigma_s * density) * light * weight
         inscattered += np.where(active[:, None], add, 0.0)
         optical_depth = np.where(active[:, None], optical_depth + extinction * dt[:, None], optical_depth)
         transmittance = np.exp(-optical_depth)

@@ -12,7 +12,7 @@ import { scenes } from "./scenes.js";
 // Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
 const CONTROLLED = {
   volumetric: ["sigma_s", "sigma_a", "g", "steps", "fog_top", "height_falloff", "noise_amount", "noise_scale", "max_distance",
-    "transmittance_cutoff", "jitter", "resolution", "spot_light", "march_view"],
+    "transmittance_cutoff", "step_integration", "jitter", "resolution", "spot_light", "march_view"],
   volumetric_upsample: ["upsample"],
   temporal: ["temporal", "temporal_blend"],
   composite: ["method"],
