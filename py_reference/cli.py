@@ -9,7 +9,7 @@ from . import pass_graph
 from .errors import HarnessError
 from .image_io import read_image, write_image
 from .manifest import load_manifest
-from .paths import SHADERS_DIR
+from .paths import BENCHMARK_DIR, SHADERS_DIR
 from .scene import load_scene
 
 DEFAULT_SIZE = "960x540"
@@ -131,6 +131,27 @@ def cmd_bench_skips(args) -> None:
     bench_skips.main(_size(args.size), args.repeats)
 
 
+def cmd_bench(args) -> None:
+    from .bench.report import write_all
+    from .bench.run import FAMILIES, run
+    from .goldens import scene_files
+
+    sizes = [_size(text) for text in args.sizes.split(",")]
+    if args.repeats < 1:
+        raise HarnessError("--repeats: at least 1")
+    families = tuple(args.families.split(","))
+    unknown = set(families) - set(FAMILIES)
+    if unknown:
+        raise HarnessError(f"--families: unknown {sorted(unknown)[0]!r}; families are {', '.join(FAMILIES)}")
+    files = scene_files(args.scenes.split(",") if args.scenes else None)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise HarnessError(f"--out {out}: not a directory")
+    results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip)
+    for path in write_all(results, out):
+        print(f"wrote {path}")
+
+
 def cmd_blue_noise(args) -> None:
     from .blue_noise import NOISE_FILE, write_noise_file
 
@@ -181,6 +202,15 @@ def parser() -> argparse.ArgumentParser:
     skips.add_argument("--size", default="640x360", help="WIDTHxHEIGHT")
     skips.add_argument("--repeats", type=int, default=5)
     skips.set_defaults(run=cmd_bench_skips)
+
+    bench = sub.add_parser("bench", help="time every method against its error; tables, plot and results JSON")
+    bench.add_argument("--sizes", default="1280x720,320x180", help="comma-separated WIDTHxHEIGHT list")
+    bench.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
+    bench.add_argument("--families", default="screen,march", help="screen, march or both")
+    bench.add_argument("--repeats", type=int, default=5, help="timed runs per case after one warm-up")
+    bench.add_argument("--no-flip", action="store_true", help="skip the FLIP metric (the slowest part at 1280x720)")
+    bench.add_argument("--out", default=str(BENCHMARK_DIR), help="directory for results.json/.csv/.md and the plot")
+    bench.set_defaults(run=cmd_bench)
 
     noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")
     noise.set_defaults(run=cmd_blue_noise)

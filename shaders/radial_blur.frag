@@ -1,8 +1,9 @@
 // Radial blur pass: light shafts from the occlusion map.
 // classic:   decay and weight apply per tap, so changing `samples` changes the look.
 // invariant: they are defined per 1/REFERENCE_SAMPLES of the ray, so `samples` taps use
-//            decay^(R/samples) and weight * R/samples. At samples == R this is classic
-//            exactly; as samples grows it converges to the continuous ray integral.
+//            decay^(R/samples) and weight * R/samples. As samples grows it converges to
+//            the continuous ray integral; with tap_placement `end` and samples == R it is
+//            classic exactly, with `middle` (the default) it gets there with fewer taps.
 #include "lib/radial_blur_sum.glsl"
 
 uniform sampler2D occlusion;
@@ -15,6 +16,7 @@ uniform float exposure;
 uniform float tap_cutoff;
 uniform vec2 light_uv;
 uniform int rays_resolution;
+uniform int tap_placement;
 
 layout(location = 0) out vec4 fragColor;
 
@@ -39,6 +41,10 @@ void main() {
         float needed = tapDecay > 0.0 ? ceil(log(tap_cutoff) / log(tapDecay)) : 1.0;
         taps = clamp(int(needed), 1, samples);
     }
-    vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, taps, tapWeight, tapDecay);
+    // Classic is GPU Gems' own estimator; invariant estimates the ray integral, and the
+    // midpoint rule does so with an error that falls as 1/samples^2 where the occlusion
+    // is smooth, against 1/samples for taps at the ends.
+    float first = mode == MODE_INVARIANT && tap_placement == TAP_PLACEMENT_MIDDLE ? 0.5 : 1.0;
+    vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, taps, tapWeight, tapDecay, first);
     fragColor = vec4(rays * exposure, 1.0);
 }

@@ -12,6 +12,7 @@ from thresholds import (
     CLASSIC_DIVERGES,
     INVARIANT_CONVERGED,
     INVARIANT_EQUALS_CLASSIC,
+    MIDPOINT_GAIN,
     RADIAL_BLUR_RELATIVE,
 )
 
@@ -60,7 +61,8 @@ def test_invariant_equals_classic_at_reference_samples(gl, occlusion_maps):
     occlusion = occlusion_maps["window_wall"]
     reference = gl.manifest.constants["REFERENCE_SAMPLES"]
     classic = gl.run_image("radial_blur", {"occlusion": occlusion}, blur_params(gl, mode="classic", samples=reference))
-    invariant = gl.run_image("radial_blur", {"occlusion": occlusion}, blur_params(gl, mode="invariant", samples=reference))
+    invariant = gl.run_image("radial_blur", {"occlusion": occlusion},
+                             blur_params(gl, mode="invariant", samples=reference, tap_placement="end"))
     assert_informative(classic, "classic rays")
     assert np.abs(invariant - classic).max() <= INVARIANT_EQUALS_CLASSIC * peak(classic)
 
@@ -83,6 +85,23 @@ def test_invariant_converges_and_classic_does_not(gl):
             assert difference <= INVARIANT_CONVERGED, f"invariant moved by {difference:.3g} of peak"
         else:
             assert difference >= CLASSIC_DIVERGES, f"classic moved by only {difference:.3g} of peak"
+
+
+@pytest.mark.parametrize("samples", [16, 32, 64])
+def test_midpoint_taps_converge_faster_than_end_taps(gl, occlusion_maps, samples):
+    """Against the converged integral (4096 taps), the midpoint rule's RMSE is below the
+    end rule's at every tap count (MIDPOINT_GAIN says by how much)."""
+    for name, occlusion in occlusion_maps.items():
+        light = [0.45, 0.62]
+
+        def rays(placement, taps):
+            return gl.run_image("radial_blur", {"occlusion": occlusion},
+                                blur_params(gl, samples=taps, tap_placement=placement, tap_cutoff=0.0, light_uv=light))
+
+        converged = rays("middle", 4096)
+        assert_informative(converged, f"{name} rays")
+        error = {p: float(np.sqrt(np.mean((rays(p, samples) - converged)[..., :3] ** 2))) for p in ("middle", "end")}
+        assert error["middle"] < MIDPOINT_GAIN * error["end"], f"{name}: {error}"
 
 
 def test_black_input_gives_black_rays(gl):

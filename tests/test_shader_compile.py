@@ -1,4 +1,4 @@
-"""Every program of the manifest compiles as WebGL2 (GLSL ES 3.00, checked by glslang,
+"""Every program of the manifest (and every benchmark peer shader) compiles as WebGL2 (GLSL ES 3.00, checked by glslang,
 which is stricter than a desktop driver) and as GLSL 3.30 (glslang and the real GL
 driver), and declares only uniforms the manifest knows."""
 from __future__ import annotations
@@ -16,7 +16,10 @@ from py_reference.paths import SHADERS_DIR
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 PROGRAMS = [(p.name, role) for p in MANIFEST.passes.values() for role in p.programs]
-FILES = sorted({f for p in MANIFEST.passes.values() for prog in p.programs.values() for f in (prog.vertex, prog.fragment)})
+# The benchmark's peer methods (shaders/peers/) are built by the same resolver.
+PEERS = sorted(f"peers/{f.name}" for f in (SHADERS_DIR / "peers").glob("*.frag"))
+FILES = sorted({f for p in MANIFEST.passes.values() for prog in p.programs.values() for f in (prog.vertex, prog.fragment)}
+               | set(PEERS))
 GLSLANG = shutil.which("glslangValidator")
 
 

@@ -35,6 +35,13 @@ INVARIANT_EQUALS_CLASSIC = 64 * 4 * F32_EPS
 INVARIANT_CONVERGED = 1e-2
 CLASSIC_DIVERGES = 0.3
 
+# Midpoint taps against end taps at equal tap counts (invariant mode, RMSE against 4096
+# taps), on the scenes' occlusion maps at ODD_SIZE with the light at (0.45, 0.62):
+# measured ratios 0.54 to 0.84 over 16, 32 and 64 taps (occluder edges are jumps, where
+# both rules are first order; the midpoint wins on the smooth parts). At the scenes' own
+# sun positions the benchmark measures more: 2.5x lower at 32 taps on window_wall.
+MIDPOINT_GAIN = 0.9
+
 # Radial blur against its reference (which steps tap positions in float32 as the listing
 # does), as a fraction of the output's peak. Typical: 1e-5. Worst measured over the
 # scenes, both modes, 1 to 256 taps and lights at the centre, a corner and outside the

@@ -52,7 +52,9 @@ def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int) -> 
     dv = (v - light_v) * f32(params["density"]) / f32(samples)
     tap_weight, tap_decay = tap_weight_and_decay(params, reference_samples)
     total = np.zeros((height, width, 3))
-    illumination = 1.0
+    first = 0.5 if params["mode"] == "invariant" and params["tap_placement"] == "middle" else 1.0
+    illumination = 1.0 if first == 1.0 else float(np.float32(tap_decay)) ** (1.0 - first)
+    u, v = u - du * f32(first - 1.0), v - dv * f32(first - 1.0)
     for _ in range(taps_to_take(params, tap_decay)):
         u, v = u - du, v - dv
         total += bilinear(image, u.astype(np.float64), v.astype(np.float64)) * (illumination * tap_weight)

@@ -26,10 +26,14 @@ export function tapsOf(uv, lightUv, values) {
     count = Math.min(Math.max(needed, 1), samples);
   }
   const delta = [((uv[0] - lightUv[0]) * density) / samples, ((uv[1] - lightUv[1]) * density) / samples];
+  // As lib/radial_blur_sum.glsl: invariant taps sit in the middle of their part of the
+  // ray (weighted for where they are) unless tap_placement says "end".
+  const first = mode === "invariant" && values.tap_placement === "middle" ? 0.5 : 1;
   const taps = [];
-  let illumination = 1;
-  for (let i = 1; i <= count; i += 1) {
-    taps.push({ uv: [uv[0] - i * delta[0], uv[1] - i * delta[1]], weight: illumination * weight });
+  let illumination = first === 1 ? 1 : decay ** (1 - first);
+  for (let i = 0; i < count; i += 1) {
+    const at = first + i;
+    taps.push({ uv: [uv[0] - at * delta[0], uv[1] - at * delta[1]], weight: illumination * weight });
     illumination *= decay;
   }
   return taps;

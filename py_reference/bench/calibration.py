@@ -1,0 +1,27 @@
+"""What one bilinear tap costs on this driver: shaders/peers/tap_rate.frag with 8 and 136
+taps per pixel; the difference over 128 taps removes the fixed cost of a pass. Each
+blur's achieved fraction of that rate is its taps per pixel divided by its time."""
+from __future__ import annotations
+
+import statistics
+
+import numpy as np
+
+from .clock import Clock
+from .gpu_chain import GpuChain, Step
+
+FEW, MANY = 8, 136
+
+
+def tap_cost(chain: GpuChain, clock: Clock, size, repeats: int) -> dict:
+    rng = np.random.default_rng(7)
+    chain.upload("calibration_source", rng.random((size[1], size[0], 4), dtype=np.float32))
+    program = chain.peer_program("peers/tap_rate.frag")
+    medians = {}
+    for taps in (FEW, MANY):
+        step = Step(program, {"source": "calibration_source"}, "calibration", size,
+                    {"output_size": (float(size[0]), float(size[1])), "taps": taps})
+        medians[taps] = statistics.median(clock.repeat(lambda: chain.draw([step]), repeats))
+    per_tap_ns = 1e6 * (medians[MANY] - medians[FEW]) / ((MANY - FEW) * size[0] * size[1])
+    return {"ns_per_tap": per_tap_ns, "taps_per_second": 1e9 / per_tap_ns if per_tap_ns > 0 else None,
+            "pass_ms": {str(k): v for k, v in medians.items()}}

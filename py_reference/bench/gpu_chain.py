@@ -1,0 +1,116 @@
+"""GPU-resident image passes for timing: input images are uploaded once, each step draws a
+full-screen program into a float target that stays on the GPU, and nothing is read
+back until the timing is done. Programs are the same shader files the harness and the
+site run: manifest passes through GLPasses (same prelude, same uniform checks), the
+peer methods of shaders/peers/ through the same include resolver."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import moderngl
+import numpy as np
+
+from ..errors import HarnessError
+from ..gl_passes import QUAD, GLPasses, _write_uniform
+
+
+@dataclass
+class Step:
+    program: moderngl.Program
+    inputs: dict[str, str]  # sampler uniform -> name of a resident texture
+    output: str  # name of the texture this step writes
+    size: tuple[int, int]
+    uniforms: dict[str, Any] = field(default_factory=dict)  # values already in GLSL form
+
+
+class GpuChain:
+    def __init__(self, gl: GLPasses):
+        self.gl, self.ctx = gl, gl.ctx
+        self.textures: dict[str, moderngl.Texture] = {}
+        self._targets: dict[str, tuple[moderngl.Framebuffer, moderngl.Texture]] = {}
+        self._quad = self.ctx.buffer(QUAD.tobytes())
+        self._vaos: dict[int, moderngl.VertexArray] = {}
+        self._peer_programs: dict[str, moderngl.Program] = {}
+
+    def upload(self, name: str, image: np.ndarray) -> None:
+        self.gl.make_current()
+        if name in self.textures:
+            self.textures[name].release()
+        self.textures[name] = self.gl._texture(image)
+
+    def pass_program(self, pass_name: str) -> moderngl.Program:
+        return self.gl.program(pass_name, "main")
+
+    def peer_program(self, fragment: str) -> moderngl.Program:
+        """A program of shaders/peers/: fullscreen.vert with that fragment shader."""
+        if fragment not in self._peer_programs:
+            self.gl.make_current()
+            vertex, flat = self.gl.source("fullscreen.vert"), self.gl.source(fragment)
+            try:
+                self._peer_programs[fragment] = self.ctx.program(vertex_shader=vertex.text, fragment_shader=flat.text)
+            except moderngl.Error as error:
+                raise HarnessError(f"shader {fragment} does not build:\n{flat.remap_log(str(error))}") from None
+        return self._peer_programs[fragment]
+
+    def _target(self, name: str, size: tuple[int, int]) -> moderngl.Framebuffer:
+        held = self._targets.get(name)
+        if held is None or held[1].size != size:
+            if held is not None:
+                self.gl._idle_fbo.use()
+                held[0].release()
+                held[1].release()
+            texture = self.ctx.texture(size, 4, dtype="f4")
+            texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            texture.repeat_x = texture.repeat_y = False
+            self._targets[name] = (self.ctx.framebuffer(color_attachments=[texture]), texture)
+            self.textures[name] = texture
+        return self._targets[name][0]
+
+    def draw(self, steps: list[Step]) -> None:
+        """Issue every step's draw; returns before the GPU finishes."""
+        self.gl.make_current()
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+        for step in steps:
+            fbo = self._target(step.output, step.size)
+            fbo.use()
+            for unit, (uniform, texture) in enumerate(step.inputs.items()):
+                self.textures[texture].use(location=unit)
+                if uniform in step.program:
+                    step.program[uniform].value = unit
+            for name, value in step.uniforms.items():
+                _write_uniform(step.program, name, value)
+            key = id(step.program)
+            if key not in self._vaos:
+                self._vaos[key] = self.ctx.vertex_array(step.program, [(self._quad, "3f", "position")])
+            self._vaos[key].render(moderngl.TRIANGLES)
+        self.gl._idle_fbo.use()
+
+    def read(self, name: str) -> np.ndarray:
+        """A resident texture as an image (rows top-down)."""
+        self.gl.make_current()
+        texture = self.textures[name]
+        data = np.frombuffer(texture.read(), dtype=np.float32).reshape(texture.height, texture.width, 4)
+        return np.flipud(data).copy()
+
+    def release(self) -> None:
+        self.gl.make_current()
+        self.gl._idle_fbo.use()
+        for vao in self._vaos.values():
+            vao.release()
+        for fbo, _ in self._targets.values():
+            fbo.release()
+        for texture in self.textures.values():
+            texture.release()
+        for program in self._peer_programs.values():
+            program.release()
+        self._quad.release()
+        self._vaos, self._targets, self.textures, self._peer_programs = {}, {}, {}, {}
+
+
+def pass_uniforms(gl: GLPasses, pass_name: str, params: dict, bindings: dict | None = None) -> dict[str, Any]:
+    """A manifest pass's parameter values and bindings in the form its uniforms take."""
+    pass_ = gl.manifest.get_pass(pass_name)
+    values = dict(bindings or {})
+    values.update({name: pass_.params[name].uniform_value(v) for name, v in params.items()})
+    return values

@@ -1,0 +1,150 @@
+"""The sweep: every case of every family on each scene and size, timed with the driver's
+trustworthy clock, compared with its converged reference; progress on stderr."""
+from __future__ import annotations
+
+import datetime
+import os
+import platform
+import statistics
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .. import pass_graph
+from ..errors import HarnessError
+from ..gl_passes import GLPasses
+from ..scene import Scene, load_scene
+from .calibration import tap_cost
+from .cases import Case
+from .clock import choose_clock
+from .gpu_chain import GpuChain
+from .march_methods import BASELINE_STEPS, march_cases
+from .metrics import errors
+from .screen_methods import screen_cases
+
+BASELINES = {"screen": ("classic (GPU Gems)", "64 taps, full"), "march": ("uniform steps", f"{BASELINE_STEPS} steps, full")}
+FAMILIES = ("screen", "march")
+CLOCK_CHECK_SIZE = (512, 512)
+
+
+def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
+    """Render the inputs every case shares and keep them on the GPU."""
+    slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both"})
+    inputs = {"occlusion": pass_graph.render(gl, scene, size, "occlusion", {}), "depth": slots["depth"],
+              "sun_shadow": slots["sun_shadow"], "spot_shadow": slots["spot_shadow"],
+              "blue_noise": gl.load_data("blue_noise"), "scene": slots["scene"]}
+    for name in ("occlusion", "depth", "sun_shadow", "spot_shadow", "blue_noise"):
+        chain.upload(name, np.ascontiguousarray(inputs[name]))
+    chain.upload("black_full", np.broadcast_to(np.float32([0, 0, 0, 1]), (size[1], size[0], 4)).copy())
+    return inputs
+
+
+def _frame(family: str, scene_colour: np.ndarray, result: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The frame a viewer sees and the effect alone: scene + rays, or scene through fog."""
+    if family == "screen":
+        return scene_colour[..., :3] + result[..., :3], result[..., :3]
+    return scene_colour[..., :3] * result[..., 3:4] + result[..., :3], result[..., :3]
+
+
+def _render(chain: GpuChain, case: Case) -> np.ndarray:
+    for frame in range(case.frames):
+        steps = case.build(chain, frame)
+        chain.draw(steps)
+    return chain.read(steps[-1].output)
+
+
+def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, families=FAMILIES,
+        with_flip: bool = True, progress=sys.stderr) -> dict:
+    from ..gl_context import create_context, renderer
+
+    if repeats < 1:
+        raise HarnessError("--repeats must be at least 1")
+    gl = GLPasses(create_context())
+    chain = GpuChain(gl)
+    records: list[dict] = []
+    try:
+        # The clock check needs a draw long enough to tell the clocks apart, whatever the sizes.
+        clock, evidence = choose_clock(gl.ctx, _calibration_draw(chain, CLOCK_CHECK_SIZE))
+        calibration = tap_cost(chain, clock, sizes[0], repeats)
+        print(f"clock: {clock.kind} ({evidence}); one bilinear tap: {calibration['ns_per_tap']:.3g} ns", file=progress)
+        for file in scene_files:
+            scene = load_scene(file)
+            for size in sizes:
+                inputs = _upload_scene(gl, chain, scene, size)
+                for family in families:
+                    records += _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats, with_flip,
+                                      calibration, progress)
+        machine = {"machine": platform.node(), "cpu": _cpu_name(), "cpus": os.cpu_count(),
+                   "system": f"{platform.system()} {platform.release()}", "gl_renderer": renderer(gl.ctx),
+                   "clock": clock.kind, "clock_check": evidence}
+        return {"generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+                "machine": machine, "repeats": repeats, "calibration": calibration,
+                "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
+                "records": records}
+    finally:
+        chain.release()
+        gl.ctx.release()
+
+
+def _calibration_draw(chain: GpuChain, size):
+    from .calibration import MANY
+    from .gpu_chain import Step
+
+    chain.upload("clock_source", np.zeros((size[1], size[0], 4), np.float32))
+    step = Step(chain.peer_program("peers/tap_rate.frag"), {"source": "clock_source"}, "clock", size,
+                {"output_size": (float(size[0]), float(size[1])), "taps": MANY})
+    return lambda: chain.draw([step])
+
+
+def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, with_flip, calibration, progress):
+    if family == "screen":
+        uv, w = scene.light_uv(*size)
+        if w <= 0:
+            print(f"{scene_name}: the sun is behind the camera; no screen-space cases", file=progress)
+            return []
+        cases, looks = screen_cases(gl, size, [float(uv[0]), float(uv[1])])
+    else:
+        cases, looks = march_cases(gl, scene, size)
+    floor_ms = None
+    if family == "screen":
+        # The composite with full-resolution rays: the part of every screen-space frame that
+        # no method can remove (it adds the rays to the scene), timed for the floor of the ratios.
+        from .screen_methods import composite_step
+
+        plain = [composite_step(gl, chain, "occlusion", size, "bilinear")]
+        floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
+    references = {}
+    for key in sorted({c.look for c in cases}):
+        frame, effect = _frame(family, inputs["scene"], _render(chain, looks[key]))
+        references[key] = (frame, float(effect.max()))
+    out = []
+    for n, case in enumerate(cases, 1):
+        frame, _ = _frame(family, inputs["scene"], _render(chain, case))
+        reference, peak = references[case.look]
+        measured = errors(frame, reference, peak, with_flip)
+        steps = case.build(chain, case.frames - 1)  # the steady-state frame
+        times = clock.repeat(lambda: chain.draw(steps), repeats)
+        record = {"family": family, "scene": scene_name, "method": case.method, "setting": case.setting,
+                  "width": size[0], "height": size[1], "time_ms_median": statistics.median(times),
+                  "time_ms_min": min(times), "time_ms_max": max(times), "taps_per_pixel": case.taps_per_pixel,
+                  "frames": case.frames, "composite_ms": floor_ms, **measured, **case.extra}
+        tap_rate = case.taps_per_pixel * size[0] * size[1] / (record["time_ms_median"] * 1e6)
+        record["tap_rate_fraction"] = tap_rate * calibration["ns_per_tap"] if family == "screen" else None
+        out.append(record)
+        print(f"[{family} {n}/{len(cases)}] {scene_name} {size[0]}x{size[1]} {case.method}, {case.setting}: "
+              f"{record['time_ms_median']:.2f} ms, rmse {record['rmse']:.3g}", file=progress, flush=True)
+    baseline = next((r for r in out if (r["method"], r["setting"]) == BASELINES[family]), None)
+    for r in out:
+        r["time_ratio"] = r["time_ms_median"] / baseline["time_ms_median"] if baseline else None
+    return out
+
+
+def _cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"

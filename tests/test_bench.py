@@ -1,0 +1,128 @@
+"""The benchmark command at a tiny size, so that it runs in seconds: every output is
+written and well formed, the Pareto front is right, and errors fall as quality rises.
+No test here asserts a time: timings belong to the benchmark's own tables."""
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from py_reference.bench.pareto import pareto_front
+from py_reference.bench.report import front_of, groups
+from py_reference.cli import main
+from py_reference.image_io import read_image
+
+RECORD_FIELDS = ("method", "setting", "width", "height", "time_ms_median", "time_ratio", "taps_per_pixel", "rmse",
+                 "psnr", "flip", "max_error")
+
+
+@pytest.mark.parametrize("points, front", [
+    ([(1, 5), (2, 4), (3, 6), (4, 1)], [0, 1, 3]),  # (3, 6) is slower and worse than (2, 4)
+    ([(1, 1), (2, 2)], [0]),  # one point better in both
+    ([(2, 3), (2, 1), (1, 4)], [2, 1]),  # equal times: only the more accurate one
+    ([(1, 2), (1, 2)], [0]),  # duplicates: one of them
+    ([], []),
+])
+def test_pareto_front(points, front):
+    assert pareto_front(points) == front
+
+
+@pytest.fixture(scope="module")
+def bench_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bench")
+    assert main(["bench", "--sizes", "48x27", "--scenes", "window_wall", "--repeats", "1", "--out", str(out)]) == 0
+    return out, json.loads((out / "results.json").read_text())
+
+
+def test_every_output_is_written(bench_run):
+    out, results = bench_run
+    for name in ("results.json", "results.csv", "results.md", "error_vs_time.png"):
+        assert (out / name).stat().st_size > 0, name
+    plot = read_image(out / "error_vs_time.png")
+    assert plot.shape[0] > 200 and plot.shape[1] > 200 and plot[..., :3].std() > 0.05, "an empty plot"
+    rows = list(csv.DictReader((out / "results.csv").open()))
+    assert len(rows) == len(results["records"])
+    assert {"gl_renderer", "clock", "cpu"} <= set(results["machine"]) and results["machine"]["gl_renderer"]
+
+
+def test_records_hold_what_the_issue_asks(bench_run):
+    _, results = bench_run
+    families = {r["family"] for r in results["records"]}
+    assert families == {"screen", "march"}
+    for r in results["records"]:
+        missing = [f for f in RECORD_FIELDS if f not in r]
+        assert not missing, f"{r['method']}, {r['setting']}: missing {missing}"
+        assert r["time_ms_min"] <= r["time_ms_median"] <= r["time_ms_max"]
+        assert r["taps_per_pixel"] > 0 and np.isfinite(r["rmse"]) and 0 <= r["flip"] <= 1
+    for family, base in results["baselines"].items():
+        baseline = [r for r in results["records"] if (r["method"], r["setting"]) == (base["method"], base["setting"])]
+        assert len(baseline) == 1 and baseline[0]["time_ratio"] == 1.0
+    methods = {r["method"] for r in results["records"]}
+    assert {"classic (GPU Gems)", "three.js legacy (3 x 6 taps)", "pmndrs/postprocessing", "uniform steps",
+            "jitter + temporal accumulation"} <= methods
+    assert results["calibration"]["ns_per_tap"] > 0
+
+
+def test_the_front_in_the_table_is_the_pareto_front(bench_run):
+    out, results = bench_run
+    table = (out / "results.md").read_text()
+    for (family, scene, width, height), records in groups(results["records"]).items():
+        front = front_of(records)
+        times = [r["time_ms_median"] for r in front]
+        errors = [r["rmse"] for r in front]
+        assert times == sorted(times) and errors == sorted(errors, reverse=True)
+        for r in records:  # nothing off the front beats a front point in both
+            assert r in front or any(f["time_ms_median"] <= r["time_ms_median"] and f["rmse"] <= r["rmse"]
+                                     for f in front)
+        section = table.split(f"## {family}: {scene}, {width}x{height}")[1].split("\n## ")[0]
+        assert section.count("| * |") == len(front)
+
+
+@pytest.mark.parametrize("method, settings", [
+    ("classic (GPU Gems)", ["16 taps, full", "64 taps, full", "256 taps, full"]),
+    ("project: midpoint taps + cutoff", ["12 taps, full", "24 taps, full", "48 taps, full"]),
+    ("uniform steps", ["8 steps, full", "32 steps, full", "128 steps, full"]),
+    ("jitter + temporal accumulation", ["8 steps x 8 frames, full", "8 steps x 32 frames, full"]),
+])
+def test_errors_fall_as_quality_rises(bench_run, method, settings):
+    _, results = bench_run
+    by_setting = {r["setting"]: r for r in results["records"] if r["method"] == method}
+    errors = [by_setting[s]["rmse"] for s in settings]
+    assert errors == sorted(errors, reverse=True) and errors[-1] < errors[0], dict(zip(settings, errors))
+
+
+def test_committed_results_are_complete():
+    """The committed JSON the site's performance section reads: one run on one machine,
+    both sizes, every shipped scene, both families."""
+    from py_reference.paths import BENCHMARK_DIR, SCENES_DIR
+
+    results = json.loads((BENCHMARK_DIR / "results.json").read_text())
+    records = results["records"]
+    assert {(r["width"], r["height"]) for r in records} == {(1280, 720), (320, 180)}
+    assert {r["scene"] for r in records} == {f.stem for f in SCENES_DIR.glob("*.json")}
+    assert {r["family"] for r in records} == {"screen", "march"}
+    assert results["machine"]["gl_renderer"] and results["targets"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--sizes", "12x"], "expected WIDTHxHEIGHT"),
+    (["--families", "screen,fourier"], "unknown 'fourier'"),
+    (["--scenes", "moon"], "no scene 'moon'"),
+    (["--repeats", "0"], "at least 1"),
+])
+def test_bad_input_is_refused(tmp_path, capsys, args, message):
+    out = tmp_path / "out"
+    code = main(["bench", "--sizes", "16x9", "--out", str(out), *args] if "--sizes" not in args
+                else ["bench", "--out", str(out), *args])
+    err = capsys.readouterr().err
+    assert code == 2 and err.startswith("error: ") and message in err, err
+    assert not out.exists(), "a refused run wrote output"
+
+
+def test_out_must_be_a_directory(tmp_path, capsys):
+    target = tmp_path / "file"
+    target.write_text("x")
+    assert main(["bench", "--sizes", "16x9", "--out", str(target)]) == 2
+    assert "not a directory" in capsys.readouterr().err
