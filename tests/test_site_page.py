@@ -82,6 +82,9 @@ def test_every_shader_parameter_has_a_control(article):
         for name, param in MANIFEST.passes[pass_name].params.items():
             if not param.from_scene:
                 assert name in names, f"no control for {name}"
+    # The composite's upsample goes with the blur's rays_resolution; its method stays
+    # screen in the sandbox (the ray-marching demo has the fog).
+    assert "rays_upsample" in names and "method" not in names
     ranges = article.page.eval_on_selector("#sandbox input[name=samples]", "e => [e.min, e.max, e.step, e.value]")
     p = MANIFEST.params["samples"]
     assert [float(x) for x in ranges] == [p.min, p.max, p.step, p.default]
@@ -101,6 +104,25 @@ def test_inspector_shows_each_stage_and_runs_only_what_it_needs(article):
     article.page.wait_for_timeout(300)
     assert article.page.eval_on_selector("#sandbox", "e => e.dataset.passes") == "scene"
     assert np.abs(seen["occlusion"] - seen["composite"]).max() > 0.1
+
+
+def test_rays_at_a_reduced_resolution_fill_the_view(chromium, site_origin):
+    """The rays alone at half and quarter resolution are stretched to the canvas: the
+    display pass reads texel for texel, so unstretched they filled only the bottom-left
+    quarter or sixteenth of it. Against the full-resolution rays, as displayed (8 bit):
+    measured mean difference 4.3e-4 (half) and 1.2e-3 (quarter) on window_wall, where the
+    rays' mean is 0.086 and the unstretched view was black over 3/4 or 15/16 of it."""
+    shown = {}
+    for resolution in ("full", "half", "quarter"):
+        opened = OpenedPage(chromium, f"{site_origin}/index.html?stage=rays&rays_resolution={resolution}")
+        opened.wait_frames(SANDBOX)
+        shown[resolution] = opened.canvas(SANDBOX_CANVAS)
+        assert opened.own_messages() == []
+        opened.close()
+    assert_informative(shown["full"], "full-resolution rays")
+    for resolution in ("half", "quarter"):
+        difference = float(np.abs(shown[resolution] - shown["full"]).mean())
+        assert difference < 0.01, f"rays at {resolution} resolution: mean difference {difference:.3g} from full"
 
 
 def test_split_view_compares_two_settings(article):

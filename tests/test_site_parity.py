@@ -5,6 +5,7 @@ on SwiftShader within SWIFTSHADER_RELATIVE of the peak."""
 from __future__ import annotations
 
 import base64
+import json
 
 import numpy as np
 import pytest
@@ -13,10 +14,12 @@ from conftest import SCENE_FILES
 from py_reference import pass_graph
 from py_reference.scene import load_scene
 from synthetic import ODD_SIZE, hdr_noise
+from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE
 
 # The issue's bound for SwiftShader, whose sampler and arithmetic are its own. Measured
 # here: worst 4.7e-6 of peak (invariant, 200 taps, light outside the frame, HDR noise);
-# composite exact.
+# composite exact. The blur at half and quarter resolution: worst 1.0e-6 of the rays'
+# peak (forest, quarter).
 SWIFTSHADER_RELATIVE = 1e-5
 
 CASES = [
@@ -98,4 +101,97 @@ def test_half_float_targets_hold_the_demos_hdr_values(chromium, site_origin, gl,
     peak = float(np.abs(harness_out[..., :3]).max())
     assert 1000 < peak < 65504, peak
     assert float(np.abs(browser_out - harness_out)[..., :3].max()) <= 2e-3 * peak
+    page.close()
+
+
+# -- rays at half and quarter resolution -------------------------------------------------
+REDUCED = [(resolution, upsample) for resolution in ("half", "quarter") for upsample in ("bilinear", "depth_aware")]
+
+
+def run_in_browser(page, pass_name, images, params) -> np.ndarray:
+    return decode(page.evaluate("([p, i, v]) => passLab.run(p, i, v)",
+                                [pass_name, {k: encode(np.asarray(v)) for k, v in images.items()}, params]))
+
+
+def reduced_settings(resolution, upsample) -> dict:
+    return {"rays_resolution": resolution, "rays_upsample": upsample}
+
+
+@pytest.mark.parametrize("backend", ["mesa", "swiftshader"])
+def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, backend):
+    """The blur at half and quarter resolution (ODD_SIZE divides by neither, so the last
+    block is partial) and the composite's bilinear and depth-aware upsample of it, in the
+    browser on the harness's own input images, against the harness: bit-identical through
+    ANGLE on Mesa, within SWIFTSHADER_RELATIVE (blur) and SITE_RAYS_UPSAMPLE_RELATIVE
+    (composite) of the rays' peak on SwiftShader."""
+    page = launch(backend).new_page()
+    messages = []
+    page.on("console", lambda m: messages.append(m.text) if m.type == "error" else None)
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    for scene_file in SCENE_FILES:
+        scene = load_scene(scene_file)
+        uv, _ = scene.light_uv(*ODD_SIZE)
+        for resolution, upsample in REDUCED:
+            settings = reduced_settings(resolution, upsample)
+            slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", settings)
+            name = f"{backend}/{scene_file.stem}/{resolution}/{upsample}"
+            rays_peak = float(slots["rays"][..., :3].max())
+            assert rays_peak > 0, f"{name}: no rays"
+            blur_params = dict(gl.manifest.defaults("radial_blur"), rays_resolution=resolution,
+                               light_uv=[float(uv[0]), float(uv[1])])
+            rays = run_in_browser(page, "radial_blur", {"occlusion": slots["occlusion"]}, blur_params)
+            assert rays.shape == slots["rays"].shape, f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
+            images = {k: slots[k] for k in ("scene", "rays", "depth") if k in slots}
+            assert ("depth" in images) == (upsample == "depth_aware"), f"{name}: depth drawn for the bilinear upsample"
+            composite_params = dict(gl.manifest.defaults("composite"), rays_upsample=upsample)
+            composite = run_in_browser(page, "composite", images, composite_params)
+            assert composite.shape == slots["composite"].shape, f"{name}: composite not at full size"
+            if backend == "mesa":
+                assert np.array_equal(rays, slots["rays"]), f"{name}: rays not bit-identical"
+                assert np.array_equal(composite, slots["composite"]), f"{name}: composite not bit-identical"
+            else:
+                blur_error = float(np.abs(rays - slots["rays"])[..., :3].max()) / rays_peak
+                upsample_error = float(np.abs(composite - slots["composite"])[..., :3].max()) / rays_peak
+                print(f"{name}: blur {blur_error:.3g}, composite {upsample_error:.3g} of the rays' peak")
+                assert blur_error <= SWIFTSHADER_RELATIVE, f"{name}: blur {blur_error:.3g} of the rays' peak apart"
+                assert upsample_error <= SITE_RAYS_UPSAMPLE_RELATIVE, f"{name}: composite {upsample_error:.3g} apart"
+    assert messages == []
+    page.close()
+
+
+def site_frame(page, raw, stage, settings):
+    result = page.evaluate("([s, stage, v, o]) => passLab.frame(s, stage, v, o)",
+                           [raw, stage, settings, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
+    return result["ran"], decode(result["image"])
+
+
+def test_the_pipeline_makes_reduced_resolution_rays_as_the_harness(launch, site_origin, gl, tmp_path):
+    """The site's own pipeline (passLab.frame), through ANGLE on Mesa, whose rasteriser is
+    the harness's: the rays target is ceil(W/d) x ceil(H/d), the depth pass runs only for
+    the depth-aware upsample (the harness's passes, in its order), and the composite it
+    draws is the harness's to within SITE_FRAME_RAYS_RELATIVE of the rays' peak, which a
+    rays texture read with nearest filtering would miss by 0.3 of it. (SwiftShader's rasteriser
+    puts some silhouette pixels elsewhere, which differ by a whole edge step whatever the
+    rays' resolution: the passes on the same inputs are compared above.)"""
+    from test_skipping import Recording
+
+    page = launch("mesa").new_page()
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
+    raw = json.loads(scene_file.read_text())
+    scene = load_scene(scene_file)
+    for resolution, upsample in REDUCED:
+        settings = reduced_settings(resolution, upsample)
+        name = f"{resolution}/{upsample}"
+        recording = Recording(gl)
+        slots = pass_graph.render_slots(recording, scene, ODD_SIZE, "composite", settings)
+        _, rays = site_frame(page, raw, "rays", settings)
+        assert rays.shape == slots["rays"].shape, f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
+        ran, composite = site_frame(page, raw, "composite", settings)
+        assert ran == recording.ran, f"{name}: the site ran {ran}, the harness {recording.ran}"
+        error = float(np.abs(composite - slots["composite"])[..., :3].max()) / float(slots["rays"][..., :3].max())
+        print(f"{name}: the pipeline's composite {error:.3g} of the rays' peak from the harness's")
+        assert error <= SITE_FRAME_RAYS_RELATIVE, f"{name}: {error:.3g} of the rays' peak apart"
     page.close()

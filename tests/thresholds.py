@@ -129,3 +129,26 @@ GROUND_TRUTH_RMSE = 2e-2
 # Measured at 64x36 over every case, on SwiftShader and on ANGLE over Mesa llvmpipe:
 # 0, bit-identical.
 SITE_SKIP_RELATIVE = 4 * F32_EPS
+
+# Rays at half and quarter resolution in the browser (test_site_parity.py), as fractions
+# of the rays' peak, at ODD_SIZE (317x191) on the three scenes.
+# The composite's upsample on the harness's own inputs, SwiftShader against moderngl
+# (through ANGLE on Mesa it is bit-identical, as is the blur). The bilinear upsample is
+# one filtered texture() fetch: the sampler turns u into a texel coordinate u * w - 0.5
+# in float32, off by up to w * 2^-24 = 9.5e-6 texel at w = 159 (half of 317), which
+# moves the result by that fraction of the step between two neighbouring texels, at most
+# the whole peak; the depth-aware upsample uses texelFetch and exact weights up to
+# float32 rounding. Bound 1e-5. Measured: 3.7e-7 (forest, half, bilinear); depth-aware
+# at most 5.6e-8, the rounding of scene + rays (a scene colour of up to 20).
+SITE_RAYS_UPSAMPLE_RELATIVE = 1e-5
+# The site's whole pipeline (passLab.frame) through ANGLE on Mesa against render_slots,
+# window_wall. The occlusion map and the rays are bit-identical; the scene pass differs
+# by 4e-9 absolute and the depth pass by up to 5.7e-7 relative (three.js and NumPy round
+# the camera matrices differently). The depth-aware weights are exp(-gap / sigma) with
+# gap = |there - here| / here and sigma = BILATERAL_DEPTH_SIGMA = 0.1: relative depth
+# errors d in both depths move each log-weight by about 2 d / sigma = 1.2e-5, and a
+# normalised weighted mean by at most that times the spread of its taps (<= the peak).
+# Bound 2e-5. Measured: 3.4e-7 (quarter, depth-aware), 4.5e-8 (half, depth-aware), 1.9e-9
+# bilinear. A rays texture read with nearest filtering would be 0.30 (half) and 0.44
+# (quarter) of the peak off (the harness's slots upsampled by nearest texel instead).
+SITE_FRAME_RAYS_RELATIVE = 2e-5

@@ -1,6 +1,7 @@
 // The pass lab: runs one image pass of shaders/ on float images handed in by a caller
-// (the browser tests), and hands back the float render target. Rows are bottom-up, as GL
-// stores them; values are base64 of little-endian float32 RGBA.
+// (the browser tests), or a whole frame of the site's pipeline on a scene, and hands back
+// the float render target. Rows are bottom-up, as GL stores them; values are base64 of
+// little-endian float32 RGBA.
 import {
   ClampToEdgeWrapping,
   DataTexture,
@@ -14,12 +15,17 @@ import {
 } from "three";
 import { ImagePasses } from "./gl/image_passes.js";
 import { defaults } from "./gl/params.js";
+import { freeSize, outputSize } from "./gl/pass_graph.js";
+import { Pipeline } from "./gl/pipeline.js";
+import { ScenePasses, makeCamera } from "./gl/scene_passes.js";
+import { manifest } from "./gl/shader_library.js";
 import { makeTarget, floatType } from "./gl/targets.js";
 
 const canvas = document.querySelector("canvas");
 const renderer = new WebGLRenderer({ canvas, antialias: false });
 renderer.autoClear = false;
 const passes = new ImagePasses(renderer);
+const allDefaults = Object.assign({}, ...Object.keys(manifest.passes).map(defaults));
 
 function decode(base64) {
   const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
@@ -47,7 +53,7 @@ window.passLab = {
    * targets are where a context cannot filter float32. */
   run(passName, inputs, values, { half = false } = {}) {
     const textures = {};
-    let size = null;
+    const full = new Set(); // sizes of the full-resolution inputs
     for (const [slot, image] of Object.entries(inputs)) {
       const floats = decode(image.data);
       const texture = half
@@ -57,23 +63,54 @@ window.passLab = {
       texture.wrapS = texture.wrapT = ClampToEdgeWrapping;
       texture.needsUpdate = true;
       textures[slot] = texture;
-      size = [image.width, image.height];
+      if (!freeSize(slot)) full.add(`${image.width}x${image.height}`);
     }
+    // The output is the full-resolution inputs' size over the pass's own divisor, as
+    // run_image_pass in pass_graph.py has it: not any input's size, since the composite
+    // reads rays at a reduced resolution and the blur may write them at one.
+    if (full.size !== 1) throw new Error(`${passName}: full-resolution inputs must be one size, not ${[...full].join(", ") || "none"}`);
+    const [width, height] = [...full][0].split("x").map(Number);
+    const size = outputSize(manifest.passes[passName], { ...defaults(passName), ...values }, [width, height]);
     const target = half
       ? new WebGLRenderTarget(size[0], size[1], { type: HalfFloatType, format: RGBAFormat, depthBuffer: false })
       : makeTarget(renderer, size[0], size[1], false);
     passes.run(passName, textures, { ...defaults(passName), ...values }, target, [0, 0, size[0], size[1]]);
-    let out = new Float32Array(size[0] * size[1] * 4);
-    if (half) {
-      const raw = new Uint16Array(size[0] * size[1] * 4);
-      renderer.readRenderTargetPixels(target, 0, 0, size[0], size[1], raw);
-      out = Float32Array.from(raw, (h) => DataUtils.fromHalfFloat(h));
-    } else {
-      renderer.readRenderTargetPixels(target, 0, 0, size[0], size[1], out);
-    }
+    const out = read(target);
     target.dispose();
     for (const t of Object.values(textures)) t.dispose();
-    return { width: size[0], height: size[1], data: encode(out) };
+    return out;
+  },
+  /** One frame of the site's pipeline: `stage` of a scene (its JSON) seen from its own
+   * camera at width x height, with the manifest's defaults under `values`. A fresh
+   * pipeline each time: no history, no shadow map kept from an earlier call. With
+   * {shortcuts: false} it draws every pass the stage reads (see Pipeline.shortcuts).
+   * Returns the passes it ran and the stage's float image. */
+  frame(sceneJson, stage, values, { width, height, shortcuts = true }) {
+    const scenePasses = new ScenePasses(sceneJson);
+    const camera = makeCamera(sceneJson, width / height);
+    const pipeline = new Pipeline(renderer);
+    pipeline.resize(width, height);
+    pipeline.shortcuts = shortcuts;
+    pipeline.compute(scenePasses, camera, { ...allDefaults, ...values }, stage);
+    const result = { ran: pipeline.lastRun, notRun: pipeline.lastSkipped, image: read(pipeline.producedTargets[stage]) };
+    pipeline.dispose();
+    scenePasses.dispose();
+    return result;
   },
 };
+
+/** A render target's pixels as {width, height, data}, in float32 whether it holds
+ * float32 or half floats. */
+function read(target) {
+  const { width, height } = target;
+  let out = new Float32Array(width * height * 4);
+  if (target.texture.type === HalfFloatType) {
+    const raw = new Uint16Array(width * height * 4);
+    renderer.readRenderTargetPixels(target, 0, 0, width, height, raw);
+    out = Float32Array.from(raw, (h) => DataUtils.fromHalfFloat(h));
+  } else {
+    renderer.readRenderTargetPixels(target, 0, 0, width, height, out);
+  }
+  return { width, height, data: encode(out) };
+}
 document.body.dataset.ready = "true";

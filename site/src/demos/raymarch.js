@@ -110,7 +110,10 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   });
   sweep.setAttribute("aria-pressed", "false");
   buttons.append(side, sweep);
-  form.append(buttons);
+  // First in the form, just under the view: the view draws only while it is on screen, and
+  // at the end of the (long) form pressing Compare scrolled the view out of sight, so the
+  // comparison it asked for was not drawn until one scrolled back.
+  form.prepend(buttons);
 
   demo.setScene(json);
   const controls = new OrbitControls(demo.camera, demo.canvas);

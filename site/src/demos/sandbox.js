@@ -12,8 +12,10 @@ import { readUrl, writeUrl } from "../ui/url_state.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
 import { sceneNames, scenes } from "./scenes.js";
 
-// Passes whose parameters get sliders; light_uv is projected from the sun instead.
-const SLIDER_PASSES = ["radial_blur", "occlusion", "display"];
+// Parameters that get controls, pass by pass (null: every one of the pass); light_uv is
+// projected from the sun instead. Of the composite only rays_upsample, which goes with the
+// blur's rays_resolution: the method stays screen here (the ray-marching demo has the fog).
+const SLIDERS = { radial_blur: null, composite: ["rays_upsample"], occlusion: null, display: null };
 const DERIVED = new Set(["light_uv"]);
 const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
 // The screen-space stages; the ray-marching stages join with their own demo.
@@ -43,6 +45,7 @@ export function mountSandbox(root) {
     draw: (v, width, height) => {
       const full = [0, 0, width, height];
       const ran = v.pipeline.compute(v.scenePasses, v.camera, values, stage);
+      const notRun = v.pipeline.lastSkipped; // before the pinned half's frame replaces it
       if (pinned) {
         const half = Math.floor(width / 2);
         v.pipeline.display(stage, values, [0, 0, half, height]);
@@ -58,7 +61,8 @@ export function mountSandbox(root) {
           ? "The sun is behind the camera: screen-space rays have nothing to blur toward, so none are added."
           : `Showing the ${STAGE_LABELS[stage]}; the sun is at screen position (${light.uv.map((x) => x.toFixed(2)).join(", ")})${
               light.uv.some((x) => x < 0 || x > 1) ? ", off screen: its rays fade as only the sky near the frame's edge is blurred" : ""
-            }. Passes run: ${ran.join(", ")}.`;
+            }. Passes run: ${ran.join(", ") || "none"}${
+              notRun.length ? `; not run: ${notRun.join("; ")}` : ""}.`;
       root.dataset.passes = ran.join(",");
     },
   });
@@ -121,8 +125,8 @@ export function mountSandbox(root) {
 
   // One control per shader parameter, straight from the manifest.
   const setters = {};
-  for (const passName of SLIDER_PASSES) {
-    for (const name of Object.keys(defaults(passName))) {
+  for (const [passName, names] of Object.entries(SLIDERS)) {
+    for (const name of names ?? Object.keys(defaults(passName))) {
       if (DERIVED.has(name)) continue;
       const control = paramControl(name, values[name], (n, v) => {
         values[n] = v;
@@ -165,7 +169,9 @@ export function mountSandbox(root) {
     loadScene(sceneName, true);
   });
   buttons.append(split, play, reset);
-  form.append(buttons);
+  // First in the form, next to the view they act on: the view draws only while on screen,
+  // and below every slider a press would scroll it out of sight (see raymarch.js).
+  form.prepend(buttons);
 
   function loadScene(name, resetView) {
     sceneName = name;

@@ -1,5 +1,6 @@
 // The pass graph read from the manifest's slots, as py_reference/pass_graph.py does:
-// a pass's inputs name the outputs of the passes it needs.
+// a pass's inputs name the outputs of the passes it needs, and plan() decides which of
+// them a frame runs (skip_when, passes_constant, identity_when).
 import { manifest } from "./shader_library.js";
 
 export const DISPLAY_PASS = "display";
@@ -24,18 +25,24 @@ export function needs(passName, slot, values) {
   return !condition || Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
 }
 
-/** Names of the passes needed for `slot`, each after those it reads from; with `values`,
- * inputs those values do not read are left out. Data slots (files) and history slots
- * (the previous frame) have no pass. */
-export function passesFor(slot, values = null) {
-  const order = [];
-  (function visit(s) {
-    if (manifest.data?.[s] || s in historySlots) return;
-    const name = producerOf(s);
-    for (const input of manifest.passes[name].inputs) if (!values || needs(name, input, values)) visit(input);
-    if (!order.includes(name)) order.push(name);
-  })(slot);
-  return order;
+/** A pass's output size for full-resolution size [width, height]: its fixed size (the
+ * shadow maps), else ceil(n / divisor) with the divisor its output_divisor names, as
+ * pass_graph.py sizes them (e.g. rays at quarter resolution, 157x91 -> 40x23). */
+export function outputSize(pass, values, [width, height]) {
+  if (pass.size) {
+    const n = manifest.constants[pass.size].value;
+    return [n, n];
+  }
+  const divisor = pass.output_divisor ? pass.output_divisor.values[values[pass.output_divisor.param]] : 1;
+  if (!divisor) throw new Error(`no output divisor for ${pass.output_divisor.param} = ${values[pass.output_divisor.param]}`);
+  return [Math.ceil(width / divisor), Math.ceil(height / divisor)];
+}
+
+/** Input slots of their own size, not the output's (_free_size in pass_graph.py): data
+ * textures, shadow maps and reduced-resolution results. */
+export function freeSize(slot) {
+  if (manifest.data?.[slot]) return true;
+  return Object.values(manifest.passes).some((p) => p.outputs.includes(slot) && (p.size || p.output_divisor));
 }
 
 const same = (a, b) => (Array.isArray(a) ? a.length === b.length && a.every((x, i) => x === b[i]) : a === b);
@@ -44,4 +51,78 @@ const same = (a, b) => (Array.isArray(a) ? a.length === b.length && a.every((x, 
 export function skipped(passName, values) {
   const skip = manifest.passes[passName].skip_when;
   return !!skip && skip.any.some((condition) => Object.entries(condition).every(([k, v]) => same(values[k], v)));
+}
+
+// Black and opaque: adds no light and transmits everything (pass_graph.py's black()).
+const BLACK = [0, 0, 0, 1];
+
+/** Whether the sun's projection {uv, w} leaves a pass with a light_uv nothing to blur
+ * toward. No manifest entry says this: it is about where the sun projects, not about
+ * values. A sun behind the camera would throw rays the opposite way, and one so far aside
+ * that its screen position leaves the manifest's light_uv range (at 90 degrees it is at
+ * infinity) has none; screen space has no answer, so the pass adds nothing. */
+export function lightUnusable(passName, light) {
+  const range = manifest.passes[passName].params.light_uv;
+  return light.w <= 0 || light.uv.some((c) => !(c >= range.min && c <= range.max));
+}
+
+/** A pass's output when its own values (or the sun) make it a constant, with why; null
+ * when it must run (own_constant in pass_graph.py: skip_when first, then the light). */
+function ownConstant(passName, values, light, shortcuts) {
+  const pass = manifest.passes[passName];
+  if (shortcuts && pass.kind === "image" && skipped(passName, values)) {
+    return { value: pass.skip_when.output ?? BLACK, why: pass.skip_when.about };
+  }
+  if ("light_uv" in pass.params && lightUnusable(passName, light())) {
+    return { value: BLACK, why: "the sun is behind the camera or too far aside" };
+  }
+  return null;
+}
+
+/** The passes to run for `stage`, in order, and the slots known to be constant without
+ * running anything, as plan() in pass_graph.py: walking back from the stage, a pass is
+ * constant when its skip_when matches, when the sun gives it no light, or when it passes
+ * on a constant input (passes_constant); the inputs of a constant pass are not visited,
+ * so nothing that only it reads is drawn. `light()` is the sun's projection {uv, w},
+ * asked only of a pass that needs it. With `shortcuts` false only the light rule (which
+ * is what the pass means, not a saving) holds: every other pass the stage reads runs,
+ * for holding each shortcut to the unskipped result.
+ * Returns {order: [pass], constants: {slot: rgba}, why: {pass: reason}}. */
+export function plan(stage, values, { light, shortcuts = true }) {
+  const order = [];
+  const constants = {};
+  const why = {};
+  const decided = {}; // pass -> its constant output, or null when it runs
+  const visit = (slot) => {
+    if (manifest.data?.[slot] || slot in historySlots) return null; // no pass makes it
+    const name = producerOf(slot);
+    if (name in decided) return decided[name];
+    const pass = manifest.passes[name];
+    let constant = ownConstant(name, values, light, shortcuts);
+    if (!constant && shortcuts && pass.passes_constant) {
+      const passed = visit(pass.passes_constant);
+      if (passed) constant = { value: passed, why: `passes on a constant ${pass.passes_constant}` };
+    }
+    if (constant) {
+      decided[name] = constants[pass.outputs[0]] = constant.value;
+      why[name] = constant.why;
+      return constant.value;
+    }
+    for (const input of pass.inputs) if (needs(name, input, values)) visit(input);
+    decided[name] = null;
+    order.push(name);
+    return null;
+  };
+  visit(stage);
+  return { order, constants, why };
+}
+
+/** The input slot a pass's output equals when every input it would add is known to add
+ * nothing (identity_when: not read with these values, or the constant named there);
+ * null otherwise. E.g. no rays and no fog: the composite is the scene itself. */
+export function identityInput(passName, values, constants) {
+  const identity = manifest.passes[passName].identity_when;
+  if (!identity) return null;
+  const addsNothing = ([slot, value]) => !needs(passName, slot, values) || (slot in constants && same(constants[slot], value));
+  return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
 }

@@ -1,10 +1,10 @@
 // One frame of the god-ray pass graph in three.js, as py_reference/pass_graph.py runs it:
-// the passes a stage needs with these values, into float targets, then the display step
-// onto the canvas. It keeps the previous frame's output of any slot that a history slot
-// carries (temporal accumulation), with that frame's camera.
-import { Color, Matrix4 } from "three";
+// the passes plan() says a stage needs with these values, into float targets, then the
+// display step onto the canvas. It keeps the previous frame's output of any slot that a
+// history slot carries (temporal accumulation), with that frame's camera.
+import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, historySlots, needs, passesFor, skipped } from "./pass_graph.js";
+import { DISPLAY_PASS, historySlots, identityInput, needs, outputSize, plan, producerOf } from "./pass_graph.js";
 import { blueNoiseTexture } from "./data_textures.js";
 import { manifest } from "./shader_library.js";
 import { makeTarget } from "./targets.js";
@@ -22,6 +22,11 @@ export class Pipeline {
     this.frame = 0;
     this.previous = null; // {camera matrices, textures by slot, shot}
     this.shadowKeys = {}; // shadow-map slot -> what it was drawn for
+    this.lastRun = []; // names of the passes the last frame drew, for the tests and the inspector
+    this.lastSkipped = []; // "pass (why)" for those of its stage it did not draw
+    // false: no shortcut (skip_when, passes_constant, identity_when), every pass the stage
+    // reads is drawn; for tests that compare each shortcut with the unskipped frame.
+    this.shortcuts = true;
   }
 
   resize(width, height) {
@@ -41,12 +46,7 @@ export class Pipeline {
   }
 
   sizeOf(pass, values) {
-    if (pass.size) {
-      const n = manifest.constants[pass.size].value;
-      return [n, n];
-    }
-    const divisor = pass.output_divisor ? pass.output_divisor.values[values[pass.output_divisor.param]] : 1;
-    return this.size.map((n) => Math.ceil(n / divisor));
+    return outputSize(pass, values, this.size);
   }
 
   /** Forget the history: the next frame starts a new shot (a camera cut). */
@@ -54,80 +54,28 @@ export class Pipeline {
     this.previous = null;
   }
 
-  /** Compute `stage` (a slot) for the camera and values; returns the passes it ran.
+  /** Compute `stage` (a slot) for the camera and values; returns the passes it ran
+   * (also in lastRun; lastSkipped says why the others of the stage did not run).
    * `shot` names what is being looked at; history carries over only within one shot. */
   compute(scenePasses, camera, values, stage, shot = scenePasses) {
-    const ran = [];
-    const parity = this.frame % 2;
     const history = this.previous && this.previous.shot === shot ? this.previous : null;
     const bindings = scenePasses.bindings(camera);
     if (history) Object.assign(bindings, history.bindings, { historyValid: 1 });
-    const frameValues = { ...values, frame: this.frame };
+    const frame = { scenePasses, camera, bindings, history, values: { ...values, frame: this.frame }, parity: this.frame % 2 };
+    const light = () => (this.lastLight = scenePasses.lightUv(camera));
+    const { order, constants, why } = plan(stage, frame.values, { light, shortcuts: this.shortcuts });
+    frame.constants = constants;
     this.produced = {};
-    for (const passName of passesFor(stage, frameValues)) {
-      const pass = manifest.passes[passName];
-      const slot = pass.outputs[0];
-      const key = HISTORY_SOURCES.has(slot) ? `${slot}:${parity}` : slot;
-      if (pass.kind === "geometry") {
-        if (!scenePasses.hasCamera(pass.camera)) {
-          this.produced[slot] = this.images.black; // e.g. no spot light: nothing reads it
-          ran.push(`${passName} (skipped: no such light)`);
-          continue;
-        }
-        const out = this.target(key, this.sizeOf(pass, frameValues), true);
-        // A shadow map depends on its light and the geometry alone: drawn again only when
-        // either changed (targets are per size, so a new target also has no key).
-        const lightKey = pass.camera === "sun" || pass.camera === "spot" ? scenePasses.lightKey(pass.camera) : null;
-        if (lightKey && this.shadowKeys[slot]?.key === lightKey && this.shadowKeys[slot].target === out) {
-          this.produced[slot] = out.texture;
-          ran.push(`${passName} (kept)`);
-          continue;
-        }
-        scenePasses.render(this.renderer, passName, camera, frameValues, out);
-        if (lightKey) this.shadowKeys[slot] = { key: lightKey, target: out };
-        this.produced[slot] = out.texture;
-        ran.push(passName);
-        continue;
-      }
-      const out = this.target(key, this.sizeOf(pass, frameValues), false);
-      if (skipped(passName, frameValues)) {
-        const [r, g, b, a] = pass.skip_when.output;
-        this.renderer.setRenderTarget(out);
-        this.renderer.setClearColor(new Color(r, g, b), a); // e.g. exposure 0: no rays at all
-        this.renderer.clear(true, false, false);
-        this.produced[slot] = out.texture;
-        ran.push(`${passName} (skipped)`);
-        continue;
-      }
-      let passValues = frameValues;
-      if ("light_uv" in pass.params) {
-        const light = scenePasses.lightUv(camera);
-        this.lastLight = light;
-        const range = pass.params.light_uv;
-        if (light.w <= 0 || light.uv.some((c) => !(c >= range.min && c <= range.max))) {
-          // Sun behind the camera, or so far aside that its screen position leaves the
-          // manifest's light_uv range: screen space has no answer, so it adds nothing
-          // rather than rays thrown the wrong way (the harness does the same).
-          this.renderer.setRenderTarget(out);
-          this.renderer.setClearColor(0x000000, 1);
-          this.renderer.clear(true, false, false);
-          this.produced[slot] = out.texture;
-          ran.push(`${passName} (skipped: sun behind the camera)`);
-          continue;
-        }
-        passValues = { ...frameValues, light_uv: light.uv };
-      }
-      const inputs = {};
-      for (const input of pass.inputs) {
-        if (!needs(passName, input, frameValues)) continue;
-        if (manifest.data?.[input]) inputs[input] = blueNoiseTexture();
-        else if (input in historySlots) inputs[input] = history?.textures[historySlots[input]];
-        else inputs[input] = this.produced[input];
-      }
-      this.images.run(passName, inputs, passValues, out, null, pass.needs_scene ? bindings : null);
-      this.produced[slot] = out.texture;
-      ran.push(passName);
+    this.producedTargets = {};
+    this.lastRun = [];
+    this.lastSkipped = Object.entries(why).map(([name, reason]) => `${name} (${reason})`);
+    for (const passName of order) {
+      if (manifest.passes[passName].kind === "geometry") this.drawGeometry(passName, frame);
+      else this.drawImage(passName, frame);
     }
+    // A constant is filled in only where something reads it: the display step, or the
+    // next frame's history (the temporal pass of a constant is that constant).
+    for (const slot of [stage, ...HISTORY_SOURCES]) if (slot in constants && !this.produced[slot]) this.fill(slot, frame);
     const textures = {};
     for (const slot of HISTORY_SOURCES) if (this.produced[slot]) textures[slot] = this.produced[slot];
     this.previous = {
@@ -136,13 +84,114 @@ export class Pipeline {
       bindings: { previousViewMatrix: new Matrix4().copy(camera.matrixWorldInverse), previousProjectionMatrix: new Matrix4().copy(camera.projectionMatrix) },
     };
     this.frame += 1;
-    return ran;
+    return this.lastRun;
+  }
+
+  /** Render target of a slot this frame: history sources alternate between two, so that
+   * the previous frame's stays readable. */
+  slotTarget(passName, { values, parity }, depth) {
+    const slot = manifest.passes[passName].outputs[0];
+    const key = HISTORY_SOURCES.has(slot) ? `${slot}:${parity}` : slot;
+    return this.target(key, this.sizeOf(manifest.passes[passName], values), depth);
+  }
+
+  setProduced(slot, target) {
+    this.produced[slot] = target.texture;
+    this.producedTargets[slot] = target;
+  }
+
+  drawGeometry(passName, frame) {
+    const pass = manifest.passes[passName];
+    const slot = pass.outputs[0];
+    const { scenePasses, camera, values } = frame;
+    if (!scenePasses.hasCamera(pass.camera)) {
+      this.produced[slot] = this.images.black; // e.g. no spot light: nothing reads it
+      this.lastSkipped.push(`${passName} (no such light)`);
+      return;
+    }
+    const out = this.slotTarget(passName, frame, true);
+    // A shadow map depends on its light and the geometry alone: drawn again only when
+    // either changed (targets are per size, so a new target also has no key).
+    const lightKey = pass.camera === "sun" || pass.camera === "spot" ? scenePasses.lightKey(pass.camera) : null;
+    if (lightKey && this.shadowKeys[slot]?.key === lightKey && this.shadowKeys[slot].target === out) {
+      this.setProduced(slot, out);
+      this.lastSkipped.push(`${passName} (kept from an earlier frame)`);
+      return;
+    }
+    scenePasses.render(this.renderer, passName, camera, values, out);
+    if (lightKey) this.shadowKeys[slot] = { key: lightKey, target: out };
+    this.setProduced(slot, out);
+    this.lastRun.push(passName);
+  }
+
+  drawImage(passName, frame) {
+    const pass = manifest.passes[passName];
+    const slot = pass.outputs[0];
+    const { values, constants, history } = frame;
+    const identity = this.shortcuts ? identityInput(passName, values, constants) : null;
+    if (identity) {
+      this.produced[slot] = this.produced[identity]; // e.g. no rays, no fog: the scene itself
+      this.producedTargets[slot] = this.producedTargets[identity];
+      this.lastSkipped.push(`${passName} (its output is its ${identity})`);
+      return;
+    }
+    const inputs = {};
+    for (const input of pass.inputs) {
+      if (!needs(passName, input, values)) continue;
+      if (input in constants && !this.produced[input]) this.fill(input, frame);
+      if (manifest.data?.[input]) inputs[input] = blueNoiseTexture();
+      else if (input in historySlots) inputs[input] = history?.textures[historySlots[input]];
+      else inputs[input] = this.produced[input];
+    }
+    // A pass in the plan with a light_uv has a usable light (plan() asked already).
+    const passValues = "light_uv" in pass.params ? { ...values, light_uv: frame.scenePasses.lightUv(frame.camera).uv } : values;
+    const out = this.slotTarget(passName, frame, false);
+    this.images.run(passName, inputs, passValues, out, null, pass.needs_scene ? frame.bindings : null);
+    this.setProduced(slot, out);
+    this.lastRun.push(passName);
+  }
+
+  /** A constant slot as an image of its pass's size, for a pass or the display to read.
+   * clearBufferfv writes the exact floats: setClearColor would premultiply by alpha. */
+  fill(slot, frame) {
+    const out = this.slotTarget(producerOf(slot), frame, false);
+    this.renderer.setRenderTarget(out);
+    const gl = this.renderer.getContext();
+    gl.clearBufferfv(gl.COLOR, 0, frame.constants[slot]);
+    this.setProduced(slot, out);
   }
 
   /** Display step of a computed stage onto the canvas, in a viewport if given. */
   display(stage, values, viewport = null) {
     const slot = manifest.passes[DISPLAY_PASS].inputs[0];
-    this.images.run(DISPLAY_PASS, { [slot]: this.produced[stage] }, values, null, viewport);
+    this.images.run(DISPLAY_PASS, { [slot]: this.atFullSize(stage) }, values, null, viewport);
+  }
+
+  /** The stage's texture at the canvas size. The display pass reads texel for texel (its
+   * output has its input's size), so a stage made at a reduced resolution (the rays at
+   * half or quarter) would fill only the bottom-left 1/divisor^2 of the canvas. It is
+   * stretched here with a linear blit onto a full-size target, its destination rectangle
+   * divisor times the low size (clipped to the target): full-resolution pixel x then
+   * samples low texel coordinate (x + 0.5) / divisor, where the composite's bilinear
+   * upsample samples too (lib/upsample_rays.glsl), so "rays alone" shows what the
+   * bilinear composite adds. Viewing only; no pass reads it. */
+  atFullSize(stage) {
+    const low = this.producedTargets[stage];
+    const [width, height] = this.size;
+    if (!low || low.width >= width || low.height >= height) return this.produced[stage];
+    const divisor = Math.ceil(width / low.width); // ceil(W / d) texels: d is recovered as the shader does
+    const full = this.target(`${stage}:full size`, this.size, false);
+    const { state, properties } = this.renderer;
+    const gl = this.renderer.getContext();
+    this.renderer.setRenderTarget(full); // three.js makes its framebuffer on first use
+    state.bindFramebuffer(gl.READ_FRAMEBUFFER, properties.get(low).__webglFramebuffer);
+    state.bindFramebuffer(gl.DRAW_FRAMEBUFFER, properties.get(full).__webglFramebuffer);
+    gl.blitFramebuffer(0, 0, low.width, low.height, 0, 0, low.width * divisor, low.height * divisor, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+    // Unbound through three.js's state, as its own copyTextureToTexture leaves them, so
+    // that its cache of the bindings stays true.
+    state.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+    state.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    return full.texture;
   }
 
   dispose() {
