@@ -150,8 +150,11 @@ def update(shaders_dir: Path, only: list[str] | None = None) -> None:
             if float(np.abs(image[..., :3]).max()) == float(np.abs(image[..., :3]).min()):
                 raise HarnessError(f"{file.stem}/{stage} renders a constant image; refusing to keep it as golden")
             path = golden_path(file.stem, stage)
-            if path.is_file():
-                result = compare(image, read_image(path))
+            old = read_image(path) if path.is_file() else None
+            if old is not None and old.shape != image.shape:
+                state = f"replaced: size changed from {old.shape[1]}x{old.shape[0]} to {image.shape[1]}x{image.shape[0]}"
+            elif old is not None:
+                result = compare(image, old)
                 if result.max_error == 0:
                     # Not rewritten: a fresh file differs in its header (time stamp), and a
                     # diff that lists untouched goldens hides the ones that changed.

@@ -37,7 +37,8 @@ def test_screen_method_adds_exactly(gl, ref):
 
 
 def test_shader_matches_reference_on_scenes(gl, ref, scene):
-    slots = pass_graph.render_slots(gl, scene, (160, 90), "composite", {})
+    # Full-resolution rays: each pixel adds its own texel (reduced ones are tested below).
+    slots = pass_graph.render_slots(gl, scene, (160, 90), "composite", {"rays_resolution": "full"})
     inputs = {"scene": slots["scene"], "rays": slots["rays"]}
     expected = pass_graph.run_image_pass(ref, "composite", inputs, params_of(gl, method="screen"))
     relative = np.abs(slots["composite"] - expected)[..., :3] / np.maximum(np.abs(expected[..., :3]), 1e-30)
@@ -69,7 +70,7 @@ def test_reduced_resolution_rays_approach_the_full_resolution_ones(gl, scene, up
     (Depth weights do not help these rays: they run on across silhouettes, so the
     benchmark shows the depth-aware upsample losing to the bilinear one.)"""
     size = (160, 90)
-    full = pass_graph.render(gl, scene, size, "composite", {})
+    full = pass_graph.render(gl, scene, size, "composite", {"rays_resolution": "full"})
     errors = []
     for resolution in ("half", "quarter"):
         low = pass_graph.render(gl, scene, size, "composite", {"rays_resolution": resolution, "rays_upsample": upsample})

@@ -20,7 +20,9 @@ LIGHTS = {"centre": [0.5, 0.5], "corner": [1.0, 0.0], "outside": [-0.7, 1.6]}
 
 
 def blur_params(gl, **overrides):
-    return dict(gl.manifest.defaults("radial_blur"), **overrides)
+    """The blur's arithmetic at its input's own resolution (reduced resolutions have
+    their own test below)."""
+    return {**gl.manifest.defaults("radial_blur"), "rays_resolution": "full", **overrides}
 
 
 def check_against_reference(gl, ref, occlusion, params, name):

@@ -72,11 +72,12 @@ def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
 @pytest.mark.parametrize("setting", [{"exposure": 0.0}, {"weight": 0.0}])
 def test_no_blur_when_it_adds_nothing(gl, window_wall, setting):
     recording = Recording(gl)
+    setting = dict(setting, rays_resolution="full")  # compared with a blur at the map's size
     slots = pass_graph.render_slots(recording, window_wall, SIZE, "rays", setting)
     assert recording.ran == [], "neither the blur nor the occlusion map it would read should run"
     occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
     unskipped = gl.run_image("radial_blur", {"occlusion": occlusion},
-                             dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.5], **setting))
+                             {**gl.manifest.defaults("radial_blur"), "light_uv": [0.5, 0.5], **setting})
     np.testing.assert_array_equal(slots["rays"], unskipped)
 
 
@@ -84,11 +85,11 @@ def test_no_blur_for_a_black_occlusion_map(gl, window_wall):
     behind_pillar = np.array([0.6, 0.3, -1.0])  # onto the solid wall right of the windows
     hidden = dataclasses.replace(window_wall, sun_direction=behind_pillar / np.linalg.norm(behind_pillar))
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0})
+    slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0, "rays_resolution": "full"})
     assert not slots["occlusion"][..., :3].any(), "the sun should be behind the wall"
     assert "radial_blur" not in recording.ran
     unskipped = gl.run_image("radial_blur", {"occlusion": slots["occlusion"]},
-                             dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6]))
+                             dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6], rays_resolution="full"))
     np.testing.assert_array_equal(slots["rays"], unskipped)
 
 
@@ -97,7 +98,8 @@ def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):
     pixel by at most tap_cutoff * exposure * (total weight) * (brightest texel)."""
     occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
     for mode, decay, samples in (("classic", 0.9, 256), ("invariant", 0.8, 128)):
-        params = dict(gl.manifest.defaults("radial_blur"), mode=mode, decay=decay, samples=samples, light_uv=[0.5, 0.6])
+        params = dict(gl.manifest.defaults("radial_blur"), mode=mode, decay=decay, samples=samples, light_uv=[0.5, 0.6],
+                      rays_resolution="full")
         cut = gl.run_image("radial_blur", {"occlusion": occlusion}, params)
         full = gl.run_image("radial_blur", {"occlusion": occlusion}, dict(params, tap_cutoff=0.0))
         assert_informative(full, "rays")

@@ -37,7 +37,7 @@ BLUR_CORNERS = [
 @pytest.mark.parametrize("corner", BLUR_CORNERS, ids=lambda c: ",".join(f"{k}={v}" for k, v in c.items()))
 def test_radial_blur_at_the_corners(gl, ref, mode, corner):
     image = hdr_noise(21, size=(40, 23), peak=HDR_PEAK)
-    params = dict(gl.manifest.defaults("radial_blur"), mode=mode, **corner)
+    params = dict(gl.manifest.defaults("radial_blur"), mode=mode, rays_resolution="full", **corner)
     shader = gl.run_image("radial_blur", {"occlusion": image}, params)  # past the manifest's range on purpose
     assert np.isfinite(shader).all() and (shader[..., :3] >= 0).all()
     bound = blur_bound(params, gl.manifest.constants["REFERENCE_SAMPLES"], HDR_PEAK)
@@ -51,7 +51,7 @@ def test_radial_blur_at_the_corners(gl, ref, mode, corner):
 
 def test_rays_fall_as_decay_falls(gl):
     image = hdr_noise(22, size=(40, 23), peak=100.0)
-    totals = [gl.run_image("radial_blur", {"occlusion": image}, dict(gl.manifest.defaults("radial_blur"), decay=d))[..., :3].sum()
+    totals = [gl.run_image("radial_blur", {"occlusion": image}, dict(gl.manifest.defaults("radial_blur"), decay=d, rays_resolution="full"))[..., :3].sum()
               for d in (0.0, 0.5, 0.9, 0.99, 1.0)]
     assert all(a < b for a, b in zip(totals, totals[1:])), totals
 

@@ -5,6 +5,7 @@ import { mountPhase } from "./demos/phase_figure.js";
 import { mountRaymarch } from "./demos/raymarch.js";
 import { mountSandbox } from "./demos/sandbox.js";
 import { mountTaps } from "./demos/taps_figure.js";
+import { mountBenchmark } from "./demos/benchmark_figure.js";
 import { mountTransmittance } from "./demos/transmittance_figure.js";
 import { showStill, webgl2Available } from "./demos/demo_view.js";
 
@@ -30,3 +31,4 @@ mountGl("taps", mountTaps, "The occlusion map of the window wall: black walls, a
 mountGl("raymarch", mountRaymarch, "The window wall scene filled with fog: shafts of sunlight through the windows and a spot light's cone.");
 mountTransmittance(document.getElementById("transmittance-figure"));
 mountPhase(document.getElementById("phase-figure"));
+mountBenchmark(document.getElementById("performance"));

@@ -1,0 +1,113 @@
+// Figure: run time against error, drawn from the benchmark's committed results
+// (benchmark/results.json, written by `python -m py_reference bench`). One panel at a
+// time: a family (screen space or ray marching), a scene and a size; each method's
+// settings as points, log-log, the Pareto front joined, the machine it was measured on
+// underneath. The targets table under it comes from the same file.
+import results from "../../../benchmark/results.json";
+import { prepareCanvas } from "../ui/canvas2d.js";
+
+const COLOURS = ["#ffc870", "#7fc8ff", "#ff8a8a", "#a0e39a", "#d6a2ff", "#ffe066", "#7ee0d0", "#f0a0c8"];
+const FAMILY_NAMES = { screen: "screen space", march: "ray marching" };
+
+/** Indices of the points (time, error) on the Pareto front, fastest first (as pareto.py). */
+export function paretoFront(points) {
+  const order = points.map((_, i) => i).sort((a, b) => points[a][0] - points[b][0] || points[a][1] - points[b][1]);
+  const front = [];
+  let best = Infinity;
+  for (const i of order) {
+    if (points[i][1] < best) {
+      front.push(i);
+      best = points[i][1];
+    }
+  }
+  return front;
+}
+
+function groupKey(r) {
+  return `${r.family}|${r.scene}|${r.width}x${r.height}`;
+}
+
+/** root: the section holding the figure and the targets table. */
+export function mountBenchmark(root) {
+  const canvas = root.querySelector("figure canvas");
+  const select = root.querySelector("figure select");
+  const caption = root.querySelector("figure .live");
+  const machine = root.querySelector("figure .machine");
+  const keys = [...new Set(results.records.map(groupKey))];
+  for (const key of keys) {
+    const [family, scene, size] = key.split("|");
+    select.append(new Option(`${FAMILY_NAMES[family]}: ${scene}, ${size}`, key));
+  }
+  select.value = keys.find((k) => k.startsWith("screen|window_wall|1280")) ?? keys[0];
+  const m = results.machine;
+  machine.textContent = `Measured ${results.generated.slice(0, 10)} on ${m.cpu} (${m.cpus} cores) with ${m.gl_renderer}, `
+    + `clock: ${m.clock.replaceAll("_", " ")}, median of ${results.repeats} runs. One bilinear tap cost `
+    + `${results.calibration.ns_per_tap.toPrecision(3)} ns.`;
+  fillTargets(root.querySelector("tbody"));
+  select.addEventListener("change", draw);
+  new ResizeObserver(draw).observe(canvas);
+
+  function draw() {
+    const records = results.records.filter((r) => groupKey(r) === select.value);
+    const { context: g, width: w, height: h } = prepareCanvas(canvas);
+    const pad = { left: 58, right: 14, top: 12, bottom: 40 };
+    const times = records.map((r) => r.time_ratio);
+    const errors = records.map((r) => r.rmse);
+    const span = (values) => [Math.log10(Math.min(...values)) - 0.1, Math.log10(Math.max(...values)) + 0.1];
+    const [tx0, tx1] = span(times);
+    const [ey0, ey1] = span(errors);
+    const x = (t) => pad.left + ((w - pad.left - pad.right) * (Math.log10(t) - tx0)) / (tx1 - tx0);
+    const y = (e) => h - pad.bottom - ((h - pad.top - pad.bottom) * (Math.log10(e) - ey0)) / (ey1 - ey0);
+    g.font = "12px sans-serif";
+    g.strokeStyle = "#3a4654";
+    g.fillStyle = "#c8d0d8";
+    for (let p = Math.floor(tx0); p <= tx1; p += 1) {
+      for (const m of [1, 2, 5]) {
+        const t = m * 10 ** p;
+        if (Math.log10(t) < tx0 || Math.log10(t) > tx1) continue;
+        g.beginPath(); g.moveTo(x(t), pad.top); g.lineTo(x(t), h - pad.bottom); g.stroke();
+        g.fillText(`${Number(t.toPrecision(1))}x`, x(t) - 10, h - pad.bottom + 16);
+      }
+    }
+    for (let p = Math.ceil(ey0); p <= ey1; p += 1) {
+      g.beginPath(); g.moveTo(pad.left, y(10 ** p)); g.lineTo(w - pad.right, y(10 ** p)); g.stroke();
+      g.fillText(`1e${p}`, 8, y(10 ** p) + 4);
+    }
+    g.fillText("time, as a ratio to the baseline (log)", w / 2 - 100, h - 8);
+    g.save(); g.translate(14, h / 2 + 40); g.rotate(-Math.PI / 2); g.fillText("RMSE (log)", 0, 0); g.restore();
+    const front = paretoFront(records.map((r) => [r.time_ms_median, r.rmse])).map((i) => records[i]);
+    g.strokeStyle = "#e8edf2";
+    g.beginPath();
+    front.forEach((r, i) => (i ? g.lineTo(x(r.time_ratio), y(r.rmse)) : g.moveTo(x(r.time_ratio), y(r.rmse))));
+    g.stroke();
+    const methods = [...new Set(records.map((r) => r.method))];
+    records.forEach((r) => {
+      g.fillStyle = COLOURS[methods.indexOf(r.method) % COLOURS.length];
+      g.beginPath(); g.arc(x(r.time_ratio), y(r.rmse), 3.5, 0, 2 * Math.PI); g.fill();
+    });
+    methods.forEach((method, k) => {
+      g.fillStyle = COLOURS[k % COLOURS.length];
+      g.fillRect(w - pad.right - 230, pad.top + 6 + 15 * k, 9, 9);
+      g.fillStyle = "#c8d0d8";
+      g.fillText(method, w - pad.right - 216, pad.top + 15 + 15 * k);
+    });
+    const best = front.map((r) => `${r.method}, ${r.setting} (${r.time_ratio.toPrecision(2)}x, RMSE ${r.rmse.toPrecision(2)})`);
+    caption.textContent = `${records.length} settings. On the Pareto front, fastest first: ${best.join("; ")}.`;
+    canvas.setAttribute("role", "img");
+    canvas.setAttribute("aria-label", `Error against time for ${select.selectedOptions[0].text}. ${caption.textContent}`);
+  }
+}
+
+function fillTargets(body) {
+  for (const t of results.targets) {
+    const row = document.createElement("tr");
+    const cells = [`${FAMILY_NAMES[t.family]}`, `${t.scene}, ${t.width}x${t.height}`, t.baseline,
+      t.best ?? "none", t.speedup ? `${t.speedup.toPrecision(3)}x` : "-", `${t.target}x`, t.met ? "met" : "not met"];
+    for (const text of cells) {
+      const cell = document.createElement("td");
+      cell.textContent = text;
+      row.append(cell);
+    }
+    body.append(row);
+  }
+}
