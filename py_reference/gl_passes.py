@@ -184,7 +184,10 @@ class GLPasses:
         fbo, owned = self._target(width, height, depth=True)
         try:
             fbo.use()
-            fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            # A pass with a background covers every pixel, with geometry or background; a
+            # background pixel it discards (occlusion_sky.frag's black) keeps this opaque
+            # black, as if drawn.
+            fbo.clear(0.0, 0.0, 0.0, 1.0 if "background" in pass_.programs else 0.0, depth=1.0)
             self.ctx.enable(moderngl.DEPTH_TEST)
             self.ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)  # primitives are two-sided
             bindings = scene.bindings(width, height)

@@ -224,8 +224,10 @@ def render_slots(
         inputs = {s: slots[s] for s in pass_.inputs if s in slots}
         if pass_.name == "radial_blur" and not np.any(inputs["occlusion"][..., :3]):
             # Nothing bright to blur (the sun hidden or off screen, no sky): no rays. The
-            # harness sees the map on the CPU anyway; the site would need a reduction.
-            slots[out] = black(*size)
+            # harness sees the map on the CPU anyway; the site learns it from an occlusion
+            # query a frame or more later (site/src/gl/occlusion_queries.js).
+            divisor = pass_.divisor(p)
+            slots[out] = black(-(-size[0] // divisor), -(-size[1] // divisor))  # the size the blur would write
             continue
         if "light_uv" in p:
             light_uv, _ = scene.light_uv(*size)

@@ -17,5 +17,10 @@ layout(location = 0) out vec4 fragColor;
 void main() {
     vec3 direction = viewRayDirection(vUv, projectionMatrixInverse, cameraMatrixWorld);
     float disc = sunDisc(direction, normalize(sunDirection), sunAngularDiameter);
-    fragColor = vec4(sunColor * mix(sky, sunIntensity, disc), 1.0);
+    vec3 radiance = sunColor * mix(sky, sunIntensity, disc);
+    // Black is left to the clear (opaque black too), so that an occlusion query around
+    // this draw counts only pixels that can be bright: none, and the site knows the map
+    // is black and skips the blur without reading it back.
+    if (radiance == vec3(0.0)) discard;
+    fragColor = vec4(radiance, 1.0);
 }

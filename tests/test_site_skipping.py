@@ -1,7 +1,9 @@
 """The site's pipeline plans a frame as the harness does: in each case where a pass's
 output is known without running it (skip_when, the sun behind the camera, a constant
 passed on, a composite with nothing to add), the browser runs exactly the passes that
-py_reference.pass_graph runs, and its picture is the one it draws with no shortcut."""
+py_reference.pass_graph runs, and its picture is the one it draws with no shortcut. Where
+it learns what the harness sees on the CPU (an occlusion query finding the occlusion map
+black), it skips that blur a frame or more later, with the same picture."""
 from __future__ import annotations
 
 import base64
@@ -108,3 +110,114 @@ def test_the_sandbox_plans_the_same_way(chromium, site_origin, gl, tmp_path):
     assert "radial_blur (" in article.page.locator("#sandbox .status").inner_text()
     assert article.own_messages() == []
     article.close()
+
+
+# The sun turned onto the solid wall right of the windows (test_skipping.py's
+# test_no_blur_for_a_black_occlusion_map), with no sky: the occlusion map is black.
+BEHIND_THE_WALL = (np.array([0.6, 0.3, -1.0]) / np.linalg.norm([0.6, 0.3, -1.0])).tolist()
+VISIBLE_SUN = WINDOW_WALL["sun"]["direction"]  # in the upper middle window
+NO_SKY = {"sky": 0.0}
+STEPS = 40  # frames to wait at most for an occlusion query's answer
+
+
+def with_sun(raw: dict, direction) -> dict:
+    return dict(raw, sun=dict(raw["sun"], direction=list(direction)))
+
+
+def harness_occlusion(gl, raw, tmp_path) -> np.ndarray:
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(raw))
+    return pass_graph.render(gl, load_scene(path), SIZE, "occlusion", NO_SKY)
+
+
+class Session:
+    """One pipeline kept over frames in the lab (passLab.open, step, close), each frame a
+    task of its own, so that an occlusion query can answer between them."""
+
+    def __init__(self, lab, raw):
+        self.page = lab.page
+        self.page.evaluate("([s, size]) => passLab.open(s, size)", [raw, {"width": SIZE[0], "height": SIZE[1]}])
+
+    def step(self, stage, values, sun=None):
+        result = self.page.evaluate("([stage, v, o]) => passLab.step(stage, v, o)", [stage, values, {"sun": sun}])
+        data = np.frombuffer(base64.b64decode(result["image"]["data"]), dtype="<f4")
+        image = np.flipud(data.reshape(result["image"]["height"], result["image"]["width"], 4))
+        return result["ran"], result["notRun"], image
+
+    def frames_until_no_blur(self, stage, values):
+        """Frames with one key until one does not blur (at most STEPS): the passes of
+        each, and the last frame's passes not run and image."""
+        history = []
+        for _ in range(STEPS):
+            ran, not_run, image = self.step(stage, values)
+            history.append(ran)
+            if "radial_blur" not in ran:
+                break
+            self.page.wait_for_timeout(25)
+        return history, not_run, image
+
+    def close(self):
+        self.page.evaluate("() => passLab.close()")
+
+
+@pytest.fixture
+def session(lab):
+    """Opens a Session on a scene; closed after the test."""
+    opened = []
+
+    def open_on(raw):
+        opened.append(Session(lab, raw))
+        return opened[-1]
+
+    yield open_on
+    for s in opened:
+        s.close()
+
+
+def test_a_black_occlusion_map_is_not_blurred(lab, session, gl, tmp_path):
+    """The sun behind the wall, no sky: once a frame's occlusion query has answered, a
+    frame with the same view runs neither the blur nor the map, and its rays are the
+    unskipped ones (black) exactly."""
+    hidden = with_sun(WINDOW_WALL, BEHIND_THE_WALL)
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(hidden))
+    recording = Recording(gl)
+    harness = pass_graph.render_slots(recording, load_scene(path), SIZE, "rays", NO_SKY)
+    assert not harness["occlusion"][..., :3].any(), "the sun should be behind the wall"
+    assert "radial_blur" not in recording.ran, "the harness skips this blur too"
+    history, not_run, rays = session(hidden).frames_until_no_blur("rays", NO_SKY)
+    print(f"passes frame by frame: {history}")
+    assert history[0] == ["occlusion", "radial_blur"], "no answer yet: the first frame blurs as usual"
+    assert history[-1] == [], f"the blur still ran after {len(history)} frames of one view"
+    assert any(n.startswith("radial_blur (its occlusion map is black") for n in not_run), not_run
+    _, unskipped = site_frame(lab, hidden, "rays", NO_SKY, shortcuts=False)
+    np.testing.assert_array_equal(rays, np.broadcast_to(np.float32([0, 0, 0, 1]), rays.shape))
+    np.testing.assert_array_equal(rays, unskipped)
+
+
+def test_a_visible_sun_is_always_blurred(session, gl, tmp_path):
+    """The control: the sun in its window, no sky. The query finds it, so every frame
+    blurs, and the rays are the harness's."""
+    visible = with_sun(WINDOW_WALL, VISIBLE_SUN)
+    assert harness_occlusion(gl, visible, tmp_path)[..., :3].any(), "the sun should be in its window"
+    lab_session = session(visible)
+    for _ in range(8):
+        ran, _, rays = lab_session.step("rays", NO_SKY)
+        assert ran == ["occlusion", "radial_blur"]
+        lab_session.page.wait_for_timeout(25)
+    assert_informative(rays, "rays of a visible sun")
+
+
+def test_a_new_view_blurs_on_its_first_frame(session):
+    """No stale skip: with the answer "black" in hand for the sun behind the wall, the
+    frame that turns the sun into the window blurs at once; turning it back, the kept
+    answer for that view skips at once."""
+    lab_session = session(with_sun(WINDOW_WALL, BEHIND_THE_WALL))
+    history, _, _ = lab_session.frames_until_no_blur("rays", NO_SKY)
+    assert history[-1] == [], f"the blur still ran after {len(history)} frames of one view"
+    ran, _, rays = lab_session.step("rays", NO_SKY, sun=VISIBLE_SUN)
+    assert ran == ["occlusion", "radial_blur"], "the frame that moved the sun must blur"
+    assert_informative(rays, "rays of the sun just moved into view")
+    ran, _, rays = lab_session.step("rays", NO_SKY, sun=BEHIND_THE_WALL)
+    assert ran == [], "the answer for the sun behind the wall is kept by its key"
+    assert not rays[..., :3].any()

@@ -81,16 +81,18 @@ def test_no_blur_when_it_adds_nothing(gl, window_wall, setting):
     np.testing.assert_array_equal(slots["rays"], unskipped)
 
 
-def test_no_blur_for_a_black_occlusion_map(gl, window_wall):
+@pytest.mark.parametrize("resolution", ["full", "half"])
+def test_no_blur_for_a_black_occlusion_map(gl, window_wall, resolution):
     behind_pillar = np.array([0.6, 0.3, -1.0])  # onto the solid wall right of the windows
     hidden = dataclasses.replace(window_wall, sun_direction=behind_pillar / np.linalg.norm(behind_pillar))
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0, "rays_resolution": "full"})
+    slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0, "rays_resolution": resolution})
     assert not slots["occlusion"][..., :3].any(), "the sun should be behind the wall"
     assert "radial_blur" not in recording.ran
-    unskipped = gl.run_image("radial_blur", {"occlusion": slots["occlusion"]},
-                             dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6], rays_resolution="full"))
-    np.testing.assert_array_equal(slots["rays"], unskipped)
+    unskipped = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]},
+                                          dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6],
+                                               rays_resolution=resolution))
+    np.testing.assert_array_equal(slots["rays"], unskipped)  # the same size, and black
 
 
 def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):

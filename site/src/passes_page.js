@@ -97,7 +97,31 @@ window.passLab = {
     scenePasses.dispose();
     return result;
   },
+  /** Frames that learn from earlier ones (the occlusion queries): open() a pipeline on a
+   * scene and keep it, step() one frame of it per call, close() it. One at a time. Each
+   * step is a task of its own, as a browser's frames are: a query's answer can come only
+   * after the task that asked it. `sun` turns the sun first (a direction, normalised here).
+   * step returns what frame() does. */
+  open(sceneJson, { width, height }) {
+    this.close();
+    const scenePasses = new ScenePasses(sceneJson);
+    const pipeline = new Pipeline(renderer);
+    pipeline.resize(width, height);
+    session = { scenePasses, pipeline, camera: makeCamera(sceneJson, width / height) };
+  },
+  step(stage, values, { sun = null } = {}) {
+    const { scenePasses, pipeline, camera } = session;
+    if (sun) scenePasses.sun.direction.fromArray(sun).normalize();
+    pipeline.compute(scenePasses, camera, { ...allDefaults, ...values }, stage);
+    return { ran: pipeline.lastRun, notRun: pipeline.lastSkipped, image: read(pipeline.producedTargets[stage]) };
+  },
+  close() {
+    session?.pipeline.dispose();
+    session?.scenePasses.dispose();
+    session = null;
+  },
 };
+let session = null; // the pipeline open() keeps
 
 /** A render target's pixels as {width, height, data}, in float32 whether it holds
  * float32 or half floats. */

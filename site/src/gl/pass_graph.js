@@ -67,8 +67,9 @@ export function lightUnusable(passName, light) {
 }
 
 /** A pass's output when its own values (or the sun) make it a constant, with why; null
- * when it must run (own_constant in pass_graph.py: skip_when first, then the light). */
-function ownConstant(passName, values, light, shortcuts) {
+ * when it must run (own_constant in pass_graph.py: skip_when first, then the light; then
+ * what the runtime knows from earlier frames, knownBlack). */
+function ownConstant(passName, values, light, shortcuts, knownBlack) {
   const pass = manifest.passes[passName];
   if (shortcuts && pass.kind === "image" && skipped(passName, values)) {
     return { value: pass.skip_when.output ?? BLACK, why: pass.skip_when.about };
@@ -76,7 +77,8 @@ function ownConstant(passName, values, light, shortcuts) {
   if ("light_uv" in pass.params && lightUnusable(passName, light())) {
     return { value: BLACK, why: "the sun is behind the camera or too far aside" };
   }
-  return null;
+  const black = shortcuts && knownBlack ? knownBlack(passName) : null;
+  return black ? { value: BLACK, why: black } : null;
 }
 
 /** The passes to run for `stage`, in order, and the slots known to be constant without
@@ -86,9 +88,12 @@ function ownConstant(passName, values, light, shortcuts) {
  * so nothing that only it reads is drawn. `light()` is the sun's projection {uv, w},
  * asked only of a pass that needs it. With `shortcuts` false only the light rule (which
  * is what the pass means, not a saving) holds: every other pass the stage reads runs,
- * for holding each shortcut to the unskipped result.
+ * for holding each shortcut to the unskipped result. `knownBlack(pass)`, if given, is the
+ * reason the runtime knows a pass's output is black where nothing here says so (the blur
+ * of an occlusion map that a query found black: pass_graph.py finds that at run time on
+ * the CPU), else null; a shortcut too.
  * Returns {order: [pass], constants: {slot: rgba}, why: {pass: reason}}. */
-export function plan(stage, values, { light, shortcuts = true }) {
+export function plan(stage, values, { light, shortcuts = true, knownBlack = null }) {
   const order = [];
   const constants = {};
   const why = {};
@@ -98,7 +103,7 @@ export function plan(stage, values, { light, shortcuts = true }) {
     const name = producerOf(slot);
     if (name in decided) return decided[name];
     const pass = manifest.passes[name];
-    let constant = ownConstant(name, values, light, shortcuts);
+    let constant = ownConstant(name, values, light, shortcuts, knownBlack);
     if (!constant && shortcuts && pass.passes_constant) {
       const passed = visit(pass.passes_constant);
       if (passed) constant = { value: passed, why: `passes on a constant ${pass.passes_constant}` };

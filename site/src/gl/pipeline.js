@@ -6,10 +6,18 @@ import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
 import { DISPLAY_PASS, historySlots, identityInput, needs, outputSize, plan, producerOf } from "./pass_graph.js";
 import { blueNoiseTexture } from "./data_textures.js";
+import { OcclusionQueries } from "./occlusion_queries.js";
 import { manifest } from "./shader_library.js";
 import { makeTarget } from "./targets.js";
 
 const HISTORY_SOURCES = new Set(Object.values(historySlots));
+// Passes whose output is black when an input slot's colour is black everywhere: the blur
+// sums taps of its occlusion map. That map's drawing is bracketed by an occlusion query
+// (occlusion_queries.js); once one has answered "black" for this frame's key, the blur
+// is planned as a constant and the map, which nothing else then reads, is not drawn
+// either. pass_graph.py skips the blur in render_slots, seeing the map on the CPU.
+const BLACK_WHEN_BLACK = { radial_blur: "occlusion" };
+const QUERIED = new Set(Object.values(BLACK_WHEN_BLACK).map(producerOf));
 
 export class Pipeline {
   constructor(renderer) {
@@ -24,6 +32,7 @@ export class Pipeline {
     this.shadowKeys = {}; // shadow-map slot -> what it was drawn for
     this.lastRun = []; // names of the passes the last frame drew, for the tests and the inspector
     this.lastSkipped = []; // "pass (why)" for those of its stage it did not draw
+    this.queries = new OcclusionQueries(renderer.getContext());
     // false: no shortcut (skip_when, passes_constant, identity_when), every pass the stage
     // reads is drawn; for tests that compare each shortcut with the unskipped frame.
     this.shortcuts = true;
@@ -58,12 +67,24 @@ export class Pipeline {
    * (also in lastRun; lastSkipped says why the others of the stage did not run).
    * `shot` names what is being looked at; history carries over only within one shot. */
   compute(scenePasses, camera, values, stage, shot = scenePasses) {
+    // As renderer.render does: the occlusion map's key and the sun's projection are then
+    // of the matrices the frame draws with, never stale ones.
+    if (camera.parent === null && camera.matrixWorldAutoUpdate) camera.updateMatrixWorld();
     const history = this.previous && this.previous.shot === shot ? this.previous : null;
     const bindings = scenePasses.bindings(camera);
     if (history) Object.assign(bindings, history.bindings, { historyValid: 1 });
     const frame = { scenePasses, camera, bindings, history, values: { ...values, frame: this.frame }, parity: this.frame % 2 };
     const light = () => (this.lastLight = scenePasses.lightUv(camera));
-    const { order, constants, why } = plan(stage, frame.values, { light, shortcuts: this.shortcuts });
+    const keys = {};
+    frame.drawKey = (passName) => (keys[passName] ??= this.drawKey(passName, frame));
+    this.queries.poll();
+    const knownBlack = (passName) => {
+      const slot = BLACK_WHEN_BLACK[passName];
+      return slot && this.queries.black(frame.drawKey(producerOf(slot)))
+        ? `its ${slot} map is black: an occlusion query of an earlier frame with the same view found nothing bright`
+        : null;
+    };
+    const { order, constants, why } = plan(stage, frame.values, { light, shortcuts: this.shortcuts, knownBlack });
     frame.constants = constants;
     this.produced = {};
     this.producedTargets = {};
@@ -95,6 +116,13 @@ export class Pipeline {
     return this.target(key, this.sizeOf(manifest.passes[passName], values), depth);
   }
 
+  /** What a geometry pass's image depends on, as a string: equal keys, equal images. */
+  drawKey(passName, { scenePasses, camera, values }) {
+    const pass = manifest.passes[passName];
+    const own = Object.keys(pass.params).map((name) => values[name]);
+    return JSON.stringify([scenePasses.drawKey(passName, camera), own, this.sizeOf(pass, values)]);
+  }
+
   setProduced(slot, target) {
     this.produced[slot] = target.texture;
     this.producedTargets[slot] = target;
@@ -118,7 +146,8 @@ export class Pipeline {
       this.lastSkipped.push(`${passName} (kept from an earlier frame)`);
       return;
     }
-    scenePasses.render(this.renderer, passName, camera, values, out);
+    const query = this.shortcuts && QUERIED.has(passName) ? this.queries.around(frame.drawKey(passName)) : null;
+    scenePasses.render(this.renderer, passName, camera, values, out, query);
     if (lightKey) this.shadowKeys[slot] = { key: lightKey, target: out };
     this.setProduced(slot, out);
     this.lastRun.push(passName);
@@ -197,5 +226,6 @@ export class Pipeline {
   dispose() {
     for (const t of Object.values(this.targets)) t.dispose();
     this.images.dispose();
+    this.queries.dispose();
   }
 }

@@ -191,8 +191,10 @@ export class ScenePasses {
     return this.geometries[type];
   }
 
+  /** The pass's primitives, and its background (null if it has none) apart: drawn with
+   * a call of its own, so that a caller can bracket that draw alone (an occlusion query). */
   build(passName) {
-    const scene = new Scene();
+    const geometry = new Scene();
     for (const p of this.json.primitives) {
       const material = passMaterial(passName, "geometry", { side: DoubleSide });
       const mesh = new Mesh(this.geometry(p.type), material);
@@ -206,38 +208,68 @@ export class ScenePasses {
       }
       if (material.uniforms.albedo) material.uniforms.albedo.value = new Vector3().fromArray(p.color);
       mesh.matrixAutoUpdate = false;
-      scene.add(mesh);
+      geometry.add(mesh);
     }
+    let background = null;
     if (manifest.passes[passName].programs.background) {
-      // Sky and sun: drawn last, at depth 1, passing LEQUAL only where nothing was drawn.
-      const background = new Mesh(
+      // Sky and sun: drawn after the primitives, at depth 1, passing LEQUAL only where
+      // nothing was drawn.
+      background = new Scene();
+      const quad = new Mesh(
         new PlaneGeometry(2, 2),
         passMaterial(passName, "background", { depthFunc: LessEqualDepth, depthWrite: false }),
       );
-      background.frustumCulled = false;
-      background.renderOrder = 1;
-      scene.add(background);
+      quad.frustumCulled = false;
+      background.add(quad);
     }
-    return scene;
+    return { geometry, background };
   }
 
-  /** Draw a geometry pass into `target` with the scene's sun and the given values. */
-  render(renderer, passName, camera, values, target) {
+  /** What a drawing of a geometry pass depends on besides its parameter values and its
+   * size, as a string: the scene, the camera it is seen from and every binding (the sun's
+   * direction, colour and size among them). Equal keys and values draw equal images. */
+  drawKey(passName, camera) {
+    const pass = manifest.passes[passName];
+    const view = pass.camera === "sun" || pass.camera === "spot" ? this.lightCamera(pass.camera) : camera;
+    return JSON.stringify([this.id, passName, view?.matrixWorldInverse.elements, view?.projectionMatrix.elements, this.bindings(camera)]);
+  }
+
+  /** Draw a geometry pass into `target` with the scene's sun and the given values.
+   * `aroundBackground` ({begin, end}, optional) brackets the background's draw alone. */
+  render(renderer, passName, camera, values, target, aroundBackground = null) {
     this.scenes[passName] ??= this.build(passName);
-    const scene = this.scenes[passName];
+    const { geometry, background } = this.scenes[passName];
     const pass = manifest.passes[passName];
     const bindings = this.bindings(camera);
     const view = pass.camera === "sun" || pass.camera === "spot" ? this.lightCamera(pass.camera) : camera;
-    scene.traverse((object) => {
+    const setUniforms = (object) => {
       const uniforms = object.material?.uniforms;
       if (!uniforms) return;
       for (const [name, value] of Object.entries(bindings)) if (name in uniforms) uniforms[name].value = value;
       for (const name of Object.keys(pass.params)) uniforms[name].value = uniformValue(name, values[name]);
-    });
+    };
+    geometry.traverse(setUniforms);
+    background?.traverse(setUniforms);
     renderer.setRenderTarget(target);
-    renderer.setClearColor(0x000000, 0);
+    // A pass with a background covers every pixel; where its background discards (the
+    // occlusion map's black), the clear stands for it: opaque black, as in gl_passes.py.
+    renderer.setClearColor(0x000000, background ? 1 : 0);
     renderer.clear(true, true, false);
-    renderer.render(scene, view);
+    const autoClear = renderer.autoClear;
+    renderer.autoClear = false; // the background is depth-tested against the primitives
+    try {
+      renderer.render(geometry, view);
+      if (background) {
+        aroundBackground?.begin();
+        try {
+          renderer.render(background, view);
+        } finally {
+          aroundBackground?.end();
+        }
+      }
+    } finally {
+      renderer.autoClear = autoClear;
+    }
   }
 
   /** Screen UV of the sun and its clip w (<= 0: behind the camera), as scene.light_uv. */
@@ -253,8 +285,12 @@ export class ScenePasses {
 
   dispose() {
     for (const g of Object.values(this.geometries)) g.dispose();
-    for (const scene of Object.values(this.scenes)) {
-      scene.traverse((o) => o.material?.dispose());
+    for (const { geometry, background } of Object.values(this.scenes)) {
+      geometry.traverse((o) => o.material?.dispose());
+      background?.traverse((o) => {
+        o.material?.dispose();
+        o.geometry?.dispose(); // the quad's own; the primitives' are shared, above
+      });
     }
   }
 }
