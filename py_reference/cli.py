@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -16,13 +17,13 @@ DEFAULT_SIZE = "960x540"
 _opened: list = []  # GL executors this command made
 
 
-def _size(text: str) -> tuple[int, int]:
+def _size(text: str, flag: str = "--size") -> tuple[int, int]:
     try:
         width, height = (int(part) for part in text.lower().split("x"))
     except ValueError:
-        raise HarnessError(f"--size {text!r}: expected WIDTHxHEIGHT, e.g. 960x540") from None
+        raise HarnessError(f"{flag} {text!r}: expected WIDTHxHEIGHT, e.g. 960x540") from None
     if width < 1 or height < 1:
-        raise HarnessError(f"--size {text!r}: width and height must be at least 1")
+        raise HarnessError(f"{flag} {text!r}: width and height must be at least 1")
     return width, height
 
 
@@ -136,17 +137,20 @@ def cmd_bench(args) -> None:
     from .bench.run import FAMILIES, run
     from .goldens import scene_files
 
-    sizes = [_size(text) for text in args.sizes.split(",")]
+    sizes = list(dict.fromkeys(_size(text, "--sizes") for text in args.sizes.split(",")))
     if args.repeats < 1:
         raise HarnessError("--repeats: at least 1")
-    families = tuple(args.families.split(","))
+    families = tuple(dict.fromkeys(args.families.split(",")))
     unknown = set(families) - set(FAMILIES)
     if unknown:
         raise HarnessError(f"--families: unknown {sorted(unknown)[0]!r}; families are {', '.join(FAMILIES)}")
-    files = scene_files(args.scenes.split(",") if args.scenes else None)
+    files = scene_files(list(dict.fromkeys(args.scenes.split(","))) if args.scenes else None)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise HarnessError(f"--out {out}: not a directory")
+    writable = out if out.is_dir() else next((p for p in out.parents if p.exists()), Path("."))
+    if not os.access(writable, os.W_OK):
+        raise HarnessError(f"--out {out}: {writable} is not writable")  # found now, not after the run
     results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip)
     for path in write_all(results, out):
         print(f"wrote {path}")
@@ -206,10 +210,12 @@ def parser() -> argparse.ArgumentParser:
     bench = sub.add_parser("bench", help="time every method against its error; tables, plot and results JSON")
     bench.add_argument("--sizes", default="1280x720,320x180", help="comma-separated WIDTHxHEIGHT list")
     bench.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
-    bench.add_argument("--families", default="screen,march", help="screen, march or both")
+    bench.add_argument("--families", default="screen,march", help="comma-separated: screen, march")
     bench.add_argument("--repeats", type=int, default=5, help="timed runs per case after one warm-up")
     bench.add_argument("--no-flip", action="store_true", help="skip the FLIP metric (the slowest part at 1280x720)")
-    bench.add_argument("--out", default=str(BENCHMARK_DIR), help="directory for results.json/.csv/.md and the plot")
+    bench.add_argument("--out", default="bench-out",
+                       help=f"directory for results.json/.csv/.md and the plot; {BENCHMARK_DIR.name}/ holds the "
+                            "committed results the article draws")
     bench.set_defaults(run=cmd_bench)
 
     noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")

@@ -87,6 +87,14 @@ def _reduced_sizes(manifest: Manifest, slot: str, width: int, height: int) -> li
     return []
 
 
+def _divided(manifest: Manifest, slot: str, width: int, height: int) -> list[tuple[int, tuple[int, int]]]:
+    """(divisor, size) pairs a reduced-resolution slot may have."""
+    for producer in manifest.passes.values():
+        if slot in producer.outputs and producer.output_divisor:
+            return [(d, (-(-width // d), -(-height // d))) for d in producer.output_divisor[1].values()]
+    return []
+
+
 def _free_size(manifest: Manifest, slot: str) -> bool:
     """Inputs of their own size: shadow maps, data textures, reduced-resolution results."""
     if slot in manifest.data:
@@ -137,6 +145,15 @@ def run_image_pass(
             allowed = " or ".join(f"{a}x{b}" for a, b in sorted(set(reduced)))
             raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
                                f"inputs take {allowed})")
+        if slot in inputs and reduced:
+            # A reader infers the divisor as ceil(full / reduced) (lib/upsample_rays.glsl): at
+            # widths of a few pixels two divisors give one size and it would guess wrong.
+            w = inputs[slot].shape[1]
+            implied = -(-width // w)
+            if (-(-width // implied), -(-height // implied)) != inputs[slot].shape[1::-1] or \
+                    (implied, inputs[slot].shape[1::-1]) not in _divided(manifest, slot, width, height):
+                raise HarnessError(f"pass {pass_name}: {width}x{height} is too small to tell which resolution "
+                                   f"{slot} ({w}x{inputs[slot].shape[0]}) was made at; use a larger size")
     for slot in pass_.inputs:
         if slot not in inputs:
             inputs[slot] = black(width, height)

@@ -82,7 +82,7 @@ def test_the_front_in_the_table_is_the_pareto_front(bench_run):
 
 @pytest.mark.parametrize("method, settings", [
     ("classic (GPU Gems)", ["16 taps, full", "64 taps, full", "256 taps, full"]),
-    ("project: midpoint taps + cutoff", ["12 taps, full", "24 taps, full", "48 taps, full"]),
+    ("project: midpoint taps", ["12 taps, full", "24 taps, full", "48 taps, full"]),
     ("uniform steps", ["8 steps, full", "32 steps, full", "128 steps, full"]),
     ("jitter + temporal accumulation", ["8 steps x 8 frames, full", "8 steps x 32 frames, full"]),
 ])

@@ -1,4 +1,4 @@
-"""Every program of the manifest (and every benchmark peer shader) compiles as WebGL2 (GLSL ES 3.00, checked by glslang,
+"""Every program of the manifest (and, with glslang, every benchmark peer shader) compiles as WebGL2 (GLSL ES 3.00, checked by glslang,
 which is stricter than a desktop driver) and as GLSL 3.30 (glslang and the real GL
 driver), and declares only uniforms the manifest knows."""
 from __future__ import annotations

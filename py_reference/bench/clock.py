@@ -41,12 +41,26 @@ class Clock:
         return [self.time_ms(draw) for _ in range(repeats)]
 
 
-def choose_clock(ctx: moderngl.Context, draw: Callable[[], None]) -> tuple[Clock, dict]:
-    """The clock to use, from a few timings of a long draw with both clocks."""
+CHECK_MS = 50.0  # the check draw must take this long, so that call overheads do not matter
+
+
+def choose_clock(ctx: moderngl.Context, one_draw: Callable[[], None]) -> tuple[Clock, dict]:
+    """The clock to use, from a few timings of a long draw with both clocks. On a real
+    GPU one calibration draw takes microseconds, where the wall clock measures mostly
+    Python and glFinish; so the draw is repeated until it takes CHECK_MS by the wall."""
     query_clock, wall_clock = Clock(ctx, "gl_timer_query"), Clock(ctx, "wall_after_finish")
+    count = 1
+    while wall_clock.time_ms(lambda: [one_draw() for _ in range(count)]) < CHECK_MS and count < 1 << 16:
+        count *= 2
+
+    def draw():
+        for _ in range(count):
+            one_draw()
+
     query_clock.time_ms(draw)  # the first query of a context may be invalid
     query = statistics.median(query_clock.time_ms(draw) for _ in range(3))
     wall = statistics.median(wall_clock.time_ms(draw) for _ in range(3))
     agree = abs(query - wall) <= AGREEMENT * wall
-    evidence = {"timer_query_ms": round(query, 3), "wall_after_finish_ms": round(wall, 3), "agree": agree}
+    evidence = {"timer_query_ms": round(query, 3), "wall_after_finish_ms": round(wall, 3), "agree": agree,
+                "draws": count}
     return (query_clock if agree else wall_clock), evidence

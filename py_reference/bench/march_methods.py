@@ -36,7 +36,7 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
                           first=frame == 0)
 
         return Case("march", method, setting, steps_per_pixel, build, "march look", frames=frames,
-                    extra={"steps_per_ray": params["steps"], "resolution": params["resolution"]})
+                    extra={"steps_per_ray": params["steps"], "resolution": params["resolution"], "look": "march look"})
 
     for steps in UNIFORM_STEPS:
         cases.append(case("uniform steps", f"{steps} steps, full", {"steps": steps}))

@@ -43,14 +43,17 @@ def front_of(records: list[dict]) -> list[dict]:
 
 
 def targets(results: dict) -> list[dict]:
-    """Per group: the fastest case at or under the baseline's RMSE, and its speed-up."""
+    """Per group: the fastest case at or under the baseline's RMSE, and its speed-up.
+    Only cases that converge to the baseline's own look compete: an error against
+    another look (classic at other tap counts, the peers) is not the same error."""
     out = []
     for (family, scene, width, height), records in groups(results["records"]).items():
         base = results["baselines"][family]
         baseline = next((r for r in records if (r["method"], r["setting"]) == (base["method"], base["setting"])), None)
         if baseline is None:
             continue
-        good = [r for r in records if r["rmse"] <= baseline["rmse"] and r is not baseline]
+        good = [r for r in records if r["rmse"] <= baseline["rmse"] and r is not baseline
+                and r["look"] == baseline["look"]]
         best = min(good, key=lambda r: r["time_ms_median"], default=None)
         speedup = baseline["time_ms_median"] / best["time_ms_median"] if best else None
         out.append({"family": family, "scene": scene, "width": width, "height": height,
@@ -108,10 +111,8 @@ def markdown(results: dict) -> str:
         lines.append(f"\n## {family}: {scene}, {width}x{height}\n")
         if records[0].get("composite_ms"):
             floor = records[0]["composite_ms"]
-            base = next((r for r in records if r["time_ratio"] == 1.0), None)
-            share = f", {floor / base['time_ms_median']:.2f} of the baseline" if base else ""
             lines.append(f"Every case ends in the composite that adds its rays to the scene; with full-resolution "
-                         f"rays it alone takes {floor:.2f} ms{share}, the floor of any ratio here.\n")
+                         f"rays it took {floor:.2f} ms alone (one median, as noisy as the rest).\n")
         lines.append("| method | setting | ms | ratio | taps/px | RMSE | PSNR | max | FLIP | tap rate | front |\n"
                      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
         for r in records:
@@ -165,10 +166,25 @@ def write_plot(results: dict, path: Path) -> None:
 
 
 def write_all(results: dict, out_dir: Path) -> list[Path]:
-    paths = {"results.json": write_json, "results.csv": write_csv, "results.md": write_markdown,
-             "error_vs_time.png": write_plot}
-    written = []
-    for name, write in paths.items():
-        write(results, out_dir / name)
-        written.append(out_dir / name)
-    return written
+    """Every output rendered first, then each renamed into place: a failure while
+    rendering leaves the old set whole."""
+    from ..errors import HarnessError
+
+    if not results["records"]:
+        raise HarnessError("the benchmark measured nothing (every scene's sun behind the camera?); nothing written")
+    staged = tempfile.mkdtemp(dir=out_dir if out_dir.is_dir() else None, prefix=".bench.")
+    try:
+        staging = Path(staged)
+        for name, write in (("results.json", write_json), ("results.csv", write_csv),
+                            ("results.md", write_markdown), ("error_vs_time.png", write_plot)):
+            write(results, staging / name)
+        out_dir.mkdir(parents=True, exist_ok=True)
+        written = []
+        for file in sorted(staging.iterdir()):
+            os.replace(file, out_dir / file.name)
+            written.append(out_dir / file.name)
+        return written
+    finally:
+        for leftover in Path(staged).glob("*"):
+            leftover.unlink()
+        Path(staged).rmdir()

@@ -58,8 +58,6 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
         with_flip: bool = True, progress=sys.stderr) -> dict:
     from ..gl_context import create_context, renderer
 
-    if repeats < 1:
-        raise HarnessError("--repeats must be at least 1")
     gl = GLPasses(create_context())
     chain = GpuChain(gl)
     records: list[dict] = []
@@ -100,8 +98,11 @@ def _calibration_draw(chain: GpuChain, size):
 def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, with_flip, calibration, progress):
     if family == "screen":
         uv, w = scene.light_uv(*size)
-        if w <= 0:
-            print(f"{scene_name}: the sun is behind the camera; no screen-space cases", file=progress)
+        limit = gl.manifest.params["light_uv"]
+        if w <= 0 or not all(limit.min <= c <= limit.max for c in uv):
+            # As pass_graph.plan: screen space draws no rays here, so there is nothing to time.
+            print(f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
+                  file=progress)
             return []
         cases, looks = screen_cases(gl, size, [float(uv[0]), float(uv[1])])
     else:
@@ -117,6 +118,9 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     references = {}
     for key in sorted({c.look for c in cases}):
         frame, effect = _frame(family, inputs["scene"], _render(chain, looks[key]))
+        if not effect.max() > 0:
+            raise HarnessError(f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be "
+                               "measured against it")
         references[key] = (frame, float(effect.max()))
     out = []
     for n, case in enumerate(cases, 1):

@@ -7,8 +7,9 @@ occlusion renders are the same for every method and are not counted.
   full, half and quarter resolution, bilinear or depth-aware upsample. Its look at N
   taps is the invariant blur with weight w N/64 and decay d^(N/64) (equal at N taps).
 - project: the invariant blur (decay per unit of ray length, so taps only change the
-  accuracy) with taps at the middle of their parts of the ray (the midpoint rule) and the
-  tap cutoff, at full and reduced resolution.
+  accuracy) with taps at the middle of their parts of the ray (the midpoint rule), at full
+  and reduced resolution. (The tap cutoff is on but takes every tap at the default decay:
+  0.975^64 of the weight is still to come after the last tap.)
 - three.js legacy: three generate passes of 6 taps at quarter resolution (steps 1/6,
   1/36, 1/216); its look is the limit of the same three passes with many taps.
 - pmndrs/postprocessing: a 5-pass Kawase pre-blur at half resolution, then the GPU Gems
@@ -28,7 +29,7 @@ THREEJS_STEPS = (1 / 6, 1 / 36, 1 / 216)
 THREEJS_TAPS = 6
 KAWASE_OFFSETS = (0, 1, 2, 2, 3)
 PMNDRS = {"samples": 60, "density": 0.96, "decay": 0.9, "weight": 0.4, "exposure": 0.6}
-CONVERGED_TAPS = 4096  # BRIEF: the invariant blur converges as 1/N
+CONVERGED_TAPS = 4096  # the end rule's error falls as 1/N (BRIEF section 3), the midpoint's faster
 THREEJS_CONVERGED_TAPS = 96  # per pass; the same three segments sampled 16x as densely
 
 
@@ -64,7 +65,9 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
     def blur_case(method, setting, params, resolution, upsample, look, extra_taps=0.0):
         divisor = DIVISORS[resolution]
         params = dict(params, rays_resolution=resolution)
-        upsample_taps = 0 if divisor == 1 else (1 if upsample == "bilinear" else 9)
+        # The composite reads the rays once at full resolution or with one bilinear fetch;
+        # depth-aware, four texels and five depths.
+        upsample_taps = 9 if (divisor > 1 and upsample == "depth_aware") else 1
 
         def build(chain, frame=0, params=params, resolution=resolution, upsample=upsample):
             out = reduced(size, DIVISORS[resolution])
@@ -73,7 +76,7 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
 
         taps = params["samples"] if params["tap_cutoff"] <= 0 else _taps_taken(params, reference_samples)
         return Case("screen", method, setting, taps / divisor ** 2 + upsample_taps + extra_taps, build, look,
-                    extra={"taps_per_ray": taps, "resolution": resolution, "upsample": upsample})
+                    extra={"taps_per_ray": taps, "resolution": resolution, "upsample": upsample, "look": look})
 
     def look_case(key, params):
         looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: [
@@ -81,22 +84,25 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
             key)
 
     # GPU Gems classic: its look at N taps is an invariant blur with rescaled values.
+    look_case("project look", invariant_look(gl, light_uv))
     for taps in CLASSIC_TAPS:
         ratio = taps / reference_samples
-        key = f"classic look, {taps} taps"
-        look_case(key, invariant_look(gl, light_uv, weight=defaults["weight"] * ratio, decay=defaults["decay"] ** ratio))
+        # At REFERENCE_SAMPLES taps classic has the project's own look: one reference.
+        key = "project look" if taps == reference_samples else f"classic look, {taps} taps"
+        if key not in looks:
+            look_case(key, invariant_look(gl, light_uv, weight=defaults["weight"] * ratio,
+                                          decay=defaults["decay"] ** ratio))
         classic = dict(defaults, mode="classic", samples=taps, tap_cutoff=0.0)
         for resolution in DIVISORS:
             for upsample in (("bilinear",) if resolution == "full" else ("bilinear", "depth_aware")):
                 setting = f"{taps} taps, {resolution}" + ("" if resolution == "full" else f", {upsample}")
                 cases.append(blur_case("classic (GPU Gems)", setting, classic, resolution, upsample, key))
 
-    # The project's: invariant (the defaults' look), tap cutoff, reduced resolution.
-    look_case("project look", invariant_look(gl, light_uv))
+    # The project's: invariant (the defaults' look), midpoint taps, reduced resolution.
     for resolution, tap_counts in PROJECT_TAPS.items():
         for taps in tap_counts:
             params = dict(defaults, mode="invariant", tap_placement="middle", samples=taps)
-            cases.append(blur_case("project: midpoint taps + cutoff", f"{taps} taps, {resolution}", params, resolution,
+            cases.append(blur_case("project: midpoint taps", f"{taps} taps, {resolution}", params, resolution,
                                    "bilinear", "project look"))
 
     cases.append(_threejs_case(gl, size, light_uv, THREEJS_TAPS, (4, 4, 4), "three.js legacy (3 x 6 taps)",
@@ -130,8 +136,8 @@ def _threejs_case(gl, size, light_uv, taps, divisors, method, setting, look) -> 
         steps.append(composite_step(gl, chain, source, size, "bilinear"))
         return steps
 
-    per_pixel = sum(taps / d ** 2 for d in divisors) + (1 if divisors[-1] > 1 else 0)
-    return Case("screen", method, setting, per_pixel, build, look, extra={"taps_per_ray": taps})
+    per_pixel = sum(taps / d ** 2 for d in divisors) + 1
+    return Case("screen", method, setting, per_pixel, build, look, extra={"taps_per_ray": taps, "look": look})
 
 
 def _pmndrs_case(gl, size, light_uv, defaults) -> Case:
@@ -150,4 +156,4 @@ def _pmndrs_case(gl, size, light_uv, defaults) -> Case:
 
     per_pixel = (len(KAWASE_OFFSETS) * 4 + PMNDRS["samples"]) / 4 + 1
     return Case("screen", "pmndrs/postprocessing", "Kawase x 5 + 60 taps, half", per_pixel, build, "pmndrs look",
-                extra={"taps_per_ray": PMNDRS["samples"]})
+                extra={"taps_per_ray": PMNDRS["samples"], "look": "pmndrs look"})

@@ -4,7 +4,8 @@
 // is gone as x -> 0, and at x = 1e-3 it is still 6e-5 (a thin fog's usual step). So
 // below x = 0.1 the Taylor series dt (1 - x/2 + x^2/6 - x^3/24 + x^4/120) takes over;
 // its truncation error, x^5/720, is under 1.4e-8 there, and above 0.1 the closed
-// form is within 6e-7: at most about 6e-7 relative error for any x.
+// form's cancellation costs at most 6e-7: about 1e-6 relative for any x once the ulps of
+// exp and the division are added (measured 1.2e-6 at x = 0.1).
 vec3 stepIntegral(vec3 sigmaT, float dt) {
     vec3 x = sigmaT * dt;
     vec3 series = dt * (1.0 - x * (1.0 / 2.0 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x / 120.0))));
