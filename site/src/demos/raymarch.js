@@ -4,7 +4,7 @@
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
-import { paramControl, rangeControl, vectorControl } from "../ui/controls.js";
+import { paramControl, rangeControl, toggleButton, vectorControl } from "../ui/controls.js";
 import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
 import { scenes } from "./scenes.js";
@@ -89,11 +89,8 @@ export function mountRaymarch(root, sceneName = "window_wall") {
 
   const buttons = document.createElement("div");
   buttons.className = "buttons";
-  const side = Object.assign(document.createElement("button"), { type: "button", textContent: "Compare with screen space" });
-  side.setAttribute("aria-pressed", "false");
-  side.addEventListener("click", () => {
-    compare = !compare;
-    side.setAttribute("aria-pressed", String(compare));
+  const side = toggleButton("Compare with screen space", (pressed) => {
+    compare = pressed;
     root.dataset.compare = compare ? "on" : "off";
     changed({ cut: true });
   });

@@ -6,7 +6,7 @@ import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
 import { stages } from "../gl/pass_graph.js";
-import { paramControl, rangeControl } from "../ui/controls.js";
+import { paramControl, rangeControl, toggleButton } from "../ui/controls.js";
 import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { readUrl, writeUrl } from "../ui/url_state.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
@@ -140,11 +140,8 @@ export function mountSandbox(root) {
   // Split view, sun animation, reset.
   const buttons = document.createElement("div");
   buttons.className = "buttons";
-  const split = Object.assign(document.createElement("button"), { type: "button", textContent: "Pin these settings to the right half" });
-  split.setAttribute("aria-pressed", "false");
-  split.addEventListener("click", () => {
-    pinned = pinned ? null : { ...values };
-    split.setAttribute("aria-pressed", String(!!pinned));
+  const split = toggleButton("Pin these settings to the right half", (pressed) => {
+    pinned = pressed ? { ...values } : null;
     split.textContent = pinned ? "Unpin the right half" : "Pin these settings to the right half";
     root.dataset.split = pinned ? "on" : "off";
     changed();

@@ -124,3 +124,16 @@ export function vectorControl(name, value, onInput) {
     }),
   };
 }
+
+/** A button that toggles between pressed and not; onToggle(pressed) after each click. */
+export function toggleButton(label, onToggle) {
+  const button = Object.assign(document.createElement("button"), { type: "button", textContent: label });
+  let pressed = false;
+  button.setAttribute("aria-pressed", "false");
+  button.addEventListener("click", () => {
+    pressed = !pressed;
+    button.setAttribute("aria-pressed", String(pressed));
+    onToggle(pressed);
+  });
+  return button;
+}
