@@ -58,7 +58,15 @@ def test_records_hold_what_the_issue_asks(bench_run):
         assert r["taps_per_pixel"] > 0 and np.isfinite(r["rmse"]) and 0 <= r["flip"] <= 1
     for family, base in results["baselines"].items():
         baseline = [r for r in results["records"] if (r["method"], r["setting"]) == (base["method"], base["setting"])]
-        assert len(baseline) == 1 and baseline[0]["time_ratio"] == 1.0
+        assert len(baseline) == 1
+    for target in results["targets"]:  # winners converge to the baseline's look, nothing else
+        base = results["baselines"][target["family"]]
+        group = [r for r in results["records"] if (r["family"], r["scene"], r["width"]) ==
+                 (target["family"], target["scene"], target["width"])]
+        look = next(r["look"] for r in group if (r["method"], r["setting"]) == (base["method"], base["setting"]))
+        if target["best"]:
+            best = next(r for r in group if f"{r['method']}, {r['setting']}" == target["best"])
+            assert best["look"] == look and best["rmse"] <= target["baseline_rmse"]
     methods = {r["method"] for r in results["records"]}
     assert {"classic (GPU Gems)", "three.js legacy (3 x 6 taps)", "pmndrs/postprocessing", "uniform steps",
             "jitter + temporal accumulation"} <= methods

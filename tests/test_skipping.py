@@ -143,8 +143,8 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     maps = {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")}
     maps["blue_noise"] = gl.load_data("blue_noise")
     bindings, constants = window_wall.bindings(*SIZE), gl.manifest.constants
-    converged = volumetric(maps, dict(params, steps=FOG_CLIP_CONVERGED_STEPS), bindings, constants, clip_to_fog=False)
-    unclipped = volumetric(maps, params, bindings, constants, clip_to_fog=False)
+    converged = volumetric(maps, dict(params, steps=FOG_CLIP_CONVERGED_STEPS), bindings, constants, 1, clip_to_fog=False)
+    unclipped = volumetric(maps, params, bindings, constants, 1, clip_to_fog=False)
     peak = converged[..., :3].max()
 
     def rmse(image):

@@ -28,8 +28,7 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
 
     def case(method, setting, values, frames=1, upsample="bilateral"):
         params = dict(base, **values)
-        half = params["resolution"] == "half"
-        steps_per_pixel = params["steps"] / (4 if half else 1)
+        steps_per_pixel = params["steps"] / gl.manifest.get_pass("volumetric").divisor(params) ** 2
 
         def build(chain, frame=0, params=params):
             return _steps(gl, chain, size, bindings, dict(params, frame=frame), upsample, temporal=frames > 1,
@@ -58,8 +57,9 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
 
 
 def _steps(gl, chain: GpuChain, size, bindings, params, upsample, temporal: bool, first: bool) -> list[Step]:
-    half = params["resolution"] == "half"
-    low = (-(-size[0] // 2), -(-size[1] // 2)) if half else size
+    divisor = gl.manifest.get_pass("volumetric").divisor(params)
+    half = divisor > 1
+    low = (-(-size[0] // divisor), -(-size[1] // divisor))
     steps = [Step(chain.pass_program("volumetric"),
                   {"depth": "depth", "sun_shadow": "sun_shadow", "spot_shadow": "spot_shadow", "blue_noise": "blue_noise"},
                   "march", low, pass_uniforms(gl, "volumetric", params, bindings))]

@@ -22,7 +22,6 @@ from ..gl_passes import GLPasses
 from .cases import Case
 from .gpu_chain import GpuChain, Step, pass_uniforms
 
-DIVISORS = {"full": 1, "half": 2, "quarter": 4}
 CLASSIC_TAPS = (16, 32, 64, 128, 256)
 PROJECT_TAPS = {"full": (12, 16, 24, 32, 48), "half": (16, 32, 64), "quarter": (32, 64)}
 THREEJS_STEPS = (1 / 6, 1 / 36, 1 / 216)
@@ -58,19 +57,20 @@ def invariant_look(gl: GLPasses, light_uv, **values) -> dict:
 def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
     """The cases and the looks they converge to ({key: a Case that renders the look})."""
     defaults = dict(gl.manifest.defaults("radial_blur"), light_uv=light_uv)
+    divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]  # {"full": 1, "half": 2, "quarter": 4}
     reference_samples = int(gl.manifest.constants["REFERENCE_SAMPLES"])
     cases: list[Case] = []
     looks: dict[str, Case] = {}
 
     def blur_case(method, setting, params, resolution, upsample, look, extra_taps=0.0):
-        divisor = DIVISORS[resolution]
+        divisor = divisors[resolution]
         params = dict(params, rays_resolution=resolution)
         # The composite reads the rays once at full resolution or with one bilinear fetch;
         # depth-aware, four texels and five depths.
         upsample_taps = 9 if (divisor > 1 and upsample == "depth_aware") else 1
 
         def build(chain, frame=0, params=params, resolution=resolution, upsample=upsample):
-            out = reduced(size, DIVISORS[resolution])
+            out = reduced(size, divisors[resolution])
             return [blur_step(gl, chain, "occlusion", "rays", out, params),
                     composite_step(gl, chain, "rays", size, upsample)]
 
@@ -93,7 +93,7 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
             look_case(key, invariant_look(gl, light_uv, weight=defaults["weight"] * ratio,
                                           decay=defaults["decay"] ** ratio))
         classic = dict(defaults, mode="classic", samples=taps, tap_cutoff=0.0)
-        for resolution in DIVISORS:
+        for resolution in divisors:
             for upsample in (("bilinear",) if resolution == "full" else ("bilinear", "depth_aware")):
                 setting = f"{taps} taps, {resolution}" + ("" if resolution == "full" else f", {upsample}")
                 cases.append(blur_case("classic (GPU Gems)", setting, classic, resolution, upsample, key))

@@ -44,9 +44,11 @@ class ReferencePasses:
     def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None,
                   size: tuple[int, int] | None = None) -> np.ndarray:
         if pass_name == "radial_blur":
-            out = radial_blur(inputs["occlusion"], params, self.manifest.constants["REFERENCE_SAMPLES"])
+            out = radial_blur(inputs["occlusion"], params, self.manifest.constants["REFERENCE_SAMPLES"],
+                              self.manifest.get_pass(pass_name).divisor(params))
         elif pass_name == "volumetric":
-            out = volumetric(inputs, params, bindings, self.manifest.constants)
+            out = volumetric(inputs, params, bindings, self.manifest.constants,
+                             self.manifest.get_pass(pass_name).divisor(params))
         elif pass_name == "temporal":
             out = temporal(inputs["volumetric_frame"], inputs["history"], inputs["depth"], params, bindings)
         elif pass_name == "volumetric_upsample":

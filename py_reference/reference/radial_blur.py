@@ -32,16 +32,13 @@ def taps_to_take(params: dict, tap_decay: float) -> int:
     return int(np.clip(np.ceil(np.log(np.float32(cutoff)) / np.log(np.float32(tap_decay))), 1, samples))
 
 
-RAYS_DIVISORS = {"full": 1, "half": 2, "quarter": 4}
-
-
-def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int) -> np.ndarray:
-    """At 1/divisor resolution each output pixel's ray starts at the centre of the block
-    of occlusion texels it covers: u = (i + 0.5) divisor / width."""
+def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int, divisor: int) -> np.ndarray:
+    """At 1/divisor resolution (the manifest's output_divisor for these params) each
+    output pixel's ray starts at the centre of the block of occlusion texels it covers:
+    u = (i + 0.5) divisor / width."""
     full_h, full_w = occlusion.shape[:2]
     image = occlusion[..., :3].astype(np.float64)
     f32 = np.float32
-    divisor = RAYS_DIVISORS[params["rays_resolution"]]
     width, height = -(-full_w // divisor), -(-full_h // divisor)
     u = (np.arange(width) + 0.5) * divisor / full_w
     v = (np.arange(height)[::-1] + 0.5) * divisor / full_h

@@ -105,9 +105,6 @@ def lights(bindings: dict, params: dict, directions: np.ndarray, max_anisotropy:
     return light_at
 
 
-DIVISORS = {"full": 1, "half": 2}
-
-
 def march_depth(depth: np.ndarray, divisor: int) -> np.ndarray:
     """As lib/march_depth.glsl: per low-resolution pixel, the nearest surface among the
     full-resolution texels it covers (0, sky, loses to any surface). Image rows top-down;
@@ -159,8 +156,9 @@ def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) 
     return np.flipud(out)
 
 
-def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict, clip_to_fog: bool = True) -> np.ndarray:
-    divisor = DIVISORS[params["resolution"]]
+def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict, divisor: int,
+               clip_to_fog: bool = True) -> np.ndarray:
+    """divisor: the manifest's output_divisor for these params (1 full, 2 half)."""
     full_depth = inputs["depth"][..., 0].astype(np.float64)
     depth = march_depth(full_depth, divisor)
     height, width = depth.shape
