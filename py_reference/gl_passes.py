@@ -45,7 +45,7 @@ class GLPasses:
         self.make_current()
         self.shaders_dir = Path(shaders_dir)
         self.manifest: Manifest = load_manifest(self.shaders_dir / "manifest.json")
-        self._programs: dict[tuple[str, str], moderngl.Program] = {}
+        self._programs: dict[tuple, moderngl.Program] = {}  # (pass, role, option defines)
         self._quad = ctx.buffer(QUAD.tobytes())
         self._meshes: dict[str, tuple[moderngl.Buffer, moderngl.Buffer, moderngl.Buffer]] = {}
         self.max_size = ctx.info["GL_MAX_TEXTURE_SIZE"]
@@ -58,19 +58,23 @@ class GLPasses:
         self.ctx.__enter__()
 
     # -- programs -----------------------------------------------------------------------
-    def source(self, file: str) -> FlatSource:
-        return build_source(self.shaders_dir, file, DIALECT, self.manifest.glsl_defines())
+    def source(self, file: str, options: dict[str, int] | None = None) -> FlatSource:
+        """A file as the compiler sees it; options: a pass's option #defines (MODE 1)."""
+        return build_source(self.shaders_dir, file, DIALECT, {**self.manifest.glsl_defines(), **(options or {})})
 
-    def program(self, pass_name: str, role: str) -> moderngl.Program:
+    def program(self, pass_name: str, role: str, params: dict | None = None) -> moderngl.Program:
+        """The program of a pass for these parameter values: one per combination of its
+        enum values (they are compiled in, see Pass.option_defines), built once."""
         self.make_current()
-        return self._program(pass_name, role)
+        return self._program(pass_name, role, params or {})
 
-    def _program(self, pass_name: str, role: str) -> moderngl.Program:
-        key = (pass_name, role)
+    def _program(self, pass_name: str, role: str, params: dict) -> moderngl.Program:
+        pass_ = self.manifest.get_pass(pass_name)
+        options = pass_.option_defines(params)
+        key = (pass_name, role, tuple(sorted(options.items())))
         if key not in self._programs:
-            pass_ = self.manifest.get_pass(pass_name)
             spec = pass_.programs[role]
-            vertex, fragment = self.source(spec.vertex), self.source(spec.fragment)
+            vertex, fragment = self.source(spec.vertex, options), self.source(spec.fragment, options)
             try:
                 program = self.ctx.program(vertex_shader=vertex.text, fragment_shader=fragment.text)
             except moderngl.Error as error:
@@ -84,8 +88,14 @@ class GLPasses:
         return self._programs[key]
 
     def _check_uniforms(self, pass_: Pass, program: moderngl.Program, file: str) -> None:
-        known = set(pass_.params) | set(pass_.inputs) | set(self.manifest.bindings)
+        options = {name for name, p in pass_.params.items() if p.type == "enum"}
+        known = (set(pass_.params) - options) | set(pass_.inputs) | set(self.manifest.bindings)
         for name in program:
+            if isinstance(program[name], moderngl.Uniform) and name in options:
+                raise HarnessError(
+                    f"shader {file} (pass {pass_.name}) declares uniform {name!r}, but an option is "
+                    f"compiled in: read the define {pass_.params[name].option_define} instead"
+                )
             if isinstance(program[name], moderngl.Uniform) and name not in known:
                 raise HarnessError(
                     f"shader {file} (pass {pass_.name}) uses uniform {name!r}, which the "
@@ -142,7 +152,7 @@ class GLPasses:
 
     def _run_image(self, pass_name, inputs, params, bindings, size) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
-        program = self.program(pass_name, "main")
+        program = self.program(pass_name, "main", params)
         width, height = size or inputs[pass_.inputs[0]].shape[1::-1]
         fbo, owned = self._target(width, height, depth=False)
         textures = []
@@ -194,7 +204,7 @@ class GLPasses:
             view, projection = scene.camera(pass_.camera, width, height)
             bindings.update(viewMatrix=view, projectionMatrix=projection)
 
-            geometry = self.program(pass_name, "geometry")
+            geometry = self.program(pass_name, "geometry", params)
             self._set_all(geometry, pass_, bindings, params)
             self.ctx.depth_func = "<"
             for primitive in scene.primitives:
@@ -211,7 +221,7 @@ class GLPasses:
 
             if "background" in pass_.programs:
                 # The background sits at depth 1 and passes LEQUAL only where nothing was drawn.
-                background = self.program(pass_name, "background")
+                background = self.program(pass_name, "background", params)
                 self._set_all(background, pass_, bindings, params)
                 self.ctx.depth_func = "<="
                 vao = self.ctx.vertex_array(background, [(self._quad, "3f", "position")])
@@ -228,4 +238,5 @@ class GLPasses:
         for name, value in bindings.items():
             _write_uniform(program, name, value)
         for name, value in params.items():
-            _write_uniform(program, name, pass_.params[name].uniform_value(value))
+            if pass_.params[name].type != "enum":  # enums picked the program itself
+                _write_uniform(program, name, pass_.params[name].uniform_value(value))

@@ -17,6 +17,7 @@ SCALAR_TYPES = {"float", "int"}
 VECTOR_SIZES = {"vec2": 2, "vec3": 3}
 PARAM_TYPES = SCALAR_TYPES | set(VECTOR_SIZES) | {"enum"}
 PASS_KINDS = {"geometry", "image"}
+OUTPUT_DIVISOR_DEFINE = "OUTPUT_DIVISOR"  # a pass with output_divisor gets its value as this #define
 
 
 @dataclass(frozen=True)
@@ -91,6 +92,11 @@ class Param:
         """GLSL #defines for an enum's options, e.g. MODE_CLASSIC 0, MODE_INVARIANT 1."""
         return {f"{self.name}_{option}".upper(): i for i, option in enumerate(self.options)}
 
+    @property
+    def option_define(self) -> str:
+        """The #define that compiles an enum's chosen option in: MODE is MODE_INVARIANT's index."""
+        return self.name.upper()
+
 
 @dataclass(frozen=True)
 class Program:
@@ -128,6 +134,23 @@ class Pass:
             return 1
         name, values = self.output_divisor
         return values[params[name]]
+
+    def option_defines(self, params: dict) -> dict[str, int]:
+        """The #defines of this pass's enum values (e.g. MODE 1), which pick its program.
+        An enum picks code, so it is compiled in rather than passed as a uniform: CPU
+        rasterisers (llvmpipe, SwiftShader) run both sides of a branch under a mask, and
+        the composite's unused depth-aware upsample made it 3x slower (24.7 against
+        8.1 ms at 1280x720 on llvmpipe)."""
+        defines = {}
+        for name, param in self.params.items():
+            if param.type != "enum":
+                continue
+            if name not in params:
+                raise HarnessError(f"pass {self.name}: no value for its option {name!r}, which picks its program")
+            defines[param.option_define] = param.options.index(param.check(params[name]))
+        if self.output_divisor is not None:
+            defines[OUTPUT_DIVISOR_DEFINE] = self.divisor(params)  # the shader's one source for it
+        return defines
 
     def needs(self, slot: str, params: dict) -> bool:
         """Whether this pass reads `slot` with these parameter values."""
@@ -282,4 +305,22 @@ def load_manifest(path: Path) -> Manifest:
             identity_when=spec.get("identity_when"),
         )
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
+    _check_define_names(constants, passes)
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)
+
+
+def _check_define_names(constants: dict, passes: dict[str, Pass]) -> None:
+    """Constants, option indices (MODE_CLASSIC) and option values (MODE) share the GLSL
+    preprocessor's one namespace; two meanings for one name would compile silently wrong."""
+    seen: dict[str, str] = {name: "a constant" for name in constants}
+    seen[OUTPUT_DIVISOR_DEFINE] = "a pass's output divisor"
+    for pass_ in passes.values():
+        for param in pass_.params.values():
+            if param.type != "enum":
+                continue
+            names = {**{n: f"an option of {param.name}" for n in param.define_names()},
+                     param.option_define: f"the value of {param.name}"}
+            for name, meaning in names.items():
+                if name in seen:
+                    raise HarnessError(f"manifest: GLSL define {name} would be both {seen[name]} and {meaning}")
+                seen[name] = meaning

@@ -10,20 +10,19 @@ uniform sampler2D scene;
 uniform sampler2D rays;
 uniform sampler2D volumetric;
 uniform sampler2D depth;
-uniform int method;
-uniform int rays_upsample;
+// Options, compiled in (see shaders/README.md): METHOD, RAYS_UPSAMPLE.
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
     ivec2 texel = ivec2(gl_FragCoord.xy);
     vec3 color = texelFetch(scene, texel, 0).rgb;
-    if (method != METHOD_SCREEN) {
+    if (METHOD != METHOD_SCREEN) {
         vec4 fog = texelFetch(volumetric, texel, 0);
         color = color * fog.a + fog.rgb;
     }
-    if (method != METHOD_VOLUMETRIC) {
-        color += upsampleRays(rays, depth, textureSize(scene, 0), gl_FragCoord.xy, rays_upsample == RAYS_UPSAMPLE_DEPTH_AWARE);
+    if (METHOD != METHOD_VOLUMETRIC) {
+        color += upsampleRays(rays, depth, textureSize(scene, 0), gl_FragCoord.xy, RAYS_UPSAMPLE == RAYS_UPSAMPLE_DEPTH_AWARE);
     }
     fragColor = vec4(color, 1.0);
 }

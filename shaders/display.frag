@@ -6,15 +6,15 @@
 
 uniform sampler2D image;
 uniform float display_exposure;
-uniform int tonemap;
+// Option, compiled in (see shaders/README.md): TONEMAP.
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
     vec3 color = texelFetch(image, ivec2(gl_FragCoord.xy), 0).rgb * exp2(display_exposure);
-    if (tonemap == TONEMAP_REINHARD) {
+    if (TONEMAP == TONEMAP_REINHARD) {
         color = tonemapReinhard(color);
-    } else if (tonemap == TONEMAP_ACES) {
+    } else if (TONEMAP == TONEMAP_ACES) {
         color = tonemapAces(color);
     }
     fragColor = vec4(srgbEncode(clamp(color, 0.0, 1.0)), 1.0);

@@ -7,7 +7,6 @@
 #include "lib/radial_blur_sum.glsl"
 
 uniform sampler2D occlusion;
-uniform int mode;
 uniform int samples;
 uniform float density;
 uniform float weight;
@@ -15,8 +14,8 @@ uniform float decay;
 uniform float exposure;
 uniform float tap_cutoff;
 uniform vec2 light_uv;
-uniform int rays_resolution;
-uniform int tap_placement;
+// Options, compiled in (see shaders/README.md): MODE, TAP_PLACEMENT, RAYS_RESOLUTION,
+// and OUTPUT_DIVISOR, the manifest's divisor for RAYS_RESOLUTION.
 
 layout(location = 0) out vec4 fragColor;
 
@@ -25,11 +24,11 @@ void main() {
     // exact, and the same whichever way a runtime splits its full-screen quad into
     // triangles. At a reduced resolution this pixel covers divisor^2 of the occlusion
     // map's texels and its ray starts at the centre of that block.
-    int divisor = rays_resolution == RAYS_RESOLUTION_QUARTER ? 4 : (rays_resolution == RAYS_RESOLUTION_HALF ? 2 : 1);
+    int divisor = OUTPUT_DIVISOR;
     vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(occlusion, 0));
     float tapWeight = weight;
     float tapDecay = decay;
-    if (mode == MODE_INVARIANT) {
+    if (MODE == MODE_INVARIANT) {
         float referenceTapsPerTap = float(REFERENCE_SAMPLES) / float(samples);
         tapWeight = weight * referenceTapsPerTap;
         tapDecay = pow(decay, referenceTapsPerTap);
@@ -44,7 +43,7 @@ void main() {
     // Classic is GPU Gems' own estimator; invariant estimates the ray integral, and the
     // midpoint rule does so with an error that falls as 1/samples^2 where the occlusion
     // is smooth, against 1/samples for taps at the ends.
-    float first = mode == MODE_INVARIANT && tap_placement == TAP_PLACEMENT_MIDDLE ? 0.5 : 1.0;
+    float first = MODE == MODE_INVARIANT && TAP_PLACEMENT == TAP_PLACEMENT_MIDDLE ? 0.5 : 1.0;
     vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, taps, tapWeight, tapDecay, first);
     fragColor = vec4(rays * exposure, 1.0);
 }

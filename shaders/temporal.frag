@@ -15,7 +15,7 @@ uniform vec3 cameraPosition;
 uniform mat4 previousViewMatrix;
 uniform mat4 previousProjectionMatrix;
 uniform int historyValid;
-uniform int temporal;
+// Option, compiled in (see shaders/README.md): TEMPORAL.
 uniform float temporal_blend;
 
 layout(location = 0) out vec4 fragColor;
@@ -24,7 +24,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     ivec2 size = textureSize(volumetric_frame, 0);
     vec4 current = texelFetch(volumetric_frame, pixel, 0);
-    if (temporal == TEMPORAL_OFF || historyValid == 0) {
+    if (TEMPORAL == TEMPORAL_OFF || historyValid == 0) {
         fragColor = current;
         return;
     }

@@ -42,19 +42,16 @@ uniform float noise_amount;
 uniform float noise_scale;
 uniform float max_distance;
 uniform float transmittance_cutoff;
-uniform int step_integration;
-uniform int jitter;
 uniform int frame;
-uniform int spot_light;
-uniform int resolution;
-uniform int march_view;
+// Options, compiled in (see shaders/README.md): STEP_INTEGRATION, JITTER, SPOT_LIGHT,
+// RESOLUTION, MARCH_VIEW, and OUTPUT_DIVISOR, the manifest's divisor for RESOLUTION.
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
     // At half resolution this pixel covers 2x2 of the depth map; its ray goes through
     // the centre of that block.
-    int divisor = resolution == RESOLUTION_HALF ? 2 : 1;
+    int divisor = OUTPUT_DIVISOR;
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(depth, 0));
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
@@ -73,7 +70,7 @@ void main() {
     // Where in each step the medium is sampled: its middle, or a blue-noise offset that
     // moves on by the golden ratio each frame (banding becomes fine, shifting noise).
     float offset = 0.5;
-    if (jitter == JITTER_BLUE_NOISE) {
+    if (JITTER == JITTER_BLUE_NOISE) {
         ivec2 cell = pixel % textureSize(blue_noise, 0);
         offset = fract(texelFetch(blue_noise, cell, 0).r + float(frame) * GOLDEN_RATIO_FRACTION);
     }
@@ -82,7 +79,7 @@ void main() {
     float sunPhase = henyeyGreenstein(g, toSun, direction);
     vec3 spotAxis = normalize(spotDirection);
     float spotCosCone = cos(radians(spotConeAngle));
-    bool spotOn = spot_light == SPOT_LIGHT_ON && spotIntensity > 0.0;
+    bool spotOn = SPOT_LIGHT == SPOT_LIGHT_ON && spotIntensity > 0.0;
     // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
     bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
 
@@ -119,13 +116,13 @@ void main() {
         }
         // naive: the light at the sample times the whole step, as if nothing dimmed it
         // within the step (too bright by about tau / 2n); analytic: Hillaire's integral.
-        vec3 weight = step_integration == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt);
+        vec3 weight = STEP_INTEGRATION == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt);
         inscattered += transmittance * scattering * light * weight;
         opticalDepth += extinction * dt;
         transmittance = exp(-opticalDepth);
         taken = i + 1;
     }
-    if (march_view == MARCH_VIEW_STEPS) {
+    if (MARCH_VIEW == MARCH_VIEW_STEPS) {
         fragColor = vec4(vec3(float(taken) / float(steps)), 1.0);
         return;
     }

@@ -8,7 +8,7 @@
 
 uniform sampler2D volumetric_raw;
 uniform sampler2D depth;
-uniform int upsample;
+// Option, compiled in (see shaders/README.md): UPSAMPLE.
 
 layout(location = 0) out vec4 fragColor;
 
@@ -39,7 +39,7 @@ void main() {
     float total = 0.0;
     for (int k = 0; k < 4; ++k) {
         float weight = (k % 2 == 0 ? 1.0 - f.x : f.x) * (k / 2 == 0 ? 1.0 - f.y : f.y);
-        if (upsample == UPSAMPLE_BILATERAL) {
+        if (UPSAMPLE == UPSAMPLE_BILATERAL) {
             weight *= exp(-(gaps[k] - bestGap) / BILATERAL_DEPTH_SIGMA);
         }
         sum += weight * texelFetch(volumetric_raw, taps[k], 0);

@@ -81,3 +81,25 @@ def test_missing_shader_file_is_refused(tmp_path):
         raw["passes"]["composite"]["programs"]["main"]["fragment"] = "nope.frag"
     with pytest.raises(HarnessError, match="no shader file nope.frag"):
         load_manifest(edited(tmp_path, edit))
+
+
+def test_options_are_compiled_in_as_defines():
+    """An enum's value and a divisor reach GLSL as #defines (Pass.option_defines)."""
+    blur = MANIFEST.passes["radial_blur"]
+    values = dict(MANIFEST.defaults("radial_blur"), mode="classic", rays_resolution="quarter")
+    defines = blur.option_defines(values)
+    assert defines["MODE"] == MANIFEST.glsl_defines()["MODE_CLASSIC"]
+    assert defines["OUTPUT_DIVISOR"] == blur.divisor(values) == 4
+
+
+def test_a_define_with_two_meanings_is_refused(tmp_path):
+    import json
+    import shutil
+
+    shutil.copytree(SHADERS_DIR, tmp_path / "shaders")
+    path = tmp_path / "shaders" / "manifest.json"
+    raw = json.loads(path.read_text())
+    raw["constants"]["MODE"] = {"value": 1, "meaning": "clashes with radial_blur's option mode"}
+    path.write_text(json.dumps(raw))
+    with pytest.raises(HarnessError, match="define MODE would be both a constant and the value of mode"):
+        load_manifest(path)

@@ -39,8 +39,9 @@ class GpuChain:
             self.textures[name].release()
         self.textures[name] = self.gl._texture(image)
 
-    def pass_program(self, pass_name: str) -> moderngl.Program:
-        return self.gl.program(pass_name, "main")
+    def pass_program(self, pass_name: str, params: dict) -> moderngl.Program:
+        """A manifest pass's program for these values (its enums are compiled in)."""
+        return self.gl.program(pass_name, "main", params)
 
     def peer_program(self, fragment: str) -> moderngl.Program:
         """A program of shaders/peers/: fullscreen.vert with that fragment shader."""
@@ -112,5 +113,6 @@ def pass_uniforms(gl: GLPasses, pass_name: str, params: dict, bindings: dict | N
     """A manifest pass's parameter values and bindings in the form its uniforms take."""
     pass_ = gl.manifest.get_pass(pass_name)
     values = dict(bindings or {})
-    values.update({name: pass_.params[name].uniform_value(v) for name, v in params.items()})
+    values.update({name: pass_.params[name].uniform_value(v) for name, v in params.items()
+                   if pass_.params[name].type != "enum"})  # enums are compiled in: pass_program
     return values

@@ -60,13 +60,13 @@ def _steps(gl, chain: GpuChain, size, bindings, params, upsample, temporal: bool
     divisor = gl.manifest.get_pass("volumetric").divisor(params)
     half = divisor > 1
     low = (-(-size[0] // divisor), -(-size[1] // divisor))
-    steps = [Step(chain.pass_program("volumetric"),
+    steps = [Step(chain.pass_program("volumetric", params),
                   {"depth": "depth", "sun_shadow": "sun_shadow", "spot_shadow": "spot_shadow", "blue_noise": "blue_noise"},
                   "march", low, pass_uniforms(gl, "volumetric", params, bindings))]
     current = "march"
     if half:
         upsample_params = dict(gl.manifest.defaults("volumetric_upsample"), upsample=upsample)
-        steps.append(Step(chain.pass_program("volumetric_upsample"), {"depth": "depth", "volumetric_raw": "march"},
+        steps.append(Step(chain.pass_program("volumetric_upsample", upsample_params), {"depth": "depth", "volumetric_raw": "march"},
                           "upsampled", size, pass_uniforms(gl, "volumetric_upsample", upsample_params)))
         current = "upsampled"
     if temporal:
@@ -76,7 +76,7 @@ def _steps(gl, chain: GpuChain, size, bindings, params, upsample, temporal: bool
         extra = {"previousViewMatrix": bindings["viewMatrix"], "previousProjectionMatrix": bindings["projectionMatrix"],
                  "historyValid": 0 if first else 1}
         temporal_params = dict(gl.manifest.defaults("temporal"), temporal="on")
-        steps.append(Step(chain.pass_program("temporal"),
+        steps.append(Step(chain.pass_program("temporal", temporal_params),
                           {"volumetric_frame": current, "history": history if not first else current, "depth": "depth"},
                           out, size, pass_uniforms(gl, "temporal", temporal_params, dict(bindings, **extra))))
         current = out

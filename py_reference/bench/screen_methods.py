@@ -23,7 +23,7 @@ from .cases import Case
 from .gpu_chain import GpuChain, Step, pass_uniforms
 
 CLASSIC_TAPS = (16, 32, 64, 128, 256)
-PROJECT_TAPS = {"full": (12, 16, 24, 32, 48), "half": (16, 32, 64), "quarter": (32, 64)}
+PROJECT_TAPS = {"full": (12, 16, 24, 32, 48), "half": (16, 24, 32, 48, 64), "quarter": (24, 32, 48, 64)}
 THREEJS_STEPS = (1 / 6, 1 / 36, 1 / 216)
 THREEJS_TAPS = 6
 KAWASE_OFFSETS = (0, 1, 2, 2, 3)
@@ -38,13 +38,13 @@ def reduced(size, divisor):
 
 def composite_step(gl: GLPasses, chain: GpuChain, rays: str, size, upsample: str) -> Step:
     params = dict(gl.manifest.defaults("composite"), method="screen", rays_upsample=upsample)
-    return Step(chain.pass_program("composite"),
+    return Step(chain.pass_program("composite", params),
                 {"scene": "black_full", "rays": rays, "volumetric": "black_full", "depth": "depth"},
                 "result", size, pass_uniforms(gl, "composite", params))
 
 
 def blur_step(gl: GLPasses, chain: GpuChain, source: str, out: str, out_size, params: dict) -> Step:
-    return Step(chain.pass_program("radial_blur"), {"occlusion": source}, out, out_size,
+    return Step(chain.pass_program("radial_blur", params), {"occlusion": source}, out, out_size,
                 pass_uniforms(gl, "radial_blur", params))
 
 

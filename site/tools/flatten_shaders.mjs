@@ -1,10 +1,11 @@
 // Prints, as JSON, every shader file of shaders/ flattened by the site's JS resolver in
-// both dialects, with its line map. tests/test_site_include_resolver.py compares it with
-// the Python resolver's output.
+// both dialects, with its line map, and each pass's option #defines for its defaults and
+// for each enum option alone. tests/test_site_include_resolver.py compares them with the
+// Python resolver's and Pass.option_defines.
 import { readFileSync, readdirSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
-import { buildSource, glslDefines } from "../src/gl/glsl_include.js";
+import { buildSource, glslDefines, optionDefines } from "../src/gl/glsl_include.js";
 
 const shaders = fileURLToPath(new URL("../../shaders/", import.meta.url));
 const files = {};
@@ -18,9 +19,21 @@ const files = {};
 
 const manifest = JSON.parse(readFileSync(join(shaders, "manifest.json"), "utf8"));
 const defines = glslDefines(manifest);
-const out = {};
+const flattened = {};
 for (const entry of Object.keys(files).sort()) {
-  out[entry] = {};
-  for (const dialect of ["webgl2", "gl330"]) out[entry][dialect] = buildSource(files, entry, dialect, defines);
+  flattened[entry] = {};
+  for (const dialect of ["webgl2", "gl330"]) flattened[entry][dialect] = buildSource(files, entry, dialect, defines);
 }
-process.stdout.write(JSON.stringify(out));
+const options = {};
+for (const [passName, pass] of Object.entries(manifest.passes)) {
+  const defaults = Object.fromEntries(Object.entries(pass.params).map(([k, p]) => [k, p.default]));
+  options[passName] = [{ values: defaults, defines: optionDefines(pass, defaults) }];
+  for (const [name, param] of Object.entries(pass.params)) {
+    if (param.type !== "enum") continue;
+    for (const option of param.options) {
+      const values = { ...defaults, [name]: option };
+      options[passName].push({ values, defines: optionDefines(pass, values) });
+    }
+  }
+}
+process.stdout.write(JSON.stringify({ files: flattened, options }));

@@ -96,6 +96,21 @@ export function glslDefines(manifest) {
   return defines;
 }
 
+/** The #defines that pick a pass's program for these values, the twin of Pass.option_defines
+ * in py_reference/manifest.py (which says why enums are compiled in): each enum's option
+ * index under its name in capitals (MODE 1), and the output divisor as OUTPUT_DIVISOR. */
+export function optionDefines(pass, values) {
+  const defines = {};
+  for (const [name, param] of Object.entries(pass.params ?? {})) {
+    if (param.type !== "enum") continue;
+    const index = param.options.indexOf(values?.[name]);
+    if (index < 0) throw new Error(`option ${name}: ${values?.[name]} is not one of ${param.options.join(", ")}`);
+    defines[name.toUpperCase()] = index;
+  }
+  if (pass.output_divisor) defines.OUTPUT_DIVISOR = pass.output_divisor.values[values[pass.output_divisor.param]];
+  return defines;
+}
+
 /** Prelude plus flattened file: exactly what the compiler sees. */
 export function buildSource(files, entry, dialect, defines) {
   const header = DIALECT_HEADERS[dialect];

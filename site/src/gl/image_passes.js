@@ -1,7 +1,8 @@
 // Runs the image passes (radial_blur, composite, display) on a full-screen quad with the
 // shared shaders: fullscreen.vert ignores the camera, so any camera will do.
 import { DataTexture, FloatType, Mesh, OrthographicCamera, PlaneGeometry, RGBAFormat, Scene } from "three";
-import { manifest, passMaterial } from "./shader_library.js";
+import { manifest, passMaterial, isUniform } from "./shader_library.js";
+import { optionDefines } from "./glsl_include.js";
 import { uniformValue } from "./params.js";
 
 export class ImagePasses {
@@ -18,18 +19,23 @@ export class ImagePasses {
     this.black.needsUpdate = true;
   }
 
-  material(passName) {
-    this.materials[passName] ??= passMaterial(passName, "main", { depthTest: false, depthWrite: false });
-    return this.materials[passName];
+  /** The pass's material for these values: one per combination of its options (enums are
+   * compiled in), built the first time it is drawn and kept. */
+  material(passName, values) {
+    const key = `${passName} ${JSON.stringify(optionDefines(manifest.passes[passName], values))}`;
+    this.materials[key] ??= passMaterial(passName, "main", { depthTest: false, depthWrite: false }, values);
+    return this.materials[key];
   }
 
   /** Draw one pass into `target` (null: the canvas); inputs are textures by slot;
    * bindings (camera, lights) for the passes that read the scene. */
   run(passName, inputs, values, target, viewport = null, bindings = null) {
     const pass = manifest.passes[passName];
-    const material = this.material(passName);
+    const material = this.material(passName, values);
     for (const slot of pass.inputs) material.uniforms[slot].value = inputs[slot] ?? this.black;
-    for (const name of Object.keys(pass.params)) material.uniforms[name].value = uniformValue(name, values[name]);
+    for (const [name, param] of Object.entries(pass.params)) {
+      if (isUniform(param)) material.uniforms[name].value = uniformValue(name, values[name]);
+    }
     for (const [name, value] of Object.entries(bindings ?? {})) if (name in material.uniforms) material.uniforms[name].value = value;
     this.quad.material = material;
     const renderer = this.renderer;

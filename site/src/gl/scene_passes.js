@@ -20,7 +20,7 @@ import {
   Vector3,
 } from "three";
 import tessellation from "../../../scenes/format/tessellation.json";
-import { manifest, passMaterial } from "./shader_library.js";
+import { manifest, passMaterial, isUniform } from "./shader_library.js";
 import { uniformValue } from "./params.js";
 
 const UNIT_GEOMETRY = {
@@ -246,7 +246,9 @@ export class ScenePasses {
       const uniforms = object.material?.uniforms;
       if (!uniforms) return;
       for (const [name, value] of Object.entries(bindings)) if (name in uniforms) uniforms[name].value = value;
-      for (const name of Object.keys(pass.params)) uniforms[name].value = uniformValue(name, values[name]);
+      for (const [name, param] of Object.entries(pass.params)) {
+        if (isUniform(param)) uniforms[name].value = uniformValue(name, values[name]);
+      }
     };
     geometry.traverse(setUniforms);
     background?.traverse(setUniforms);

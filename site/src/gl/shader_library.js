@@ -2,7 +2,7 @@
 // copied), turned into three.js materials with the WebGL2 prelude.
 import { GLSL3, RawShaderMaterial } from "three";
 import manifest from "../../../shaders/manifest.json";
-import { DIALECT_HEADERS, buildSource, glslDefines } from "./glsl_include.js";
+import { DIALECT_HEADERS, buildSource, glslDefines, optionDefines } from "./glsl_include.js";
 
 const raw = import.meta.glob("../../../shaders/**/*.{glsl,vert,frag}", {
   query: "?raw",
@@ -19,25 +19,32 @@ const THREE_BUILT_INS = new Set(["projectionMatrix", "viewMatrix", "modelMatrix"
 const VERSION_LINE = DIALECT_HEADERS.webgl2[0];
 
 /** Source for three.js: it writes the `#version 300 es` line itself (glslVersion GLSL3)
- * followed by its own #define lines, so the prelude's version line is left out here. */
-export function webglSource(file) {
-  const source = buildSource(shaderFiles, file, "webgl2", defines);
+ * followed by its own #define lines, so the prelude's version line is left out here.
+ * `options`: a pass's option #defines (optionDefines), after the manifest's. */
+export function webglSource(file, options = {}) {
+  const source = buildSource(shaderFiles, file, "webgl2", { ...defines, ...options });
   const lines = source.text.split("\n");
   if (lines[0] !== VERSION_LINE) throw new Error(`prelude of ${file} does not start with ${VERSION_LINE}`);
   return { text: lines.slice(1).join("\n"), source };
 }
 
-/** A RawShaderMaterial for one program of a pass, with a uniform object for every
- * parameter, input slot and binding that its files name. */
-export function passMaterial(passName, role, options = {}) {
+/** Whether a parameter reaches its shader as a uniform; an enum is compiled in instead. */
+export const isUniform = (param) => param.type !== "enum";
+
+/** A RawShaderMaterial for one program of a pass, built for the enum values among
+ * `values` (they are compiled in: another option is another material), with a uniform
+ * object for every other parameter, input slot and binding that its files name. */
+export function passMaterial(passName, role, options = {}, values = {}) {
   const pass = manifest.passes[passName];
   if (!pass) throw new Error(`unknown pass ${passName}`);
   const program = pass.programs[role];
-  const vertex = webglSource(program.vertex);
-  const fragment = webglSource(program.fragment);
+  const compiledIn = optionDefines(pass, values);
+  const vertex = webglSource(program.vertex, compiledIn);
+  const fragment = webglSource(program.fragment, compiledIn);
   // three.js fills its own matrices itself; a uniform no program uses is ignored.
   const uniforms = {};
-  const names = [...Object.keys(pass.params), ...pass.inputs, ...Object.keys(manifest.bindings)];
+  const params = Object.keys(pass.params).filter((name) => name !== "about" && isUniform(pass.params[name]));
+  const names = [...params, ...pass.inputs, ...Object.keys(manifest.bindings)];
   for (const name of names) if (!THREE_BUILT_INS.has(name) && name !== "about") uniforms[name] = { value: null };
   const material = new RawShaderMaterial({
     glslVersion: GLSL3,
