@@ -101,6 +101,27 @@ def test_errors_fall_as_quality_rises(bench_run, method, settings):
     assert errors == sorted(errors, reverse=True) and errors[-1] < errors[0], dict(zip(settings, errors))
 
 
+def test_upsample_floors_are_measured(bench_run):
+    """One floor per reduced resolution, each a share of the whole and no more than it."""
+    _, results = bench_run
+    floors = results["upsample_floors"]
+    assert [f["resolution"] for f in floors] == ["half", "quarter"]
+    for f in floors:
+        assert f["rmse"] > 0 and 0.0 <= f["near_light_share"] <= 1.0
+        # The two parts of the squared error add up to the whole (float64 sums of one array).
+        assert f["rmse_without_near_light"] ** 2 == pytest.approx(f["rmse"] ** 2 * (1 - f["near_light_share"]), rel=1e-9)
+
+
+def test_near_light_mask_is_a_disc_around_the_light():
+    from py_reference.bench.upsample_floor import NEAR_LIGHT_RADIUS, near_light_mask
+
+    mask = near_light_mask((200, 100), (0.25, 0.75))  # uv has y up: the light is in the top half
+    ys, xs = np.nonzero(mask)
+    radius = NEAR_LIGHT_RADIUS * 100
+    assert abs(xs.mean() + 0.5 - 50) < 0.5 and abs(ys.mean() + 0.5 - 25) < 0.5
+    assert mask.sum() == pytest.approx(np.pi * radius ** 2, rel=0.15)  # a disc of 5 px: pixel-count rounding
+
+
 def test_committed_results_are_complete():
     """The committed JSON the site's performance section reads: one run on one machine,
     both sizes, every shipped scene, both families."""
@@ -112,6 +133,7 @@ def test_committed_results_are_complete():
     assert {r["scene"] for r in records} == {f.stem for f in SCENES_DIR.glob("*.json")}
     assert {r["family"] for r in records} == {"screen", "march"}
     assert results["machine"]["gl_renderer"] and results["targets"]
+    assert {(f["scene"], f["width"]) for f in results["upsample_floors"]} == {(r["scene"], r["width"]) for r in records}
 
 
 @pytest.mark.parametrize("args, message", [

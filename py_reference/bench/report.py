@@ -106,6 +106,16 @@ def markdown(results: dict) -> str:
                      f"({_number(t['baseline_rmse'])}, {t['baseline_ms']:.1f}) | {t['best'] or '-'} | "
                      f"{_number(t['best_rmse'])} | {_number(t['speedup'])}x | {t['target']:g}x | "
                      f"{'yes' if t['met'] else 'no'} |")
+    if results.get("upsample_floors"):
+        lines.append("\n## Upsample floors\n\nThe error reduced-resolution rays keep however many taps they take: the "
+                     "converged blur (4096 taps) at half or quarter resolution, upsampled, against the converged blur "
+                     "at full resolution; and the share of its square within the given radius of the light (a "
+                     "fraction of the image height).\n\n| scene | size | rays | floor RMSE | near-light share | "
+                     "RMSE without it | radius | pixels near the light |\n|---|---|---|---:|---:|---:|---:|---:|")
+        for f in results["upsample_floors"]:
+            lines.append(f"| {f['scene']} | {f['width']}x{f['height']} | {f['resolution']} | {_number(f['rmse'])} | "
+                         f"{f['near_light_share']:.1%} | {_number(f['rmse_without_near_light'])} | "
+                         f"{f['near_light_radius']:g} | {f['near_light_pixels']:.2%} |")
     for (family, scene, width, height), records in groups(results["records"]).items():
         front = {id(r) for r in front_of(records)}
         lines.append(f"\n## {family}: {scene}, {width}x{height}\n")

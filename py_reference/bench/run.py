@@ -22,6 +22,7 @@ from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
 from .screen_methods import screen_cases
+from .upsample_floor import upsample_floors
 
 BASELINES = {"screen": ("classic (GPU Gems)", "64 taps, full"), "march": ("uniform steps", f"{BASELINE_STEPS} steps, full")}
 FAMILIES = ("screen", "march")
@@ -61,6 +62,7 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
     gl = GLPasses(create_context())
     chain = GpuChain(gl)
     records: list[dict] = []
+    floors: list[dict] = []
     try:
         # The clock check needs a draw long enough to tell the clocks apart, whatever the sizes.
         clock, evidence = choose_clock(gl.ctx, _calibration_draw(chain, CLOCK_CHECK_SIZE))
@@ -72,14 +74,14 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
                 inputs = _upload_scene(gl, chain, scene, size)
                 for family in families:
                     records += _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats, with_flip,
-                                      calibration, progress)
+                                      calibration, progress, floors)
         machine = {"machine": platform.node(), "cpu": _cpu_name(), "cpus": os.cpu_count(),
                    "system": f"{platform.system()} {platform.release()}", "gl_renderer": renderer(gl.ctx),
                    "clock": clock.kind, "clock_check": evidence}
         return {"generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                 "machine": machine, "repeats": repeats, "calibration": calibration,
                 "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
-                "records": records}
+                "records": records, "upsample_floors": floors}
     finally:
         chain.release()
         gl.ctx.release()
@@ -95,7 +97,8 @@ def _calibration_draw(chain: GpuChain, size):
     return lambda: chain.draw([step])
 
 
-def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, with_flip, calibration, progress):
+def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, with_flip, calibration, progress,
+           floors: list):
     if family == "screen":
         uv, w = scene.light_uv(*size)
         limit = gl.manifest.params["light_uv"]
@@ -104,7 +107,8 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
             print(f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
                   file=progress)
             return []
-        cases, looks = screen_cases(gl, size, [float(uv[0]), float(uv[1])])
+        light_uv = [float(uv[0]), float(uv[1])]
+        cases, looks = screen_cases(gl, size, light_uv)
     else:
         cases, looks = march_cases(gl, scene, size)
     floor_ms = None
@@ -122,6 +126,9 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
             raise HarnessError(f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be "
                                "measured against it")
         references[key] = (frame, float(effect.max()))
+        if family == "screen" and key == "project look":
+            floors += [dict(scene=scene_name, width=size[0], height=size[1], **f) for f in
+                       _floors(gl, chain, size, light_uv, effect, float(effect.max()))]
     out = []
     for n, case in enumerate(cases, 1):
         frame, _ = _frame(family, inputs["scene"], _render(chain, case))
@@ -142,6 +149,21 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     for r in out:
         r["time_ratio"] = r["time_ms_median"] / baseline["time_ms_median"] if baseline else None
     return out
+
+
+def _floors(gl, chain, size, light_uv, effect, peak) -> list[dict]:
+    """The upsample's error floor at each reduced resolution (upsample_floor.py)."""
+    from .screen_methods import blur_step, composite_step, reduced
+
+    divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]
+
+    def render(params):
+        low = reduced(size, divisors[params["rays_resolution"]])
+        chain.draw([blur_step(gl, chain, "occlusion", "rays", low, params),
+                    composite_step(gl, chain, "rays", size, "bilinear")])
+        return chain.read("result")
+
+    return upsample_floors(gl, chain, size, light_uv, effect, peak, render)
 
 
 def _cpu_name() -> str:
