@@ -88,13 +88,14 @@ class GLPasses:
         return self._programs[key]
 
     def _check_uniforms(self, pass_: Pass, program: moderngl.Program, file: str) -> None:
-        options = {name for name, p in pass_.params.items() if p.type == "enum"}
-        known = (set(pass_.params) - options) | set(pass_.inputs) | set(self.manifest.bindings)
+        params = pass_.all_params
+        options = {name for name, p in params.items() if p.type == "enum"}
+        known = (set(params) - options) | set(pass_.inputs) | set(self.manifest.bindings)
         for name in program:
             if isinstance(program[name], moderngl.Uniform) and name in options:
                 raise HarnessError(
                     f"shader {file} (pass {pass_.name}) declares uniform {name!r}, but an option is "
-                    f"compiled in: read the define {pass_.params[name].option_define} instead"
+                    f"compiled in: read the define {params[name].option_define} instead"
                 )
             if isinstance(program[name], moderngl.Uniform) and name not in known:
                 raise HarnessError(
@@ -165,12 +166,27 @@ class GLPasses:
             self._set_all(program, pass_, bindings or {}, params)
             fbo.use()
             self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
-            vao = self.ctx.vertex_array(program, [(self._quad, "3f", "position")])
-            vao.render(moderngl.TRIANGLES)
-            vao.release()
+            self._draw_quad(program)
+            for role in pass_.programs:
+                if role != "main":
+                    # Drawn over main's output, where its vertex shader puts its quad (the
+                    # composite's near_light: a box around the light, or nothing).
+                    extra = self.program(pass_name, role, params)
+                    for unit, slot in enumerate(pass_.inputs):
+                        if slot in extra:
+                            extra[slot].value = unit
+                    self._set_all(extra, pass_, bindings or {}, params)
+                    self._draw_quad(extra)
             return self._read(fbo, width, height)
         finally:
             self._release(fbo, textures + owned)
+
+    def _draw_quad(self, program: moderngl.Program) -> None:
+        if "position" not in program:
+            return  # a vertex shader that, with these options, puts no quad anywhere (near_light.vert)
+        vao = self.ctx.vertex_array(program, [(self._quad, "3f", "position")])
+        vao.render(moderngl.TRIANGLES)
+        vao.release()
 
     def _mesh_buffers(self, kind: str):
         if kind not in self._meshes:
@@ -237,6 +253,7 @@ class GLPasses:
     def _set_all(program, pass_: Pass, bindings: dict, params: dict) -> None:
         for name, value in bindings.items():
             _write_uniform(program, name, value)
+        known = pass_.all_params
         for name, value in params.items():
-            if pass_.params[name].type != "enum":  # enums picked the program itself
-                _write_uniform(program, name, pass_.params[name].uniform_value(value))
+            if known[name].type != "enum":  # enums picked the program itself
+                _write_uniform(program, name, known[name].uniform_value(value))

@@ -5,6 +5,7 @@ the manifest; nothing here repeats a value from it.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass
@@ -123,6 +124,23 @@ class Pass:
     skip_output: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)
     passes_constant: str | None = None  # an input whose constant value this pass passes on
     identity_when: dict | None = None  # {"input": slot, "constants": {slot: rgba}}: output = input
+    reads_params_of: str | None = None  # another pass whose parameter values this one also reads
+    shared_params: dict[str, Param] | None = None  # that pass's parameters (filled in by load_manifest)
+    input_with: dict[str, str] | None = None  # slot -> the slot that must be computed for it to be read
+    input_divisors: dict[str, tuple[str, dict[str, int]]] | None = None  # slot -> output_divisor of its
+    # producer, for inputs made by reads_params_of (whose values this pass knows): e.g. rays
+
+    def input_divisor(self, slot: str, params: dict) -> int | None:
+        """How many times smaller than the output an input is, where this pass knows it."""
+        if slot not in (self.input_divisors or {}):
+            return None
+        name, values = self.input_divisors[slot]
+        return values[params[name]]
+
+    @property
+    def all_params(self) -> dict[str, Param]:
+        """The parameters this pass's programs read: its own and those of reads_params_of."""
+        return {**(self.shared_params or {}), **self.params}
 
     def skipped(self, params: dict) -> bool:
         """Whether these values make the pass's output a constant (see skip_when)."""
@@ -142,7 +160,7 @@ class Pass:
         the composite's unused depth-aware upsample made it 3x slower (24.7 against
         8.1 ms at 1280x720 on llvmpipe)."""
         defines = {}
-        for name, param in self.params.items():
+        for name, param in self.all_params.items():
             if param.type != "enum":
                 continue
             if name not in params:
@@ -150,6 +168,8 @@ class Pass:
             defines[param.option_define] = param.options.index(param.check(params[name]))
         if self.output_divisor is not None:
             defines[OUTPUT_DIVISOR_DEFINE] = self.divisor(params)  # the shader's one source for it
+        for slot in self.input_divisors or {}:
+            defines[input_divisor_define(slot)] = self.input_divisor(slot, params)  # e.g. RAYS_DIVISOR 2
         return defines
 
     def needs(self, slot: str, params: dict) -> bool:
@@ -172,7 +192,8 @@ class Manifest:
         return {name: p for pass_ in self.passes.values() for name, p in pass_.params.items()}
 
     def defaults(self, pass_name: str) -> dict[str, Any]:
-        return {name: p.default for name, p in self.get_pass(pass_name).params.items()}
+        """The defaults of every parameter a pass's programs read (reads_params_of included)."""
+        return {name: p.default for name, p in self.get_pass(pass_name).all_params.items()}
 
     def get_pass(self, name: str) -> Pass:
         if name not in self.passes:
@@ -279,8 +300,9 @@ def load_manifest(path: Path) -> Manifest:
             slot: {name: tuple(values) for name, values in condition.items()}
             for slot, condition in spec.get("input_when", {}).items()
         }
+        shared = raw["passes"].get((spec.get("reads_params_of") or {}).get("pass"), {}).get("params", {})
         for slot, condition in input_when.items():
-            if slot not in spec["inputs"] or not set(condition) <= set(params):
+            if slot not in spec["inputs"] or not set(condition) <= set(params) | set(shared):
                 raise HarnessError(f"manifest: pass {pass_name}: input_when names an unknown slot or parameter")
         if spec.get("size") is not None and spec["size"] not in constants:
             raise HarnessError(f"manifest: pass {pass_name}: size {spec['size']!r} is not a constant")
@@ -303,10 +325,29 @@ def load_manifest(path: Path) -> Manifest:
             skip_output=tuple(spec.get("skip_when", {}).get("output", (0.0, 0.0, 0.0, 1.0))),
             passes_constant=spec.get("passes_constant"),
             identity_when=spec.get("identity_when"),
+            reads_params_of=(spec.get("reads_params_of") or {}).get("pass"),
+            input_with={k: v for k, v in spec.get("input_with", {}).items() if k != "about"} or None,
         )
+    for name, pass_ in list(passes.items()):
+        if pass_.reads_params_of is not None:
+            other = passes.get(pass_.reads_params_of)
+            if other is None or other.reads_params_of is not None:
+                raise HarnessError(f"manifest: pass {name}: reads_params_of names no pass with parameters of its own")
+            divisors = {slot: other.output_divisor for slot in other.outputs
+                        if other.output_divisor and slot in pass_.inputs}
+            passes[name] = dataclasses.replace(pass_, shared_params=dict(other.params), input_divisors=divisors or None)
+        for slot, needed in (pass_.input_with or {}).items():
+            if slot not in pass_.inputs or needed not in pass_.inputs[:pass_.inputs.index(slot)]:
+                raise HarnessError(f"manifest: pass {name}: input_with must name two of its inputs, the one "
+                                   "that must be computed first")
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     _check_define_names(constants, passes)
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data)
+
+
+def input_divisor_define(slot: str) -> str:
+    """The #define of an input's divisor where its pass knows it (Pass.input_divisors)."""
+    return f"{slot.upper()}_DIVISOR"
 
 
 def _check_define_names(constants: dict, passes: dict[str, Pass]) -> None:
@@ -314,6 +355,9 @@ def _check_define_names(constants: dict, passes: dict[str, Pass]) -> None:
     preprocessor's one namespace; two meanings for one name would compile silently wrong."""
     seen: dict[str, str] = {name: "a constant" for name in constants}
     seen[OUTPUT_DIVISOR_DEFINE] = "a pass's output divisor"
+    for pass_ in passes.values():
+        for slot in pass_.input_divisors or {}:
+            seen[input_divisor_define(slot)] = f"the divisor of input {slot}"
     for pass_ in passes.values():
         for param in pass_.params.values():
             if param.type != "enum":

@@ -60,14 +60,17 @@ def passes_for(manifest: Manifest, slot: str, params: dict[str, dict] | None = N
 def resolve_params(
     manifest: Manifest, passes: list[Pass], overrides: dict[str, Any], from_scene_allowed: bool
 ) -> dict[str, dict[str, Any]]:
-    """Manifest defaults of each pass with the user's checked overrides on top."""
-    resolved = {p.name: manifest.defaults(p.name) for p in passes}
+    """Manifest defaults of each pass with the user's checked overrides on top. A pass
+    that reads another's parameters (reads_params_of) gets that pass's values too."""
+    shared = {p.reads_params_of for p in passes if p.reads_params_of}
+    own = [p.name for p in passes] + sorted(shared)
+    resolved = {name: {n: p.default for n, p in manifest.passes[name].params.items()} for name in own}
     for name, value in overrides.items():
         param = manifest.params.get(name)
         if param is None:
             raise HarnessError(f"unknown parameter {name!r}; known: {', '.join(sorted(manifest.params))}")
         if param.pass_name not in resolved:
-            ran = ", ".join(resolved)
+            ran = ", ".join(p.name for p in passes)
             raise HarnessError(f"parameter {name!r} belongs to pass {param.pass_name}, which is not run here ({ran})")
         if param.from_scene and not from_scene_allowed:
             raise HarnessError(
@@ -75,7 +78,8 @@ def resolve_params(
                 "use `pass` to run the pass with a value of your own"
             )
         resolved[param.pass_name][name] = param.parse(value) if isinstance(value, str) else param.check(value)
-    return resolved
+    return {p.name: {**(resolved[p.reads_params_of] if p.reads_params_of else {}), **resolved[p.name]}
+            for p in passes}
 
 
 def _reduced_sizes(manifest: Manifest, slot: str, width: int, height: int) -> list[tuple[int, int]]:
@@ -139,6 +143,16 @@ def run_image_pass(
         raise HarnessError(f"pass {pass_name} needs at least one of {', '.join(pass_.inputs)}")
     width, height = next(iter(sizes.values()))
     for slot in pass_.inputs:
+        known = pass_.input_divisor(slot, params)
+        if slot in inputs and known is not None:
+            # This pass knows the divisor from the producer's values (e.g. the composite the blur's).
+            expected = (-(-width // known), -(-height // known))
+            if inputs[slot].shape[1::-1] != expected:
+                w, h = inputs[slot].shape[1::-1]
+                name = pass_.input_divisors[slot][0]
+                raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
+                                   f"inputs and {name}={params[name]} take {expected[0]}x{expected[1]})")
+            continue
         reduced = _reduced_sizes(manifest, slot, width, height)
         if slot in inputs and reduced and inputs[slot].shape[1::-1] not in reduced:
             w, h = inputs[slot].shape[1::-1]
@@ -146,7 +160,7 @@ def run_image_pass(
             raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
                                f"inputs take {allowed})")
         if slot in inputs and reduced:
-            # A reader infers the divisor as ceil(full / reduced) (lib/upsample_rays.glsl): at
+            # A reader infers the divisor as ceil(full / reduced) (volumetric_upsample.frag): at
             # widths of a few pixels two divisors give one size and it would guess wrong.
             w = inputs[slot].shape[1]
             implied = -(-width // w)
@@ -239,6 +253,9 @@ def render_slots(
             if slot in pass_.inputs and slot not in slots:
                 slots[slot] = constant(-(-size[0] // divisor), -(-size[1] // divisor), value)
         inputs = {s: slots[s] for s in pass_.inputs if s in slots}
+        for slot, needed in (pass_.input_with or {}).items():
+            if needed in constants and slot not in inputs:
+                inputs[slot] = black(*size)  # not made (see plan); what it would serve is the constant
         if pass_.name == "radial_blur" and not np.any(inputs["occlusion"][..., :3]):
             # Nothing bright to blur (the sun hidden or off screen, no sky): no rays. The
             # harness sees the map on the CPU anyway; the site learns it from an occlusion
@@ -268,7 +285,7 @@ def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, pa
         p = params[pass_.name]
         if pass_.kind == "image" and pass_.skipped(p):
             return pass_.skip_output  # e.g. exposure 0: no rays at all
-        if "light_uv" in p:
+        if "light_uv" in pass_.params:  # the blur's own rule; a pass that only reads its values follows it
             uv, w = scene.light_uv(*size)
             limit = pass_.params["light_uv"]
             if w <= 0 or not all(limit.min <= c <= limit.max for c in uv):
@@ -293,7 +310,9 @@ def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, pa
             constants[producer.outputs[0]] = (tuple(value), producer.divisor(params[producer.name]))
             return value
         for needed in producer.inputs:
-            if producer.needs(needed, params[producer.name]):
+            # input_with: read only while another input is computed, which is visited first
+            waits_on = (producer.input_with or {}).get(needed)
+            if producer.needs(needed, params[producer.name]) and waits_on not in constants:
                 visit(needed)
         decided[producer.name] = None
         order.append(producer)

@@ -1,10 +1,6 @@
-// Radial blur pass: light shafts from the occlusion map.
-// classic:   decay and weight apply per tap, so changing `samples` changes the look.
-// invariant: they are defined per 1/REFERENCE_SAMPLES of the ray, so `samples` taps use
-//            decay^(R/samples) and weight * R/samples. As samples grows it converges to
-//            the continuous ray integral; with tap_placement `end` and samples == R it is
-//            classic exactly, with `middle` (the default) it gets there with fewer taps.
-#include "lib/radial_blur_sum.glsl"
+// Radial blur pass: light shafts from the occlusion map, at full, half or quarter
+// resolution; the modes and tap placements are explained in lib/radial_blur_rays.glsl.
+#include "lib/radial_blur_rays.glsl"
 
 uniform sampler2D occlusion;
 uniform int samples;
@@ -26,24 +22,6 @@ void main() {
     // map's texels and its ray starts at the centre of that block.
     int divisor = OUTPUT_DIVISOR;
     vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(occlusion, 0));
-    float tapWeight = weight;
-    float tapDecay = decay;
-    if (MODE == MODE_INVARIANT) {
-        float referenceTapsPerTap = float(REFERENCE_SAMPLES) / float(samples);
-        tapWeight = weight * referenceTapsPerTap;
-        tapDecay = pow(decay, referenceTapsPerTap);
-    }
-    // After k taps the weight still to come is tapDecay^k of the whole (a geometric
-    // tail), so once that is below tap_cutoff the remaining taps cannot show.
-    int taps = samples;
-    if (tap_cutoff > 0.0 && tapDecay < 1.0) {
-        float needed = tapDecay > 0.0 ? ceil(log(tap_cutoff) / log(tapDecay)) : 1.0;
-        taps = clamp(int(needed), 1, samples);
-    }
-    // Classic is GPU Gems' own estimator; invariant estimates the ray integral, and the
-    // midpoint rule does so with an error that falls as 1/samples^2 where the occlusion
-    // is smooth, against 1/samples for taps at the ends.
-    float first = MODE == MODE_INVARIANT && TAP_PLACEMENT == TAP_PLACEMENT_MIDDLE ? 0.5 : 1.0;
-    vec3 rays = radialBlurSum(occlusion, uv, light_uv, density, samples, taps, tapWeight, tapDecay, first);
-    fragColor = vec4(rays * exposure, 1.0);
+    vec3 rays = radialBlurRays(occlusion, uv, light_uv, density, samples, weight, decay, exposure, tap_cutoff);
+    fragColor = vec4(rays, 1.0);
 }

@@ -7,11 +7,13 @@ import pytest
 from py_reference import pass_graph
 from synthetic import hdr_noise
 from image_checks import assert_informative
-from thresholds import COMPOSITE_RELATIVE, RAYS_UPSAMPLE_RELATIVE
+from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
 
 
 def params_of(gl, **overrides):
-    return dict(gl.manifest.defaults("composite"), **overrides)
+    """The composite's values; rays made at full resolution unless told otherwise (the
+    synthetic inputs here are full-size rays)."""
+    return dict(gl.manifest.defaults("composite"), **dict({"rays_resolution": "full"}, **overrides))
 
 
 def test_shader_adds_exactly_on_hdr_noise(gl, ref):
@@ -56,11 +58,13 @@ def test_reduced_resolution_rays_are_upsampled_as_the_reference_does(gl, ref, sc
     slots = pass_graph.render_slots(gl, scene, size, "composite", settings)
     divisor = {"half": 2, "quarter": 4}[resolution]
     assert slots["rays"].shape[:2] == (-(-size[1] // divisor), -(-size[0] // divisor))
-    inputs = {k: slots[k] for k in ("scene", "rays", "depth") if k in slots}
+    inputs = {k: slots[k] for k in ("scene", "rays", "depth", "occlusion") if k in slots}
     assert ("depth" in inputs) == (upsample == "depth_aware"), "depth is drawn only for the depth-aware upsample"
-    expected = pass_graph.run_image_pass(ref, "composite", inputs, params_of(gl, **{"rays_upsample": upsample}))
+    params = params_of(gl, rays_upsample=upsample, rays_resolution=resolution, near_light_radius=0.0)
+    shader = pass_graph.run_image_pass(gl, "composite", inputs, params)  # the upsample alone
+    expected = pass_graph.run_image_pass(ref, "composite", inputs, params)
     rays_peak = float(slots["rays"][..., :3].max())
-    error = np.abs(slots["composite"] - expected)[..., :3].max() / rays_peak
+    error = np.abs(shader - expected)[..., :3].max() / rays_peak
     assert error <= RAYS_UPSAMPLE_RELATIVE, f"{error:.3g} of the rays' peak"
 
 
@@ -76,3 +80,73 @@ def test_reduced_resolution_rays_approach_the_full_resolution_ones(gl, scene, up
         low = pass_graph.render(gl, scene, size, "composite", {"rays_resolution": resolution, "rays_upsample": upsample})
         errors.append(float(np.sqrt(np.mean((low - full)[..., :3] ** 2))))
     assert 0 < errors[0] < errors[1], errors
+
+
+def _box_mask(params, width, height):
+    from py_reference.reference.composite import near_light_box
+
+    (x0, y0), (x1, y1) = near_light_box(params, width, height)
+    mask = np.zeros((height, width), bool)
+    mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1, top-down
+    return mask
+
+
+@pytest.mark.parametrize("resolution", ["half", "quarter"])
+def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, resolution):
+    """With rays at half or quarter resolution, the box around the light holds exactly
+    what full-resolution rays give (the same sum and the same addition: bit for bit),
+    the rest exactly the plain upsample; and the NumPy reference agrees in the box within
+    the blur's own tolerance."""
+    size = (157, 91)
+    light = {"light_uv": [0.43, 0.61]}
+    slots = pass_graph.render_slots(gl, scene, size, "composite", {"rays_resolution": resolution})
+    full = pass_graph.render_slots(gl, scene, size, "composite", {"rays_resolution": "full"})
+    inputs = {k: slots[k] for k in ("scene", "rays", "occlusion")}
+    params = params_of(gl, rays_resolution=resolution, **light)
+    patched = pass_graph.run_image_pass(gl, "composite", inputs, params)
+    plain = pass_graph.run_image_pass(gl, "composite", inputs, dict(params, near_light_radius=0.0))
+    blur = dict(gl.manifest.defaults("radial_blur"), rays_resolution="full", **light)
+    full_rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]}, blur)
+    with_full = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": full_rays},
+                                          params_of(gl, **light))
+    box = _box_mask(params, *size)
+    radius = params["near_light_radius"] * size[1]
+    assert box.sum() >= (2 * radius) ** 2 * 0.9, "the box is the light's neighbourhood"
+    np.testing.assert_array_equal(patched[box], with_full[box])
+    np.testing.assert_array_equal(patched[~box], plain[~box])
+    assert np.abs(patched[box] - plain[box]).max() > 0, "the box changed nothing: the test would pass without it"
+    expected = pass_graph.run_image_pass(ref, "composite", inputs, params)
+    peak = float(full_rays[..., :3].max())
+    error = np.abs(patched - expected)[..., :3].max() / peak
+    assert error <= RADIAL_BLUR_RELATIVE, f"{error:.3g} of the rays' peak"
+    assert full["composite"].shape == patched.shape
+
+
+def test_near_light_box_follows_the_light_and_the_radius(gl):
+    from py_reference.reference.composite import near_light_box
+
+    params = params_of(gl, rays_resolution="half", light_uv=[0.5, 0.5], near_light_radius=0.1)
+    assert near_light_box(params, 200, 100) == ((90, 40), (110, 60))  # 10 px either side of (100, 50)
+    assert near_light_box(dict(params, light_uv=[0.0, 1.0]), 200, 100) == ((0, 90), (10, 100))  # clipped
+    assert near_light_box(dict(params, light_uv=[-0.5, 0.5]), 200, 100) is None  # off the image
+    assert near_light_box(dict(params, near_light_radius=0.0), 200, 100) is None
+    assert near_light_box(dict(params, rays_resolution="full"), 200, 100) is None
+    assert near_light_box(dict(params, method="volumetric"), 200, 100) is None
+
+
+def test_near_light_reduces_the_error_of_reduced_rays(gl, scene):
+    """Against the converged full-resolution rays (4096 midpoint taps), the box around the
+    light takes away most of quarter resolution's error (the upsample's floor lies on
+    the sun's disc; the benchmark's upsample_floors table measures it)."""
+    size = (320, 180)
+    converged = {"samples": 4096, "tap_cutoff": 0.0}
+    reference = pass_graph.render(gl, scene, size, "composite", dict(converged, rays_resolution="full"))
+    errors = {}
+    for radius in (0.0, 0.05):
+        image = pass_graph.render(gl, scene, size, "composite",
+                                  dict(converged, rays_resolution="quarter", near_light_radius=radius))
+        errors[radius] = float(np.sqrt(np.mean((image - reference)[..., :3] ** 2)))
+    # RMSE with the box over RMSE without, measured at 320x180, quarter resolution: 0.17
+    # (colonnade), 0.12 (forest), 0.08 (window_wall); at half 0.07-0.17. A box in the wrong
+    # place or of the wrong rays would leave the ratio near 1.
+    assert errors[0.05] < 0.3 * errors[0.0], errors

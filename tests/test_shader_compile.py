@@ -25,7 +25,7 @@ def option_values(pass_) -> list[tuple[str, dict]]:
     """(label, values): the defaults, then each enum option alone."""
     defaults = MANIFEST.defaults(pass_.name)
     variants = [("defaults", defaults)]
-    for name, param in pass_.params.items():
+    for name, param in pass_.all_params.items():
         if param.type == "enum":
             variants += [(f"{name}={o}", dict(defaults, **{name: o})) for o in param.options if o != param.default]
     return variants

@@ -26,7 +26,10 @@ CASES = [
     ("radial_blur", {"mode": "classic", "samples": 64}),
     ("radial_blur", {"mode": "invariant", "samples": 200, "light_uv": [-0.4, 1.3], "density": 1.2}),
     ("radial_blur", {"mode": "invariant", "samples": 16, "light_uv": [0.7, 0.2], "decay": 0.9}),
-    ("composite", {}),
+    ("composite", {"rays_resolution": "full"}),
+    # Half-resolution rays, upsampled, and the near-light box made again at full resolution
+    # around light_uv from the occlusion map (the composite's near_light program).
+    ("composite", {"rays_resolution": "half", "light_uv": [0.43, 0.61], "near_light_radius": 0.1}),
 ]
 
 
@@ -43,8 +46,11 @@ def decode(result: dict) -> np.ndarray:
 @pytest.fixture(scope="module")
 def inputs(gl):
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
-    slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", {})
-    return {"occlusion": slots["occlusion"], "scene": slots["scene"], "rays": slots["rays"], "noise": hdr_noise(5, peak=30.0)}
+    slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", {"rays_resolution": "full"})
+    half = pass_graph.render_slots(gl, scene, ODD_SIZE, "rays", {"rays_resolution": "half"})["rays"]
+    half_size = half.shape[1::-1]
+    return {"occlusion": slots["occlusion"], "scene": slots["scene"], "rays": slots["rays"], "noise": hdr_noise(5, peak=30.0),
+            "rays_half": half, "noise_half": hdr_noise(6, size=half_size, peak=30.0)}
 
 
 @pytest.mark.parametrize("backend", ["mesa", "swiftshader"])
@@ -62,7 +68,10 @@ def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, bac
     for occlusion_name in ("occlusion", "noise"):
         for pass_name, overrides in CASES:
             if pass_name == "composite":
-                images = {"scene": inputs["scene"], "rays": inputs["rays"] if occlusion_name == "occlusion" else inputs["noise"]}
+                half = overrides["rays_resolution"] == "half"
+                rays = {("occlusion", False): "rays", ("noise", False): "noise", ("occlusion", True): "rays_half",
+                        ("noise", True): "noise_half"}[occlusion_name, half]
+                images = {"scene": inputs["scene"], "rays": inputs[rays], "occlusion": inputs[occlusion_name]}
             else:
                 images = {"occlusion": inputs[occlusion_name]}
             params = dict(gl.manifest.defaults(pass_name), **overrides)
@@ -142,9 +151,10 @@ def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, back
                                light_uv=[float(uv[0]), float(uv[1])])
             rays = run_in_browser(page, "radial_blur", {"occlusion": slots["occlusion"]}, blur_params)
             assert rays.shape == slots["rays"].shape, f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
-            images = {k: slots[k] for k in ("scene", "rays", "depth") if k in slots}
+            images = {k: slots[k] for k in ("scene", "rays", "depth", "occlusion") if k in slots}
             assert ("depth" in images) == (upsample == "depth_aware"), f"{name}: depth drawn for the bilinear upsample"
-            composite_params = dict(gl.manifest.defaults("composite"), rays_upsample=upsample)
+            composite_params = dict(gl.manifest.defaults("composite"), rays_upsample=upsample,
+                                    rays_resolution=resolution, light_uv=blur_params["light_uv"])
             composite = run_in_browser(page, "composite", images, composite_params)
             assert composite.shape == slots["composite"].shape, f"{name}: composite not at full size"
             if backend == "mesa":

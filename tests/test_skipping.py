@@ -64,7 +64,10 @@ def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
     slots = pass_graph.render_slots(recording, behind, SIZE, "composite", {"method": "screen"})
     assert recording.ran == ["scene"], "the composite of the scene and nothing is the scene"
     assert not slots["rays"][..., :3].any()
-    unskipped = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": slots["rays"]},
+    # The near-light box's occlusion is not made either: the composite reads black there.
+    black = pass_graph.black(*SIZE)
+    unskipped = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": slots["rays"],
+                                                            "occlusion": black},
                                           dict(gl.manifest.defaults("composite"), method="screen"))
     np.testing.assert_array_equal(slots["composite"], unskipped)
 

@@ -39,9 +39,9 @@ class GpuChain:
             self.textures[name].release()
         self.textures[name] = self.gl._texture(image)
 
-    def pass_program(self, pass_name: str, params: dict) -> moderngl.Program:
+    def pass_program(self, pass_name: str, params: dict, role: str = "main") -> moderngl.Program:
         """A manifest pass's program for these values (its enums are compiled in)."""
-        return self.gl.program(pass_name, "main", params)
+        return self.gl.program(pass_name, role, params)
 
     def peer_program(self, fragment: str) -> moderngl.Program:
         """A program of shaders/peers/: fullscreen.vert with that fragment shader."""
@@ -113,6 +113,7 @@ def pass_uniforms(gl: GLPasses, pass_name: str, params: dict, bindings: dict | N
     """A manifest pass's parameter values and bindings in the form its uniforms take."""
     pass_ = gl.manifest.get_pass(pass_name)
     values = dict(bindings or {})
-    values.update({name: pass_.params[name].uniform_value(v) for name, v in params.items()
-                   if pass_.params[name].type != "enum"})  # enums are compiled in: pass_program
+    known = pass_.all_params
+    values.update({name: known[name].uniform_value(v) for name, v in params.items()
+                   if known[name].type != "enum"})  # enums are compiled in: pass_program
     return values

@@ -8,8 +8,11 @@ occlusion renders are the same for every method and are not counted.
   taps is the invariant blur with weight w N/64 and decay d^(N/64) (equal at N taps).
 - project: the invariant blur (decay per unit of ray length, so taps only change the
   accuracy) with taps at the middle of their parts of the ray (the midpoint rule), at full
-  and reduced resolution. (The tap cutoff is on but takes every tap at the default decay:
-  0.975^64 of the weight is still to come after the last tap.)
+  and reduced resolution; at reduced resolution also with the composite's near-light box
+  (near_light_radius, the default), which makes the rays around the light again at full
+  resolution, where nearly all of the upsample's error lies. (The tap cutoff is on but
+  takes every tap at the default decay: 0.975^64 of the weight is still to come after
+  the last tap.)
 - three.js legacy: three generate passes of 6 taps at quarter resolution (steps 1/6,
   1/36, 1/216); its look is the limit of the same three passes with many taps.
 - pmndrs/postprocessing: a 5-pass Kawase pre-blur at half resolution, then the GPU Gems
@@ -19,6 +22,7 @@ occlusion renders are the same for every method and are not counted.
 from __future__ import annotations
 
 from ..gl_passes import GLPasses
+from ..reference.composite import near_light_box
 from .cases import Case
 from .gpu_chain import GpuChain, Step, pass_uniforms
 
@@ -43,6 +47,15 @@ def composite_step(gl: GLPasses, chain: GpuChain, rays: str, size, upsample: str
                 "result", size, pass_uniforms(gl, "composite", params))
 
 
+def near_light_step(gl: GLPasses, chain: GpuChain, size, blur: dict) -> Step:
+    """The composite's near-light program over its output: the rays around the light made
+    again at full resolution with the blur's values (composite_near_light.frag)."""
+    params = dict(gl.manifest.defaults("composite"), **blur, method="screen")
+    return Step(chain.pass_program("composite", params, "near_light"),
+                {"scene": "black_full", "volumetric": "black_full", "occlusion": "occlusion"},
+                "result", size, pass_uniforms(gl, "composite", params))
+
+
 def blur_step(gl: GLPasses, chain: GpuChain, source: str, out: str, out_size, params: dict) -> Step:
     return Step(chain.pass_program("radial_blur", params), {"occlusion": source}, out, out_size,
                 pass_uniforms(gl, "radial_blur", params))
@@ -62,21 +75,28 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
     cases: list[Case] = []
     looks: dict[str, Case] = {}
 
-    def blur_case(method, setting, params, resolution, upsample, look, extra_taps=0.0):
+    def blur_case(method, setting, params, resolution, upsample, look, near_light=False):
         divisor = divisors[resolution]
         params = dict(params, rays_resolution=resolution)
         # The composite reads the rays once at full resolution or with one bilinear fetch;
         # depth-aware, four texels and five depths.
         upsample_taps = 9 if (divisor > 1 and upsample == "depth_aware") else 1
+        taps = params["samples"] if params["tap_cutoff"] <= 0 else _taps_taken(params, reference_samples)
+        near_taps = 0.0
+        if near_light:
+            box = near_light_box(dict(gl.manifest.defaults("composite"), **params, method="screen"), *size)
+            (x0, y0), (x1, y1) = box
+            near_taps = taps * (x1 - x0) * (y1 - y0) / (size[0] * size[1])
 
         def build(chain, frame=0, params=params, resolution=resolution, upsample=upsample):
             out = reduced(size, divisors[resolution])
-            return [blur_step(gl, chain, "occlusion", "rays", out, params),
-                    composite_step(gl, chain, "rays", size, upsample)]
+            steps = [blur_step(gl, chain, "occlusion", "rays", out, params),
+                     composite_step(gl, chain, "rays", size, upsample)]
+            return steps + ([near_light_step(gl, chain, size, params)] if near_light else [])
 
-        taps = params["samples"] if params["tap_cutoff"] <= 0 else _taps_taken(params, reference_samples)
-        return Case("screen", method, setting, taps / divisor ** 2 + upsample_taps + extra_taps, build, look,
-                    extra={"taps_per_ray": taps, "resolution": resolution, "upsample": upsample, "look": look})
+        return Case("screen", method, setting, taps / divisor ** 2 + upsample_taps + near_taps, build, look,
+                    extra={"taps_per_ray": taps, "resolution": resolution, "upsample": upsample, "look": look,
+                           "near_light": near_light})
 
     def look_case(key, params):
         looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: [
@@ -104,6 +124,10 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
             params = dict(defaults, mode="invariant", tap_placement="middle", samples=taps)
             cases.append(blur_case("project: midpoint taps", f"{taps} taps, {resolution}", params, resolution,
                                    "bilinear", "project look"))
+            if divisors[resolution] > 1:
+                # The site's default: the rays made again at full resolution around the light.
+                cases.append(blur_case("project: midpoint taps + near-light box", f"{taps} taps, {resolution}",
+                                       params, resolution, "bilinear", "project look", near_light=True))
 
     cases.append(_threejs_case(gl, size, light_uv, THREEJS_TAPS, (4, 4, 4), "three.js legacy (3 x 6 taps)",
                                "3 x 6 taps, quarter", "three.js look"))

@@ -54,8 +54,9 @@ class ReferencePasses:
         elif pass_name == "volumetric_upsample":
             out = upsample(inputs["volumetric_raw"], inputs["depth"], params, self.manifest.constants)
         elif pass_name == "composite":
-            out = composite(inputs["scene"], inputs["rays"], inputs["volumetric"], inputs.get("depth"), params,
-                            self.manifest.constants)
+            out = composite(inputs["scene"], inputs["rays"], inputs["volumetric"], inputs.get("depth"),
+                            inputs.get("occlusion"), params, self.manifest.constants,
+                            self.manifest.get_pass(pass_name).input_divisor("rays", params))
         elif pass_name == "display":
             out = display(inputs["image"], params)
         else:

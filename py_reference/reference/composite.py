@@ -1,34 +1,68 @@
-"""Reference of the composite pass (composite.frag, lib/upsample_rays.glsl): scene
-through the fog plus rays, the rays upsampled when they were made at a lower resolution."""
+"""Reference of the composite pass (composite.frag, lib/upsample_rays.glsl, and the
+near-light program near_light.vert + composite_near_light.frag): scene through the fog
+plus rays, the rays upsampled when they were made at a lower resolution, except in a box
+around the light, where they are made again at full resolution."""
 from __future__ import annotations
 
 import numpy as np
 
 from .depth_gap import depth_gap
+from .radial_blur import rays_at
 from .sampling import bilinear, rgba
 
 
 def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth: np.ndarray | None,
-              params: dict, constants: dict) -> np.ndarray:
+              occlusion: np.ndarray | None, params: dict, constants: dict, divisor: int) -> np.ndarray:
+    """`divisor`: the rays' (the manifest's for the blur's rays_resolution)."""
     method = params["method"]
     color = scene[..., :3].astype(np.float64)
     if method != "screen":
         color = color * volumetric[..., 3:4] + volumetric[..., :3]
     if method != "volumetric":
-        color = color + upsample_rays(rays, depth, scene.shape[:2], params["rays_upsample"] == "depth_aware",
-                                      constants["BILATERAL_DEPTH_SIGMA"])
+        added = upsample_rays(rays, depth, scene.shape[:2], params["rays_upsample"] == "depth_aware",
+                              constants["BILATERAL_DEPTH_SIGMA"], divisor)
+        box = near_light_box(params, scene.shape[1], scene.shape[0])
+        if box is not None:
+            # composite_near_light.frag: the box's rays made again at full resolution.
+            (x0, y0), (x1, y1) = box
+            height, width = scene.shape[:2]
+            rows = slice(height - y1, height - y0)  # GL rows y0..y1 are these, top-down
+            u = (np.arange(x0, x1) + 0.5) / width
+            v = (np.arange(y1 - 1, y0 - 1, -1) + 0.5) / height
+            u, v = np.broadcast_arrays(u[None, :], v[:, None])
+            added = added.copy()
+            added[rows, x0:x1] = rays_at(occlusion, u, v, params, constants["REFERENCE_SAMPLES"])
+        color = color + added
     return rgba(color)
 
 
-def upsample_rays(rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_aware: bool, sigma: float) -> np.ndarray:
+def near_light_box(params: dict, width: int, height: int):
+    """The pixels near_light.vert covers, ((x0, y0), (x1, y1)) in GL pixels (y up, ends
+    excluded), in the shader's float32 arithmetic; None where it draws nothing."""
+    if params["method"] == "volumetric" or params["rays_resolution"] == "full":  # near_light.vert: RAYS_DIVISOR 1
+        return None
+    f32 = np.float32
+    size = np.array([width, height], f32)
+    centre = np.array(params["light_uv"], f32) * size
+    radius = f32(params["near_light_radius"]) * size[1]
+    if radius <= 0:
+        return None
+    low = np.clip(np.floor(centre - radius), 0, size).astype(int)
+    high = np.clip(np.ceil(centre + radius), 0, size).astype(int)
+    if np.any(high <= low):
+        return None
+    return tuple(low), tuple(high)
+
+
+def upsample_rays(rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_aware: bool, sigma: float,
+                  divisor: int) -> np.ndarray:
     """As lib/upsample_rays.glsl; rows top-down. Low texel i holds the ray of full
     position (i + 0.5) divisor."""
     full_h, full_w = full_shape
     low_h, low_w = rays.shape[:2]
     values = rays[..., :3].astype(np.float64)
-    if (low_h, low_w) == (full_h, full_w):
+    if divisor == 1:
         return values
-    divisor = -(-full_w // low_w)
     x = (np.arange(full_w) + 0.5) / divisor  # in low texels, GL order
     y = (np.arange(full_h) + 0.5) / divisor
     if not depth_aware:

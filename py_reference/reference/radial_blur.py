@@ -37,18 +37,25 @@ def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int, div
     output pixel's ray starts at the centre of the block of occlusion texels it covers:
     u = (i + 0.5) divisor / width."""
     full_h, full_w = occlusion.shape[:2]
-    image = occlusion[..., :3].astype(np.float64)
-    f32 = np.float32
     width, height = -(-full_w // divisor), -(-full_h // divisor)
     u = (np.arange(width) + 0.5) * divisor / full_w
     v = (np.arange(height)[::-1] + 0.5) * divisor / full_h
-    u, v = (c.astype(f32) for c in np.broadcast_arrays(u[None, :], v[:, None]))
+    u, v = np.broadcast_arrays(u[None, :], v[:, None])
+    return rgba(rays_at(occlusion, u, v, params, reference_samples))
+
+
+def rays_at(occlusion: np.ndarray, u: np.ndarray, v: np.ndarray, params: dict, reference_samples: int) -> np.ndarray:
+    """The rays (RGB, float64) of rays starting at occlusion-map positions (u, v), any
+    shape; lib/radial_blur_rays.glsl."""
+    image = occlusion[..., :3].astype(np.float64)
+    f32 = np.float32
+    u, v = np.asarray(u).astype(f32), np.asarray(v).astype(f32)
     samples = params["samples"]
     light_u, light_v = (f32(c) for c in params["light_uv"])
     du = (u - light_u) * f32(params["density"]) / f32(samples)
     dv = (v - light_v) * f32(params["density"]) / f32(samples)
     tap_weight, tap_decay = tap_weight_and_decay(params, reference_samples)
-    total = np.zeros((height, width, 3))
+    total = np.zeros(u.shape + (3,))
     first = 0.5 if params["mode"] == "invariant" and params["tap_placement"] == "middle" else 1.0
     illumination = 1.0 if first == 1.0 else float(np.float32(tap_decay)) ** (1.0 - first)
     u, v = u - du * f32(first - 1.0), v - dv * f32(first - 1.0)
@@ -56,4 +63,4 @@ def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int, div
         u, v = u - du, v - dv
         total += bilinear(image, u.astype(np.float64), v.astype(np.float64)) * (illumination * tap_weight)
         illumination *= tap_decay
-    return rgba(total * params["exposure"])
+    return total * params["exposure"]

@@ -7,14 +7,15 @@
 //              each low texel's depth is the full-resolution depth where its ray was.
 #include "depth_gap.glsl"
 
-// fullSize is the output's size (depth is read only when depthAware).
-vec3 upsampleRays(sampler2D rays, sampler2D depth, ivec2 fullSize, vec2 fragCoord, bool depthAware) {
-    ivec2 lowSize = textureSize(rays, 0);
+// fullSize is the output's size (depth is read only when depthAware); divisor is the
+// rays' (a compile-time constant in the composite: RAYS_DIVISOR, so that on a CPU
+// rasteriser neither an integer division nor the branch not taken costs anything).
+vec3 upsampleRays(sampler2D rays, sampler2D depth, ivec2 fullSize, vec2 fragCoord, bool depthAware, int divisor) {
     ivec2 pixel = ivec2(fragCoord);
-    if (lowSize == fullSize) {
+    if (divisor == 1) {
         return texelFetch(rays, pixel, 0).rgb;
     }
-    int divisor = (fullSize.x + lowSize.x - 1) / lowSize.x;
+    ivec2 lowSize = textureSize(rays, 0);
     vec2 lowPosition = fragCoord / float(divisor);
     if (!depthAware) {
         return texture(rays, lowPosition / vec2(lowSize)).rgb;

@@ -5,7 +5,7 @@
 import { readFileSync, readdirSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
-import { buildSource, glslDefines, optionDefines } from "../src/gl/glsl_include.js";
+import { buildSource, glslDefines, optionDefines, passParams } from "../src/gl/glsl_include.js";
 
 const shaders = fileURLToPath(new URL("../../shaders/", import.meta.url));
 const files = {};
@@ -25,14 +25,15 @@ for (const entry of Object.keys(files).sort()) {
   for (const dialect of ["webgl2", "gl330"]) flattened[entry][dialect] = buildSource(files, entry, dialect, defines);
 }
 const options = {};
-for (const [passName, pass] of Object.entries(manifest.passes)) {
-  const defaults = Object.fromEntries(Object.entries(pass.params).map(([k, p]) => [k, p.default]));
-  options[passName] = [{ values: defaults, defines: optionDefines(pass, defaults) }];
-  for (const [name, param] of Object.entries(pass.params)) {
+for (const passName of Object.keys(manifest.passes)) {
+  const params = passParams(manifest, passName);
+  const defaults = Object.fromEntries(Object.entries(params).map(([k, p]) => [k, p.default]));
+  options[passName] = [{ values: defaults, defines: optionDefines(manifest, passName, defaults) }];
+  for (const [name, param] of Object.entries(params)) {
     if (param.type !== "enum") continue;
     for (const option of param.options) {
       const values = { ...defaults, [name]: option };
-      options[passName].push({ values, defines: optionDefines(pass, values) });
+      options[passName].push({ values, defines: optionDefines(manifest, passName, values) });
     }
   }
 }

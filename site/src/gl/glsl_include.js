@@ -96,18 +96,33 @@ export function glslDefines(manifest) {
   return defines;
 }
 
+/** Every parameter a pass's programs read: its own and those of the pass it reads the
+ * values of (reads_params_of), as Pass.all_params in py_reference/manifest.py. */
+export function passParams(manifest, passName) {
+  const pass = manifest.passes[passName];
+  const shared = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass].params : {};
+  return Object.fromEntries(Object.entries({ ...shared, ...pass.params }).filter(([name]) => name !== "about"));
+}
+
 /** The #defines that pick a pass's program for these values, the twin of Pass.option_defines
  * in py_reference/manifest.py (which says why enums are compiled in): each enum's option
- * index under its name in capitals (MODE 1), and the output divisor as OUTPUT_DIVISOR. */
-export function optionDefines(pass, values) {
+ * index under its name in capitals (MODE 1), the output divisor as OUTPUT_DIVISOR, and
+ * the divisor of an input made by the pass whose values it reads (RAYS_DIVISOR). */
+export function optionDefines(manifest, passName, values) {
+  const pass = manifest.passes[passName];
   const defines = {};
-  for (const [name, param] of Object.entries(pass.params ?? {})) {
+  for (const [name, param] of Object.entries(passParams(manifest, passName))) {
     if (param.type !== "enum") continue;
     const index = param.options.indexOf(values?.[name]);
     if (index < 0) throw new Error(`option ${name}: ${values?.[name]} is not one of ${param.options.join(", ")}`);
     defines[name.toUpperCase()] = index;
   }
-  if (pass.output_divisor) defines.OUTPUT_DIVISOR = pass.output_divisor.values[values[pass.output_divisor.param]];
+  const divisor = (d) => d.values[values[d.param]];
+  if (pass.output_divisor) defines.OUTPUT_DIVISOR = divisor(pass.output_divisor);
+  const other = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass] : null;
+  if (other?.output_divisor) {
+    for (const slot of other.outputs) if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = divisor(other.output_divisor);
+  }
   return defines;
 }
 

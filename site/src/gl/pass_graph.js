@@ -113,13 +113,22 @@ export function plan(stage, values, { light, shortcuts = true, knownBlack = null
       why[name] = constant.why;
       return constant.value;
     }
-    for (const input of pass.inputs) if (needs(name, input, values)) visit(input);
+    for (const input of pass.inputs) {
+      // input_with: read only while another input (visited first) is computed.
+      if (needs(name, input, values) && !(waitsOn(name, input) in constants)) visit(input);
+    }
     decided[name] = null;
     order.push(name);
     return null;
   };
   visit(stage);
   return { order, constants, why };
+}
+
+/** The slot that must be computed for a pass to read `slot` (the manifest's input_with),
+ * or undefined. */
+export function waitsOn(passName, slot) {
+  return slot === "about" ? undefined : manifest.passes[passName].input_with?.[slot];
 }
 
 /** The input slot a pass's output equals when every input it would add is known to add

@@ -4,10 +4,11 @@
 // history slot carries (temporal accumulation), with that frame's camera.
 import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, historySlots, identityInput, needs, outputSize, plan, producerOf } from "./pass_graph.js";
+import { DISPLAY_PASS, historySlots, identityInput, needs, outputSize, plan, producerOf, waitsOn } from "./pass_graph.js";
 import { blueNoiseTexture } from "./data_textures.js";
 import { OcclusionQueries } from "./occlusion_queries.js";
 import { manifest } from "./shader_library.js";
+import { passParams } from "./glsl_include.js";
 import { makeTarget } from "./targets.js";
 
 const HISTORY_SOURCES = new Set(Object.values(historySlots));
@@ -167,13 +168,16 @@ export class Pipeline {
     const inputs = {};
     for (const input of pass.inputs) {
       if (!needs(passName, input, values)) continue;
+      // Not made this frame (see plan): bound to black, never to an earlier frame's image.
+      if (waitsOn(passName, input) in constants) continue;
       if (input in constants && !this.produced[input]) this.fill(input, frame);
       if (manifest.data?.[input]) inputs[input] = blueNoiseTexture();
       else if (input in historySlots) inputs[input] = history?.textures[historySlots[input]];
       else inputs[input] = this.produced[input];
     }
     // A pass in the plan with a light_uv has a usable light (plan() asked already).
-    const passValues = "light_uv" in pass.params ? { ...values, light_uv: frame.scenePasses.lightUv(frame.camera).uv } : values;
+    // (The composite reads the blur's values, light_uv among them, for its near-light box.)
+    const passValues = "light_uv" in passParams(manifest, passName) ? { ...values, light_uv: frame.scenePasses.lightUv(frame.camera).uv } : values;
     const out = this.slotTarget(passName, frame, false);
     this.images.run(passName, inputs, passValues, out, null, pass.needs_scene ? frame.bindings : null);
     this.setProduced(slot, out);

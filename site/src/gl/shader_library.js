@@ -2,7 +2,7 @@
 // copied), turned into three.js materials with the WebGL2 prelude.
 import { GLSL3, RawShaderMaterial } from "three";
 import manifest from "../../../shaders/manifest.json";
-import { DIALECT_HEADERS, buildSource, glslDefines, optionDefines } from "./glsl_include.js";
+import { DIALECT_HEADERS, buildSource, glslDefines, optionDefines, passParams } from "./glsl_include.js";
 
 const raw = import.meta.glob("../../../shaders/**/*.{glsl,vert,frag}", {
   query: "?raw",
@@ -33,17 +33,19 @@ export const isUniform = (param) => param.type !== "enum";
 
 /** A RawShaderMaterial for one program of a pass, built for the enum values among
  * `values` (they are compiled in: another option is another material), with a uniform
- * object for every other parameter, input slot and binding that its files name. */
+ * object for every other parameter it reads (reads_params_of included), input slot and
+ * binding. */
 export function passMaterial(passName, role, options = {}, values = {}) {
   const pass = manifest.passes[passName];
   if (!pass) throw new Error(`unknown pass ${passName}`);
   const program = pass.programs[role];
-  const compiledIn = optionDefines(pass, values);
+  const compiledIn = optionDefines(manifest, passName, values);
   const vertex = webglSource(program.vertex, compiledIn);
   const fragment = webglSource(program.fragment, compiledIn);
   // three.js fills its own matrices itself; a uniform no program uses is ignored.
   const uniforms = {};
-  const params = Object.keys(pass.params).filter((name) => name !== "about" && isUniform(pass.params[name]));
+  const all = passParams(manifest, passName);
+  const params = Object.keys(all).filter((name) => isUniform(all[name]));
   const names = [...params, ...pass.inputs, ...Object.keys(manifest.bindings)];
   for (const name of names) if (!THREE_BUILT_INS.has(name) && name !== "about") uniforms[name] = { value: null };
   const material = new RawShaderMaterial({
