@@ -156,3 +156,52 @@ def test_out_must_be_a_directory(tmp_path, capsys):
     target.write_text("x")
     assert main(["bench", "--sizes", "16x9", "--out", str(target)]) == 2
     assert "not a directory" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("method, setting", [
+    ("classic (GPU Gems)", "64 taps, full"),
+    ("classic (GPU Gems)", "32 taps, quarter, bilinear"),
+    ("project: midpoint taps + near-light box", "32 taps, half"),
+])
+def test_the_benchmark_renders_what_the_pass_graph_does(gl, method, setting):
+    """A case's GPU chain (its steps, uniforms and compiled options) gives exactly the
+    pass graph's image for the same values: the errors the benchmark reports are those of
+    the product's own passes, not of a set-up of its own."""
+    from py_reference import pass_graph
+    from py_reference.bench import run as bench_module
+    from py_reference.bench.gpu_chain import GpuChain
+    from py_reference.bench.screen_methods import screen_cases
+    from py_reference.paths import SCENES_DIR
+    from py_reference.scene import load_scene
+
+    scene = load_scene(SCENES_DIR / "window_wall.json")
+    size = (96, 54)
+    uv, _ = scene.light_uv(*size)
+    light_uv = [float(uv[0]), float(uv[1])]
+    chain = GpuChain(gl)
+    try:
+        inputs = bench_module._upload_scene(gl, chain, scene, size)
+        cases, _ = screen_cases(gl, size, light_uv)
+        case = next(c for c in cases if (c.method, c.setting) == (method, setting))
+        steps = case.build(chain)
+        chain.draw(steps)
+        from_chain = chain.read(steps[-1].output)
+    finally:
+        chain.release()
+    params = dict(gl.manifest.defaults("composite"), method="screen", light_uv=light_uv, **_case_values(case))
+    blur = {name: params[name] for name in gl.manifest.defaults("radial_blur")}
+    rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": inputs["occlusion"]}, blur)
+    images = {"scene": pass_graph.black(*size), "rays": rays, "occlusion": inputs["occlusion"]}
+    expected = pass_graph.run_image_pass(gl, "composite", images, params)
+    assert from_chain[..., :3].max() > 0
+    np.testing.assert_array_equal(from_chain, expected)
+
+
+def _case_values(case) -> dict:
+    """The radial blur and composite values a benchmark case stands for."""
+    values = {"samples": case.extra["taps_per_ray"], "rays_resolution": case.extra["resolution"],
+              "rays_upsample": case.extra["upsample"]}
+    if case.method.startswith("classic"):
+        return dict(values, mode="classic", tap_cutoff=0.0, near_light_radius=0.0)
+    values.update(mode="invariant", tap_placement="middle")
+    return values if case.extra["near_light"] else dict(values, near_light_radius=0.0)

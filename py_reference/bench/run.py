@@ -117,7 +117,7 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
         # no method can remove (it adds the rays to the scene), timed for the floor of the ratios.
         from .screen_methods import composite_step
 
-        plain = [composite_step(gl, chain, "occlusion", size, "bilinear")]
+        plain = [composite_step(gl, chain, "occlusion", size, "bilinear", "full")]
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
     references = {}
     for key in sorted({c.look for c in cases}):
@@ -160,7 +160,7 @@ def _floors(gl, chain, size, light_uv, effect, peak) -> list[dict]:
     def render(params):
         low = reduced(size, divisors[params["rays_resolution"]])
         chain.draw([blur_step(gl, chain, "occlusion", "rays", low, params),
-                    composite_step(gl, chain, "rays", size, "bilinear")])
+                    composite_step(gl, chain, "rays", size, "bilinear", params["rays_resolution"])])
         return chain.read("result")
 
     return upsample_floors(gl, chain, size, light_uv, effect, peak, render)

@@ -40,8 +40,10 @@ def reduced(size, divisor):
     return (-(-size[0] // divisor), -(-size[1] // divisor))
 
 
-def composite_step(gl: GLPasses, chain: GpuChain, rays: str, size, upsample: str) -> Step:
-    params = dict(gl.manifest.defaults("composite"), method="screen", rays_upsample=upsample)
+def composite_step(gl: GLPasses, chain: GpuChain, rays: str, size, upsample: str, resolution: str) -> Step:
+    """The composite of rays made at `resolution` (its program knows their divisor)."""
+    params = dict(gl.manifest.defaults("composite"), method="screen", rays_upsample=upsample,
+                  rays_resolution=resolution)
     return Step(chain.pass_program("composite", params),
                 {"scene": "black_full", "rays": rays, "volumetric": "black_full", "depth": "depth"},
                 "result", size, pass_uniforms(gl, "composite", params))
@@ -91,7 +93,7 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
         def build(chain, frame=0, params=params, resolution=resolution, upsample=upsample):
             out = reduced(size, divisors[resolution])
             steps = [blur_step(gl, chain, "occlusion", "rays", out, params),
-                     composite_step(gl, chain, "rays", size, upsample)]
+                     composite_step(gl, chain, "rays", size, upsample, resolution)]
             return steps + ([near_light_step(gl, chain, size, params)] if near_light else [])
 
         return Case("screen", method, setting, taps / divisor ** 2 + upsample_taps + near_taps, build, look,
@@ -100,7 +102,8 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
 
     def look_case(key, params):
         looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: [
-            blur_step(gl, chain, "occlusion", "rays", size, p), composite_step(gl, chain, "rays", size, "bilinear")],
+            blur_step(gl, chain, "occlusion", "rays", size, p),
+            composite_step(gl, chain, "rays", size, "bilinear", "full")],
             key)
 
     # GPU Gems classic: its look at N taps is an invariant blur with rescaled values.
@@ -141,6 +144,12 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
     return cases, looks
 
 
+def _resolution(gl: GLPasses, divisor: int) -> str:
+    """The rays_resolution whose divisor a peer's last pass has."""
+    values = gl.manifest.get_pass("radial_blur").output_divisor[1]
+    return next(name for name, d in values.items() if d == divisor)
+
+
 def _taps_taken(params: dict, reference_samples: int) -> int:
     from ..reference.radial_blur import tap_weight_and_decay, taps_to_take
 
@@ -157,7 +166,7 @@ def _threejs_case(gl, size, light_uv, taps, divisors, method, setting, look) -> 
                 "light_uv": tuple(light_uv), "output_size": (float(out[0]), float(out[1])),
                 "step_size": step_size * THREEJS_TAPS / taps, "taps": taps}))
             source = f"threejs_{k}"
-        steps.append(composite_step(gl, chain, source, size, "bilinear"))
+        steps.append(composite_step(gl, chain, source, size, "bilinear", _resolution(gl, divisors[-1])))
         return steps
 
     per_pixel = sum(taps / d ** 2 for d in divisors) + 1
@@ -175,7 +184,7 @@ def _pmndrs_case(gl, size, light_uv, defaults) -> Case:
             source = f"kawase_{k % 2}"
         params = dict(defaults, mode="classic", tap_cutoff=0.0, rays_resolution="full", **PMNDRS)
         steps.append(blur_step(gl, chain, source, "rays", half, params))
-        steps.append(composite_step(gl, chain, "rays", size, "bilinear"))
+        steps.append(composite_step(gl, chain, "rays", size, "bilinear", _resolution(gl, 2)))
         return steps
 
     per_pixel = (len(KAWASE_OFFSETS) * 4 + PMNDRS["samples"]) / 4 + 1
