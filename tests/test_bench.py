@@ -112,14 +112,16 @@ def test_upsample_floors_are_measured(bench_run):
         assert f["rmse_without_near_light"] ** 2 == pytest.approx(f["rmse"] ** 2 * (1 - f["near_light_share"]), rel=1e-9)
 
 
-def test_near_light_mask_is_a_disc_around_the_light():
-    from py_reference.bench.upsample_floor import NEAR_LIGHT_RADIUS, near_light_mask
+def test_near_light_mask_is_the_composites_box(gl):
+    from py_reference.bench.upsample_floor import near_light_mask
 
-    mask = near_light_mask((200, 100), (0.25, 0.75))  # uv has y up: the light is in the top half
+    params = dict(gl.manifest.defaults("composite"), method="screen", rays_resolution="quarter",
+                  light_uv=[0.25, 0.75], near_light_radius=0.05)
+    mask = near_light_mask(params, (200, 100))  # uv has y up: the light is in the top half
     ys, xs = np.nonzero(mask)
-    radius = NEAR_LIGHT_RADIUS * 100
-    assert abs(xs.mean() + 0.5 - 50) < 0.5 and abs(ys.mean() + 0.5 - 25) < 0.5
-    assert mask.sum() == pytest.approx(np.pi * radius ** 2, rel=0.15)  # a disc of 5 px: pixel-count rounding
+    assert (xs.min(), xs.max() + 1, ys.min(), ys.max() + 1) == (45, 55, 20, 30)  # 5 px either side of (50, 25)
+    assert mask.sum() == 100
+    assert not near_light_mask(dict(params, rays_resolution="full"), (200, 100)).any()
 
 
 def test_committed_results_are_complete():

@@ -82,9 +82,9 @@ def test_every_shader_parameter_has_a_control(article):
         for name, param in MANIFEST.passes[pass_name].params.items():
             if not param.from_scene:
                 assert name in names, f"no control for {name}"
-    # The composite's upsample goes with the blur's rays_resolution; its method stays
-    # screen in the sandbox (the ray-marching demo has the fog).
-    assert "rays_upsample" in names and "method" not in names
+    # The composite's upsample and near-light box go with the blur's rays_resolution; its
+    # method stays screen in the sandbox (the ray-marching demo has the fog).
+    assert {"rays_upsample", "near_light_radius"} <= names and "method" not in names
     ranges = article.page.eval_on_selector("#sandbox input[name=samples]", "e => [e.min, e.max, e.step, e.value]")
     p = MANIFEST.params["samples"]
     assert [float(x) for x in ranges] == [p.min, p.max, p.step, p.default]

@@ -109,9 +109,9 @@ def markdown(results: dict) -> str:
     if results.get("upsample_floors"):
         lines.append("\n## Upsample floors\n\nThe error reduced-resolution rays keep however many taps they take: the "
                      "converged blur (4096 taps) at half or quarter resolution, upsampled, against the converged blur "
-                     "at full resolution; and the share of its square within the given radius of the light (a "
-                     "fraction of the image height).\n\n| scene | size | rays | floor RMSE | near-light share | "
-                     "RMSE without it | radius | pixels near the light |\n|---|---|---|---:|---:|---:|---:|---:|")
+                     "at full resolution; and the share of its square in the composite's near-light box (its default "
+                     "radius, a fraction of the image height, around the light).\n\n| scene | size | rays | floor RMSE | near-light share | "
+                     "RMSE without it | radius | pixels in the box |\n|---|---|---|---:|---:|---:|---:|---:|")
         for f in results["upsample_floors"]:
             lines.append(f"| {f['scene']} | {f['width']}x{f['height']} | {f['resolution']} | {_number(f['rmse'])} | "
                          f"{f['near_light_share']:.1%} | {_number(f['rmse_without_near_light'])} | "

@@ -1,26 +1,28 @@
 """Where reduced-resolution rays lose their accuracy. The error a half or quarter
 resolution blur keeps however many taps it takes (its floor) is measured with the
 converged blur (4096 taps) at that resolution, upsampled by the composite, against the
-converged blur at full resolution; and how much of it lies within NEAR_LIGHT_RADIUS of
-the light, where the rays are brightest and sharpest (the sun's disc and whatever
-crosses it). A floor that lies nearly all there says what to fix: the few pixels around
-the light, not the rest of the image."""
+converged blur at full resolution; and how much of it lies in the composite's near-light
+box at its default radius (the pixels near_light.vert covers), where the rays are
+brightest and sharpest: the sun's disc and whatever crosses it. A floor that lies nearly
+all there says what to fix: the few pixels around the light, not the rest of the image."""
 from __future__ import annotations
 
 import numpy as np
 
 from ..gl_passes import GLPasses
+from ..reference.composite import near_light_box
 from .gpu_chain import GpuChain
 
-NEAR_LIGHT_RADIUS = 0.05  # of the image height: 36 px at 1280x720, 9 px at 320x180
 
-
-def near_light_mask(size, light_uv) -> np.ndarray:
-    """Pixels (rows top-down) whose centre is within NEAR_LIGHT_RADIUS of the light."""
+def near_light_mask(params: dict, size) -> np.ndarray:
+    """The pixels (rows top-down) of the composite's near-light box for these values."""
     width, height = size
-    ys, xs = np.mgrid[0:height, 0:width]
-    light_x, light_y = light_uv[0] * width, (1.0 - light_uv[1]) * height  # uv has y up
-    return np.hypot(xs + 0.5 - light_x, ys + 0.5 - light_y) < NEAR_LIGHT_RADIUS * height
+    mask = np.zeros((height, width), bool)
+    box = near_light_box(params, width, height)
+    if box is not None:
+        (x0, y0), (x1, y1) = box
+        mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1
+    return mask
 
 
 def floor_record(upsampled: np.ndarray, reference: np.ndarray, peak: float, near: np.ndarray) -> dict:
@@ -30,7 +32,7 @@ def floor_record(upsampled: np.ndarray, reference: np.ndarray, peak: float, near
     near_share = float(squared[near].sum()) / total if total > 0 else 0.0
     return {"rmse": float(np.sqrt(squared.mean())), "near_light_share": near_share,
             "rmse_without_near_light": float(np.sqrt(squared[~near].sum() / squared.size)),
-            "near_light_pixels": float(near.mean()), "near_light_radius": NEAR_LIGHT_RADIUS}
+            "near_light_pixels": float(near.mean())}
 
 
 def upsample_floors(gl: GLPasses, chain: GpuChain, size, light_uv, reference: np.ndarray, peak: float,
@@ -40,11 +42,14 @@ def upsample_floors(gl: GLPasses, chain: GpuChain, size, light_uv, reference: np
     from .screen_methods import invariant_look
 
     divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]
-    near = near_light_mask(size, light_uv)
+    composite = dict(gl.manifest.defaults("composite"), method="screen")  # the default near_light_radius
     out = []
     for resolution, divisor in divisors.items():
         if divisor == 1:
             continue
-        upsampled = render(dict(invariant_look(gl, light_uv), rays_resolution=resolution))
-        out.append(dict(resolution=resolution, **floor_record(upsampled, reference, peak, near)))
+        params = dict(invariant_look(gl, light_uv), rays_resolution=resolution)
+        near = near_light_mask(dict(composite, **params), size)
+        upsampled = render(params)
+        out.append(dict(resolution=resolution, near_light_radius=composite["near_light_radius"],
+                        **floor_record(upsampled, reference, peak, near)))
     return out

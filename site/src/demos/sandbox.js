@@ -13,9 +13,10 @@ import { DemoView, reducedMotion } from "./demo_view.js";
 import { sceneNames, scenes } from "./scenes.js";
 
 // Parameters that get controls, pass by pass (null: every one of the pass); light_uv is
-// projected from the sun instead. Of the composite only rays_upsample, which goes with the
-// blur's rays_resolution: the method stays screen here (the ray-marching demo has the fog).
-const SLIDERS = { radial_blur: null, composite: ["rays_upsample"], occlusion: null, display: null };
+// projected from the sun instead. Of the composite only rays_upsample and near_light_radius,
+// which go with the blur's rays_resolution: the method stays screen here (the ray-marching
+// demo has the fog).
+const SLIDERS = { radial_blur: null, composite: ["rays_upsample", "near_light_radius"], occlusion: null, display: null };
 const DERIVED = new Set(["light_uv"]);
 const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
 // The screen-space stages; the ray-marching stages join with their own demo.
