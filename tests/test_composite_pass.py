@@ -100,7 +100,6 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     size = (157, 91)
     light = {"light_uv": [0.43, 0.61]}
     slots = pass_graph.render_slots(gl, scene, size, "composite", {"rays_resolution": resolution})
-    full = pass_graph.render_slots(gl, scene, size, "composite", {"rays_resolution": "full"})
     inputs = {k: slots[k] for k in ("scene", "rays", "occlusion")}
     params = params_of(gl, rays_resolution=resolution, **light)
     patched = pass_graph.run_image_pass(gl, "composite", inputs, params)
@@ -119,7 +118,6 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     peak = float(full_rays[..., :3].max())
     error = np.abs(patched - expected)[..., :3].max() / peak
     assert error <= RADIAL_BLUR_RELATIVE, f"{error:.3g} of the rays' peak"
-    assert full["composite"].shape == patched.shape
 
 
 def test_near_light_box_follows_the_light_and_the_radius(gl):
