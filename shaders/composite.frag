@@ -1,5 +1,5 @@
 // Composite pass: the scene colour seen through the fog (dimmed by its transmittance,
-// plus the light it scatters in) and the screen-space rays, all linear HDR. `method`
+// plus the light it scatters in) and the screen-space rays, all linear HDR. METHOD
 // picks what is added; tone mapping comes later, in the display pass. Full-resolution
 // inputs are read texel for texel (a bilinear texture() at the texel centre would blend
 // in up to 2e-5 of a neighbour, from float32 rounding of u * width); rays made at a

@@ -117,11 +117,11 @@ def test_near_light_mask_is_the_composites_box(gl):
 
     params = dict(gl.manifest.defaults("composite"), method="screen", rays_resolution="quarter",
                   light_uv=[0.25, 0.75], near_light_radius=0.05)
-    mask = near_light_mask(params, (200, 100))  # uv has y up: the light is in the top half
+    mask = near_light_mask(params, (200, 100), 4)  # uv has y up: the light is in the top half
     ys, xs = np.nonzero(mask)
     assert (xs.min(), xs.max() + 1, ys.min(), ys.max() + 1) == (45, 55, 20, 30)  # 5 px either side of (50, 25)
     assert mask.sum() == 100
-    assert not near_light_mask(dict(params, rays_resolution="full"), (200, 100)).any()
+    assert not near_light_mask(params, (200, 100), 1).any()
 
 
 def test_committed_results_are_complete():

@@ -7,6 +7,7 @@ import pytest
 from py_reference import pass_graph
 from synthetic import hdr_noise
 from image_checks import assert_informative
+from py_reference.bench.upsample_floor import near_light_mask
 from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
 
 
@@ -82,15 +83,6 @@ def test_reduced_resolution_rays_approach_the_full_resolution_ones(gl, scene, up
     assert 0 < errors[0] < errors[1], errors
 
 
-def _box_mask(params, width, height):
-    from py_reference.reference.composite import near_light_box
-
-    (x0, y0), (x1, y1) = near_light_box(params, width, height)
-    mask = np.zeros((height, width), bool)
-    mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1, top-down
-    return mask
-
-
 @pytest.mark.parametrize("resolution", ["half", "quarter"])
 def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, resolution):
     """With rays at half or quarter resolution, the box around the light holds exactly
@@ -108,7 +100,7 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     full_rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]}, blur)
     with_full = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": full_rays},
                                           params_of(gl, **light))
-    box = _box_mask(params, *size)
+    box = near_light_mask(params, size, {"half": 2, "quarter": 4}[resolution])
     radius = params["near_light_radius"] * size[1]
     assert box.sum() >= (2 * radius) ** 2 * 0.9, "the box is the light's neighbourhood"
     np.testing.assert_array_equal(patched[box], with_full[box])
@@ -124,12 +116,12 @@ def test_near_light_box_follows_the_light_and_the_radius(gl):
     from py_reference.reference.composite import near_light_box
 
     params = params_of(gl, rays_resolution="half", light_uv=[0.5, 0.5], near_light_radius=0.1)
-    assert near_light_box(params, 200, 100) == ((90, 40), (110, 60))  # 10 px either side of (100, 50)
-    assert near_light_box(dict(params, light_uv=[0.0, 1.0]), 200, 100) == ((0, 90), (10, 100))  # clipped
-    assert near_light_box(dict(params, light_uv=[-0.5, 0.5]), 200, 100) is None  # off the image
-    assert near_light_box(dict(params, near_light_radius=0.0), 200, 100) is None
-    assert near_light_box(dict(params, rays_resolution="full"), 200, 100) is None
-    assert near_light_box(dict(params, method="volumetric"), 200, 100) is None
+    assert near_light_box(params, 200, 100, 2) == ((90, 40), (110, 60))  # 10 px either side of (100, 50)
+    assert near_light_box(dict(params, light_uv=[0.0, 1.0]), 200, 100, 2) == ((0, 90), (10, 100))  # clipped
+    assert near_light_box(dict(params, light_uv=[-0.5, 0.5]), 200, 100, 2) is None  # off the image
+    assert near_light_box(dict(params, near_light_radius=0.0), 200, 100, 2) is None
+    assert near_light_box(params, 200, 100, 1) is None  # full-resolution rays: nothing to make again
+    assert near_light_box(dict(params, method="volumetric"), 200, 100, 2) is None
 
 
 def test_near_light_reduces_the_error_of_reduced_rays(gl, scene):

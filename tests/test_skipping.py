@@ -72,6 +72,20 @@ def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
     np.testing.assert_array_equal(slots["composite"], unskipped)
 
 
+def test_with_the_sun_behind_the_camera_the_near_light_box_adds_nothing(gl, window_wall):
+    """With fog (method both) the composite runs though the rays are a constant; the
+    occlusion map its near-light box would read is not made (input_with) and it reads
+    black, so the frame equals the one without a box, and the map is not drawn."""
+    behind = dataclasses.replace(window_wall, camera_target=2 * window_wall.camera_position - window_wall.camera_target)
+    recording = Recording(gl)
+    settings = {"method": "both", "steps": 8, "sky": 0.5}  # a bright sky: the map would not be black
+    boxed = pass_graph.render_slots(recording, behind, SIZE, "composite", settings)
+    assert "occlusion" not in recording.ran and "radial_blur" not in recording.ran
+    without = pass_graph.render(gl, behind, SIZE, "composite", dict(settings, near_light_radius=0.0))
+    assert boxed["composite"][..., :3].max() > 0
+    np.testing.assert_array_equal(boxed["composite"], without)
+
+
 @pytest.mark.parametrize("setting", [{"exposure": 0.0}, {"weight": 0.0}])
 def test_no_blur_when_it_adds_nothing(gl, window_wall, setting):
     recording = Recording(gl)

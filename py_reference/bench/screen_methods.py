@@ -85,8 +85,8 @@ def screen_cases(gl: GLPasses, size, light_uv) -> tuple[list[Case], dict]:
         upsample_taps = 9 if (divisor > 1 and upsample == "depth_aware") else 1
         taps = params["samples"] if params["tap_cutoff"] <= 0 else _taps_taken(params, reference_samples)
         near_taps = 0.0
-        if near_light:
-            box = near_light_box(dict(gl.manifest.defaults("composite"), **params, method="screen"), *size)
+        box = near_light_box(dict(gl.manifest.defaults("composite"), **params, method="screen"), *size, divisor)
+        if near_light and box is not None:  # None: the light is off the image, no box is drawn
             (x0, y0), (x1, y1) = box
             near_taps = taps * (x1 - x0) * (y1 - y0) / (size[0] * size[1])
 

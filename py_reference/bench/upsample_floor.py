@@ -14,11 +14,12 @@ from ..reference.composite import near_light_box
 from .gpu_chain import GpuChain
 
 
-def near_light_mask(params: dict, size) -> np.ndarray:
-    """The pixels (rows top-down) of the composite's near-light box for these values."""
+def near_light_mask(params: dict, size, divisor: int) -> np.ndarray:
+    """The pixels (rows top-down) of the composite's near-light box for these values and
+    the rays' divisor."""
     width, height = size
     mask = np.zeros((height, width), bool)
-    box = near_light_box(params, width, height)
+    box = near_light_box(params, width, height, divisor)
     if box is not None:
         (x0, y0), (x1, y1) = box
         mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1
@@ -48,7 +49,7 @@ def upsample_floors(gl: GLPasses, chain: GpuChain, size, light_uv, reference: np
         if divisor == 1:
             continue
         params = dict(invariant_look(gl, light_uv), rays_resolution=resolution)
-        near = near_light_mask(dict(composite, **params), size)
+        near = near_light_mask(dict(composite, **params), size, divisor)
         upsampled = render(params)
         out.append(dict(resolution=resolution, near_light_radius=composite["near_light_radius"],
                         **floor_record(upsampled, reference, peak, near)))

@@ -21,7 +21,7 @@ def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth
     if method != "volumetric":
         added = upsample_rays(rays, depth, scene.shape[:2], params["rays_upsample"] == "depth_aware",
                               constants["BILATERAL_DEPTH_SIGMA"], divisor)
-        box = near_light_box(params, scene.shape[1], scene.shape[0])
+        box = near_light_box(params, scene.shape[1], scene.shape[0], divisor)
         if box is not None:
             # composite_near_light.frag: the box's rays made again at full resolution.
             (x0, y0), (x1, y1) = box
@@ -36,10 +36,11 @@ def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth
     return rgba(color)
 
 
-def near_light_box(params: dict, width: int, height: int):
+def near_light_box(params: dict, width: int, height: int, divisor: int):
     """The pixels near_light.vert covers, ((x0, y0), (x1, y1)) in GL pixels (y up, ends
-    excluded), in the shader's float32 arithmetic; None where it draws nothing."""
-    if params["method"] == "volumetric" or params["rays_resolution"] == "full":  # near_light.vert: RAYS_DIVISOR 1
+    excluded), in the shader's float32 arithmetic; None where it draws nothing. `divisor`:
+    the rays' (RAYS_DIVISOR)."""
+    if params["method"] == "volumetric" or divisor == 1:
         return None
     f32 = np.float32
     size = np.array([width, height], f32)

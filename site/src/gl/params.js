@@ -1,6 +1,7 @@
 // Parameter values checked against the manifest, the JS twin of py_reference/manifest.py
 // (Param.check and Param.uniform_value): nothing here repeats a default or a range.
 import { manifest } from "./shader_library.js";
+import { passParams } from "./glsl_include.js";
 
 const VECTOR_SIZES = { vec2: 2, vec3: 3 };
 
@@ -11,8 +12,10 @@ export const params = Object.fromEntries(
   ),
 );
 
+/** The defaults of every parameter a pass's programs read (reads_params_of included), as
+ * Manifest.defaults in py_reference/manifest.py. */
 export function defaults(passName) {
-  return Object.fromEntries(Object.entries(manifest.passes[passName].params).map(([k, p]) => [k, structuredClone(p.default)]));
+  return Object.fromEntries(Object.entries(passParams(manifest, passName)).map(([k, p]) => [k, structuredClone(p.default)]));
 }
 
 /** The value if valid for the parameter, else throws an Error saying why. */

@@ -212,7 +212,7 @@ export class Pipeline {
     const low = this.producedTargets[stage];
     const [width, height] = this.size;
     if (!low || low.width >= width || low.height >= height) return this.produced[stage];
-    const divisor = Math.ceil(width / low.width); // ceil(W / d) texels: d is recovered as the shader does
+    const divisor = Math.ceil(width / low.width); // ceil(W / d) texels: the d that size implies (viewing only)
     const full = this.target(`${stage}:full size`, this.size, false);
     const { state, properties } = this.renderer;
     const gl = this.renderer.getContext();
