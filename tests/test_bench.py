@@ -113,7 +113,7 @@ def test_upsample_floors_are_measured(bench_run):
 
 
 def test_near_light_mask_is_the_composites_box(gl):
-    from py_reference.bench.upsample_floor import near_light_mask
+    from py_reference.reference.composite import near_light_mask
 
     params = dict(gl.manifest.defaults("composite"), method="screen", rays_resolution="quarter",
                   light_uv=[0.25, 0.75], near_light_radius=0.05)

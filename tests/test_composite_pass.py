@@ -7,7 +7,7 @@ import pytest
 from py_reference import pass_graph
 from synthetic import hdr_noise
 from image_checks import assert_informative
-from py_reference.bench.upsample_floor import near_light_mask
+from py_reference.reference.composite import near_light_mask
 from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
 
 
@@ -100,7 +100,7 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     full_rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]}, blur)
     with_full = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": full_rays},
                                           params_of(gl, **light))
-    box = near_light_mask(params, size, {"half": 2, "quarter": 4}[resolution])
+    box = near_light_mask(params, size, gl.manifest.get_pass("radial_blur").output_divisor[1][resolution])
     radius = params["near_light_radius"] * size[1]
     assert box.sum() >= (2 * radius) ** 2 * 0.9, "the box is the light's neighbourhood"
     np.testing.assert_array_equal(patched[box], with_full[box])

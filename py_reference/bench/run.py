@@ -163,7 +163,7 @@ def _floors(gl, chain, size, light_uv, effect, peak) -> list[dict]:
                     composite_step(gl, chain, "rays", size, "bilinear", params["rays_resolution"])])
         return chain.read("result")
 
-    return upsample_floors(gl, chain, size, light_uv, effect, peak, render)
+    return upsample_floors(gl, size, light_uv, effect, peak, render)
 
 
 def _cpu_name() -> str:

@@ -10,20 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..gl_passes import GLPasses
-from ..reference.composite import near_light_box
-from .gpu_chain import GpuChain
-
-
-def near_light_mask(params: dict, size, divisor: int) -> np.ndarray:
-    """The pixels (rows top-down) of the composite's near-light box for these values and
-    the rays' divisor."""
-    width, height = size
-    mask = np.zeros((height, width), bool)
-    box = near_light_box(params, width, height, divisor)
-    if box is not None:
-        (x0, y0), (x1, y1) = box
-        mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1
-    return mask
+from ..reference.composite import near_light_mask
 
 
 def floor_record(upsampled: np.ndarray, reference: np.ndarray, peak: float, near: np.ndarray) -> dict:
@@ -36,7 +23,7 @@ def floor_record(upsampled: np.ndarray, reference: np.ndarray, peak: float, near
             "near_light_pixels": float(near.mean())}
 
 
-def upsample_floors(gl: GLPasses, chain: GpuChain, size, light_uv, reference: np.ndarray, peak: float,
+def upsample_floors(gl: GLPasses, size, light_uv, reference: np.ndarray, peak: float,
                     render) -> list[dict]:
     """One floor record per reduced resolution; `render(params)` draws the converged look
     at those blur parameters through the composite and returns its rays."""

@@ -21,19 +21,28 @@ def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth
     if method != "volumetric":
         added = upsample_rays(rays, depth, scene.shape[:2], params["rays_upsample"] == "depth_aware",
                               constants["BILATERAL_DEPTH_SIGMA"], divisor)
-        box = near_light_box(params, scene.shape[1], scene.shape[0], divisor)
-        if box is not None:
+        height, width = scene.shape[:2]
+        near = near_light_mask(params, (width, height), divisor)
+        if near.any():
             # composite_near_light.frag: the box's rays made again at full resolution.
-            (x0, y0), (x1, y1) = box
-            height, width = scene.shape[:2]
-            rows = slice(height - y1, height - y0)  # GL rows y0..y1 are these, top-down
-            u = (np.arange(x0, x1) + 0.5) / width
-            v = (np.arange(y1 - 1, y0 - 1, -1) + 0.5) / height
-            u, v = np.broadcast_arrays(u[None, :], v[:, None])
+            rows, cols = np.nonzero(near)
             added = added.copy()
-            added[rows, x0:x1] = rays_at(occlusion, u, v, params, constants["REFERENCE_SAMPLES"])
+            added[near] = rays_at(occlusion, (cols + 0.5) / width, (height - 1 - rows + 0.5) / height, params,
+                                  constants["REFERENCE_SAMPLES"])
         color = color + added
     return rgba(color)
+
+
+def near_light_mask(params: dict, size, divisor: int) -> np.ndarray:
+    """The pixels (rows top-down) of the near-light box for these values and the rays'
+    divisor: where the composite's near_light program writes."""
+    width, height = size
+    mask = np.zeros((height, width), bool)
+    box = near_light_box(params, width, height, divisor)
+    if box is not None:
+        (x0, y0), (x1, y1) = box
+        mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1
+    return mask
 
 
 def near_light_box(params: dict, width: int, height: int, divisor: int):
