@@ -14,6 +14,7 @@ import numpy as np
 
 from .blue_noise import load_noise
 from .errors import HarnessError
+from .froxel_grid import atlas_tiles, grid_of
 from .glsl_include import FlatSource, build_source
 from .manifest import Manifest, Pass, load_manifest
 from .meshes import unit_mesh
@@ -153,6 +154,8 @@ class GLPasses:
 
     def _run_image(self, pass_name, inputs, params, bindings, size) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
+        if pass_.slice_sweep is not None:
+            return self._run_sweep(pass_, inputs, params, bindings, size)
         program = self.program(pass_name, "main", params)
         width, height = size or inputs[pass_.inputs[0]].shape[1::-1]
         fbo, owned = self._target(width, height, depth=False)
@@ -180,6 +183,49 @@ class GLPasses:
             return self._read(fbo, width, height)
         finally:
             self._release(fbo, textures + owned)
+
+    def _run_sweep(self, pass_: Pass, inputs, params, bindings, size) -> np.ndarray:
+        """A pass with a slice_sweep (froxel_integrate): main once per row of the atlas's
+        tiles, front to back, into that row of one of two atlases that take turns, each
+        draw reading the other (which holds the slice before the row); then the merge
+        program over the whole output, reading both."""
+        sweep = pass_.slice_sweep
+        width, height, slices = grid_of(pass_.grid, params)
+        tiles = atlas_tiles(slices)
+        carries = [self._target(*size, depth=False) for _ in range(2)]
+        out, owned = self._target(*size, depth=False)
+        textures = [self._texture(inputs[slot]) for slot in pass_.inputs]
+        try:
+            self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+            main = self.program(pass_.name, "main", params)
+            self._set_all(main, pass_, bindings or {}, params)
+            for unit, (slot, texture) in enumerate(zip(pass_.inputs, textures)):
+                texture.use(location=unit)
+                if slot in main:
+                    main[slot].value = unit
+            carry_unit = len(textures)
+            for row in range(-(-slices // tiles)):
+                fbo = carries[row % 2][0]
+                fbo.use()
+                fbo.viewport = fbo.scissor = (0, row * height, tiles * width, height)
+                carries[(row + 1) % 2][1][0].use(location=carry_unit)
+                _write_uniform(main, sweep["carry"], carry_unit)
+                _write_uniform(main, sweep["slice"], row * tiles)
+                self._draw_quad(main)
+            for fbo, _ in carries:
+                fbo.viewport = fbo.scissor = (0, 0, *size)
+            merge = self.program(pass_.name, sweep["merge"], params)
+            self._set_all(merge, pass_, bindings or {}, params)
+            for unit, key in enumerate(("even", "odd")):
+                carries[unit][1][0].use(location=unit)
+                _write_uniform(merge, sweep[key], unit)
+            out.use()
+            self._draw_quad(merge)
+            return self._read(out, *size)
+        finally:
+            self._release(out, textures + owned)
+            for fbo, resources in carries:
+                self._release(fbo, resources)
 
     def _draw_quad(self, program: moderngl.Program) -> None:
         if "position" not in program:

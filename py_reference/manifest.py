@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from .errors import HarnessError
+from .froxel_grid import GRID_ROLES, atlas_size, grid_of
 
 SCALAR_TYPES = {"float", "int"}
 VECTOR_SIZES = {"vec2": 2, "vec3": 3}
@@ -120,6 +121,7 @@ class Pass:
     size: str | None = None  # a constant naming a fixed target size; None: the image's size
     input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
     output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
+    divisor_only_when: dict[str, tuple[str, ...]] | None = None  # output_divisor's only_when: else 1
     history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
     held_view_history: bool = False  # its history is of the same view: carried only while camera and sun hold
     skip_when: tuple[dict, ...] = ()  # any of these parameter values: the output is skip_output
@@ -134,6 +136,16 @@ class Pass:
     input_divisors: dict[str, tuple[str, dict[str, int]]] | None = None  # slot -> output_divisor of its
     # producer, for inputs made by reads_params_of (whose values this pass knows): e.g. rays
     sequence_params: dict[str, Param] | None = None  # the manifest's sequence_params (frame), which every pass reads
+    reads_frame_when: dict[str, tuple[str, ...]] | None = None  # the values under which the output moves with
+    # the frame number (jitter); None: always, {}: never. Read for reusing a froxel grid of an earlier frame.
+
+    def reads_frame(self, params: dict) -> bool:
+        when = self.reads_frame_when
+        return when is None or (bool(when) and all(params[k] in v for k, v in when.items()))
+    slice_sweep: dict[str, str] | None = None  # main drawn once per slice of its grid, then a merge program
+    # (the manifest's slice_sweep: uniform names of the slice, the carry atlas, even and odd, the merge role)
+    grid: dict[str, str] | None = None  # role (width, height, slices, near, far) -> parameter: the output is that
+    # froxel grid's atlas (froxel_grid.py), sized by those values, not by the image
 
     def input_divisor(self, slot: str, params: dict) -> int | None:
         """How many times smaller than the output an input is, where this pass knows it."""
@@ -156,8 +168,23 @@ class Pass:
         """How many times smaller than its first input this pass's output is."""
         if self.output_divisor is None:
             return 1
+        if self.divisor_only_when and not all(params[k] in v for k, v in self.divisor_only_when.items()):
+            return 1  # e.g. a froxel grid, read at full resolution
         name, values = self.output_divisor
         return values[params[name]]
+
+    def output_size(self, params: dict, screen: tuple[int, int]) -> tuple[int, int]:
+        """The output's size for a full-resolution screen of this size."""
+        if self.grid is not None:
+            return atlas_size(*grid_of(self.grid, params))
+        divisor = self.divisor(params)
+        return -(-screen[0] // divisor), -(-screen[1] // divisor)
+
+    def identity_by_values(self, values: dict) -> bool:
+        """Whether these values (of every pass: names are unique) make the output its
+        identity_when input, by the rule's `values` (e.g. the temporal pass under a froxel grid)."""
+        rule = (self.identity_when or {}).get("values")
+        return bool(rule) and all(values.get(name) in allowed for name, allowed in rule.items())
 
     def option_defines(self, params: dict) -> dict[str, int]:
         """The #defines of this pass's enum values (e.g. MODE 1), which pick its program.
@@ -323,6 +350,20 @@ def load_manifest(path: Path) -> Manifest:
         if light_param is not None and (light_param not in params or params[light_param].type != "vec2"):
             raise HarnessError(f"manifest: pass {pass_name}: needs_light_on_screen names {light_param!r}, "
                                "not a vec2 parameter of the pass")
+        grid = {k: v for k, v in spec.get("grid", {}).items() if k != "about"} or None
+        if grid is not None:
+            kinds = {**{r: "int" for r in GRID_ROLES[:3]}, **{r: "float" for r in GRID_ROLES[3:]}}
+            merged = {**shared, **spec.get("params", {})}
+            if set(grid) != set(GRID_ROLES) or any(merged.get(name, {}).get("type") != kinds[role]
+                                                   for role, name in grid.items()):
+                raise HarnessError(f"manifest: pass {pass_name}: grid must name int parameters for "
+                                   f"width, height and slices and float ones for near and far")
+        sweep = {k: v for k, v in spec.get("slice_sweep", {}).items() if k != "about"} or None
+        if sweep is not None and (grid is None or set(sweep) != {"slice", "carry", "even", "odd", "merge"}
+                                  or sweep["merge"] not in programs
+                                  or not {sweep[k] for k in ("slice", "carry", "even", "odd")} <= set(bindings)):
+            raise HarnessError(f"manifest: pass {pass_name}: slice_sweep needs a grid, a merge program and "
+                               "bindings for slice, carry, even and odd")
         if spec.get("size") is not None and spec["size"] not in constants:
             raise HarnessError(f"manifest: pass {pass_name}: size {spec['size']!r} is not a constant")
         passes[pass_name] = Pass(
@@ -339,6 +380,8 @@ def load_manifest(path: Path) -> Manifest:
             input_when=input_when or None,
             output_divisor=(spec["output_divisor"]["param"], spec["output_divisor"]["values"])
             if "output_divisor" in spec else None,
+            divisor_only_when={k: tuple(v) for k, v in spec["output_divisor"].get("only_when", {}).items() if k != "about"}
+            or None if "output_divisor" in spec else None,
             history=spec.get("history"),
             held_view_history="held_view_history" in spec,
             skip_when=tuple(spec.get("skip_when", {}).get("any", ())),
@@ -349,6 +392,11 @@ def load_manifest(path: Path) -> Manifest:
             needs_light_on_screen=light_param,
             reads_params_of=(spec.get("reads_params_of") or {}).get("pass"),
             input_with={k: v for k, v in spec.get("input_with", {}).items() if k != "about"} or None,
+            grid=grid,
+            slice_sweep=sweep,
+            # false: never reads it; {param: values}: reads it under those values
+            reads_frame_when={k: tuple(v) for k, v in (spec["reads_frame_when"] or {}).items() if k != "about"}
+            if "reads_frame_when" in spec else None,
         )
     for name, pass_ in list(passes.items()):
         if pass_.reads_params_of is not None:
@@ -364,6 +412,11 @@ def load_manifest(path: Path) -> Manifest:
                 raise HarnessError(f"manifest: pass {name}: input_with must name two of its inputs, the one "
                                    "that must be computed first")
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
+    every = set(sequence) | {n for p in passes.values() for n in p.params}
+    for name, pass_ in passes.items():
+        rule = (pass_.identity_when or {}).get("values", {})
+        if rule and (pass_.identity_when.get("input") not in pass_.inputs or not set(rule) <= every):
+            raise HarnessError(f"manifest: pass {name}: identity_when's values must name parameters and its input a slot")
     _check_define_names(constants, passes)
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data,
                     sequence_params=sequence)

@@ -16,6 +16,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from .errors import HarnessError
+from .froxel_grid import check_grid
 from .manifest import SEQUENCE, Manifest, Pass
 from .scene import Scene
 
@@ -95,18 +96,23 @@ def _divided(manifest: Manifest, slot: str, width: int, height: int) -> list[tup
 
 
 def _free_size(manifest: Manifest, slot: str) -> bool:
-    """Inputs of their own size: shadow maps, data textures, reduced-resolution results."""
+    """Inputs of their own size: shadow maps, data textures, reduced-resolution results,
+    froxel grids (and their histories)."""
     if slot in manifest.data:
         return True
-    return any(slot in p.outputs and (p.size is not None or p.output_divisor) for p in manifest.passes.values())
+    slot = manifest.history_slots.get(slot, slot)
+    return any(slot in p.outputs and (p.size is not None or p.output_divisor or p.grid)
+               for p in manifest.passes.values())
 
 
 def run_image_pass(
     executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict, scene: Scene | None = None,
-    extra_bindings: dict | None = None,
+    extra_bindings: dict | None = None, screen: tuple[int, int] | None = None,
 ) -> np.ndarray:
     """One image pass on given images, after checking the slots and sizes agree. Inputs
-    the parameters do not read may be left out; they are filled with black."""
+    the parameters do not read may be left out; they are filled with black. A froxel
+    grid pass (its output sized by its grid) needs `screen`, the size of the image whose
+    camera frustum the grid divides."""
     manifest = executor.manifest
     pass_ = manifest.get_pass(pass_name)
     if pass_.kind != "image":
@@ -129,6 +135,17 @@ def run_image_pass(
     missing = [s for s in pass_.inputs if s not in inputs and pass_.needs(s, params) and s not in manifest.history_slots]
     if missing:
         raise HarnessError(f"pass {pass_name} needs input slot {missing[0]!r} (--in {missing[0]}=IMAGE)")
+    if pass_.grid is not None:
+        if screen is None:
+            raise HarnessError(f"pass {pass_name} divides a screen camera's frustum; use `render SCENE --stage "
+                               f"{pass_.outputs[0]}`")
+        check_grid(pass_.grid, params, getattr(executor, "max_size", None))
+        for slot in pass_.inputs:
+            if slot not in inputs:
+                inputs[slot] = constant(1, 1, EMPTY) if slot in manifest.history_slots else black(1, 1)
+        bindings = dict(scene.bindings(*screen), **(extra_bindings or {}))
+        return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings,
+                                  pass_.output_size(params, screen))
     sized = [s for s in pass_.inputs if s in inputs and not _free_size(manifest, s)]
     sizes = {slot: inputs[slot].shape[1::-1] for slot in sized}
     if len(set(sizes.values())) > 1:
@@ -209,10 +226,12 @@ def render(
 def render_slots(
     executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any],
     previous: tuple[Scene, dict[str, np.ndarray]] | None = None,
-    shadow_cache: dict | None = None,
+    shadow_cache: dict | None = None, grid_cache: dict | None = None,
 ) -> dict[str, np.ndarray]:
     """Every slot computed on the way to `stage`: only the passes it needs are run.
-    `previous` (the scene and slots of the frame before, same shot) feeds history slots."""
+    `previous` (the scene and slots of the frame before, same shot) feeds history slots.
+    The caches (kept by a sequence) hold shadow maps and froxel grids that a later frame
+    may reuse: drawn again only when what they depend on changed."""
     manifest = executor.manifest
     if stage not in stages(manifest):
         raise HarnessError(f"unknown stage {stage!r}; stages are {', '.join(stages(manifest))}")
@@ -229,6 +248,7 @@ def render_slots(
         extra = {"previousViewMatrix": previous_scene.view(),
                  "previousProjectionMatrix": previous_scene.projection(*size), "historyValid": 1}
     order, constants = plan(manifest, scene, size, stage, params)
+    every_value = {name: value for values in params.values() for name, value in values.items()}
     for pass_ in order:
         p = params[pass_.name]
         (out,) = pass_.outputs
@@ -245,11 +265,12 @@ def render_slots(
                 shadow_cache[out] = (key, slots[out])
             continue
         identity = pass_.identity_when
-        if identity and all(
+        if identity and (pass_.identity_by_values(every_value) or "constants" in identity and all(
             not pass_.needs(s, p) or constants.get(s, (None,))[0] == tuple(v)
             for s, v in identity["constants"].items()
-        ):
-            slots[out] = slots[identity["input"]]  # e.g. no rays and no fog: the scene itself
+        )):
+            # e.g. no rays and no fog: the scene itself; a froxel grid: no per-pixel history
+            slots[out] = slots[identity["input"]]
             continue
         for slot, (value, divisor) in constants.items():
             if slot in pass_.inputs and slot not in slots:
@@ -269,10 +290,34 @@ def render_slots(
         derived = [name for name, param in pass_.all_params.items() if param.from_scene]
         if derived:  # e.g. light_uv, light_radius: the scene's sun as this camera sees it
             p = dict(p, **{name: scene.from_scene(name, *size, manifest.constants) for name in derived})
+        if pass_.grid is not None:
+            slots[out] = _grid(executor, pass_, inputs, p, scene, extra, size, grid_cache)
+            continue
         slots[out] = run_image_pass(executor, pass_.name, inputs, p, scene, extra)
     for slot, (value, divisor) in constants.items():
         slots.setdefault(slot, constant(-(-size[0] // divisor), -(-size[1] // divisor), value))
     return slots
+
+
+def _grid(executor: Executor, pass_: Pass, inputs: dict, params: dict, scene: Scene, extra: dict,
+          screen: tuple[int, int], cache: dict | None) -> np.ndarray:
+    """A froxel grid pass, or its output of an earlier frame where nothing it depends on
+    changed: the camera, the lights, the geometry, its values (the frame number only
+    where it moves the jitter: reads_frame_when) and its inputs (the same arrays). A grid
+    that blended in a history is always drawn again: the blend moves it on."""
+    values = tuple(sorted((k, str(v)) for k, v in params.items() if k != "frame" or pass_.reads_frame(params)))
+    view = (scene.view().tobytes(), scene.projection(*screen).tobytes(), screen)
+    key = (view, _light_key(scene, "sun"), _light_key(scene, "spot"), values)
+    blends = any(slot in executor.manifest.history_slots and pass_.needs(slot, params) for slot in inputs) and \
+        extra.get("historyValid") == 1
+    held = cache.get(pass_.name) if cache is not None else None
+    if held is not None and not blends and held[0] == key and len(held[1]) == len(inputs) and \
+            all(a is inputs.get(slot) for slot, a in held[1].items()):
+        return held[2]
+    out = run_image_pass(executor, pass_.name, inputs, params, scene, extra, screen)
+    if cache is not None:
+        cache[pass_.name] = (key, dict(inputs), out)
+    return out
 
 
 def same_view(a: Scene, b: Scene, size: tuple[int, int]) -> bool:
@@ -340,9 +385,11 @@ def render_sequence(
     with frame number i and, unless i is a cut, inherits the history of frame i - 1."""
     frames: list[dict[str, np.ndarray]] = []
     shadow_cache: dict = {}
+    grid_cache: dict = {}
     for i, scene in enumerate(shots):
         previous = None if i == 0 or i in cuts else (shots[i - 1], frames[-1])
-        frames.append(render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous, shadow_cache))
+        frames.append(render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous, shadow_cache,
+                                   grid_cache))
     return frames
 
 

@@ -1,36 +1,26 @@
-// Volumetric pass: single scattering by ray marching (the volume rendering equation with
-// shadow-map visibility). Each camera ray is marched from the eye to the scene depth
-// (never past it) or max_distance in `steps` equal steps; each step adds the light that
-// the sun and the spot light scatter into the ray, integrated over the step against
-// Beer-Lambert, and dims the running transmittance. Output: in-scattered radiance (rgb)
-// and the channel-mean transmittance (a), which dims the scene in the composite.
+// Volumetric pass: single scattering (the volume rendering equation with shadow-map
+// visibility) along each camera ray, from the eye to the scene depth (never past it) or
+// max_distance. INTEGRATION per_pixel marches the ray in `steps` equal steps; each step
+// adds the light that the sun and the spot light scatter into the ray, integrated over
+// the step against Beer-Lambert, and dims the running transmittance. INTEGRATION froxel
+// reads the froxel grid, integrated already (froxel_integrate.frag), at the ray's end:
+// one lookup per pixel. Output: in-scattered radiance (rgb) and the channel-mean
+// transmittance (a), which dims the scene in the composite.
 #include "lib/view_ray.glsl"
-#include "lib/henyey_greenstein.glsl"
 #include "lib/step_integral.glsl"
 #include "lib/fog_density.glsl"
 #include "lib/fog_segment.glsl"
-#include "lib/shadow_lookup.glsl"
+#include "lib/fog_lights.glsl"
+#include "lib/froxel_sample.glsl"
 #include "lib/march_depth.glsl"
 
 uniform sampler2D depth;
-uniform sampler2D sun_shadow;
-uniform sampler2D spot_shadow;
 uniform sampler2D blue_noise;
+uniform sampler2D froxel_integrated;
 
 uniform mat4 projectionMatrixInverse;
 uniform mat4 cameraMatrixWorld;
 uniform vec3 cameraPosition;
-uniform vec3 sunDirection;
-uniform vec3 sunColor;
-uniform mat4 sunShadowViewMatrix;
-uniform mat4 sunShadowProjectionMatrix;
-uniform vec3 spotPosition;
-uniform vec3 spotDirection;
-uniform vec3 spotColor;
-uniform float spotIntensity;
-uniform float spotConeAngle;
-uniform mat4 spotShadowViewMatrix;
-uniform mat4 spotShadowProjectionMatrix;
 
 uniform vec3 sigma_s;
 uniform vec3 sigma_a;
@@ -43,8 +33,13 @@ uniform float noise_scale;
 uniform float max_distance;
 uniform float transmittance_cutoff;
 uniform int frame;
-// Options, compiled in (see shaders/README.md): STEP_INTEGRATION, JITTER, SPOT_LIGHT,
-// RESOLUTION, MARCH_VIEW, and OUTPUT_DIVISOR, the manifest's divisor for RESOLUTION.
+uniform int froxel_width;
+uniform int froxel_height;
+uniform int froxel_slices;
+uniform float froxel_near;
+// Options, compiled in (see shaders/README.md): INTEGRATION, STEP_INTEGRATION, JITTER,
+// SPOT_LIGHT, RESOLUTION, MARCH_VIEW, and OUTPUT_DIVISOR, the manifest's divisor for
+// RESOLUTION.
 
 layout(location = 0) out vec4 fragColor;
 
@@ -57,6 +52,21 @@ void main() {
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
     float surface = marchDepth(depth, pixel, divisor);
     float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
+    if (INTEGRATION == INTEGRATION_FROXEL) {
+        // The grid holds, at each slice's far boundary, the light scattered in and the
+        // density integrated from the eye (froxel_integrate.frag); boundary 0, the eye,
+        // holds nothing. Between boundaries the values are interpolated linearly.
+        FroxelGrid grid = froxelGrid(froxel_width, froxel_height, froxel_slices);
+        float b = froxelBoundaryCoordinate(rayEnd * dot(direction, cameraForward(cameraMatrixWorld)),
+                                           froxel_slices, froxel_near, max_distance);
+        vec4 integrated = b <= 1.0 ? b * froxelBilinear(froxel_integrated, uv, 0, grid)
+                                   : froxelTrilinear(froxel_integrated, uv, b - 1.0, grid);
+        vec3 transmitted = exp(-(sigma_s + sigma_a) * integrated.a);
+        // The steps view: the fraction of the grid's slices in front of the pixel.
+        fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(min(b / float(froxel_slices), 1.0)), 1.0)
+            : vec4(integrated.rgb, (transmitted.r + transmitted.g + transmitted.b) / 3.0);
+        return;
+    }
     // March only the part of the ray inside the fog layer: the steps are shorter where
     // the ray leaves it early, and a ray that never enters it takes none.
     vec2 segment = fogSegment(cameraPosition, direction, rayEnd, fog_top);
@@ -75,11 +85,7 @@ void main() {
         offset = fract(texelFetch(blue_noise, cell, 0).r + float(frame) * GOLDEN_RATIO_FRACTION);
     }
 
-    vec3 toSun = normalize(sunDirection);
-    float sunPhase = henyeyGreenstein(g, toSun, direction);
-    vec3 spotAxis = normalize(spotDirection);
-    float spotCosCone = cos(radians(spotConeAngle));
-    bool spotOn = SPOT_LIGHT == SPOT_LIGHT_ON && spotIntensity > 0.0;
+    FogLights lights = fogLightsAlong(direction, g);
     // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
     bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
 
@@ -99,21 +105,7 @@ void main() {
         vec3 scattering = sigma_s * density;
         vec3 extinction = (sigma_s + sigma_a) * density;
 
-        vec3 light = vec3(0.0);
-        if (scatters) {
-            light = sunColor * (sunPhase
-                * shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS));
-        }
-        if (scatters && spotOn) {
-            vec3 toSpot = spotPosition - p;
-            float distance2 = dot(toSpot, toSpot);
-            vec3 toSpotUnit = toSpot * inversesqrt(distance2);
-            if (dot(-toSpotUnit, spotAxis) >= spotCosCone) {
-                float visible = shadowVisibility(spot_shadow, spotShadowViewMatrix, spotShadowProjectionMatrix, p, SHADOW_BIAS);
-                light += spotColor * (spotIntensity / distance2 * visible
-                    * henyeyGreenstein(g, toSpotUnit, direction));
-            }
-        }
+        vec3 light = scatters ? fogLightAt(lights, p) : vec3(0.0);
         // naive: the light at the sample times the whole step, as if nothing dimmed it
         // within the step (too bright by about tau / 2n); analytic: Hillaire's integral.
         vec3 weight = STEP_INTEGRATION == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt);

@@ -87,17 +87,21 @@ def test_gl_driver_builds_program_with_only_manifest_uniforms(gl, pass_name, rol
 @pytest.mark.parametrize("pass_name", [p.name for p in MANIFEST.passes.values() if p.params])
 def test_every_parameter_reaches_a_shader(gl, pass_name):
     """A slider whose uniform no program reads would do nothing; an option whose define
-    no file reads would too."""
+    no file reads would too. The programs of the passes that read this one's values
+    (reads_params_of: the froxel grid's passes read the fog's) count."""
     pass_ = MANIFEST.passes[pass_name]
+    readers = [pass_] + [p for p in MANIFEST.passes.values() if p.reads_params_of == pass_name]
     defaults = MANIFEST.defaults(pass_name)
     # A uniform may serve one option only (accumulate_frames, with accumulate on): the
     # programs at the defaults and with each option alone.
     values = [defaults] + [dict(defaults, **{name: option}) for name, p in pass_.params.items() if p.type == "enum"
                            for option in p.options]
-    active = {name for v in values for role in pass_.programs for name in gl.program(pass_name, role, v)}
+    active = {name for v in values for reader in readers for role in reader.programs
+              for name in gl.program(reader.name, role, dict(MANIFEST.defaults(reader.name), **v))}
     uniforms = {name for name, p in pass_.params.items() if p.type != "enum"}
     assert uniforms <= active, f"unused: {uniforms - active}"
-    text = "\n".join(flatten(SHADERS_DIR, f).text for prog in pass_.programs.values() for f in (prog.vertex, prog.fragment))
+    text = "\n".join(flatten(SHADERS_DIR, f).text for reader in readers for prog in reader.programs.values()
+                     for f in (prog.vertex, prog.fragment))
     code = re.sub(r"//.*", "", text)
     for name, param in pass_.params.items():
         if param.type == "enum":

@@ -12,6 +12,7 @@ import moderngl
 import numpy as np
 
 from ..errors import HarnessError
+from ..froxel_grid import atlas_tiles, grid_of
 from ..gl_passes import QUAD, GLPasses, _write_uniform
 
 
@@ -22,6 +23,7 @@ class Step:
     output: str  # name of the texture this step writes
     size: tuple[int, int]
     uniforms: dict[str, Any] = field(default_factory=dict)  # values already in GLSL form
+    viewport: tuple[int, int, int, int] | None = None  # the part of the output drawn (a slice's tile); None: all
 
 
 class GpuChain:
@@ -75,6 +77,7 @@ class GpuChain:
         for step in steps:
             fbo = self._target(step.output, step.size)
             fbo.use()
+            fbo.viewport = step.viewport or (0, 0, *step.size)
             for unit, (uniform, texture) in enumerate(step.inputs.items()):
                 self.textures[texture].use(location=unit)
                 if uniform in step.program:
@@ -107,6 +110,30 @@ class GpuChain:
             program.release()
         self._quad.release()
         self._vaos, self._targets, self.textures, self._peer_programs = {}, {}, {}, {}
+
+
+def sweep_steps(gl: GLPasses, pass_name: str, params: dict, inputs: dict[str, str], output: str,
+                bindings: dict) -> list[Step]:
+    """A slice_sweep pass (froxel_integrate) as steps, as GLPasses draws it: main once per
+    row of the atlas's tiles into that row of two atlases taking turns, then the merge
+    into `output`."""
+    pass_ = gl.manifest.get_pass(pass_name)
+    sweep = pass_.slice_sweep
+    width, height, slices = grid_of(pass_.grid, params)
+    tiles = atlas_tiles(slices)
+    size = pass_.output_size(params, (0, 0))
+    main = gl.program(pass_name, "main", params)
+    uniforms = pass_uniforms(gl, pass_name, params, bindings)
+    carries = (f"{output}:even", f"{output}:odd")
+    # Row 0 reads no carry (any texture will do but the one it draws into). The draws
+    # after it share its program and set only the first slice: the uniforms stay set.
+    rows = -(-slices // tiles)
+    steps = [Step(main, dict(inputs, **{sweep["carry"]: carries[(k + 1) % 2] if k else next(iter(inputs.values()))}),
+                  carries[k % 2], size, dict(uniforms if k == 0 else {}, **{sweep["slice"]: k * tiles}),
+                  (0, k * height, tiles * width, height)) for k in range(rows)]
+    merge = gl.program(pass_name, sweep["merge"], params)
+    steps.append(Step(merge, {sweep["even"]: carries[0], sweep["odd"]: carries[1]}, output, size, uniforms))
+    return steps
 
 
 def pass_uniforms(gl: GLPasses, pass_name: str, params: dict, bindings: dict | None = None) -> dict[str, Any]:

@@ -12,6 +12,7 @@ from ..errors import HarnessError
 from ..manifest import Manifest, Pass, load_manifest
 from ..paths import SHADERS_DIR
 from ..scene import Scene
+from . import froxel
 from .composite import composite
 from .display import display
 from .occlusion import occlusion
@@ -29,7 +30,10 @@ ImageReference = Callable[[Manifest, Pass, dict, dict, "dict | None"], np.ndarra
 IMAGE_REFERENCES: dict[str, ImageReference] = {
     "radial_blur": lambda m, p, i, v, b: radial_blur(
         i["occlusion"], v, m.constants["REFERENCE_SAMPLES"], p.divisor(v), m.constants["GOLDEN_RATIO_FRACTION"]),
-    "volumetric": lambda m, p, i, v, b: volumetric(i, v, b, m.constants, p.divisor(v)),
+    "froxel_scatter": lambda m, p, i, v, b: froxel.scatter(p.grid, i, v, b, m.constants),
+    "froxel_integrate": lambda m, p, i, v, b: froxel.integrate(p.grid, i, v, b),
+    "volumetric": lambda m, p, i, v, b: froxel.lookup(m.producer_of("froxel_integrated").grid, i, v, b, p.divisor(v))
+    if v["integration"] == "froxel" else volumetric(i, v, b, m.constants, p.divisor(v)),
     "volumetric_upsample": lambda m, p, i, v, b: upsample(i["volumetric_raw"], i["depth"], v, m.constants),
     "temporal": lambda m, p, i, v, b: temporal(i["volumetric_frame"], i["history"], i["depth"], v, b),
     "composite": lambda m, p, i, v, b: composite(

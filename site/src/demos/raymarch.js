@@ -7,7 +7,7 @@ import { manifest } from "../gl/shader_library.js";
 import { foldedGroup, paramControl, presetControl, rangeControl, toggleButton, vectorControl } from "../ui/controls.js";
 import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
-import { Pipeline } from "../gl/pipeline.js";
+import { GridError, Pipeline } from "../gl/pipeline.js";
 import { FrameTimer } from "../gl/frame_timer.js";
 import { announcer } from "../ui/announcer.js";
 import { limitCamera } from "../ui/camera_limits.js";
@@ -16,14 +16,23 @@ import { scenes } from "./scenes.js";
 
 // Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
 const CONTROLLED = {
-  volumetric: ["sigma_s", "sigma_a", "g", "steps", "fog_top", "height_falloff", "noise_amount", "noise_scale", "max_distance",
-    "transmittance_cutoff", "step_integration", "jitter", "resolution", "spot_light", "march_view"],
+  volumetric: ["integration", "sigma_s", "sigma_a", "g", "steps", "fog_top", "height_falloff", "noise_amount", "noise_scale", "max_distance",
+    "transmittance_cutoff", "step_integration", "jitter", "resolution", "spot_light", "march_view",
+    "froxel_width", "froxel_height", "froxel_slices", "froxel_near", "froxel_history", "froxel_blend"],
   volumetric_upsample: ["upsample"],
   temporal: ["temporal", "temporal_blend"],
   composite: ["method"],
 };
 // The few controls shown first; the rest are folded under "More settings".
-const ESSENTIAL = new Set(["sigma_s", "g", "steps", "resolution", "temporal", "method"]);
+const ESSENTIAL = new Set(["integration", "sigma_s", "g", "steps", "resolution", "temporal", "froxel_slices", "froxel_history", "method"]);
+// Controls that mean something under one integration only: the march's, and the grid's
+// (its own history replaces the per-pixel one). The others are hidden meanwhile.
+const ONLY_UNDER = {
+  per_pixel: ["steps", "transmittance_cutoff", "resolution", "upsample", "temporal", "temporal_blend"],
+  froxel: ["froxel_width", "froxel_height", "froxel_slices", "froxel_near", "froxel_history", "froxel_blend"],
+};
+/** Whether the frames after a change should go on drawing: a history is accumulating. */
+const accumulates = (v) => (v.integration === "froxel" ? v.froxel_history === "on" : v.temporal === "on");
 const SETTLE_FRAMES = 32;
 // Looks to start from: values over the defaults.
 const PRESETS = [
@@ -31,7 +40,9 @@ const PRESETS = [
   { label: "Thin haze, long shafts", values: { sigma_s: [0.02, 0.02, 0.02], sigma_a: [0.002, 0.002, 0.002], g: 0.8 } },
   { label: "Thick fog", values: { sigma_s: [0.25, 0.25, 0.25], sigma_a: [0.02, 0.02, 0.02], g: 0.4 } },
   { label: "Cheap: 16 steps at half resolution, averaged over frames", values: { steps: 16, resolution: "half", temporal: "on" } },
-]; // frames drawn after a change while temporal accumulation settles
+  { label: "Froxel grid: 160x90 columns, 64 slices, history in the grid", values: { integration: "froxel" } },
+  { label: "Coarse froxel grid: 80x45x32 (16 px columns at 1280x720)", values: { integration: "froxel", froxel_width: 80, froxel_height: 45, froxel_slices: 32 } },
+];
 
 export function mountRaymarch(root, sceneName = "window_wall") {
   const view = root.querySelector(".demo-view");
@@ -44,25 +55,38 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   let screenHalf = null; // compare mode's screen-space half: a pipeline, and so a history, of its own
   const json = scenes[sceneName];
 
+  function drawViews(v, width, height) {
+    if (compare) {
+      const half = Math.floor(width / 2);
+      screenHalf ??= new Pipeline(v.renderer);
+      screenHalf.resize(width, height);
+      screenHalf.compute(v.scenePasses, v.camera, { ...values, method: "screen" }, "composite");
+      screenHalf.display("composite", values, [0, 0, half, height]);
+      v.pipeline.compute(v.scenePasses, v.camera, { ...values, method: "volumetric" }, "composite", v.scenePasses);
+      v.pipeline.display("composite", values, [half, 0, width - half, height]);
+    } else {
+      // The steps view shows the march's own output: the fraction of steps taken.
+      const stage = values.march_view === "steps" ? "volumetric" : "composite";
+      v.pipeline.compute(v.scenePasses, v.camera, values, stage, v.scenePasses);
+      v.pipeline.display(stage, { ...values, tonemap: values.march_view === "steps" ? "clamp" : values.tonemap }, [0, 0, width, height]);
+    }
+  }
+
   const demo = new DemoView(view, {
     label: "Ray-marched fog in the window wall scene, lit by the sun through the windows and by a spot light.",
     draw: (v, width, height) => {
       timer ??= new FrameTimer(v.renderer.getContext());
       const end = timer.begin();
-      if (compare) {
-        const half = Math.floor(width / 2);
-        screenHalf ??= new Pipeline(v.renderer);
-        screenHalf.resize(width, height);
-        screenHalf.compute(v.scenePasses, v.camera, { ...values, method: "screen" }, "composite");
-        screenHalf.display("composite", values, [0, 0, half, height]);
-        v.pipeline.compute(v.scenePasses, v.camera, { ...values, method: "volumetric" }, "composite", v.scenePasses);
-        v.pipeline.display("composite", values, [half, 0, width - half, height]);
-      } else {
-        // The steps view shows the march's own output: the fraction of steps taken.
-        const stage = values.march_view === "steps" ? "volumetric" : "composite";
-        v.pipeline.compute(v.scenePasses, v.camera, values, stage, v.scenePasses);
-        v.pipeline.display(stage, { ...values, tonemap: values.march_view === "steps" ? "clamp" : values.tonemap }, [0, 0, width, height]);
+      try {
+        drawViews(v, width, height);
+      } catch (error) {
+        if (!(error instanceof GridError)) throw error;
+        end();
+        root.dataset.gridProblem = error.message;
+        say(`Not drawn: ${error.message}.`);
+        return;
       }
+      delete root.dataset.gridProblem;
       end();
       const ms = timer.ms;
       root.dataset.frameMs = ms === null ? "" : ms.toFixed(1);
@@ -73,7 +97,7 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       } in the window wall scene, the sun ${where}. Drag to orbit, click then scroll or pinch to zoom.`);
       say(`Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}); the sun is ${where}.${
         compare ? " Left: screen-space rays. Right: ray-marched fog." : ""}`);
-      if (values.temporal === "on" && settle > 0) {
+      if (accumulates(values) && settle > 0) {
         settle -= 1;
         v.requestRender(); // let the jittered frames accumulate, then stop
       }
@@ -88,15 +112,23 @@ export function mountRaymarch(root, sceneName = "window_wall") {
 
   const more = foldedGroup();
   const setters = {};
+  const rows = {}; // control element by parameter name
+  const showRelevant = () => {
+    for (const [integration, names] of Object.entries(ONLY_UNDER)) {
+      for (const name of names) if (rows[name]) rows[name].hidden = values.integration !== integration;
+    }
+  };
   for (const [passName, names] of Object.entries(CONTROLLED)) {
     for (const name of names) {
       const p = manifest.passes[passName].params[name];
       const onInput = (n, v) => {
         values[n] = v;
+        if (n === "integration") showRelevant();
         changed();
       };
       const control = (p.type === "vec3" ? vectorControl : paramControl)(name, values[name], onInput);
       setters[name] = control.set;
+      rows[name] = control.element;
       (ESSENTIAL.has(name) ? form : more.body).append(control.element);
     }
   }
@@ -113,9 +145,11 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   form.prepend(presetControl("raymarch-preset", PRESETS, (preset) => {
     Object.assign(values, defaultValues, preset.values);
     for (const [name, set] of Object.entries(setters)) set(values[name]);
+    showRelevant();
     changed({ cut: true });
   }));
   form.append(azimuth.element, more.element);
+  showRelevant();
 
   const buttons = document.createElement("div");
   buttons.className = "buttons";

@@ -119,13 +119,23 @@ export function optionDefines(manifest, passName, values) {
     if (index < 0) throw new Error(`option ${name}: ${values?.[name]} is not one of ${param.options.join(", ")}`);
     defines[name.toUpperCase()] = index;
   }
-  const divisor = (d) => d.values[values[d.param]];
-  if (pass.output_divisor) defines.OUTPUT_DIVISOR = divisor(pass.output_divisor);
+  if (pass.output_divisor) defines.OUTPUT_DIVISOR = outputDivisor(pass, values);
   const other = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass] : null;
   if (other?.output_divisor) {
-    for (const slot of other.outputs) if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = divisor(other.output_divisor);
+    for (const slot of other.outputs) if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = outputDivisor(other, values);
   }
   return defines;
+}
+
+/** How many times smaller than the screen a pass's output is: its output_divisor's value
+ * for these values, or 1 where its only_when does not hold (a froxel grid is read at full
+ * resolution), as Pass.divisor in py_reference/manifest.py. */
+export function outputDivisor(pass, values) {
+  const d = pass.output_divisor;
+  if (!d) return 1;
+  const when = Object.entries(d.only_when ?? {}).filter(([name]) => name !== "about");
+  if (!when.every(([name, allowed]) => allowed.includes(values[name]))) return 1;
+  return d.values[values[d.param]];
 }
 
 /** Prelude plus flattened file: exactly what the compiler sees. */

@@ -2,6 +2,8 @@
 // a pass's inputs name the outputs of the passes it needs, and plan() decides which of
 // them a frame runs (skip_when, passes_constant, identity_when).
 import { manifest } from "./shader_library.js";
+import { outputDivisor } from "./glsl_include.js";
+import { atlasSize, gridOf } from "./froxel_grid.js";
 
 export const DISPLAY_PASS = "display";
 
@@ -26,23 +28,26 @@ export function needs(passName, slot, values) {
 }
 
 /** A pass's output size for full-resolution size [width, height]: its fixed size (the
- * shadow maps), else ceil(n / divisor) with the divisor its output_divisor names, as
- * pass_graph.py sizes them (e.g. rays at quarter resolution, 157x91 -> 40x23). */
+ * shadow maps), its froxel grid's atlas, else ceil(n / divisor) with the divisor its
+ * output_divisor names, as pass_graph.py sizes them (e.g. rays at quarter resolution,
+ * 157x91 -> 40x23). */
 export function outputSize(pass, values, [width, height]) {
   if (pass.size) {
     const n = manifest.constants[pass.size].value;
     return [n, n];
   }
-  const divisor = pass.output_divisor ? pass.output_divisor.values[values[pass.output_divisor.param]] : 1;
+  if (pass.grid) return atlasSize(...gridOf(pass.grid, values));
+  const divisor = outputDivisor(pass, values);
   if (!divisor) throw new Error(`no output divisor for ${pass.output_divisor.param} = ${values[pass.output_divisor.param]}`);
   return [Math.ceil(width / divisor), Math.ceil(height / divisor)];
 }
 
 /** Input slots of their own size, not the output's (_free_size in pass_graph.py): data
- * textures, shadow maps and reduced-resolution results. */
+ * textures, shadow maps, reduced-resolution results and froxel grids (and their histories). */
 export function freeSize(slot) {
   if (manifest.data?.[slot]) return true;
-  return Object.values(manifest.passes).some((p) => p.outputs.includes(slot) && (p.size || p.output_divisor));
+  const made = historySlots[slot] ?? slot;
+  return Object.values(manifest.passes).some((p) => p.outputs.includes(made) && (p.size || p.output_divisor || p.grid));
 }
 
 const same = (a, b) => (Array.isArray(a) ? a.length === b.length && a.every((x, i) => x === b[i]) : a === b);
@@ -138,6 +143,10 @@ export function waitsOn(passName, slot) {
 export function identityInput(passName, values, constants) {
   const identity = manifest.passes[passName].identity_when;
   if (!identity) return null;
+  // By values (of any pass: names are unique), e.g. the temporal pass under a froxel grid.
+  if (identity.values) {
+    return Object.entries(identity.values).every(([name, allowed]) => allowed.includes(values[name])) ? identity.input : null;
+  }
   const addsNothing = ([slot, value]) => !needs(passName, slot, values) || (slot in constants && same(constants[slot], value));
   return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
 }

@@ -10,6 +10,7 @@ import { OcclusionQueries } from "./occlusion_queries.js";
 import { manifest } from "./shader_library.js";
 import { passParams } from "./glsl_include.js";
 import { makeTarget } from "./targets.js";
+import { gridProblem } from "./froxel_grid.js";
 
 const HISTORY_SOURCES = new Set(Object.values(historySlots));
 // Passes whose output is black when an input slot's colour is black everywhere (the
@@ -28,6 +29,11 @@ function viewKey(scenePasses, camera) {
   return [...camera.matrixWorld.elements, ...camera.projectionMatrix.elements, d.x, d.y, d.z].join(",");
 }
 
+/** A froxel grid this browser cannot draw (its atlas is larger than the largest
+ * texture, or its first slice is not in front of its far end): the message says which
+ * grids fit. */
+export class GridError extends Error {}
+
 export class Pipeline {
   constructor(renderer) {
     this.renderer = renderer;
@@ -39,6 +45,7 @@ export class Pipeline {
     this.frame = 0;
     this.previous = null; // {camera matrices, textures by slot, shot}
     this.shadowKeys = {}; // shadow-map slot -> what it was drawn for
+    this.gridKeys = {}; // froxel grid slot -> {key, inputs, target} of the frame that drew it
     this.lastRun = []; // names of the passes the last frame drew, for the tests and the inspector
     this.lastSkipped = []; // "pass (why)" for those of its stage it did not draw
     this.heldFrames = 0; // frames in a row, this one included, that held one view
@@ -135,7 +142,12 @@ export class Pipeline {
    * the previous frame's stays readable. */
   slotTarget(passName, { values, parity }, depth) {
     const slot = manifest.passes[passName].outputs[0];
-    const key = HISTORY_SOURCES.has(slot) ? `${slot}:${parity}` : slot;
+    let key = HISTORY_SOURCES.has(slot) ? `${slot}:${parity}` : slot;
+    // Never the one the previous frame's history is read from (a kept froxel grid may sit
+    // in this frame's parity).
+    if (HISTORY_SOURCES.has(slot) && this.targets[key] && this.targets[key].texture === this.previous?.textures[slot]) {
+      key = `${slot}:${1 - parity}`;
+    }
     return this.target(key, this.sizeOf(manifest.passes[passName], values), depth);
   }
 
@@ -149,6 +161,7 @@ export class Pipeline {
   setProduced(slot, target) {
     this.produced[slot] = target.texture;
     this.producedTargets[slot] = target;
+    if (this.gridKeys[slot] && !this.gridKeys[slot].target) this.gridKeys[slot].target = target;
   }
 
   drawGeometry(passName, frame) {
@@ -180,6 +193,10 @@ export class Pipeline {
     const pass = manifest.passes[passName];
     const slot = pass.outputs[0];
     const { values, constants, history } = frame;
+    if (pass.grid) {
+      const problem = gridProblem(pass.grid, values, this.renderer.capabilities.maxTextureSize);
+      if (problem) throw new GridError(problem);
+    }
     const identity = this.shortcuts ? identityInput(passName, values, constants) : null;
     if (identity) {
       this.produced[slot] = this.produced[identity]; // e.g. no rays, no fog: the scene itself
@@ -209,10 +226,46 @@ export class Pipeline {
     const passValues = derived.length
       ? { ...values, ...Object.fromEntries(derived.map(([name]) => [name, frame.scenePasses.fromScene(name, frame.camera)])) }
       : values;
+    if (pass.grid && this.keepGrid(passName, frame, inputs)) return;
     const out = this.slotTarget(passName, frame, false);
-    this.images.run(passName, inputs, passValues, out, null, pass.needs_scene ? frame.bindings : null);
+    const bindings = pass.needs_scene ? frame.bindings : null;
+    if (pass.slice_sweep) {
+      const size = this.sizeOf(pass, values);
+      const carries = [0, 1].map((n) => this.target(`${slot}:carry ${n}`, size, false));
+      this.images.runSweep(passName, inputs, passValues, out, carries, bindings);
+    } else {
+      this.images.run(passName, inputs, passValues, out, null, bindings);
+    }
     this.setProduced(slot, out);
     this.lastRun.push(passName);
+  }
+
+  /** Whether a froxel grid pass keeps its output of the frame before, as _grid in
+   * py_reference/pass_graph.py: only when nothing it depends on changed (the camera, the
+   * lights, the geometry, its values, the frame number where it moves the jitter, its
+   * inputs) and it blended in no history (a blend moves it on every frame). Records this
+   * frame's key either way. */
+  keepGrid(passName, frame, inputs) {
+    const pass = manifest.passes[passName];
+    const slot = pass.outputs[0];
+    const { values, scenePasses, camera } = frame;
+    const when = pass.reads_frame_when;
+    const readsFrame = when === undefined || (when !== false &&
+      Object.entries(when).filter(([k]) => k !== "about").every(([k, allowed]) => allowed.includes(values[k])));
+    const own = Object.keys(passParams(manifest, passName)).filter((n) => n !== "frame" || readsFrame).map((n) => values[n]);
+    const key = JSON.stringify([viewKey(scenePasses, camera), scenePasses.lightKey("sun"), scenePasses.lightKey("spot"), own]);
+    const blends = Object.keys(inputs).some((s) => s in historySlots && inputs[s] !== this.images.empty) && frame.history !== null;
+    const held = this.gridKeys[slot];
+    const same = held && !blends && held.key === key && Object.keys(inputs).length === Object.keys(held.inputs).length &&
+      Object.entries(inputs).every(([s, t]) => held.inputs[s] === t);
+    if (same) {
+      this.setProduced(slot, held.target);
+      this.lastSkipped.push(`${passName} (kept from an earlier frame: nothing it depends on changed)`);
+      return true;
+    }
+    // The target this frame draws into is recorded once drawn (setProduced).
+    this.gridKeys[slot] = { key, inputs: { ...inputs }, target: null };
+    return false;
   }
 
   /** A constant slot as an image of its pass's size, for a pass or the display to read.

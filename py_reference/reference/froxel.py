@@ -1,0 +1,178 @@
+"""Reference of the froxel grid (froxel_scatter.frag, froxel_integrate.frag, and the
+lookup of volumetric.frag under integration froxel): the same grid, the same samples,
+the same front-to-back sum, float64. Atlases are handled with their rows in GL order
+(bottom first), as the shaders count texels, and returned top-down like any image."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..froxel_grid import atlas_size, atlas_tiles, grid_of
+from .participating_media import fog_density, step_integral
+from .volumetric import lights, march_depth, shadow_visibility
+
+
+def boundary_depth(b, slices: int, near: float, far: float):
+    """View depth of slice boundary b (lib/froxel_grid.glsl): linear in slice 0, exponential after."""
+    b = np.asarray(b, float)
+    return np.where(b <= 1, b * near, near * (far / near) ** ((np.maximum(b, 1) - 1) / (slices - 1)))
+
+
+def boundary_coordinate(depth, slices: int, near: float, far: float):
+    depth = np.asarray(depth, float)
+    with np.errstate(divide="ignore"):
+        beyond = 1 + (slices - 1) * np.log(np.maximum(depth, near) / near) / np.log(far / near)
+    return np.where(depth <= near, depth / near, beyond)
+
+
+def _grid(pass_grid, params):
+    width, height, slices = grid_of(pass_grid, params)
+    return width, height, slices, params[pass_grid["near"]], params[pass_grid["far"]]
+
+
+def _rays(bindings, uv):
+    """World directions through screen points uv (..., 2), and ray length per metre of view depth."""
+    ndc = np.concatenate([uv * 2 - 1, np.ones(uv.shape[:-1] + (2,))], axis=-1)
+    far_point = ndc @ np.asarray(bindings["projectionMatrixInverse"], float).T
+    view = far_point[..., :3] / far_point[..., 3:]
+    world = view @ np.asarray(bindings["cameraMatrixWorld"], float)[:3, :3].T
+    directions = world / np.linalg.norm(world, axis=-1, keepdims=True)
+    forward = -np.asarray(bindings["cameraMatrixWorld"], float)[:3, 2]
+    return directions, 1 / (directions @ (forward / np.linalg.norm(forward)))
+
+
+def _columns(width: int, height: int):
+    """uv of every column's centre, (height, width, 2), rows bottom first."""
+    x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
+    return np.stack([x, y], axis=-1)
+
+
+def _to_atlas(grid: np.ndarray, width: int, height: int, slices: int) -> np.ndarray:
+    """(slices, height, width, 4), rows bottom first -> the atlas as an image, top-down."""
+    atlas_w, atlas_h = atlas_size(width, height, slices)
+    tiles = atlas_tiles(slices)
+    out = np.zeros((atlas_h, atlas_w, 4))
+    for k in range(slices):
+        x0, y0 = (k % tiles) * width, (k // tiles) * height
+        out[y0:y0 + height, x0:x0 + width] = grid[k]
+    return np.flipud(out)
+
+
+def _from_atlas(atlas: np.ndarray, width: int, height: int, slices: int) -> np.ndarray:
+    gl = np.flipud(np.asarray(atlas, float))
+    tiles = atlas_tiles(slices)
+    return np.stack([gl[(k // tiles) * height:(k // tiles + 1) * height, (k % tiles) * width:(k % tiles + 1) * width]
+                     for k in range(slices)])
+
+
+def _bilinear(grid: np.ndarray, uv: np.ndarray, slice_: np.ndarray) -> np.ndarray:
+    """As froxelBilinear: grid (slices, height, width, 4); uv (n, 2); slice_ (n,) ints."""
+    _, height, width, _ = grid.shape
+    position = np.clip(uv * [width, height] - 0.5, 0, [width - 1, height - 1])
+    low = np.floor(position).astype(int)
+    high = np.minimum(low + 1, [width - 1, height - 1])
+    f = position - low
+    at = lambda x, y: grid[slice_, y, x]  # noqa: E731
+    bottom = at(low[:, 0], low[:, 1]) * (1 - f[:, :1]) + at(high[:, 0], low[:, 1]) * f[:, :1]
+    top = at(low[:, 0], high[:, 1]) * (1 - f[:, :1]) + at(high[:, 0], high[:, 1]) * f[:, :1]
+    return bottom * (1 - f[:, 1:]) + top * f[:, 1:]
+
+
+def _trilinear(grid: np.ndarray, uv: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """As froxelTrilinear: slice k's texels at s = k, clamped to the grid."""
+    slices = grid.shape[0]
+    position = np.clip(s, 0, slices - 1)
+    low = np.floor(position).astype(int)
+    high = np.minimum(low + 1, slices - 1)
+    f = (position - low)[:, None]
+    return _bilinear(grid, uv, low) * (1 - f) + _bilinear(grid, uv, high) * f
+
+
+def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
+    width, height, slices, near, far = _grid(pass_grid, params)
+    uv = np.broadcast_to(_columns(width, height), (slices, height, width, 2)).reshape(-1, 2)
+    k = np.repeat(np.arange(slices), width * height)
+    x = np.tile(np.arange(width), height * slices)
+    y = np.tile(np.repeat(np.arange(height), width), slices)
+    directions, per_depth = _rays(bindings, uv)
+    if params["jitter"] == "blue_noise":
+        noise = np.flipud(inputs["blue_noise"][..., 0]).astype(np.float64)  # GL rows
+        size_y, size_x = noise.shape
+        cell = noise[(y + 29 * k) % size_y, (x + 17 * k) % size_x]
+        offset = np.mod(cell + params["frame"] * constants["GOLDEN_RATIO_FRACTION"], 1.0)
+    else:
+        offset = np.full(len(k), 0.5)
+    camera = np.asarray(bindings["cameraPosition"], float)
+    points = camera + (boundary_depth(k + offset, slices, near, far) * per_depth)[:, None] * directions
+    density = fog_density(points, params)
+    bias = constants["SHADOW_BIAS"]
+    light_at = lights(
+        bindings, params, directions, constants["HG_MAX_ANISOTROPY"],
+        lambda p: shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"],
+                                    bindings["sunShadowProjectionMatrix"], p, bias),
+        lambda p, _to, _d2: shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"],
+                                              bindings["spotShadowProjectionMatrix"], p, bias),
+    )
+    light = light_at(points, np.ones(len(points), bool))
+    current = np.concatenate([np.asarray(params["sigma_s"], float) * density[:, None] * light, density[:, None]], axis=1)
+    history = inputs.get("froxel_scattering_history")
+    if (params["froxel_history"] == "on" and bindings.get("historyValid") == 1 and history is not None
+            and history.shape[1::-1] == atlas_size(width, height, slices)):
+        centres = camera + (boundary_depth(k + 0.5, slices, near, far) * per_depth)[:, None] * directions
+        view = centres @ np.asarray(bindings["previousViewMatrix"], float)[:3, :3].T + \
+            np.asarray(bindings["previousViewMatrix"], float)[:3, 3]
+        projection = np.asarray(bindings["previousProjectionMatrix"], float)
+        clip = np.concatenate([view, np.ones((len(view), 1))], axis=1) @ projection.T
+        with np.errstate(divide="ignore", invalid="ignore"):
+            previous_uv = clip[:, :2] / clip[:, 3:] * 0.5 + 0.5
+        b = boundary_coordinate(np.maximum(-view[:, 2], 0), slices, near, far)
+        inside = (clip[:, 3] > 0) & np.all((previous_uv >= 0) & (previous_uv <= 1), axis=1) & (b <= slices)
+        if inside.any():
+            old = _trilinear(_from_atlas(history, width, height, slices), np.nan_to_num(previous_uv[inside]),
+                             b[inside] - 0.5)
+            current[inside] = old + (current[inside] - old) * params["froxel_blend"]
+    return _to_atlas(current.reshape(slices, height, width, 4), width, height, slices)
+
+
+def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict) -> np.ndarray:
+    width, height, slices, near, far = _grid(pass_grid, params)
+    medium = _from_atlas(inputs["froxel_scattering"], width, height, slices)
+    _, per_depth = _rays(bindings, _columns(width, height))
+    sigma_t = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
+    depths = boundary_depth(np.arange(slices + 1), slices, near, far)
+    out = np.zeros((slices, height, width, 4))
+    total = np.zeros((height, width, 4))
+    for k in range(slices):
+        dt = ((depths[k + 1] - depths[k]) * per_depth)[..., None]
+        extinction = sigma_t * medium[k, ..., 3:4]
+        weight = dt if params["step_integration"] == "naive" else step_integral(extinction, dt)
+        inscattered = total[..., :3] + np.exp(-sigma_t * total[..., 3:4]) * medium[k, ..., :3] * weight
+        total = np.concatenate([inscattered, total[..., 3:4] + medium[k, ..., 3:4] * dt], axis=-1)
+        out[k] = total
+    return _to_atlas(out, width, height, slices)
+
+
+def lookup(pass_grid: dict, inputs: dict, params: dict, bindings: dict, divisor: int) -> np.ndarray:
+    """The froxel branch of volumetric.frag, per pixel (at 1/divisor resolution)."""
+    width, height, slices, near, far = _grid(pass_grid, params)
+    grid = _from_atlas(inputs["froxel_integrated"], width, height, slices)
+    full_depth = inputs["depth"][..., 0].astype(np.float64)
+    depth = np.flipud(march_depth(full_depth, divisor))  # GL rows
+    low_h, low_w = depth.shape
+    full_h, full_w = full_depth.shape
+    x, y = np.meshgrid((np.arange(low_w) + 0.5) * divisor / full_w, (np.arange(low_h) + 0.5) * divisor / full_h)
+    uv = np.stack([x, y], axis=-1).reshape(-1, 2)
+    directions, per_depth = _rays(bindings, uv)
+    surface = depth.reshape(-1)
+    ray_end = np.where(surface > 0, np.minimum(surface, params["max_distance"]), params["max_distance"])
+    b = boundary_coordinate(ray_end / per_depth, slices, near, far)
+    first = b <= 1
+    integrated = np.where(first[:, None], b[:, None] * _bilinear(grid, uv, np.zeros(len(b), int)),
+                          _trilinear(grid, uv, b - 1))
+    sigma_t = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
+    transmitted = np.exp(-sigma_t * integrated[:, 3:4]).mean(axis=1, keepdims=True)
+    if params["march_view"] == "steps":
+        shade = np.minimum(b / slices, 1)[:, None]
+        out = np.concatenate([np.repeat(shade, 3, axis=1), np.ones_like(shade)], axis=1)
+    else:
+        out = np.concatenate([integrated[:, :3], transmitted], axis=1)
+    return np.flipud(out.reshape(low_h, low_w, 4))
