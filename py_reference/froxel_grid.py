@@ -32,8 +32,8 @@ def check_grid(grid: dict[str, str], params: dict, max_size: int | None) -> None
     or when its atlas is larger than the driver's largest texture (naming the largest
     grids that fit)."""
     if not params[grid["near"]] < params[grid["far"]]:
-        raise HarnessError(f"parameter {grid['near']} ({params[grid['near']]}) must be less than "
-                           f"{grid['far']} ({params[grid['far']]}): the grid's first slice ends there")
+        raise HarnessError(f"parameter {grid['near']} ({params[grid['near']]:g}) must be less than "
+                           f"{grid['far']} ({params[grid['far']]:g}): the grid's first slice ends there")
     width, height, slices = grid_of(grid, params)
     atlas = atlas_size(width, height, slices)
     if max_size is not None and max(atlas) > max_size:

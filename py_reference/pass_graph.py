@@ -308,15 +308,15 @@ def _grid(executor: Executor, pass_: Pass, inputs: dict, params: dict, scene: Sc
     values = tuple(sorted((k, str(v)) for k, v in params.items() if k != "frame" or pass_.reads_frame(params)))
     view = (scene.view().tobytes(), scene.projection(*screen).tobytes(), screen)
     key = (view, _light_key(scene, "sun"), _light_key(scene, "spot"), values)
-    blends = any(slot in executor.manifest.history_slots and pass_.needs(slot, params) for slot in inputs) and \
-        extra.get("historyValid") == 1
+    read = {slot: image for slot, image in inputs.items() if pass_.needs(slot, params)}
+    blends = any(slot in executor.manifest.history_slots for slot in read) and extra.get("historyValid") == 1
     held = cache.get(pass_.name) if cache is not None else None
-    if held is not None and not blends and held[0] == key and len(held[1]) == len(inputs) and \
-            all(a is inputs.get(slot) for slot, a in held[1].items()):
+    if held is not None and not blends and held[0] == key and held[1].keys() == read.keys() and \
+            all(image is held[1][slot] for slot, image in read.items()):
         return held[2]
     out = run_image_pass(executor, pass_.name, inputs, params, scene, extra, screen)
     if cache is not None:
-        cache[pass_.name] = (key, dict(inputs), out)
+        cache[pass_.name] = (key, read, out)
     return out
 
 

@@ -2,7 +2,10 @@
 // froxel_grid.glsl), with the per-pixel march's energy-conserving step
 // (lib/step_integral.glsl): froxel k of a column comes to hold, at its slice's far
 // boundary, the light scattered toward the eye from the eye to there (rgb) and the
-// relative density integrated along the column's centre ray (a). The extinction is
+// relative density integrated along the column's centre ray (a). Each froxel's
+// scattering is sigma_s times what the lights deliver there (froxel_scatter.frag) times
+// their phase toward this column's ray: the sun's, one value per column; the spot's, at
+// the froxel's centre (lib/fog_lights.glsl). The extinction is
 // (sigma_s + sigma_a) x density, so the transmittance to any depth is
 // exp(-(sigma_s + sigma_a) a), per channel, from one value; it is worked out from that
 // sum, never a running product (see volumetric.frag).
@@ -16,23 +19,27 @@
 // draws: on llvmpipe one draw per slice cost more, its fixed cost per draw and per
 // texel paid 64 times (41 against 33 ms at 160x90x64).
 #include "lib/froxel_grid.glsl"
-#include "lib/view_ray_per_depth.glsl"
+#include "lib/view_ray.glsl"
 #include "lib/step_integral.glsl"
+#include "lib/fog_lights.glsl"
 
 uniform sampler2D froxel_scattering;
 uniform sampler2D froxel_carry;
 uniform int froxel_slice;
 
 uniform mat4 projectionMatrixInverse;
+uniform mat4 cameraMatrixWorld;
+uniform vec3 cameraPosition;
 
 uniform vec3 sigma_s;
 uniform vec3 sigma_a;
+uniform float g;
 uniform float max_distance;
 uniform int froxel_width;
 uniform int froxel_height;
 uniform int froxel_slices;
 uniform float froxel_near;
-// Option, compiled in (see shaders/README.md): STEP_INTEGRATION.
+// Options, compiled in (see shaders/README.md): STEP_INTEGRATION, SPOT_LIGHT.
 
 layout(location = 0) out vec4 fragColor;
 
@@ -40,20 +47,34 @@ void main() {
     FroxelGrid grid = froxelGrid(froxel_width, froxel_height, froxel_slices);
     ivec3 froxel = froxelOfTexel(ivec2(gl_FragCoord.xy), grid);
     vec2 uv = (vec2(froxel.xy) + 0.5) / vec2(grid.size.xy);
-    float perDepth = viewRayPerDepth(uv, projectionMatrixInverse);
+    vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
+    float perDepth = 1.0 / dot(direction, cameraForward(cameraMatrixWorld));
+    FogLights lights = fogLightsAlong(direction, g);
+    vec3 sunScattered = sigma_s * sunColor * lights.sunPhase;
     // This draw's first slice starts from the carry: the slice before it, integrated.
+    // Within the row the transmittance is carried as a product of each slice's (at most
+    // 16 factors for 256 slices: 16 ulps), whose exp also serves the step integral; each
+    // row starts it again from the summed density, as the march does for every step.
     int first = froxel_slice;
     vec4 sum = first == 0 ? vec4(0.0) : texelFetch(froxel_carry, froxelTexel(froxel.xy, first - 1, grid), 0);
     vec3 sigmaT = sigma_s + sigma_a;
+    vec3 transmittance = exp(-sigmaT * sum.a);
     float near = froxelBoundaryDepth(float(first), froxel_slices, froxel_near, max_distance);
     for (int i = first; i <= froxel.z; ++i) {
         float far = froxelBoundaryDepth(float(i + 1), froxel_slices, froxel_near, max_distance);
         float dt = (far - near) * perDepth;
-        near = far;
         vec4 medium = texelFetch(froxel_scattering, froxelTexel(froxel.xy, i, grid), 0);
+        vec3 scattered = sunScattered * medium.r;
+        if (medium.g > 0.0) {
+            vec3 centre = cameraPosition + 0.5 * (near + far) * perDepth * direction;
+            scattered += sigma_s * spotColor * (medium.g * henyeyGreenstein(g, normalize(spotPosition - centre), direction));
+        }
+        near = far;
         vec3 extinction = sigmaT * medium.a;
-        vec3 weight = STEP_INTEGRATION == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt);
-        sum = vec4(sum.rgb + exp(-sigmaT * sum.a) * medium.rgb * weight, sum.a + medium.a * dt);
+        vec3 through = exp(-extinction * dt);
+        vec3 weight = STEP_INTEGRATION == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt, through);
+        sum = vec4(sum.rgb + transmittance * scattered * weight, sum.a + medium.a * dt);
+        transmittance *= through;
     }
     fragColor = sum;
 }

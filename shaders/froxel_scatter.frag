@@ -1,12 +1,17 @@
 // Froxel pass 1 of 2: the medium of every froxel of the grid (lib/froxel_grid.glsl), one
 // atlas texel each. A froxel is sampled once, on its column's centre ray at a depth
 // inside its slice (the middle, or a blue-noise offset that moves on by the golden ratio
-// each frame): the density there (rgb: what sigma_s scatters of the sun's and the spot's
-// light toward the eye, per metre; a: the relative density, from which
-// froxel_integrate.frag takes the extinction). With froxel_history on, the froxel's
-// history is read where its centre fell in the previous frame's grid and blended in,
-// so that the jittered samples of many frames average within the froxel while the
-// camera moves; a centre that was outside that grid starts again.
+// each frame): r, the relative density times the sun's visibility; g, the density times
+// what the spot delivers (its intensity over distance squared, in its cone and out of
+// its shadow); a, the density (froxel_integrate.frag takes the extinction from it). What
+// reaches a froxel does not depend on where the eye is, so neither does its history:
+// the phase function, which does, is applied in the integration. (Stored with the phase,
+// a moving camera's history held the sun's glow where it had been: at 30 cm a frame the
+// history was 15 times further from the truth than no history.)
+// With froxel_history on, the froxel's history is read where its centre fell in the
+// previous frame's grid and blended in, so that the jittered samples of many frames
+// average within the froxel; a centre that was outside that grid starts again, and one
+// that moved by a froxel or more keeps none of it (FROXEL_HISTORY_MOTION).
 #include "lib/froxel_sample.glsl"
 #include "lib/view_ray.glsl"
 #include "lib/fog_density.glsl"
@@ -61,8 +66,9 @@ void main() {
     float density = fogDensity(p, fog_top, height_falloff, noise_amount, noise_scale);
     // No medium here, or one that only absorbs: no light or shadow lookup.
     bool scatters = density > 0.0 && any(greaterThan(sigma_s, vec3(0.0)));
-    vec3 light = scatters ? fogLightAt(fogLightsAlong(direction, g), p) : vec3(0.0);
-    vec4 current = vec4(sigma_s * density * light, density);
+    vec3 toSpot;
+    vec2 arriving = scatters ? fogLightsArriving(fogLightsAlong(direction, g), p, toSpot) : vec2(0.0);
+    vec4 current = vec4(density * arriving, 0.0, density);
 
     bool sameGrid = textureSize(froxel_scattering_history, 0) == ivec2(grid.tiles, (grid.size.z + grid.tiles - 1) / grid.tiles) * grid.size.xy;  // not a grid of other sizes
     if (FROXEL_HISTORY == FROXEL_HISTORY_ON && historyValid == 1 && sameGrid) {
@@ -76,7 +82,11 @@ void main() {
                 && b <= float(froxel_slices);
             if (inside) {
                 vec4 previous = froxelTrilinear(froxel_scattering_history, previousUv, b - 0.5, grid);
-                current = mix(previous, current, froxel_blend);
+                // The further it moved, in froxels, the less history it keeps (FROXEL_HISTORY_MOTION):
+                // each reprojection resamples the history trilinearly, and blurs it.
+                vec3 moved = vec3((previousUv - uv) * vec2(grid.size.xy), b - 0.5 - float(froxel.z));
+                float weight = max(froxel_blend, min(1.0, length(moved) / FROXEL_HISTORY_MOTION));
+                current = mix(previous, current, weight);
             }
         }
     }

@@ -14,7 +14,7 @@ from conftest import SCENE_FILES
 from py_reference import pass_graph
 from py_reference.scene import load_scene
 from synthetic import ODD_SIZE, hdr_noise
-from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE
+from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE
 
 # The issue's bound for SwiftShader, whose sampler and arithmetic are its own. Measured
 # here: worst 4.7e-6 of peak (invariant, evenly spaced, 200 taps, light outside the
@@ -219,4 +219,48 @@ def test_the_pipeline_makes_reduced_resolution_rays_as_the_harness(launch, site_
         error = float(np.abs(composite - slots["composite"])[..., :3].max()) / float(slots["rays"][..., :3].max())
         print(f"{name}: the pipeline's composite {error:.3g} of the rays' peak from the harness's")
         assert error <= SITE_FRAME_RAYS_RELATIVE, f"{name}: {error:.3g} of the rays' peak apart"
+    page.close()
+
+
+FROXEL = {"integration": "froxel", "froxel_width": 40, "froxel_height": 24, "froxel_slices": 30, "method": "volumetric"}
+
+
+def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, gl):
+    """The site's pipeline (passLab.frame) through ANGLE on Mesa draws a froxel grid's
+    fog with the harness's passes, in its order (the slice sweep, the lookup, no upsample
+    and no per-pixel history), and the harness's picture; the measured difference is in
+    the message."""
+    from test_skipping import Recording
+
+    page = launch("mesa").new_page()
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
+    raw = json.loads(scene_file.read_text())
+    recording = Recording(gl)
+    slots = pass_graph.render_slots(recording, load_scene(scene_file), ODD_SIZE, "composite", FROXEL)
+    ran, composite = site_frame(page, raw, "composite", FROXEL)
+    assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
+    assert "froxel_integrate" in ran and "temporal" not in ran and "volumetric_upsample" not in ran
+    _, fog = site_frame(page, raw, "volumetric", FROXEL)
+    error = float(np.abs(fog - slots["volumetric"]).max()) / float(slots["volumetric"][..., :3].max())
+    print(f"froxel fog: the pipeline's {error:.3g} of the peak from the harness's")
+    assert error <= SITE_FROXEL_RELATIVE, f"{error:.3g} of the peak apart"
+    assert np.abs(composite - slots["composite"]).max() <= SITE_FROXEL_RELATIVE * float(slots["composite"].max())
+    page.close()
+
+
+def test_a_grid_larger_than_the_device_allows_is_refused_with_what_fits(chromium, site_origin):
+    """Planned as for a device whose largest texture is 2048 (WebGL2's minimum), a grid
+    whose atlas needs 4096 is not drawn: one message, naming the grids that fit."""
+    page = chromium.new_page()
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    big = dict(FROXEL, froxel_width=256, froxel_height=144, froxel_slices=256)
+    with pytest.raises(Exception) as error:
+        page.evaluate("([s, v]) => passLab.frame(s, 'volumetric', v, {width: 64, height: 36, maxTextureSize: 2048})",
+                      [raw, big])
+    assert "256x144x256 needs a 4096x2304 texture atlas" in str(error.value)
+    assert "froxel_slices 64 at 256x144 or 128x72 columns at 256 slices" in str(error.value)
     page.close()

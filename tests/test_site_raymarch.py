@@ -58,3 +58,22 @@ def test_compares_with_screen_space(demo):
     demo.wait_frames(RAYMARCH, frames + 1)
     assert "Left: screen-space rays" in demo.page.locator("#raymarch .status").inner_text()
     demo.screenshot("#raymarch .demo-view", "raymarch-compare")
+
+
+def test_the_froxel_grid_is_a_method_of_its_own(demo):
+    """integration froxel: another picture, the march's own controls (steps) hidden and
+    the grid's shown; back to per_pixel, the other way round."""
+    before = change(demo, "integration", "per_pixel")
+    steps = demo.page.locator("#raymarch input[name=steps]").locator("xpath=ancestor::*[contains(@class,'control')][1]")
+    slices = demo.page.locator("#raymarch input[name=froxel_slices]").locator("xpath=ancestor::*[contains(@class,'control')][1]")
+    assert steps.is_visible() and not slices.is_visible()
+    after = change(demo, "integration", "froxel")
+    assert_informative(after, "froxel fog")
+    assert np.abs(after - before).max() > 1 / 255, "the grid drew what the march did"
+    assert slices.is_visible() and not steps.is_visible()
+    demo.screenshot("#raymarch", "raymarch-froxel")
+    assert "ms" in demo.page.locator("#raymarch .status").inner_text()
+    assert "gridProblem" not in demo.page.eval_on_selector("#raymarch", "e => JSON.stringify(e.dataset)")
+    change(demo, "integration", "per_pixel")
+    assert steps.is_visible()
+    assert demo.own_messages() == []

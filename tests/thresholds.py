@@ -187,3 +187,32 @@ POLAR_INTEGRAL_NOISE_RELATIVE = 3e-4
 # doubling the cells at least halves it.
 POLAR_CONVERGED_RMSE = 1e-3
 POLAR_CELLS_GAIN = 0.5
+
+# The froxel grid against its same-inputs reference (froxel.py), each channel as a
+# fraction of that channel's peak, grids of 24x14x20 on the three scenes at 96x54, with
+# and without jitter, noise and a history reprojected across a 30 cm step. Measured on
+# llvmpipe: scatter 7.3e-6 (the history's trilinear read, two filtered texture reads in
+# float32); integrate 5.9e-7 (float32 sums of at most 20 steps); lookup 8.2e-7 (llvmpipe
+# filters float textures with float weights; a GPU's 8-bit filter weights would put the
+# lookup up to 1/512 of two neighbouring froxels' difference off, not measured here: no
+# device lent). The scatter's shadow lookups take the nearest texel, so as in the march
+# a froxel whose point sits on a texel edge may flip: the outliers' share is
+# VOLUMETRIC_OUTLIER_PERCENT (measured: none).
+FROXEL_SCATTER_RELATIVE = 2e-5
+FROXEL_INTEGRATE_RELATIVE = 2e-6
+FROXEL_LOOKUP_RELATIVE = 4e-6
+
+# Homogeneous fog through the default grid against its closed form, 99th percentile of
+# |grid - closed form| over the peak (open sky at 320x180). Fog everywhere: measured
+# 4.6e-4, the bilinear interpolation of the sun's phase function between columns (it
+# falls 4x from 80x45 to 160x90 columns, second order). A layer whose top is 3 m over
+# the eye: measured 6.3e-3, the issue's target 1e-2: the slice that holds the top is
+# sampled at one depth, so the top is sharp only to a slice.
+FROXEL_CLOSED_FORM_EVERYWHERE = 1e-3
+FROXEL_CLOSED_FORM_LAYER = 1e-2
+
+# The site's froxel fog (passLab.frame, ANGLE on Mesa: the harness's rasteriser) against
+# the harness's, window_wall at 157x91 with a 40x24x30 grid, as a fraction of the fog's
+# peak: measured below in the test's output; the passes are the same files on the same
+# driver, so only the uniforms' float32 conversions differ.
+SITE_FROXEL_RELATIVE = 1e-5

@@ -84,6 +84,88 @@ def targets(results: dict) -> list[dict]:
     return out
 
 
+# Issue 12's figures for the froxel grid: the closed form within 1e-2 of peak (99th
+# percentile); at 1280x720, looking converged at 4x less time than the per-pixel march of
+# 64 steps at half resolution; its history closer to each frame's truth than none.
+FROXEL_CLOSED_FORM_P99 = 1e-2
+FROXEL_SPEEDUP = 4.0
+PER_PIXEL_HALF = ("half resolution + bilateral upsample", "64 steps, half")
+
+
+def froxel_targets(results: dict) -> dict | None:
+    """The froxel grid against its targets, from the sweep's records and froxel_study's tables."""
+    study = results.get("froxel")
+    if not study:
+        return None
+    speedups = []
+    for (family, scene, width, height), records in groups(results["records"]).items():
+        if family != "march" or (width, height) != (1280, 720):
+            continue
+        base = next((r for r in records if (r["method"], r["setting"]) == PER_PIXEL_HALF), None)
+        good = [r for r in records if r["method"].startswith("froxel") and r["looks_converged"]]
+        best = min(good, key=lambda r: r["time_ms_median"], default=None)
+        speedups.append({"scene": scene, "per_pixel_ms": base["time_ms_median"] if base else None,
+                         "per_pixel_flip": base["flip"] if base else None,
+                         "per_pixel_flip_p99": base["flip_p99"] if base else None,
+                         "best": f"{best['method']}, {best['setting']}" if best else None,
+                         "best_ms": best["time_ms_median"] if best else None,
+                         "speedup": base["time_ms_median"] / best["time_ms_median"] if best and base else None})
+    scaling = {(r["width"], r["height"]): r["froxel_ms"] for r in study["scaling"]}
+    moving = {}
+    for r in study["moving_camera"]:
+        moving.setdefault(r["step_m"], {})[r["method"]] = r
+    history_wins = {step: rows["froxel grid + its history"]["rmse"] < rows["froxel grid, no history"]["rmse"]
+                    for step, rows in moving.items()}
+    return {
+        "closed_form_p99": max(r["p99"] for r in study["closed_form"]),
+        "closed_form_met": all(r["p99"] <= FROXEL_CLOSED_FORM_P99 for r in study["closed_form"]),
+        "speedups": speedups,
+        "speedup_met": [s["scene"] for s in speedups if s["speedup"] and s["speedup"] >= FROXEL_SPEEDUP],
+        "flatness": scaling[(1920, 1080)] / scaling[(640, 360)] if (1920, 1080) in scaling and (640, 360) in scaling else None,
+        "history_wins": {str(k): v for k, v in history_wins.items()},
+    }
+
+
+def _froxel_markdown(results: dict) -> list[str]:
+    study, met = results.get("froxel"), froxel_targets(results)
+    if not study:
+        return []
+    lines = ["\n## Froxel grid\n",
+             f"Homogeneous fog against its closed form (open sky, {study['closed_form'][0]['width']}x"
+             f"{study['closed_form'][0]['height']}), error as a fraction of the peak in-scattered light; target: 99th "
+             f"percentile <= {FROXEL_CLOSED_FORM_P99:g}.\n",
+             "| case | grid | p99 | max | transmittance p99 |\n|---|---|---:|---:|---:|"]
+    for r in study["closed_form"]:
+        lines.append(f"| {r['case']} | {r['grid']} | {_number(r['p99'])} | {_number(r['max'])} | "
+                     f"{_number(r['transmittance_p99'])} |")
+    lines += [f"\nAt 1280x720: the fastest froxel case that looks converged against the per-pixel march of "
+              f"{PER_PIXEL_HALF[1]} (its FLIP mean / p99 beside it); target {FROXEL_SPEEDUP:g}x.\n",
+              "| scene | per-pixel 64 half (ms, FLIP) | fastest froxel that looks converged | ms | speed-up |\n"
+              "|---|---|---|---:|---:|"]
+    for r in met["speedups"]:
+        lines.append(f"| {r['scene']} | {_number(r['per_pixel_ms'], 4)} ({_number(r['per_pixel_flip'])} / "
+                     f"{_number(r['per_pixel_flip_p99'])}) | {r['best'] or 'none'} | {_number(r['best_ms'], 4)} | "
+                     f"{_number(r['speedup'])}{'x' if r['speedup'] else ''} |")
+    lines += [f"\nCost of a frame of the default grid with its history, by screen size ({study['scene']}), beside the "
+              f"per-pixel march of {PER_PIXEL_HALF[1]}; 1920x1080 over 640x360: "
+              f"{_number(met['flatness'])}x for the grid.\n",
+              "| size | grid | grid ms | per-pixel ms | speed-up |\n|---|---|---:|---:|---:|"]
+    for r in study["scaling"]:
+        lines.append(f"| {r['width']}x{r['height']} | {r['grid']} | {r['froxel_ms']:.1f} | {r['per_pixel_ms']:.1f} | "
+                     f"{r['speedup']:.2f}x |")
+    first = study["moving_camera"][0]
+    lines += [f"\nA moving camera ({study['scene']}, sideways, {first['frames']} frames, scored on frames "
+              f"{first['scored']}): each frame against the ground truth of that frame (the march of the same shadow "
+              f"maps, full resolution, many steps). RMSE of the in-scattered light (of its peak), mean HDR-FLIP of "
+              f"the frame.\n",
+              "| step per frame | method | RMSE | FLIP |\n|---|---|---:|---:|"]
+    for r in study["moving_camera"]:
+        lines.append(f"| {r['step_m'] * 100:g} cm | {r['method']} | {_number(r['rmse'])} | {_number(r['flip'])} |")
+    wins = ", ".join(f"{float(k) * 100:g} cm: {'yes' if v else 'no'}" for k, v in met["history_wins"].items())
+    lines.append(f"\nThe grid's history closer to the truth than no history (RMSE): {wins}.")
+    return lines
+
+
 def write_csv(results: dict, path: Path) -> None:
     text = io.StringIO()
     writer = csv.DictWriter(text, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
@@ -95,6 +177,8 @@ def write_csv(results: dict, path: Path) -> None:
 
 def write_json(results: dict, path: Path) -> None:
     data = dict(results, targets=targets(results), looks_converged=LOOKS_CONVERGED)
+    if results.get("froxel"):
+        data["froxel_targets"] = froxel_targets(results)
     _atomic_write(path, (json.dumps(data, indent=1, allow_nan=False, default=_finite) + "\n").encode())
 
 
@@ -143,6 +227,7 @@ def markdown(results: dict) -> str:
             lines.append(f"| {f['scene']} | {f['width']}x{f['height']} | {f['resolution']} | {_number(f['rmse'])} | "
                          f"{f['near_light_share']:.1%} | {_number(f['rmse_without_near_light'])} | "
                          f"{f['near_light_radius']:g} | {f['near_light_pixels']:.2%} |")
+    lines += _froxel_markdown(results)
     for (family, scene, width, height), records in groups(results["records"]).items():
         front = {id(r) for r in front_of(records)}
         lines.append(f"\n## {family}: {scene}, {width}x{height}\n")

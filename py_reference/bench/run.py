@@ -76,16 +76,34 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
                 for family in families:
                     records += _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats, with_flip,
                                       calibration, progress, floors, methods)
+        froxel = None
+        if "march" in families and not methods:
+            froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress)
         machine = {"machine": platform.node(), "cpu": _cpu_name(), "cpus": os.cpu_count(),
                    "system": f"{platform.system()} {platform.release()}", "gl_renderer": renderer(gl.ctx),
                    "clock": clock.kind, "clock_check": evidence}
         return {"generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                 "machine": machine, "repeats": repeats, "calibration": calibration,
                 "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
-                "records": records, "upsample_floors": floors}
+                "records": records, "upsample_floors": floors, **({"froxel": froxel} if froxel else {})}
     finally:
         chain.release()
         gl.ctx.release()
+
+
+def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
+    """The froxel grid's own tables (froxel_study.py), on the colonnade (the issue's scene)."""
+    from . import froxel_study
+
+    colonnade = next(f for f in scene_files if f.stem == "colonnade") if any(f.stem == "colonnade" for f in scene_files) \
+        else scene_files[0]
+    scene = load_scene(colonnade)
+    print("[froxel] closed form", file=progress, flush=True)
+    closed = froxel_study.closed_form(gl, scene_files[0])
+    print("[froxel] cost from 640x360 to 1920x1080", file=progress, flush=True)
+    scaling = froxel_study.scaling(gl, chain, clock, scene, repeats, lambda size: _upload_scene(gl, chain, scene, size))
+    moving = froxel_study.moving_camera(gl, scene, progress)
+    return {"scene": colonnade.stem, "closed_form": closed, "scaling": scaling, "moving_camera": moving}
 
 
 def _calibration_draw(chain: GpuChain, size):

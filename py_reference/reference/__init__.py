@@ -31,7 +31,7 @@ IMAGE_REFERENCES: dict[str, ImageReference] = {
     "radial_blur": lambda m, p, i, v, b: radial_blur(
         i["occlusion"], v, m.constants["REFERENCE_SAMPLES"], p.divisor(v), m.constants["GOLDEN_RATIO_FRACTION"]),
     "froxel_scatter": lambda m, p, i, v, b: froxel.scatter(p.grid, i, v, b, m.constants),
-    "froxel_integrate": lambda m, p, i, v, b: froxel.integrate(p.grid, i, v, b),
+    "froxel_integrate": lambda m, p, i, v, b: froxel.integrate(p.grid, i, v, b, m.constants),
     "volumetric": lambda m, p, i, v, b: froxel.lookup(m.producer_of("froxel_integrated").grid, i, v, b, p.divisor(v))
     if v["integration"] == "froxel" else volumetric(i, v, b, m.constants, p.divisor(v)),
     "volumetric_upsample": lambda m, p, i, v, b: upsample(i["volumetric_raw"], i["depth"], v, m.constants),

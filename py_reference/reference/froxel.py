@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..froxel_grid import atlas_size, atlas_tiles, grid_of
-from .participating_media import fog_density, step_integral
-from .volumetric import lights, march_depth, shadow_visibility
+from .participating_media import fog_density, henyey_greenstein, step_integral
+from .volumetric import march_depth, shadow_visibility
 
 
 def boundary_depth(b, slices: int, near: float, far: float):
@@ -87,6 +87,27 @@ def _trilinear(grid: np.ndarray, uv: np.ndarray, s: np.ndarray) -> np.ndarray:
     return _bilinear(grid, uv, low) * (1 - f) + _bilinear(grid, uv, high) * f
 
 
+def arriving(inputs: dict, params: dict, bindings: dict, constants: dict, points: np.ndarray):
+    """As fogLightsArriving (lib/fog_lights.glsl): the sun's visibility, the spot's
+    intensity over distance squared where it reaches (0 outside its cone, in its shadow,
+    or with no spot), and the unit vectors to the spot."""
+    bias = constants["SHADOW_BIAS"]
+    sun = shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"],
+                            points, bias)
+    offset = np.asarray(bindings["spotPosition"], float) - points
+    distance2 = np.einsum("ij,ij->i", offset, offset)
+    to_spot = offset / np.sqrt(distance2)[:, None]
+    spot = np.zeros(len(points))
+    if params["spot_light"] == "on" and bindings["spotIntensity"] > 0:
+        axis = np.asarray(bindings["spotDirection"], float) / np.linalg.norm(bindings["spotDirection"])
+        inside = (-to_spot @ axis) >= np.cos(np.radians(bindings["spotConeAngle"]))
+        if inside.any():
+            visible = shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"],
+                                        bindings["spotShadowProjectionMatrix"], points[inside], bias)
+            spot[inside] = bindings["spotIntensity"] / distance2[inside] * visible
+    return sun, spot, to_spot
+
+
 def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
     width, height, slices, near, far = _grid(pass_grid, params)
     uv = np.broadcast_to(_columns(width, height), (slices, height, width, 2)).reshape(-1, 2)
@@ -104,16 +125,8 @@ def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constan
     camera = np.asarray(bindings["cameraPosition"], float)
     points = camera + (boundary_depth(k + offset, slices, near, far) * per_depth)[:, None] * directions
     density = fog_density(points, params)
-    bias = constants["SHADOW_BIAS"]
-    light_at = lights(
-        bindings, params, directions, constants["HG_MAX_ANISOTROPY"],
-        lambda p: shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"],
-                                    bindings["sunShadowProjectionMatrix"], p, bias),
-        lambda p, _to, _d2: shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"],
-                                              bindings["spotShadowProjectionMatrix"], p, bias),
-    )
-    light = light_at(points, np.ones(len(points), bool))
-    current = np.concatenate([np.asarray(params["sigma_s"], float) * density[:, None] * light, density[:, None]], axis=1)
+    sun, spot, _ = arriving(inputs, params, bindings, constants, points)
+    current = np.stack([density * sun, density * spot, np.zeros_like(density), density], axis=1)
     history = inputs.get("froxel_scattering_history")
     if (params["froxel_history"] == "on" and bindings.get("historyValid") == 1 and history is not None
             and history.shape[1::-1] == atlas_size(width, height, slices)):
@@ -129,15 +142,27 @@ def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constan
         if inside.any():
             old = _trilinear(_from_atlas(history, width, height, slices), np.nan_to_num(previous_uv[inside]),
                              b[inside] - 0.5)
-            current[inside] = old + (current[inside] - old) * params["froxel_blend"]
+            column = (k + 0.5)[inside]
+            moved = np.concatenate([(previous_uv[inside] - uv[inside]) * [width, height], (b[inside] - column)[:, None]],
+                                   axis=1)
+            weight = np.maximum(params["froxel_blend"],
+                                np.minimum(1.0, np.linalg.norm(moved, axis=1) / constants["FROXEL_HISTORY_MOTION"]))
+            current[inside] = old + (current[inside] - old) * weight[:, None]
     return _to_atlas(current.reshape(slices, height, width, 4), width, height, slices)
 
 
-def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict) -> np.ndarray:
+def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
     width, height, slices, near, far = _grid(pass_grid, params)
     medium = _from_atlas(inputs["froxel_scattering"], width, height, slices)
-    _, per_depth = _rays(bindings, _columns(width, height))
-    sigma_t = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
+    directions, per_depth = _rays(bindings, _columns(width, height))
+    sigma_s = np.asarray(params["sigma_s"], float)
+    sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
+    anisotropy = constants["HG_MAX_ANISOTROPY"]
+    to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
+    sun = sigma_s * np.asarray(bindings["sunColor"], float) * \
+        henyey_greenstein(params["g"], to_sun, directions, anisotropy)[..., None]
+    spot = sigma_s * np.asarray(bindings["spotColor"], float)
+    camera = np.asarray(bindings["cameraPosition"], float)
     depths = boundary_depth(np.arange(slices + 1), slices, near, far)
     out = np.zeros((slices, height, width, 4))
     total = np.zeros((height, width, 4))
@@ -145,7 +170,13 @@ def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict) -> np
         dt = ((depths[k + 1] - depths[k]) * per_depth)[..., None]
         extinction = sigma_t * medium[k, ..., 3:4]
         weight = dt if params["step_integration"] == "naive" else step_integral(extinction, dt)
-        inscattered = total[..., :3] + np.exp(-sigma_t * total[..., 3:4]) * medium[k, ..., :3] * weight
+        # The phases toward this column's ray: the sun's per column, the spot's at the froxel's centre.
+        centres = camera + (0.5 * (depths[k] + depths[k + 1]) * per_depth)[..., None] * directions
+        to_spot = np.asarray(bindings["spotPosition"], float) - centres
+        to_spot /= np.linalg.norm(to_spot, axis=-1, keepdims=True)
+        spot_phase = henyey_greenstein(params["g"], to_spot, directions, anisotropy)[..., None]
+        scattered = sun * medium[k, ..., 0:1] + np.where(medium[k, ..., 1:2] > 0, spot * medium[k, ..., 1:2] * spot_phase, 0)
+        inscattered = total[..., :3] + np.exp(-sigma_t * total[..., 3:4]) * scattered * weight
         total = np.concatenate([inscattered, total[..., 3:4] + medium[k, ..., 3:4] * dt], axis=-1)
         out[k] = total
     return _to_atlas(out, width, height, slices)

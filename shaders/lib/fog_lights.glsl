@@ -1,8 +1,9 @@
 // The light the sun and the spot scatter toward the eye at a point of the fog: each
 // light's radiance where it arrives (its shadow map says whether it does) times the
 // Henyey-Greenstein phase of the angle between it and the view ray. Shared by the
-// per-pixel march (volumetric.frag) and the froxel grid (froxel_scatter.frag), which
-// both read these scene bindings; the option SPOT_LIGHT is the fog's.
+// per-pixel march (volumetric.frag) and the froxel grid (froxel_scatter.frag stores what
+// arrives, froxel_integrate.frag applies the phase), which read these scene bindings;
+// the option SPOT_LIGHT is the fog's.
 #include "henyey_greenstein.glsl"
 #include "shadow_lookup.glsl"
 
@@ -36,18 +37,34 @@ FogLights fogLightsAlong(vec3 direction, float g) {
                      normalize(spotDirection), cos(radians(spotConeAngle)), spotOn);
 }
 
-vec3 fogLightAt(FogLights lights, vec3 p) {
-    vec3 light = sunColor * (lights.sunPhase
-        * shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS));
+// What the lights deliver to a point, before the phase function (the part that depends
+// on where the eye is): x, the sun's visibility (its colour is the same everywhere); y,
+// the spot's radiant intensity over distance squared where its light reaches (0 outside
+// its cone and in its shadow). toSpot: the unit vector from the point to the spot.
+vec2 fogLightsArriving(FogLights lights, vec3 p, out vec3 toSpot) {
+    float sun = shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS);
+    float spot = 0.0;
+    toSpot = vec3(0.0, 1.0, 0.0);
     if (lights.spotOn) {
-        vec3 toSpot = spotPosition - p;
-        float distance2 = dot(toSpot, toSpot);
-        vec3 toSpotUnit = toSpot * inversesqrt(distance2);
-        if (dot(-toSpotUnit, lights.spotAxis) >= lights.spotCosCone) {
-            float visible = shadowVisibility(spot_shadow, spotShadowViewMatrix, spotShadowProjectionMatrix, p, SHADOW_BIAS);
-            light += spotColor * (spotIntensity / distance2 * visible
-                * henyeyGreenstein(lights.g, toSpotUnit, lights.direction));
+        vec3 offset = spotPosition - p;
+        float distance2 = dot(offset, offset);
+        toSpot = offset * inversesqrt(distance2);
+        if (dot(-toSpot, lights.spotAxis) >= lights.spotCosCone) {
+            spot = spotIntensity / distance2
+                * shadowVisibility(spot_shadow, spotShadowViewMatrix, spotShadowProjectionMatrix, p, SHADOW_BIAS);
         }
+    }
+    return vec2(sun, spot);
+}
+
+// The light scattered toward the eye at p, per unit of sigma_s: what arrives, times each
+// light's phase toward the view ray.
+vec3 fogLightAt(FogLights lights, vec3 p) {
+    vec3 toSpot;
+    vec2 arriving = fogLightsArriving(lights, p, toSpot);
+    vec3 light = sunColor * (lights.sunPhase * arriving.x);
+    if (arriving.y > 0.0) {
+        light += spotColor * (arriving.y * henyeyGreenstein(lights.g, toSpot, lights.direction));
     }
     return light;
 }

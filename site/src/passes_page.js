@@ -83,14 +83,16 @@ window.passLab = {
   /** One frame of the site's pipeline: `stage` of a scene (its JSON) seen from its own
    * camera at width x height, with the manifest's defaults under `values`. A fresh
    * pipeline each time: no history, no shadow map kept from an earlier call. With
-   * {shortcuts: false} it draws every pass the stage reads (see Pipeline.shortcuts).
+   * {shortcuts: false} it draws every pass the stage reads (see Pipeline.shortcuts);
+   * {maxTextureSize} plans froxel grids for a device with that largest texture.
    * Returns the passes it ran and the stage's float image. */
-  frame(sceneJson, stage, values, { width, height, shortcuts = true }) {
+  frame(sceneJson, stage, values, { width, height, shortcuts = true, maxTextureSize = null }) {
     const scenePasses = new ScenePasses(sceneJson);
     const camera = makeCamera(sceneJson, width / height);
     const pipeline = new Pipeline(renderer);
     pipeline.resize(width, height);
     pipeline.shortcuts = shortcuts;
+    if (maxTextureSize) pipeline.maxTextureSize = maxTextureSize; // plan as for a smaller device
     pipeline.compute(scenePasses, camera, { ...allDefaults, ...values }, stage);
     const result = { ran: pipeline.lastRun, notRun: pipeline.lastSkipped, image: read(pipeline.producedTargets[stage]) };
     pipeline.dispose();

@@ -50,6 +50,9 @@ export class Pipeline {
     this.lastSkipped = []; // "pass (why)" for those of its stage it did not draw
     this.heldFrames = 0; // frames in a row, this one included, that held one view
     this.queries = new OcclusionQueries(renderer.getContext());
+    // The largest texture a froxel grid's atlas may be: the context's; a test may plan
+    // for a smaller device (WebGL2 promises only 2048).
+    this.maxTextureSize = renderer.capabilities.maxTextureSize;
     // false: no shortcut (skip_when, passes_constant, identity_when), every pass the stage
     // reads is drawn; for tests that compare each shortcut with the unskipped frame.
     this.shortcuts = true;
@@ -194,7 +197,7 @@ export class Pipeline {
     const slot = pass.outputs[0];
     const { values, constants, history } = frame;
     if (pass.grid) {
-      const problem = gridProblem(pass.grid, values, this.renderer.capabilities.maxTextureSize);
+      const problem = gridProblem(pass.grid, values, this.maxTextureSize);
       if (problem) throw new GridError(problem);
     }
     const identity = this.shortcuts ? identityInput(passName, values, constants) : null;
