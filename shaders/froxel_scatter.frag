@@ -85,7 +85,8 @@ void main() {
                 // The further it moved, in froxels, the less history it keeps (FROXEL_HISTORY_MOTION):
                 // each reprojection resamples the history trilinearly, and blurs it.
                 vec3 moved = vec3((previousUv - uv) * vec2(grid.size.xy), b - 0.5 - float(froxel.z));
-                float weight = max(froxel_blend, min(1.0, length(moved) / FROXEL_HISTORY_MOTION));
+                // float(): the site reads the manifest as JSON, where 1.0 is written as 1, an int.
+                float weight = max(froxel_blend, min(1.0, length(moved) / float(FROXEL_HISTORY_MOTION)));
                 current = mix(previous, current, weight);
             }
         }

@@ -213,6 +213,7 @@ FROXEL_CLOSED_FORM_LAYER = 1e-2
 
 # The site's froxel fog (passLab.frame, ANGLE on Mesa: the harness's rasteriser) against
 # the harness's, window_wall at 157x91 with a 40x24x30 grid, as a fraction of the fog's
-# peak: measured below in the test's output; the passes are the same files on the same
-# driver, so only the uniforms' float32 conversions differ.
+# peak: measured 4.7e-7. The passes are the same files on the same driver; the camera's
+# matrices come from three.js's float64 arithmetic and the harness's NumPy, a few ulps
+# apart, which the grid's shadow lookups and filtered reads carry into the fog.
 SITE_FROXEL_RELATIVE = 1e-5
