@@ -201,7 +201,8 @@ def parser() -> argparse.ArgumentParser:
                         help="render this many frames of a held camera (jitter moving on, temporal history "
                              "accumulating) and write the last")
     render.add_argument("--stage", default="composite",
-                        help="slot to write: scene, occlusion, rays, depth, sun_shadow, spot_shadow, volumetric, composite")
+                        help="slot to write: scene, occlusion, rays, depth, sun_shadow, spot_shadow, volumetric, composite, "
+                             "or an intermediate one (volumetric_raw, froxel_scattering, froxel_integrated, ...)")
     common(render)
     render.set_defaults(run=cmd_render)
 

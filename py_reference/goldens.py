@@ -33,9 +33,18 @@ HARD_FAIL = 0.1
 GOLDEN_SIZE = (160, 90)
 FINAL_STAGE = "composite"
 # Everything the composite can add, so every stage is rendered; shadow maps (1024^2)
-# are checked through the volumetric stage that reads them.
+# are checked through the volumetric stage that reads them. Each run of the graph: its
+# settings, and the golden name of each slot it keeps. The second draws the fog through
+# the froxel grid (its atlases as goldens too).
 GOLDEN_SETTINGS = {"method": "both"}
-GOLDEN_STAGES = ("scene", "occlusion", "rays", "depth", "volumetric", "composite")
+GOLDEN_RUNS = (
+    (GOLDEN_SETTINGS, {s: s for s in ("scene", "occlusion", "rays", "depth", "volumetric", "composite")}),
+    (dict(GOLDEN_SETTINGS, integration="froxel"), {"froxel_scattering": "froxel_scattering",
+                                                   "froxel_integrated": "froxel_integrated",
+                                                   "volumetric": "volumetric_froxel", "composite": "composite_froxel"}),
+)
+GOLDEN_STAGES = tuple(name for _, kept in GOLDEN_RUNS for name in kept.values())
+GOLDEN_SLOTS = {slot for _, kept in GOLDEN_RUNS for slot in kept}  # the slots some golden shows
 FAILURE_DIR = REPO_ROOT / "tests" / "output" / "golden"
 
 
@@ -93,9 +102,14 @@ def golden_path(scene_stem: str, stage: str) -> Path:
 
 
 def render_stages(executor, scene_file: Path) -> dict[str, np.ndarray]:
-    """Every golden stage of a scene at the golden size, from one run of the graph."""
-    slots = pass_graph.render_slots(executor, load_scene(scene_file), GOLDEN_SIZE, FINAL_STAGE, GOLDEN_SETTINGS)
-    return {stage: slots[stage] for stage in GOLDEN_STAGES}
+    """Every golden of a scene at the golden size, by name, from one run of the graph per
+    GOLDEN_RUNS entry."""
+    scene = load_scene(scene_file)
+    out = {}
+    for settings, kept in GOLDEN_RUNS:
+        slots = pass_graph.render_slots(executor, scene, GOLDEN_SIZE, FINAL_STAGE, settings)
+        out.update({name: slots[slot] for slot, name in kept.items()})
+    return out
 
 
 def write_failure(name: str, actual: np.ndarray, expected: np.ndarray) -> Path:

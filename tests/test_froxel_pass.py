@@ -192,3 +192,21 @@ def test_a_grid_nothing_changed_for_is_not_drawn_again(gl):
         fresh = pass_graph.render(gl, shots[-1], (32, 18), "volumetric", dict(values, frame=2))
         if values.get("froxel_history") == "off":
             np.testing.assert_array_equal(frames[-1]["volumetric"], fresh)  # what is kept is what would be drawn
+
+
+def test_a_held_view_approaches_the_ground_truth(gl):
+    """Against the ground truth (exact shadow rays cast at the analytic primitives, 256
+    midpoint steps; ground_truth.py), 32 frames of the default grid with its history on a
+    held colonnade view come as close as 64 march steps per pixel at full resolution do
+    (the grid's shadow lookups are the same maps' texels). Measured RMSE (of peak) in
+    the message."""
+    from py_reference.reference.ground_truth import ground_truth
+
+    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    size = (64, 36)
+    params = dict(gl.manifest.defaults("volumetric"), jitter="none")
+    truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
+    error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
+    grid = error(pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"])
+    march = error(pass_graph.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"}))
+    assert grid <= 1.5 * march, f"grid {grid:.3g}, march {march:.3g} of peak from the ground truth"

@@ -40,7 +40,7 @@ def test_every_stage_is_covered(gl):
 
     # Checked through the volumetric stage that reads them: shadow maps, the raw march.
     intermediate = {"sun_shadow", "spot_shadow", "volumetric_raw", "volumetric_frame"}
-    assert set(STAGES) | intermediate == set(pass_graph.stages(gl.manifest))
+    assert goldens.GOLDEN_SLOTS | intermediate == set(pass_graph.stages(gl.manifest))
 
 
 def test_compare_catches_a_changed_parameter(gl, rendered):

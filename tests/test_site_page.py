@@ -4,6 +4,7 @@ motion or have no WebGL2 are served."""
 from __future__ import annotations
 
 import json
+import math
 from urllib.parse import parse_qs, urlparse
 
 import numpy as np
@@ -51,12 +52,29 @@ def test_every_demo_draws_a_real_picture(article):
     article.wait_frames(TAPS)
     assert_informative(article.canvas("#taps canvas"), "taps canvas")
     article.screenshot("#taps", "taps")
-    for figure in ("#transmittance-figure", "#phase-figure"):
+    for figure in ("#transmittance-figure", "#phase-figure", "#froxel-figure"):
         article.page.locator(figure).scroll_into_view_if_needed()
         assert_informative(article.canvas(f"{figure} canvas"), figure)
         label = article.page.eval_on_selector(f"{figure} canvas", "c => c.getAttribute('aria-label')")
         assert len(label) > 40, "figure without a text alternative"
         article.screenshot(figure, figure.lstrip("#"))
+
+
+def test_the_froxel_figure_follows_its_slices(article):
+    """The grid figure redraws with the slice count, and its text says the slices' depths
+    by the shaders' rule (lib/froxel_grid.glsl): the last slice of 64 out to 60 m from a
+    1 m first slice is 60 (1 - 60^(-1/63)) = 3.8 m deep."""
+    figure = "#froxel-figure"
+    article.page.locator(figure).scroll_into_view_if_needed()
+    before = article.canvas(f"{figure} canvas")
+    assert "the last 3.8 m" in article.page.locator(f"{figure} .live").inner_text()
+    slider = article.page.locator(f"{figure} input[name=froxel_slices]")
+    spec = MANIFEST.params["froxel_slices"]  # a count over two decades: a log-scale slider of 1000 positions
+    slider.fill(str(round(1000 * math.log(8 / spec.min) / math.log(spec.max / spec.min))))
+    slider.dispatch_event("input")
+    article.page.wait_for_timeout(100)
+    assert np.abs(article.canvas(f"{figure} canvas") - before).max() > 0.05
+    assert "8 slices from the eye" in article.page.locator(f"{figure} .live").inner_text()
 
 
 def test_sliders_change_the_picture_and_work_from_the_keyboard(article):

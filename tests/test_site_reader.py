@@ -222,18 +222,21 @@ def test_every_try_this_look_link_opens_its_preset(chromium, site_origin):
     assert len(links) >= 10
     for game, href, source in links:
         assert href and source, f"{game}: needs a 'try this look' link and a linked source"
+        demo = "#" + urlparse(href).fragment  # the sandbox, or the ray-marching demo for the froxel engines
+        assert demo in ("#sandbox", "#raymarch"), f"{game}: links to {demo}"
         opened.page.goto(f"{site_origin}/{href.lstrip('./')}")
-        opened.wait_frames(SANDBOX)
+        opened.wait_frames(f"{demo} .demo-view" if demo == "#raymarch" else SANDBOX)
         notice = opened.page.locator("#sandbox .notice[role=status]")
         assert notice.is_hidden(), f"{game}: {notice.inner_text()}"
         query = parse_qs(urlparse(href).query)
-        assert opened.page.locator("#sandbox-scene").input_value() == query["scene"][0]
+        if demo == "#sandbox":
+            assert opened.page.locator("#sandbox-scene").input_value() == query["scene"][0]
         for name, (value,) in query.items():
             if name == "scene":
                 continue
-            shown = opened.page.eval_on_selector(f"#sandbox [name={name}]", "e => e.dataset.value ?? e.value")
+            shown = opened.page.eval_on_selector(f"{demo} [name={name}]", "e => e.dataset.value ?? e.value")
             assert shown == value or math.isclose(float(shown), float(value)), f"{game}: {name} is {shown}, not {value}"
-        image = opened.canvas(SANDBOX_CANVAS)
+        image = opened.canvas(f"{demo} canvas")
         assert_informative(image, f"{game}'s look")
         assert image.std() > 0.05, f"{game}'s look is nearly flat"
     assert opened.own_messages() == []

@@ -5,6 +5,7 @@ import "katex/dist/katex.min.css";
 import "./style.css";
 import { mountPhase } from "./demos/phase_figure.js";
 import { mountTransmittance } from "./demos/transmittance_figure.js";
+import { mountFroxels } from "./demos/froxel_figure.js";
 import { showStill, webgl2Available } from "./ui/fallback.js";
 
 const stills = {
@@ -42,5 +43,6 @@ mountGl("raymarch", () => import("./demos/raymarch.js").then((m) => m.mountRayma
   "The window wall scene filled with fog: shafts of sunlight through the windows and a spot light's cone.");
 mountTransmittance(document.getElementById("transmittance-figure"));
 mountPhase(document.getElementById("phase-figure"));
+mountFroxels(document.getElementById("froxel-figure"));
 const performance = document.getElementById("performance");
 whenNear(performance, () => import("./demos/benchmark_figure.js").then((m) => m.mountBenchmark(performance)));

@@ -13,6 +13,7 @@ import { announcer } from "../ui/announcer.js";
 import { limitCamera } from "../ui/camera_limits.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { scenes } from "./scenes.js";
+import { readUrl } from "../ui/url_state.js";
 
 // Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
 const CONTROLLED = {
@@ -149,6 +150,14 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     changed({ cut: true });
   }));
   form.append(azimuth.element, more.element);
+  // A look given in the address (the Games page's froxel engines link here): its values
+  // for this demo's controls; the sandbox above reads the same address and says what
+  // was not valid.
+  for (const [name, value] of Object.entries(readUrl(location.search, { scenes: Object.keys(scenes), stages: [] }).values)) {
+    if (!(name in setters)) continue;
+    values[name] = value;
+    setters[name](value);
+  }
   showRelevant();
 
   const buttons = document.createElement("div");

@@ -14,6 +14,12 @@ export function atlasSize(width, height, slices) {
   return [width * tiles, height * Math.ceil(slices / tiles)];
 }
 
+/** View depth of slice boundary b in [0, slices] (lib/froxel_grid.glsl): slice 0 from
+ * the eye to `near`, the rest exponential from there to `far`. */
+export function boundaryDepth(b, slices, near, far) {
+  return b <= 1 ? b * near : near * (far / near) ** ((b - 1) / (slices - 1));
+}
+
 const SIZE_ROLES = ["width", "height", "slices"];
 
 /** [columns across, columns up, slices] from the parameters a pass's `grid` names. */
