@@ -304,7 +304,15 @@ def load_manifest(path: Path) -> Manifest:
         raw = json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError) as error:
         raise HarnessError(f"cannot read shader manifest {path}: {error}") from None
-    constants = {name: spec["value"] for name, spec in raw.get("constants", {}).items()}
+    constants = {}
+    for name, spec in raw.get("constants", {}).items():
+        # Typed, since JSON writes 1.0 as 1 to a JavaScript reader: a float constant must
+        # reach GLSL as a float literal in both runtimes (glsl_defines; glslDefines in the site).
+        kind = spec.get("type")
+        if kind not in SCALAR_TYPES or not isinstance(spec.get("value"), (int, float)) or \
+                (kind == "int" and not float(spec["value"]).is_integer()):
+            raise HarnessError(f"manifest: constant {name} needs a type (int or float) and a number of that type")
+        constants[name] = int(spec["value"]) if kind == "int" else float(spec["value"])
     bindings = {
         name: spec["type"] for name, spec in raw.get("bindings", {}).items() if name != "about"
     }

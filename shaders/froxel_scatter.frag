@@ -70,7 +70,8 @@ void main() {
     vec2 arriving = scatters ? fogLightsArriving(fogLightsAlong(direction, g), p, toSpot) : vec2(0.0);
     vec4 current = vec4(density * arriving, 0.0, density);
 
-    bool sameGrid = textureSize(froxel_scattering_history, 0) == ivec2(grid.tiles, (grid.size.z + grid.tiles - 1) / grid.tiles) * grid.size.xy;  // not a grid of other sizes
+    // A history of another grid's sizes (the reader just changed them) is not read.
+    bool sameGrid = textureSize(froxel_scattering_history, 0) == froxelAtlasSize(grid);
     if (FROXEL_HISTORY == FROXEL_HISTORY_ON && historyValid == 1 && sameGrid) {
         float centreDepth = froxelBoundaryDepth(float(froxel.z) + 0.5, froxel_slices, froxel_near, max_distance);
         vec4 view = previousViewMatrix * vec4(cameraPosition + centreDepth * perDepth * direction, 1.0);
@@ -85,8 +86,7 @@ void main() {
                 // The further it moved, in froxels, the less history it keeps (FROXEL_HISTORY_MOTION):
                 // each reprojection resamples the history trilinearly, and blurs it.
                 vec3 moved = vec3((previousUv - uv) * vec2(grid.size.xy), b - 0.5 - float(froxel.z));
-                // float(): the site reads the manifest as JSON, where 1.0 is written as 1, an int.
-                float weight = max(froxel_blend, min(1.0, length(moved) / float(FROXEL_HISTORY_MOTION)));
+                float weight = max(froxel_blend, min(1.0, length(moved) / FROXEL_HISTORY_MOTION));
                 current = mix(previous, current, weight);
             }
         }

@@ -143,6 +143,46 @@ def test_committed_results_are_complete():
     assert {r["family"] for r in records} == {"screen", "march"}
     assert results["machine"]["gl_renderer"] and results["targets"]
     assert {(f["scene"], f["width"]) for f in results["upsample_floors"]} == {(r["scene"], r["width"]) for r in records}
+    froxel = results["froxel"]  # issue 12's own tables, and its targets worked out from them
+    assert len(froxel["closed_form"]) == 2 and {(r["width"], r["height"]) for r in froxel["scaling"]} == \
+        {(640, 360), (1280, 720), (1920, 1080)}
+    assert {r["step_m"] for r in froxel["moving_camera"]} == {0.005, 0.05, 0.3}
+    assert set(results["froxel_targets"]["history_wins"]) == {str(s) for s in (0.005, 0.05, 0.3)}
+    assert any(r["method"].startswith("froxel") for r in records)
+
+
+def test_the_froxel_study_at_a_small_scale(gl, tmp_path):
+    """froxel_study's three tables on tiny sizes, and the report's section from them."""
+    from py_reference.bench import froxel_study
+    from py_reference.bench.clock import choose_clock
+    from py_reference.bench.gpu_chain import GpuChain
+    from py_reference.bench.report import froxel_targets, markdown
+    from py_reference.bench.run import _calibration_draw, _upload_scene
+    from py_reference.paths import SCENES_DIR
+    from py_reference.scene import load_scene
+
+    chain = GpuChain(gl)
+    try:
+        clock, _ = choose_clock(gl.ctx, _calibration_draw(chain, (32, 32)))
+        file = SCENES_DIR / "colonnade.json"
+        scene = load_scene(file)
+        closed = froxel_study.closed_form(gl, file)
+        assert [r["case"] for r in closed] == ["fog everywhere", "layer top 3 m over the eye"]
+        assert all(0 < r["p99"] < 1e-2 for r in closed)  # the issue's bound (tests/test_froxel_pass.py measures it)
+        scaling = froxel_study.scaling(gl, chain, clock, scene, 1, lambda size: _upload_scene(gl, chain, scene, size),
+                                       sizes=((32, 18), (48, 27)))
+        assert [(r["width"], r["height"]) for r in scaling] == [(32, 18), (48, 27)]
+        assert all(r["froxel_ms"] > 0 and r["per_pixel_ms"] > 0 for r in scaling)
+    finally:
+        chain.release()
+    moving = froxel_study.moving_camera(gl, scene, size=(32, 18), frames=3, scored=range(1, 3))
+    assert len(moving) == 3 * 5 and all(np.isfinite(r["rmse"]) and r["rmse"] > 0 for r in moving)
+    results = {"froxel": {"scene": "colonnade", "closed_form": closed, "scaling": scaling, "moving_camera": moving},
+               "records": [], "machine": {"cpu": "-", "cpus": 2, "gl_renderer": "-", "clock": "-"}, "repeats": 1,
+               "generated": "-", "calibration": {"ns_per_tap": None}}
+    targets = froxel_targets(results)
+    assert targets["closed_form_met"] and set(targets["history_wins"]) == {"0.005", "0.05", "0.3"}
+    assert "## Froxel grid" in markdown(results)
 
 
 @pytest.mark.parametrize("args, message", [

@@ -99,9 +99,24 @@ def test_a_define_with_two_meanings_is_refused(tmp_path):
     shutil.copytree(SHADERS_DIR, tmp_path / "shaders")
     path = tmp_path / "shaders" / "manifest.json"
     raw = json.loads(path.read_text())
-    raw["constants"]["MODE"] = {"value": 1, "meaning": "clashes with radial_blur's option mode"}
+    raw["constants"]["MODE"] = {"type": "int", "value": 1, "meaning": "clashes with radial_blur's option mode"}
     path.write_text(json.dumps(raw))
     with pytest.raises(HarnessError, match="define MODE would be both a constant and the value of mode"):
+        load_manifest(path)
+
+
+@pytest.mark.parametrize("spec", [{"value": 1.0}, {"type": "int", "value": 0.5}, {"type": "double", "value": 1.0}])
+def test_a_constant_needs_its_type(tmp_path, spec):
+    """JSON gives the site 1.0 as 1, GLSL's int: a constant says which it is."""
+    import json
+    import shutil
+
+    shutil.copytree(SHADERS_DIR, tmp_path / "shaders")
+    path = tmp_path / "shaders" / "manifest.json"
+    raw = json.loads(path.read_text())
+    raw["constants"]["SOME_CONSTANT"] = dict(spec, meaning="a test")
+    path.write_text(json.dumps(raw))
+    with pytest.raises(HarnessError, match="constant SOME_CONSTANT needs a type"):
         load_manifest(path)
 
 

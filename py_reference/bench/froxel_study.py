@@ -71,14 +71,15 @@ def closed_form(gl: GLPasses, scene_file: Path) -> list[dict]:
     return out
 
 
-def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, upload) -> list[dict]:
+def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, upload,
+            sizes=SCALING_SIZES) -> list[dict]:
     """Steady-state frame time of the default grid with its history (the frame after one
     with a valid history), at each size, and of the per-pixel march (64 steps, half, the
     bilateral upsample) at the same sizes, one run."""
     from .march_methods import _steps
 
     out = []
-    for size in SCALING_SIZES:
+    for size in sizes:
         upload(size)
         bindings = scene.bindings(*size)
         base = dict(gl.manifest.defaults("volumetric"), frame=1)
@@ -96,13 +97,14 @@ def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, up
     return out
 
 
-def moving_camera(gl: GLPasses, scene: Scene, progress=None) -> list[dict]:
+def moving_camera(gl: GLPasses, scene: Scene, progress=None, size=MOVING_SIZE, frames: int = MOVING_FRAMES,
+                  scored: range = MOVING_SCORED) -> list[dict]:
     """Per camera speed: mean over the scored frames of each method's RMSE (of the peak)
     and mean HDR-FLIP (the frame a viewer sees: scene x transmittance + light) against
     that frame's ground truth."""
-    size = MOVING_SIZE
     methods = {
         "froxel grid, no history": {"integration": "froxel", "froxel_history": "off", "jitter": "none"},
+        "froxel grid, jittered, no history": {"integration": "froxel", "froxel_history": "off"},
         "froxel grid + its history": {"integration": "froxel"},
         "per-pixel march, no history": {**PER_PIXEL, "temporal": "off", "jitter": "none"},
         "per-pixel march + its history (surface reprojection)": {**PER_PIXEL},
@@ -112,18 +114,19 @@ def moving_camera(gl: GLPasses, scene: Scene, progress=None) -> list[dict]:
     out = []
     for step in MOVING_STEPS_M:
         shots = [dataclasses.replace(scene, camera_position=scene.camera_position + np.array([step * i, 0.0, 0.0]))
-                 for i in range(MOVING_FRAMES)]
-        truths = {i: pass_graph.render_slots(gl, shots[i], size, "composite", truth_values) for i in MOVING_SCORED}
+                 for i in range(frames)]
+        truths = {i: pass_graph.render_slots(gl, shots[i], size, "composite", truth_values) for i in scored}
         for name, values in methods.items():
-            frames = pass_graph.render_sequence(gl, shots, size, "composite", dict(values, method="volumetric"))
+            drawn = pass_graph.render_sequence(gl, shots, size, "composite", dict(values, method="volumetric"))
             rmse, flips = [], []
-            for i in MOVING_SCORED:
+            for i in scored:
                 truth = truths[i]["volumetric"]
                 peak = float(truth[..., :3].max())
-                rmse.append(float(np.sqrt(np.mean((frames[i]["volumetric"][..., :3] - truth[..., :3]) ** 2))) / peak)
-                flips.append(flip(truths[i]["composite"], frames[i]["composite"]))
+                rmse.append(float(np.sqrt(np.mean((drawn[i]["volumetric"][..., :3] - truth[..., :3]) ** 2))) / peak)
+                flips.append(flip(truths[i]["composite"], drawn[i]["composite"]))
             out.append({"step_m": step, "method": name, "rmse": statistics.mean(rmse), "flip": statistics.mean(flips),
-                        "frames": MOVING_FRAMES, "scored": f"{MOVING_SCORED.start}-{MOVING_SCORED.stop - 1}"})
+                        "frames": frames, "scored": f"{scored.start}-{scored.stop - 1}", "width": size[0],
+                        "height": size[1]})
             if progress:
                 print(f"[froxel moving camera] {step * 100:g} cm/frame, {name}: rmse {out[-1]['rmse']:.3g}, "
                       f"flip {out[-1]['flip']:.3g}", file=progress, flush=True)

@@ -114,8 +114,10 @@ def froxel_targets(results: dict) -> dict | None:
     moving = {}
     for r in study["moving_camera"]:
         moving.setdefault(r["step_m"], {})[r["method"]] = r
-    history_wins = {step: rows["froxel grid + its history"]["rmse"] < rows["froxel grid, no history"]["rmse"]
-                    for step, rows in moving.items()}
+    # Against the better of the grid's two frames without history: at the froxels' centres or jittered.
+    history_wins = {step: rows["froxel grid + its history"]["rmse"] < min(
+        rows[name]["rmse"] for name in ("froxel grid, no history", "froxel grid, jittered, no history") if name in rows)
+        for step, rows in moving.items()}
     return {
         "closed_form_p99": max(r["p99"] for r in study["closed_form"]),
         "closed_form_met": all(r["p99"] <= FROXEL_CLOSED_FORM_P99 for r in study["closed_form"]),
@@ -162,7 +164,8 @@ def _froxel_markdown(results: dict) -> list[str]:
     for r in study["moving_camera"]:
         lines.append(f"| {r['step_m'] * 100:g} cm | {r['method']} | {_number(r['rmse'])} | {_number(r['flip'])} |")
     wins = ", ".join(f"{float(k) * 100:g} cm: {'yes' if v else 'no'}" for k, v in met["history_wins"].items())
-    lines.append(f"\nThe grid's history closer to the truth than no history (RMSE): {wins}.")
+    lines.append(f"\nThe grid's history closer to the truth (RMSE) than the better of its frames without "
+                 f"history: {wins}.")
     return lines
 
 

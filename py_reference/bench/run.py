@@ -77,7 +77,9 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
                     records += _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats, with_flip,
                                       calibration, progress, floors, methods)
         froxel = None
-        if "march" in families and not methods:
+        # The froxel grid's own tables are measured at the sizes: only in a whole
+        # run that includes 1280x720 (a small exploratory run skips them).
+        if "march" in families and not methods and (1280, 720) in sizes:
             froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress)
         machine = {"machine": platform.node(), "cpu": _cpu_name(), "cpus": os.cpu_count(),
                    "system": f"{platform.system()} {platform.release()}", "gl_renderer": renderer(gl.ctx),

@@ -33,6 +33,11 @@ ivec3 froxelOfTexel(ivec2 texel, FroxelGrid grid) {
     return ivec3(texel - tile * grid.size.xy, tile.y * grid.tiles + tile.x);
 }
 
+// The atlas's size in texels (py_reference/froxel_grid.py: atlas_size).
+ivec2 froxelAtlasSize(FroxelGrid grid) {
+    return ivec2(grid.tiles, (grid.size.z + grid.tiles - 1) / grid.tiles) * grid.size.xy;
+}
+
 ivec2 froxelTexel(ivec2 column, int slice, FroxelGrid grid) {
     int row = int(floor((float(slice) + 0.5) / float(grid.tiles)));
     return ivec2(slice - row * grid.tiles, row) * grid.size.xy + column;

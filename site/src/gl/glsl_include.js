@@ -84,7 +84,10 @@ export function flatten(files, entry) {
 /** GLSL #defines from the manifest: constants, then each enum option's index. */
 export function glslDefines(manifest) {
   const defines = {};
-  for (const [name, spec] of Object.entries(manifest.constants ?? {})) defines[name] = spec.value;
+  // A float constant stays a float literal: JSON gives JavaScript 1.0 as 1 (GLSL's int).
+  for (const [name, spec] of Object.entries(manifest.constants ?? {})) {
+    defines[name] = spec.type === "float" && Number.isInteger(spec.value) ? spec.value.toFixed(1) : spec.value;
+  }
   for (const pass of Object.values(manifest.passes)) {
     for (const [name, param] of Object.entries(pass.params)) {
       if (param.type !== "enum") continue;
