@@ -130,7 +130,7 @@ def cmd_goldens(args) -> None:
 
 
 def cmd_bench_skips(args) -> None:
-    from . import bench_skips
+    from .bench import skips as bench_skips
 
     if args.repeats < 1:
         raise HarnessError("--repeats: at least 1")
@@ -140,7 +140,7 @@ def cmd_bench_skips(args) -> None:
 def cmd_bench(args) -> None:
     from .bench.report import write_all
     from .bench.run import FAMILIES, run
-    from .goldens import scene_files
+    from .scene import scene_files
 
     sizes = list(dict.fromkeys(_size(text, "--sizes") for text in args.sizes.split(",")))
     if args.repeats < 1:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 from .errors import HarnessError
+from .sizes import ceil_div
 
 
 def atlas_tiles(slices: int) -> int:
@@ -15,7 +16,7 @@ def atlas_tiles(slices: int) -> int:
 
 def atlas_size(width: int, height: int, slices: int) -> tuple[int, int]:
     tiles = atlas_tiles(slices)
-    return width * tiles, height * -(-slices // tiles)
+    return width * tiles, height * ceil_div(slices, tiles)
 
 
 GRID_ROLES = ("width", "height", "slices", "near", "far")

@@ -15,6 +15,7 @@ import numpy as np
 from .blue_noise import load_noise
 from .errors import HarnessError
 from .froxel_grid import atlas_tiles, grid_of
+from .sizes import ceil_div
 from .glsl_include import FlatSource, build_source
 from .manifest import Manifest, Pass, load_manifest
 from .meshes import unit_mesh
@@ -204,7 +205,7 @@ class GLPasses:
                 if slot in main:
                     main[slot].value = unit
             carry_unit = len(textures)
-            for row in range(-(-slices // tiles)):
+            for row in range(ceil_div(slices, tiles)):
                 fbo = carries[row % 2][0]
                 fbo.use()
                 fbo.viewport = fbo.scissor = (0, row * height, tiles * width, height)

@@ -24,8 +24,8 @@ import OpenImageIO as oiio
 from . import pass_graph
 from .errors import HarnessError
 from .image_io import read_image, write_image
-from .paths import GOLDEN_DIR, REPO_ROOT, SCENES_DIR
-from .scene import load_scene
+from .paths import GOLDEN_DIR, REPO_ROOT
+from .scene import load_scene, scene_files
 
 FAIL_THRESHOLD = 1e-3
 FAIL_PERCENT = 0.1
@@ -84,17 +84,6 @@ def compare(actual: np.ndarray, expected: np.ndarray) -> Comparison:
     result = oiio.ImageBufAlgo.compare(_buf(actual * scale), _buf(expected * scale), FAIL_THRESHOLD, FAIL_THRESHOLD)
     pixels = actual.shape[0] * actual.shape[1]
     return Comparison(100.0 * result.nfail / pixels, result.maxerror, result.rms_error, peak)
-
-
-def scene_files(only: list[str] | None = None) -> list[Path]:
-    files = sorted(SCENES_DIR.glob("*.json"))
-    if only:
-        known = {f.stem: f for f in files}
-        unknown = [name for name in only if name not in known]
-        if unknown:
-            raise HarnessError(f"no scene {unknown[0]!r}; scenes are {', '.join(known)}")
-        files = [known[name] for name in only]
-    return files
 
 
 def golden_path(scene_stem: str, stage: str) -> Path:

@@ -14,6 +14,7 @@ from typing import Any
 
 from .errors import HarnessError
 from .froxel_grid import GRID_ROLES, atlas_size, grid_of
+from .sizes import reduced
 
 SCALAR_TYPES = {"float", "int"}
 VECTOR_SIZES = {"vec2": 2, "vec3": 3}
@@ -177,8 +178,7 @@ class Pass:
         """The output's size for a full-resolution screen of this size."""
         if self.grid is not None:
             return atlas_size(*grid_of(self.grid, params))
-        divisor = self.divisor(params)
-        return -(-screen[0] // divisor), -(-screen[1] // divisor)
+        return reduced(screen, self.divisor(params))
 
     def identity_by_values(self, values: dict) -> bool:
         """Whether these values (of every pass: names are unique) make the output its

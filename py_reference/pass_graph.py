@@ -19,6 +19,7 @@ from .errors import HarnessError
 from .froxel_grid import check_grid
 from .manifest import SEQUENCE, Manifest, Pass
 from .scene import Scene
+from .sizes import ceil_div, reduced
 
 DISPLAY_PASS = "display"
 
@@ -91,7 +92,7 @@ def _divided(manifest: Manifest, slot: str, width: int, height: int) -> list[tup
     (none for other slots)."""
     for producer in manifest.passes.values():
         if slot in producer.outputs and producer.output_divisor:
-            return [(d, (-(-width // d), -(-height // d))) for d in producer.output_divisor[1].values()]
+            return [(d, reduced((width, height), d)) for d in producer.output_divisor[1].values()]
     return []
 
 
@@ -158,25 +159,25 @@ def run_image_pass(
         known = pass_.input_divisor(slot, params)
         if slot in inputs and known is not None:
             # This pass knows the divisor from the producer's values (e.g. the composite the blur's).
-            expected = (-(-width // known), -(-height // known))
+            expected = reduced((width, height), known)
             if inputs[slot].shape[1::-1] != expected:
                 w, h = inputs[slot].shape[1::-1]
                 name = pass_.input_divisors[slot][0]
                 raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
                                    f"inputs and {name}={params[name]} take {expected[0]}x{expected[1]})")
             continue
-        reduced = [size for _, size in _divided(manifest, slot, width, height)]
-        if slot in inputs and reduced and inputs[slot].shape[1::-1] not in reduced:
+        made_at = [size for _, size in _divided(manifest, slot, width, height)]  # the sizes a reduced slot may have
+        if slot in inputs and made_at and inputs[slot].shape[1::-1] not in made_at:
             w, h = inputs[slot].shape[1::-1]
-            allowed = " or ".join(f"{a}x{b}" for a, b in sorted(set(reduced)))
+            allowed = " or ".join(f"{a}x{b}" for a, b in sorted(set(made_at)))
             raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
                                f"inputs take {allowed})")
-        if slot in inputs and reduced:
+        if slot in inputs and made_at:
             # A reader infers the divisor as ceil(full / reduced) (volumetric_upsample.frag): at
             # widths of a few pixels two divisors give one size and it would guess wrong.
             w = inputs[slot].shape[1]
-            implied = -(-width // w)
-            if (-(-width // implied), -(-height // implied)) != inputs[slot].shape[1::-1] or \
+            implied = ceil_div(width, w)
+            if reduced((width, height), implied) != inputs[slot].shape[1::-1] or \
                     (implied, inputs[slot].shape[1::-1]) not in _divided(manifest, slot, width, height):
                 raise HarnessError(f"pass {pass_name}: {width}x{height} is too small to tell which resolution "
                                    f"{slot} ({w}x{inputs[slot].shape[0]}) was made at; use a larger size")
@@ -187,7 +188,7 @@ def run_image_pass(
             inputs[slot] = constant(width, height, EMPTY) if slot in manifest.history_slots else black(width, height)
     bindings = dict(scene.bindings(width, height), **(extra_bindings or {})) if pass_.needs_scene else None
     divisor = pass_.divisor(params)
-    size = (-(-width // divisor), -(-height // divisor))
+    size = reduced((width, height), divisor)
     return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings, size)
 
 
@@ -274,7 +275,7 @@ def render_slots(
             continue
         for slot, (value, divisor) in constants.items():
             if slot in pass_.inputs and slot not in slots:
-                slots[slot] = constant(-(-size[0] // divisor), -(-size[1] // divisor), value)
+                slots[slot] = constant(*reduced(size, divisor), value)
         inputs = {s: slots[s] for s in pass_.inputs if s in slots}
         for slot, needed in (pass_.input_with or {}).items():
             if needed in constants and slot not in inputs:
@@ -285,7 +286,7 @@ def render_slots(
             # The harness sees the map on the CPU anyway; the site learns it from an
             # occlusion query a frame or more later (site/src/gl/occlusion_queries.js).
             divisor = pass_.divisor(p)
-            slots[out] = black(-(-size[0] // divisor), -(-size[1] // divisor))  # the size the blur would write
+            slots[out] = black(*reduced(size, divisor))  # the size the blur would write
             continue
         derived = [name for name, param in pass_.all_params.items() if param.from_scene]
         if derived:  # e.g. light_uv, light_radius: the scene's sun as this camera sees it
@@ -295,7 +296,7 @@ def render_slots(
             continue
         slots[out] = run_image_pass(executor, pass_.name, inputs, p, scene, extra)
     for slot, (value, divisor) in constants.items():
-        slots.setdefault(slot, constant(-(-size[0] // divisor), -(-size[1] // divisor), value))
+        slots.setdefault(slot, constant(*reduced(size, divisor), value))
     return slots
 
 

@@ -11,6 +11,7 @@ import numpy as np
 
 from . import camera as cam
 from .errors import HarnessError
+from .paths import SCENES_DIR
 
 PRIMITIVE_SIZES = {
     # type -> how the unit shape (see meshes.py) is scaled from the file's fields
@@ -77,10 +78,12 @@ class SpotLight:
     range: float  # how far its shadow map reaches
 
 
-# Corners of each unit shape's bounding box (meshes.py), for the sun's shadow camera.
-UNIT_EXTENT = {"box": 0.5, "cylinder": 0.5, "plane": 0.5, "sphere": 1.0}
-SPOT_SHADOW_MARGIN_DEG = 2.0  # the spot's shadow camera sees a little past its cone
-SPOT_SHADOW_NEAR = 0.05
+# The unit shapes' boxes (meshes.py), for the sun's shadow camera, and the spot's shadow
+# camera: scenes/format/shapes_and_shadows.json, which the site reads too.
+_DERIVED = json.loads((SCENES_DIR / "format" / "shapes_and_shadows.json").read_text())
+UNIT_EXTENT = _DERIVED["unit_half_extent"]
+SPOT_SHADOW_MARGIN_DEG = _DERIVED["spot_shadow_margin_deg"]  # the spot's shadow camera sees a little past its cone
+SPOT_SHADOW_NEAR = _DERIVED["spot_shadow_near"]
 
 
 @dataclass(frozen=True)
@@ -303,3 +306,15 @@ def load_scene(path: Path | str) -> Scene:
         sky_color=np.array(_vector(dict(raw, _where=path.name), "sky_color", 3, nonnegative=True)),
         primitives=tuple(primitives),
     )
+
+
+def scene_files(only: list[str] | None = None) -> list[Path]:
+    """The shipped scenes (scenes/*.json), sorted; `only` picks some by name."""
+    files = sorted(SCENES_DIR.glob("*.json"))
+    if only:
+        known = {f.stem: f for f in files}
+        unknown = [name for name in only if name not in known]
+        if unknown:
+            raise HarnessError(f"no scene {unknown[0]!r}; scenes are {', '.join(known)}")
+        files = [known[name] for name in only]
+    return files

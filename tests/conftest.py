@@ -6,7 +6,7 @@ import pytest
 
 from py_reference.gl_context import create_context
 from py_reference.gl_passes import GLPasses
-from py_reference.goldens import scene_files
+from py_reference.scene import scene_files
 from py_reference.reference import ReferencePasses
 from py_reference.scene import load_scene
 

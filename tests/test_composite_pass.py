@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from py_reference import pass_graph
+from py_reference.sizes import reduced
 from synthetic import hdr_noise
 from image_checks import assert_informative
 from py_reference.reference.composite import near_light_mask
@@ -60,7 +61,7 @@ def test_reduced_resolution_rays_are_upsampled_as_the_reference_does(gl, ref, sc
     settings = {"rays_resolution": resolution, "rays_upsample": upsample}
     slots = pass_graph.render_slots(gl, scene, size, "composite", settings)
     divisor = {"half": 2, "quarter": 4}[resolution]
-    assert slots["rays"].shape[:2] == (-(-size[1] // divisor), -(-size[0] // divisor))
+    assert slots["rays"].shape[1::-1] == reduced(size, divisor)
     inputs = {k: slots[k] for k in ("scene", "rays", "depth", "occlusion") if k in slots}
     assert ("depth" in inputs) == (upsample == "depth_aware"), "depth is drawn only for the depth-aware upsample"
     params = params_of(gl, rays_upsample=upsample, rays_resolution=resolution, near_light_radius=0.0)
@@ -184,7 +185,7 @@ def test_radial_upsample_averages_along_the_rays_not_across(gl):
     lines. Noise across them is what it averages."""
     size, divisor = (160, 90), 2
     light = [0.4, 0.55]
-    low = (-(-size[0] // divisor), -(-size[1] // divisor))
+    low = reduced(size, divisor)
     x, y = np.meshgrid((np.arange(low[0]) + 0.5) * divisor, (np.arange(low[1])[::-1] + 0.5) * divisor)
     angle = np.arctan2(y - light[1] * size[1], x - light[0] * size[0])
     rays = np.ones(low[::-1] + (4,), np.float32)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from py_reference import pass_graph
+from py_reference.sizes import reduced
 from py_reference.reference.radial_blur import ambiguous_pixels
 from synthetic import ODD_SIZE, hdr_noise
 from image_checks import assert_close_to_peak, assert_informative, peak
@@ -177,7 +178,7 @@ def test_reduced_resolution_matches_reference(gl, ref, occlusion_maps, resolutio
         params = blur_params(gl, samples=64, light_uv=LIGHTS[light], rays_resolution=resolution)
         shader = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
         divisor = {"half": 2, "quarter": 4}[resolution]
-        assert shader.shape[:2] == tuple(-(-n // divisor) for n in occlusion.shape[:2])
+        assert shader.shape[:2] == reduced(occlusion.shape[:2], divisor)
         check_against_reference(gl, ref, occlusion, params, f"radial_blur/{name}-{resolution}-{light}")
 
 

@@ -14,6 +14,7 @@ import numpy as np
 from ..errors import HarnessError
 from ..froxel_grid import atlas_tiles, grid_of
 from ..gl_passes import QUAD, GLPasses, _write_uniform
+from ..sizes import ceil_div
 
 
 @dataclass
@@ -127,7 +128,7 @@ def sweep_steps(gl: GLPasses, pass_name: str, params: dict, inputs: dict[str, st
     carries = (f"{output}:even", f"{output}:odd")
     # Row 0 reads no carry (any texture will do but the one it draws into). The draws
     # after it share its program and set only the first slice: the uniforms stay set.
-    rows = -(-slices // tiles)
+    rows = ceil_div(slices, tiles)
     steps = [Step(main, dict(inputs, **{sweep["carry"]: carries[(k + 1) % 2] if k else next(iter(inputs.values()))}),
                   carries[k % 2], size, dict(uniforms if k == 0 else {}, **{sweep["slice"]: k * tiles}),
                   (0, k * height, tiles * width, height)) for k in range(rows)]

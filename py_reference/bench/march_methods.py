@@ -9,6 +9,7 @@ early exit.
 from __future__ import annotations
 
 from ..gl_passes import GLPasses
+from ..sizes import reduced
 from ..scene import Scene
 from .cases import Case
 from .gpu_chain import GpuChain, Step, pass_uniforms, sweep_steps
@@ -109,7 +110,7 @@ def froxel_steps(gl, chain: GpuChain, size, bindings, params, first: bool, previ
 def _steps(gl, chain: GpuChain, size, bindings, params, upsample, temporal: bool, first: bool) -> list[Step]:
     divisor = gl.manifest.get_pass("volumetric").divisor(params)
     half = divisor > 1
-    low = (-(-size[0] // divisor), -(-size[1] // divisor))
+    low = reduced(size, divisor)
     steps = [Step(chain.pass_program("volumetric", params),
                   {"depth": "depth", "sun_shadow": "sun_shadow", "spot_shadow": "spot_shadow", "blue_noise": "blue_noise"},
                   "march", low, pass_uniforms(gl, "volumetric", params, bindings))]

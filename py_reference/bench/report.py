@@ -13,6 +13,7 @@ import os
 import tempfile
 from pathlib import Path
 
+from ..sizes import ceil_div
 from .metrics import LOOKS_CONVERGED
 from .pareto import pareto_front
 from .calibration import tap_cost_text
@@ -265,7 +266,7 @@ def write_plot(results: dict, path: Path) -> None:
 
     grouped = groups(results["records"])
     columns = len({(w, h) for (_, _, w, h) in grouped})
-    rows = -(-len(grouped) // columns)
+    rows = ceil_div(len(grouped), columns)
     fig, axes = plt.subplots(rows, columns, figsize=(6.8 * columns, 5.2 * rows), squeeze=False)
     for ax in axes.flat[len(grouped):]:
         ax.set_visible(False)

@@ -178,7 +178,8 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
 
 def _floors(gl, chain, size, light_uv, effect, peak) -> list[dict]:
     """The upsample's error floor at each reduced resolution (upsample_floor.py)."""
-    from .screen_methods import blur_step, composite_step, reduced
+    from ..sizes import reduced
+    from .screen_methods import blur_step, composite_step
 
     divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]
 

@@ -31,6 +31,7 @@ occlusion renders are the same for every method and are not counted.
 from __future__ import annotations
 
 from ..gl_passes import GLPasses
+from ..sizes import reduced
 from ..reference.composite import near_light_box
 from .cases import Case
 from ..reference.polar_integral import plan as polar_plan
@@ -52,9 +53,6 @@ UNREAL_TAPS = 12
 CONVERGED_TAPS = 4096  # the end rule's error falls as 1/N (BRIEF section 3), the midpoint's faster
 PEER_CONVERGED_TAPS = 96  # per pass, for the multi-pass peers: the same segments sampled 8-16 times as densely
 
-
-def reduced(size, divisor):
-    return (-(-size[0] // divisor), -(-size[1] // divisor))
 
 
 def composite_step(gl: GLPasses, chain: GpuChain, rays: str, size, upsample: str, resolution: str,

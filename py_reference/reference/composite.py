@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .depth_gap import depth_gap
+from .depth_weighted import depth_weighted
 from .radial_blur import first_offset, rays_at
 from .sampling import bilinear, rgba
 
@@ -111,22 +111,8 @@ def upsample_rays(rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_
     if not depth_aware:
         u, v = np.broadcast_arrays((x / low_w)[None, :], (y[::-1] / low_h)[:, None])
         return bilinear(values, u, v)
-    x, y = x - 0.5, y - 0.5
-    bx, by = np.floor(x).astype(int), np.floor(y).astype(int)
-    fx, fy = x - bx, y - by
     full = np.flipud(depth[..., 0].astype(np.float64))  # GL rows
-    gl_values = np.flipud(values)
-    taps, gaps, weights = [], [], []
-    for j in (0, 1):
-        for i in (0, 1):
-            lx = np.clip(bx + i, 0, low_w - 1)
-            ly = np.clip(by + j, 0, low_h - 1)
-            sx = np.minimum(lx * divisor + divisor // 2, full_w - 1)
-            sy = np.minimum(ly * divisor + divisor // 2, full_h - 1)
-            gaps.append(depth_gap(full[np.ix_(sy, sx)], full))
-            weights.append(np.outer(fy if j else 1 - fy, fx if i else 1 - fx))
-            taps.append(gl_values[np.ix_(ly, lx)])
-    best = np.minimum.reduce(gaps)
-    weights = [w * np.exp(-(g - best) / sigma) for w, g in zip(weights, gaps)]
-    total = sum(weights)
-    return np.flipud(sum(w[..., None] * t for w, t in zip(weights, taps)) / total[..., None])
+    # Each low texel's depth: the full-resolution depth where its ray was made.
+    sy = np.minimum(np.arange(low_h) * divisor + divisor // 2, full_h - 1)
+    sx = np.minimum(np.arange(low_w) * divisor + divisor // 2, full_w - 1)
+    return np.flipud(depth_weighted(np.flipud(values), full[np.ix_(sy, sx)], full, divisor, sigma))

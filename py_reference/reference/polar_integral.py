@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import HarnessError
+from ..sizes import ceil_div, reduced
 from .sampling import bilinear, rgba
 
 MAX_MOMENTS = 8  # POLAR_MAX_MOMENTS in shaders/polar_integral/gather.frag
@@ -47,12 +48,12 @@ class PolarPlan:
 
     @property
     def blocks(self) -> int:
-        return -(-self.cells // self.block)
+        return ceil_div(self.cells, self.block)
 
     @property
     def out_size(self) -> tuple[int, int]:
         width, height = self.occlusion_size
-        return -(-width // self.divisor), -(-height // self.divisor)
+        return reduced((width, height), self.divisor)
 
     def grid_texels(self) -> dict[str, int]:
         """Texels each pass draws: the three scan passes' grids and the gather's image."""

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..sizes import reduced
 from .sampling import bilinear, rgba
 
 
@@ -186,7 +187,7 @@ def ambiguous_taps(params: dict, rho: np.ndarray, offset: np.ndarray, c: float, 
 def output_rho(occlusion_shape, params: dict, divisor: int):
     """Each output pixel's GL centre (x, y) and its distance from the light in image heights."""
     full_h, full_w = occlusion_shape[:2]
-    width, height = -(-full_w // divisor), -(-full_h // divisor)
+    width, height = reduced((full_w, full_h), divisor)
     x, y = np.broadcast_arrays((np.arange(width) + 0.5)[None, :], (np.arange(height)[::-1] + 0.5)[:, None])
     f32 = np.float32
     du = (x * divisor / full_w).astype(f32) - f32(params["light_uv"][0])
@@ -207,7 +208,7 @@ def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int, div
     output pixel's ray starts at the centre of the block of occlusion texels it covers:
     u = (i + 0.5) divisor / width."""
     full_h, full_w = occlusion.shape[:2]
-    width, height = -(-full_w // divisor), -(-full_h // divisor)
+    width, height = reduced((full_w, full_h), divisor)
     x = np.arange(width) + 0.5
     y = np.arange(height)[::-1] + 0.5  # GL pixel centres, rows top-down
     x, y = np.broadcast_arrays(x[None, :], y[:, None])

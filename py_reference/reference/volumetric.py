@@ -8,7 +8,8 @@ from typing import Callable
 
 import numpy as np
 
-from .depth_gap import depth_gap
+from ..sizes import ceil_div, reduced
+from .depth_weighted import depth_weighted
 from .participating_media import fog_density, fog_segment, henyey_greenstein, step_integral
 from .raycast import view_directions_from
 from .sampling import rgba
@@ -112,7 +113,7 @@ def march_depth(depth: np.ndarray, divisor: int) -> np.ndarray:
     if divisor == 1:
         return depth
     height, width = depth.shape
-    low_w, low_h = -(-width // divisor), -(-height // divisor)
+    low_w, low_h = reduced((width, height), divisor)
     gl = np.flipud(depth)  # GL rows, bottom first
     nearest = np.zeros((low_h, low_w))
     for dy in range(divisor):
@@ -131,29 +132,11 @@ def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) 
     low_h, low_w = raw.shape[:2]
     if (low_h, low_w) == (full_h, full_w):
         return raw.astype(np.float64)
-    divisor = -(-full_w // low_w)
+    divisor = ceil_div(full_w, low_w)
     full = np.flipud(depth[..., 0].astype(np.float64))  # GL rows
     low_depth = np.flipud(march_depth(depth[..., 0].astype(np.float64), divisor))
-    values = np.flipud(raw.astype(np.float64))
-    x = (np.arange(full_w) + 0.5) / divisor - 0.5
-    y = (np.arange(full_h) + 0.5) / divisor - 0.5
-    bx, by = np.floor(x).astype(int), np.floor(y).astype(int)
-    fx, fy = x - bx, y - by
-    taps, gaps, weights = [], [], []
-    for j in (0, 1):
-        for i in (0, 1):
-            lx = np.clip(bx + i, 0, low_w - 1)
-            ly = np.clip(by + j, 0, low_h - 1)
-            there = low_depth[np.ix_(ly, lx)]
-            gaps.append(depth_gap(there, full))
-            weights.append(np.outer(fy if j else 1 - fy, fx if i else 1 - fx))
-            taps.append(values[np.ix_(ly, lx)])
-    best = np.minimum.reduce(gaps)
-    if params["upsample"] == "bilateral":
-        weights = [w * np.exp(-(g - best) / constants["BILATERAL_DEPTH_SIGMA"]) for w, g in zip(weights, gaps)]
-    total = sum(weights)
-    out = sum(w[..., None] * t for w, t in zip(weights, taps)) / total[..., None]
-    return np.flipud(out)
+    sigma = constants["BILATERAL_DEPTH_SIGMA"] if params["upsample"] == "bilateral" else None
+    return np.flipud(depth_weighted(np.flipud(raw.astype(np.float64)), low_depth, full, divisor, sigma))
 
 
 def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict, divisor: int,

@@ -15,7 +15,7 @@ import {
 } from "three";
 import { ImagePasses } from "./gl/image_passes.js";
 import { defaults } from "./gl/params.js";
-import { freeSize, outputSize } from "./gl/pass_graph.js";
+import { freeSize, outputSize, plan } from "./gl/pass_graph.js";
 import { Pipeline } from "./gl/pipeline.js";
 import { ScenePasses, makeCamera } from "./gl/scene_passes.js";
 import { manifest } from "./gl/shader_library.js";
@@ -98,6 +98,17 @@ window.passLab = {
     pipeline.dispose();
     scenePasses.dispose();
     return result;
+  },
+  /** The site's plan of `stage` for a scene seen from its own camera at width x height
+   * (pass_graph.js plan(), nothing drawn): the passes in order and the slots known to be
+   * constant, for holding the planner to py_reference/pass_graph.py's. */
+  plan(sceneJson, stage, values, { width, height }) {
+    const scenePasses = new ScenePasses(sceneJson);
+    const camera = makeCamera(sceneJson, width / height);
+    camera.updateMatrixWorld();
+    const { order, constants } = plan(stage, { ...allDefaults, ...values }, { light: () => scenePasses.lightUv(camera) });
+    scenePasses.dispose();
+    return { order, constants };
   },
   /** Frames that learn from earlier ones (the occlusion queries): open() a pipeline on a
    * scene and keep it, step() one frame of it per call, close() it. One at a time. Each

@@ -153,10 +153,16 @@ export function buildSource(files, entry, dialect, defines) {
   };
 }
 
+/** The [file, line] a compiler's line number (1-based) came from, or null; `offset`:
+ * lines the driver got before our text (three.js writes its own version and defines). */
+export function originOf(source, line, offset = 0) {
+  return source.lineMap[line - offset - 1] ?? null;
+}
+
 /** A compiler log with each `0:LINE` (ANGLE, Mesa, glslang) as `file:line`. */
-export function remapLog(source, log) {
+export function remapLog(source, log, offset = 0) {
   return log.replace(/(?<![\w.:])0:(\d+)/g, (whole, line) => {
-    const origin = source.lineMap[Number(line) - 1];
+    const origin = originOf(source, Number(line), offset);
     return origin ? `${origin[0]}:${origin[1]}` : whole;
   });
 }

@@ -22,6 +22,7 @@ import {
   Vector3,
 } from "three";
 import tessellation from "../../../scenes/format/tessellation.json";
+import derived from "../../../scenes/format/shapes_and_shadows.json";
 import { manifest, passMaterial, isUniform } from "./shader_library.js";
 import { uniformValue } from "./params.js";
 
@@ -31,10 +32,11 @@ const UNIT_GEOMETRY = {
   cylinder: () => new CylinderGeometry(1, 1, 1, tessellation.cylinder_radial_segments),
   plane: () => new PlaneGeometry(1, 1),
 };
-// As py_reference/scene.py: the unit shapes' extents, the spot shadow camera's margin.
-const UNIT_EXTENT = { box: 0.5, cylinder: 0.5, plane: 0.5, sphere: 1 };
-const SPOT_SHADOW_MARGIN_DEG = 2;
-const SPOT_SHADOW_NEAR = 0.05;
+// As py_reference/scene.py, from the same file: the unit shapes' extents, the spot
+// shadow camera's margin and near plane.
+const UNIT_EXTENT = derived.unit_half_extent;
+const SPOT_SHADOW_MARGIN_DEG = derived.spot_shadow_margin_deg;
+const SPOT_SHADOW_NEAR = derived.spot_shadow_near;
 const anyUp = (d) => (Math.abs(d.clone().normalize().y) > 0.99 ? new Vector3(1, 0, 0) : new Vector3(0, 1, 0));
 const SCALE = {
   box: (p) => p.size,

@@ -2,7 +2,7 @@
 // copied), turned into three.js materials with the WebGL2 prelude.
 import { GLSL3, RawShaderMaterial } from "three";
 import manifest from "../../../shaders/manifest.json";
-import { DIALECT_HEADERS, buildSource, glslDefines, optionDefines, passParams } from "./glsl_include.js";
+import { DIALECT_HEADERS, buildSource, glslDefines, optionDefines, passParams, remapLog } from "./glsl_include.js";
 
 // The passes' files and lib/; the benchmark-only folders (peers/, polar_integral/) stay out.
 const raw = import.meta.glob(["../../../shaders/*.{vert,frag}", "../../../shaders/lib/*.glsl"], {
@@ -82,10 +82,6 @@ export function explainShaderError(stage, log, compiledText) {
   if (!match) return log;
   const { source, text } = match[stage];
   // Our text lacks the prelude's version line, so its line k is the source's line k + 1.
-  const offset = compiledText.split("\n").length - text.split("\n").length - 1;
-  return log.replace(/(?<![\w.:])0:(\d+)/g, (whole, line) => {
-    const origin = source.lineMap[Number(line) - offset - 1];
-    return origin ? `${origin[0]}:${origin[1]}` : whole;
-  });
+  return remapLog(source, log, compiledText.split("\n").length - text.split("\n").length - 1);
 }
 

@@ -2,7 +2,7 @@
 // before the edit goes to the preview, so that a broken edit never replaces the last
 // program that drew. Errors come back at their own file and line, through the include
 // resolver's line map (the same map the Python resolver makes; a test holds them equal).
-import { ShaderSourceError, buildSource } from "../gl/glsl_include.js";
+import { ShaderSourceError, buildSource, originOf } from "../gl/glsl_include.js";
 
 const LOG_LINE = /^(?:ERROR|WARNING):\s*0:(\d+):\s*(.*)$/;
 
@@ -74,7 +74,7 @@ export function checkProgram(gl, files, program, defines, manifestParams = {}) {
       for (const entry of (gl.getShaderInfoLog(shader) ?? "").split("\n")) {
         const match = LOG_LINE.exec(entry.trim());
         if (!match) continue;
-        const [file, line] = source.lineMap[Number(match[1]) - 1] ?? [program[stage], 1];
+        const [file, line] = originOf(source, Number(match[1])) ?? [program[stage], 1];
         problems.push({ file, line, message: match[2] });
       }
       if (!problems.length) problems.push({ file: program[stage], line: 1, message: gl.getShaderInfoLog(shader) || "does not compile" });

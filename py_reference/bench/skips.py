@@ -11,9 +11,8 @@ import time
 
 import numpy as np
 
-from . import pass_graph
-from .goldens import scene_files
-from .scene import load_scene
+from .. import pass_graph
+from ..scene import load_scene, scene_files
 
 
 def cases(scene):
