@@ -156,10 +156,14 @@ def test_split_view_compares_two_settings(article):
     before = article.canvas(SANDBOX_CANVAS)
     frames = article.frames(SANDBOX)
     page.locator("#sandbox button", has_text="Pin these settings").click()
+    # One change at a time: two requests within a frame are drawn as one (it timed out
+    # waiting for a second frame when the pin and the key came that close).
+    article.wait_frames(SANDBOX, frames + 1)
+    frames = article.frames(SANDBOX)
     slider = page.locator("#sandbox input[name=exposure]")
     slider.focus()
     page.keyboard.press("End")
-    article.wait_frames(SANDBOX, frames + 2)
+    article.wait_frames(SANDBOX, frames + 1)
     page.wait_for_timeout(300)
     after = article.canvas(SANDBOX_CANVAS)
     half = after.shape[1] // 2
