@@ -64,3 +64,10 @@ class OpenedPage:
 
     def close(self) -> None:
         self.context.close()
+
+
+def goto_pass_lab(page, site_origin: str):
+    """The pass lab (passes.html, its passLab hooks) on an open page, once it is ready."""
+    page.goto(f"{site_origin}/passes.html")
+    page.wait_for_selector("body[data-ready=true]")
+    return page

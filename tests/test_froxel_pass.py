@@ -109,8 +109,8 @@ def test_history_follows_a_moving_camera(gl):
     """The colonnade, the camera sliding 5 mm a frame: the grid with its history (jittered,
     reprojected in the grid) against each frame's truth (the march of the same shadow maps,
     256 steps), closer than the same grid without history. Measured RMSE over frames 8-11
-    (fractions of peak): see the assertion's message; the benchmark measures 5 cm and
-    30 cm as well."""
+    (fractions of peak): 2.4e-3 with the history, 4.2e-3 without (0.57); the benchmark
+    measures 5 cm and 30 cm as well."""
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
     size = (160, 90)
     shots = [moved(scene, 0.005 * i) for i in range(12)]
@@ -128,7 +128,8 @@ def test_history_follows_a_moving_camera(gl):
 
 def test_a_held_view_converges_with_the_history(gl):
     """32 jittered frames of a held view blended in the grid: nearer the truth than one
-    frame without jitter (the froxels' centres alone)."""
+    frame without jitter (the froxels' centres alone). Measured RMSE: 8.7e-4 against
+    3.0e-3 (0.29)."""
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
     size = (160, 90)
     truth = pass_graph.render(gl, scene, size, "volumetric", {"steps": 256, "resolution": "full", "jitter": "none",
@@ -197,9 +198,9 @@ def test_a_grid_nothing_changed_for_is_not_drawn_again(gl):
 def test_a_held_view_approaches_the_ground_truth(gl):
     """Against the ground truth (exact shadow rays cast at the analytic primitives, 256
     midpoint steps; ground_truth.py), 32 frames of the default grid with its history on a
-    held colonnade view come as close as 64 march steps per pixel at full resolution do
-    (the grid's shadow lookups are the same maps' texels). Measured RMSE (of peak) in
-    the message."""
+    held colonnade view come closer than 64 march steps per pixel at full resolution (the
+    grid's shadow lookups are the same maps' texels). Measured RMSE (of peak): grid 2.3e-3,
+    march 4.3e-3 (0.54)."""
     from py_reference.reference.ground_truth import ground_truth
 
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
@@ -209,4 +210,4 @@ def test_a_held_view_approaches_the_ground_truth(gl):
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
     grid = error(pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"])
     march = error(pass_graph.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"}))
-    assert grid <= 1.5 * march, f"grid {grid:.3g}, march {march:.3g} of peak from the ground truth"
+    assert grid < 0.8 * march, f"grid {grid:.3g}, march {march:.3g} of peak from the ground truth"

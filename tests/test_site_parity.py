@@ -13,6 +13,7 @@ import pytest
 from conftest import SCENE_FILES
 from py_reference import pass_graph
 from py_reference.scene import load_scene
+from site_page import goto_pass_lab
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE
 
@@ -70,8 +71,7 @@ def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, bac
     page = browser.new_page()
     messages = []
     page.on("console", lambda m: messages.append(m.text) if m.type == "error" else None)
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    goto_pass_lab(page, site_origin)
     info = page.evaluate("passLab.info()")
     assert info["webgl2"] and info["floatTargets"], info
     if backend == "mesa":
@@ -110,9 +110,7 @@ def test_half_float_targets_hold_the_demos_hdr_values(chromium, site_origin, gl,
     value 65504). At the brightest settings the sliders allow on a scene's occlusion map
     (sun radiance 20), the blur still fits and agrees with the float32 harness to half
     precision: 2^-11 relative per stored value, in and out, so 2e-3 of peak."""
-    page = chromium.new_page()
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    page = goto_pass_lab(chromium.new_page(), site_origin)
     image = inputs["occlusion"]
     params = dict(gl.manifest.defaults("radial_blur"), mode="classic", samples=64, decay=1.0, weight=4.0, exposure=4.0,
                   density=1.0, light_uv=[0.5, 0.55])
@@ -149,8 +147,7 @@ def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, back
     page = launch(backend).new_page()
     messages = []
     page.on("console", lambda m: messages.append(m.text) if m.type == "error" else None)
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    goto_pass_lab(page, site_origin)
     for scene_file in SCENE_FILES:
         scene = load_scene(scene_file)
         uv, _ = scene.light_uv(*ODD_SIZE)
@@ -201,9 +198,7 @@ def test_the_pipeline_makes_reduced_resolution_rays_as_the_harness(launch, site_
     rays' resolution: the passes on the same inputs are compared above.)"""
     from test_skipping import Recording
 
-    page = launch("mesa").new_page()
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    page = goto_pass_lab(launch("mesa").new_page(), site_origin)
     scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
     raw = json.loads(scene_file.read_text())
     scene = load_scene(scene_file)
@@ -232,9 +227,7 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
     the message."""
     from test_skipping import Recording
 
-    page = launch("mesa").new_page()
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    page = goto_pass_lab(launch("mesa").new_page(), site_origin)
     scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
     raw = json.loads(scene_file.read_text())
     recording = Recording(gl)
@@ -253,9 +246,7 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
 def test_a_grid_larger_than_the_device_allows_is_refused_with_what_fits(chromium, site_origin):
     """Planned as for a device whose largest texture is 2048 (WebGL2's minimum), a grid
     whose atlas needs 4096 is not drawn: one message, naming the grids that fit."""
-    page = chromium.new_page()
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    page = goto_pass_lab(chromium.new_page(), site_origin)
     raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
     big = dict(FROXEL, froxel_width=256, froxel_height=144, froxel_slices=256)
     with pytest.raises(Exception) as error:

@@ -14,6 +14,7 @@ from py_reference import pass_graph
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
 from py_reference.scene import load_scene
+from site_page import goto_pass_lab
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SIZE = (160, 90)
@@ -49,9 +50,7 @@ def test_site_and_harness_plan_alike(chromium, site_origin, tmp_path, name, raw)
         passes = pass_graph.passes_for(MANIFEST, stage)
         read = {n for p in passes for n in p.all_params}
         cases += [(stage, v) for v in variants() if set(v) <= read]  # values of passes the stage runs
-    page = chromium.new_page()
-    page.goto(f"{site_origin}/passes.html")
-    page.wait_for_selector("body[data-ready=true]")
+    page = goto_pass_lab(chromium.new_page(), site_origin)
     site = page.evaluate("([s, cases, o]) => cases.map(([stage, v]) => passLab.plan(s, stage, v, o))",
                          [raw, cases, {"width": SIZE[0], "height": SIZE[1]}])
     page.close()
