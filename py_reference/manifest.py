@@ -8,9 +8,12 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from .errors import HarnessError
 from .froxel_grid import GRID_ROLES, atlas_size, grid_of
@@ -22,6 +25,47 @@ PARAM_TYPES = SCALAR_TYPES | set(VECTOR_SIZES) | {"enum"}
 PASS_KINDS = {"geometry", "image"}
 OUTPUT_DIVISOR_DEFINE = "OUTPUT_DIVISOR"  # a pass with output_divisor gets its value as this #define
 SEQUENCE = "sequence"  # the pass_name of sequence_params: parameters of the frame sequence, read by every pass
+# How a number is written on the command line and in the site's address and fields
+# (NUMBER_TEXT in site/src/core/manifest.js): decimal, with an optional exponent.
+NUMBER_TEXT = re.compile(r"^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$")
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def shown(value: Any) -> str:
+    """A value as the messages write it, the same text in both runtimes (shown() in
+    site/src/core/manifest.js): strings quoted as JSON, lists in brackets, numbers by
+    JavaScript's rules, since a JavaScript number cannot tell 1.0 from 1."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if value is None:
+        return "null"
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(shown(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{json.dumps(str(k), ensure_ascii=False)}: {shown(v)}" for k, v in value.items()) + "}"
+    if _is_number(value):
+        return _number_text(float(value))
+    return json.dumps(str(value), ensure_ascii=False)
+
+
+def _number_text(x: float) -> str:
+    """ECMAScript's Number::toString: the shortest digits that read back as x, positional
+    from 1e-6 up to 1e21, else with an exponent; NaN and Infinity by their names."""
+    if math.isnan(x):
+        return "NaN"
+    if math.isinf(x):
+        return "Infinity" if x > 0 else "-Infinity"
+    if x.is_integer() and abs(x) < 1e21:
+        return str(int(x))
+    if 1e-6 <= abs(x) < 1e21:
+        return np.format_float_positional(x, unique=True, trim="-")
+    mantissa, exponent = repr(x).split("e")
+    return f"{mantissa}e{int(exponent):+d}"
 
 
 @dataclass(frozen=True)
@@ -39,47 +83,47 @@ class Param:
     from_scene: bool = False
 
     def parse(self, text: str) -> Any:
-        """A value from command-line text ("0.5", "64", "0.4,0.6", "classic"), checked."""
-        try:
-            if self.type == "enum":
-                value: Any = text
-            elif self.type == "int":
-                value = int(text)
-            elif self.type == "float":
-                value = float(text)
-            else:
-                value = [float(part) for part in text.split(",")]
-        except ValueError:
-            raise HarnessError(f"parameter {self.name}: {text!r} is not a {self.type}") from None
-        return self.check(value)
-
-    def check(self, value: Any) -> Any:
-        """The value itself if it is valid for this parameter, else a HarnessError."""
+        """A value from command-line text ("0.5", "64", "0.4,0.6", "classic"), checked.
+        A number is written as NUMBER_TEXT says (no "nan" or "inf"), as in the site."""
         where = f"parameter {self.name}"
         if self.type == "enum":
-            if value not in self.options:
-                raise HarnessError(f"{where}: {value!r} is not one of {', '.join(self.options)}")
+            return self.check(text)
+        if self.type in VECTOR_SIZES:
+            size, parts = VECTOR_SIZES[self.type], text.split(",")
+            if len(parts) != size or not all(NUMBER_TEXT.match(part) for part in parts):
+                raise HarnessError(f"{where}: needs {size} comma-separated numbers, got {shown(text)}")
+            return self.check([float(part) for part in parts])
+        if not NUMBER_TEXT.match(text):
+            raise HarnessError(f"{where}: {shown(text)} is not a number")
+        return self.check(float(text))
+
+    def check(self, value: Any) -> Any:
+        """The value itself if it is valid for this parameter, else a HarnessError. An int
+        may be given as a float with no fraction (JSON read by JavaScript cannot tell 2.0
+        from 2, and the site checks alike: check() in site/src/core/manifest.js)."""
+        where = f"parameter {self.name}"
+        if self.type == "enum":
+            if not isinstance(value, str) or value not in self.options:
+                raise HarnessError(f"{where}: {shown(value)} is not one of {', '.join(self.options)}")
             return value
         if self.type in VECTOR_SIZES:
             size = VECTOR_SIZES[self.type]
-            if not isinstance(value, (list, tuple)) or len(value) != size:
-                raise HarnessError(f"{where}: needs {size} comma-separated numbers, got {value!r}")
+            if not isinstance(value, (list, tuple)) or len(value) != size or not all(map(_is_number, value)):
+                raise HarnessError(f"{where}: needs {size} comma-separated numbers, got {shown(value)}")
             parts = [float(v) for v in value]
         elif self.type == "int":
-            if isinstance(value, bool) or not isinstance(value, int):
-                raise HarnessError(f"{where}: {value!r} is not an integer")
-            parts = [value]
+            if not _is_number(value) or not float(value).is_integer():
+                raise HarnessError(f"{where}: {shown(value)} is not an integer")
+            parts = [int(value)]
         else:
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise HarnessError(f"{where}: {value!r} is not a number")
+            if not _is_number(value):
+                raise HarnessError(f"{where}: {shown(value)} is not a number")
             parts = [float(value)]
         for part in parts:
             if not math.isfinite(part):
-                raise HarnessError(f"{where}: {value!r} is not finite")
+                raise HarnessError(f"{where}: {shown(value)} is not finite")
             if not (self.min <= part <= self.max):
-                raise HarnessError(
-                    f"{where}: {value!r} is outside its range [{self.min}, {self.max}]"
-                )
+                raise HarnessError(f"{where}: {shown(value)} is outside its range [{shown(self.min)}, {shown(self.max)}]")
         if self.type in VECTOR_SIZES:
             return list(parts)
         return parts[0]
@@ -93,8 +137,18 @@ class Param:
         return value
 
     def define_names(self) -> dict[str, int]:
-        """GLSL #defines for an enum's options, e.g. MODE_CLASSIC 0, MODE_INVARIANT 1."""
-        return {f"{self.name}_{option}".upper(): i for i, option in enumerate(self.options)}
+        """GLSL #defines for an enum's options, e.g. MODE_CLASSIC 0, MODE_INVARIANT 1, and
+        its default's index as MODE_DEFAULT: a lib/ chunk that reads the option falls back
+        on it (#ifndef MODE) when compiled by itself, without a second copy of the default."""
+        if self.type != "enum":
+            return {}
+        names = {f"{self.name}_{option}".upper(): i for i, option in enumerate(self.options)}
+        names[self.default_define] = self.options.index(self.default)
+        return names
+
+    @property
+    def default_define(self) -> str:
+        return f"{self.option_define}_DEFAULT"
 
     @property
     def option_define(self) -> str:
@@ -197,7 +251,7 @@ class Pass:
             if param.type != "enum":
                 continue
             if name not in params:
-                raise HarnessError(f"pass {self.name}: no value for its option {name!r}, which picks its program")
+                raise HarnessError(f"pass {self.name}: no value for its option {shown(name)}, which picks its program")
             defines[param.option_define] = param.options.index(param.check(params[name]))
         if self.output_divisor is not None:
             defines[OUTPUT_DIVISOR_DEFINE] = self.divisor(params)  # the shader's one source for it
@@ -224,6 +278,12 @@ class Manifest:
     def params(self) -> dict[str, Param]:
         """Every parameter of every pass and of the sequence, by its (globally unique) name."""
         return {**self.sequence_params, **{name: p for pass_ in self.passes.values() for name, p in pass_.params.items()}}
+
+    def param(self, name: str) -> Param:
+        """A parameter by its name, or a HarnessError naming every one there is."""
+        if name not in self.params:
+            raise HarnessError(f"unknown parameter {shown(name)}; known: {', '.join(sorted(self.params))}")
+        return self.params[name]
 
     def defaults(self, pass_name: str) -> dict[str, Any]:
         """The defaults of every parameter a pass's programs read (reads_params_of included)."""
@@ -448,6 +508,7 @@ def _check_define_names(constants: dict, passes: dict[str, Pass]) -> None:
             if param.type != "enum":
                 continue
             names = {**{n: f"an option of {param.name}" for n in param.define_names()},
+                     param.default_define: f"the default of {param.name}",
                      param.option_define: f"the value of {param.name}"}
             for name, meaning in names.items():
                 if name in seen:

@@ -70,9 +70,7 @@ def resolve_params(
     resolved = {name: {n: p.default for n, p in manifest.passes[name].params.items()} for name in own}
     sequence = {n: p.default for n, p in manifest.sequence_params.items()}
     for name, value in overrides.items():
-        param = manifest.params.get(name)
-        if param is None:
-            raise HarnessError(f"unknown parameter {name!r}; known: {', '.join(sorted(manifest.params))}")
+        param = manifest.param(name)
         if param.pass_name != SEQUENCE and param.pass_name not in resolved:
             ran = ", ".join(p.name for p in passes)
             raise HarnessError(f"parameter {name!r} belongs to pass {param.pass_name}, which is not run here ({ran})")

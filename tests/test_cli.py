@@ -127,7 +127,7 @@ def test_params_lists_every_parameter(capsys):
     (lambda i: ["pass", "occlusion"], "draws scene geometry"),
     (lambda i: ["pass", "radial_blur", "--in", f"occ={i['good']}"], "no input slot 'occ'"),
     (lambda i: ["pass", "composite", "--in", f"scene={i['good']}"], "needs input slot 'rays'"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "dekay=0.9"], "unknown parameter 'dekay'"),
+    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "dekay=0.9"], "unknown parameter \"dekay\""),
     (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "decay=1.5"], "outside its range"),
     (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "decay"], "expected NAME=VALUE"),
     (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "sky=0.1"], "not run here"),

@@ -38,10 +38,11 @@ def test_enum_options_become_glsl_defines():
 
 @pytest.mark.parametrize("name, text, message", [
     ("samples", "0", "outside its range"),
-    ("samples", "1.5", "not a int"),
-    ("density", "nan", "not finite"),
+    ("samples", "1.5", "not an integer"),
+    ("density", "nan", "not a number"),  # no "nan" or "inf" in NUMBER_TEXT
+    ("density", "1e400", "not finite"),
     ("light_uv", "0.5", "needs 2"),
-    ("light_uv", "0.5,x", "not a vec2"),
+    ("light_uv", "0.5,x", "needs 2 comma-separated numbers"),
     ("mode", "fast", "not one of classic, invariant"),
 ])
 def test_bad_values_are_refused(name, text, message):

@@ -128,7 +128,7 @@ def test_an_option_as_a_uniform_is_refused(gl_ctx, tmp_path):
 
 
 def test_a_program_without_its_options_is_refused(gl):
-    with pytest.raises(HarnessError, match="no value for its option 'tonemap'"):
+    with pytest.raises(HarnessError, match='no value for its option "tonemap"'):
         gl.program("display", "main", {})
 
 

@@ -1,4 +1,4 @@
-"""The site's froxel grid layout and size check (site/src/gl/froxel_grid.js) give the
+"""The site's froxel grid layout and size check (site/src/core/froxel_grid.js) give the
 harness's (py_reference/froxel_grid.py) tiles, atlas sizes and messages, over grids from
 the smallest to past the largest texture of a WebGL2 device."""
 from __future__ import annotations

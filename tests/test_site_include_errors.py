@@ -20,7 +20,7 @@ CASES = {
     "version": ({"a.glsl": "\n#version 300 es\n"}, "a.glsl", "a.glsl:2: shared shader files carry no #version line"),
 }
 SCRIPT = """
-import { flatten } from './site/src/gl/glsl_include.js';
+import { flatten } from './site/src/core/glsl_include.js';
 const cases = JSON.parse(process.argv[1]);
 const out = {};
 for (const [name, [files, entry]] of Object.entries(cases)) {

@@ -1,7 +1,10 @@
-"""The browser runs the same passes as the harness: radial blur and composite, read back
-from float render targets in Chromium for the same input images and parameters, against
-moderngl. Through ANGLE on Mesa (the harness's own driver) they must be bit-identical;
-on SwiftShader within SWIFTSHADER_RELATIVE of the peak."""
+"""The browser runs the same passes as the harness, read back from float render targets
+in Chromium against moderngl: the radial blur and the composite on the same input
+images (through ANGLE on Mesa, the harness's own driver, bit-identical; on SwiftShader
+within SWIFTSHADER_RELATIVE of the peak), and every other stage from the site's whole
+pipeline on a scene (the rays at reduced resolution, the froxel grid, the scene's
+passes, both shadow maps, the per-pixel fog, its upsample, its temporal pass and the
+display step), each within a bound measured in tests/thresholds.py."""
 from __future__ import annotations
 
 import base64
@@ -15,7 +18,7 @@ from py_reference import pass_graph
 from py_reference.scene import load_scene
 from site_page import goto_pass_lab
 from synthetic import ODD_SIZE, hdr_noise
-from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE
+from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE, SITE_STAGE_RELATIVE
 
 # The issue's bound for SwiftShader, whose sampler and arithmetic are its own. Measured
 # here: worst 4.7e-6 of peak (invariant, evenly spaced, 200 taps, light outside the
@@ -254,4 +257,50 @@ def test_a_grid_larger_than_the_device_allows_is_refused_with_what_fits(chromium
                       [raw, big])
     assert "256x144x256 needs a 4096x2304 texture atlas" in str(error.value)
     assert "froxel_slices 64 at 256x144 or 128x72 columns at 256 slices" in str(error.value)
+    page.close()
+
+
+STAGES = ["scene", "occlusion", "depth", "sun_shadow", "spot_shadow", "volumetric_raw", "volumetric_frame",
+          "volumetric"]
+
+
+def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
+    """Every stage the tests above do not cover, from the site's pipeline through ANGLE on
+    Mesa against render_sequence: the scene's passes and both shadow maps, the per-pixel
+    fog, its upsample and its temporal pass (the second of two frames of a held view, so
+    that it blends a history), and the display step with each tone map; the bounds and
+    their measurements are in SITE_STAGE_RELATIVE."""
+    from test_skipping import Recording
+
+    page = goto_pass_lab(launch("mesa").new_page(), site_origin)
+    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")  # the scene with a spot light
+    raw = json.loads(scene_file.read_text())
+    scene = load_scene(scene_file)
+    measured = {}
+    settings = {}
+    for stage in STAGES:
+        recording = Recording(gl)
+        frames = pass_graph.render_sequence(recording, [scene, scene], ODD_SIZE, stage, settings)
+        page.evaluate("([s, o]) => passLab.open(s, o)", [raw, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
+        page.evaluate("([stage, v]) => passLab.step(stage, v)", [stage, settings])
+        second = page.evaluate("([stage, v]) => passLab.step(stage, v)", [stage, settings])
+        page.evaluate("passLab.close()")
+        harness, site = frames[1][stage], decode(second["image"])
+        assert site.shape == harness.shape, f"{stage}: {site.shape} against {harness.shape}"
+        peak = float(np.abs(harness).max())
+        assert peak > 0, f"{stage}: the harness's image is black"
+        measured[stage] = float(np.abs(site - harness).max()) / peak
+        if stage == "volumetric":
+            assert not np.array_equal(frames[0][stage], harness), "the second frame blended no history"
+    # The display step (each tone map, sRGB) on the harness's HDR composite.
+    image = pass_graph.render(gl, scene, ODD_SIZE, "composite", {"method": "both"})
+    for tonemap in gl.manifest.params["tonemap"].options:
+        params = dict(gl.manifest.defaults(pass_graph.DISPLAY_PASS), tonemap=tonemap)
+        harness = pass_graph.display(gl, image, {"tonemap": tonemap})
+        site = run_in_browser(page, pass_graph.DISPLAY_PASS, {"image": image}, params)
+        measured[f"display/{tonemap}"] = float(np.abs(site - harness).max()) / float(np.abs(harness).max())
+    print({k: f"{v:.3g}" for k, v in measured.items()})
+    for stage, error in measured.items():
+        bound = SITE_STAGE_RELATIVE[stage.split("/")[0]]
+        assert error <= bound, f"{stage}: {error:.3g} of the peak apart, more than {bound:.3g}"
     page.close()

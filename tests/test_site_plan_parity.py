@@ -1,4 +1,4 @@
-"""The site's planner (site/src/gl/pass_graph.js plan(), through passLab.plan) and the
+"""The site's planner (site/src/core/pass_graph.js plan(), through passLab.plan) and the
 harness's (py_reference/pass_graph.py plan()) agree: for every stage of the graph, on
 every scene and one whose sun is behind the camera, at the defaults, with each enum
 option alone and with the skip rules' values, the same passes in the same order and the

@@ -4,6 +4,14 @@
 // per-pixel march (volumetric.frag) and the froxel grid (froxel_scatter.frag stores what
 // arrives, froxel_integrate.frag applies the phase), which read these scene bindings;
 // the option SPOT_LIGHT is the fog's.
+// Needs: henyey_greenstein.glsl, shadow_lookup.glsl, constant SHADOW_BIAS.
+// Options: SPOT_LIGHT (volumetric's spot_light).
+
+// Without a pass's #defines (compiled by itself), the manifest's defaults.
+#ifndef SPOT_LIGHT
+#define SPOT_LIGHT SPOT_LIGHT_DEFAULT
+#endif
+
 #include "henyey_greenstein.glsl"
 #include "shadow_lookup.glsl"
 

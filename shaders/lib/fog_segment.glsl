@@ -1,6 +1,8 @@
 // The part of a ray origin + t direction, t in [0, rayEnd], that lies inside the fog
 // layer y <= fogTop (the density is zero above it). Returns (tEnter, tExit); a ray that
 // misses the layer gets tEnter >= tExit and needs no march at all.
+// Needs: nothing.
+// Options: none.
 vec2 fogSegment(vec3 origin, vec3 direction, float rayEnd, float fogTop) {
     float above = origin.y - fogTop;  // > 0: the eye is over the layer
     if (abs(direction.y) < 1e-12) {

@@ -8,6 +8,8 @@
 // cannot draw into one layer of a 3D texture): slice k is the tile at column k % tiles,
 // row k / tiles (rows counted from the bottom, as GL counts texels), tiles the smallest
 // integer whose square holds every slice.
+// Needs: nothing.
+// Options: none.
 
 // A grid's sizes (columns across, columns up, slices) and its atlas's tiles per side,
 // worked out once per shader invocation.

@@ -2,6 +2,8 @@
 // columns of one slice at screen uv (the texture unit's filter, its coordinates clamped
 // half a texel inside the slice's tile so that no neighbouring tile takes a share), and
 // linear between two slices. The atlas must be sampled with LINEAR filtering.
+// Needs: froxel_grid.glsl.
+// Options: none.
 #include "froxel_grid.glsl"
 
 vec4 froxelBilinear(sampler2D atlas, vec2 uv, int slice, FroxelGrid grid) {

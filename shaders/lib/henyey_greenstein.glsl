@@ -6,6 +6,8 @@
 // lobe: near cos = 1 for g > 0, near cos = -1 for g < 0. With |g| and s = sign(g) it is
 // (1 - |g|)^2 + 2 |g| (1 - s cos), and 1 - s cos = |a - s b|^2 / 2 keeps every digit
 // when taken from the vectors themselves. d * sqrt(d) replaces pow(d, 1.5).
+// Needs: constant HG_MAX_ANISOTROPY.
+// Options: none.
 float henyeyGreenstein(float g, vec3 a, vec3 b) {
     float k = min(abs(g), HG_MAX_ANISOTROPY);
     vec3 gap = g >= 0.0 ? a - b : a + b;

@@ -3,6 +3,8 @@
 // by well spread amounts, so that a 3x3 neighbourhood holds nearly every offset. `pixel`
 // is a pixel centre (gl_FragCoord.xy). The constants keep their float32 product exact
 // enough up to 8192 pixels.
+// Needs: nothing.
+// Options: none.
 float interleavedGradientNoise(vec2 pixel) {
     return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
 }

@@ -1,6 +1,8 @@
 // The scene depth a march at 1/divisor resolution stops at: the nearest surface among
 // the full-resolution texels its pixel covers (0 marks sky, which loses to any surface),
 // so fog never runs on through a foreground edge. The upsample reads the same texel.
+// Needs: nothing.
+// Options: none.
 float marchDepth(sampler2D depthMap, ivec2 lowPixel, int divisor) {
     ivec2 size = textureSize(depthMap, 0);
     float nearest = 0.0;

@@ -1,9 +1,9 @@
-#ifndef POLAR_GRID_GLSL
-#define POLAR_GRID_GLSL
 // The grid of the polar integral (shaders/polar_integral/): rows are angles around the
 // light, columns radii, in image heights. Each moment n of the scan has a tile of its
 // own, the tiles side by side along x, so that one texture holds them all and a reader
 // needs no array of samplers (which GLSL ES 3.00 indexes by constants only).
+// Needs: nothing.
+// Options: none.
 uniform vec2 light_uv;
 uniform float aspect;        // image width / height
 uniform vec2 radius_grid;    // (where column 0 starts, the columns' width)
@@ -34,4 +34,3 @@ float polarGridWeight(float column, float r, int n) {
     float from = radius_grid.x + column * radius_grid.y;
     return radius_scale * (polarGridPower(r, n + 1) - polarGridPower(from, n + 1)) / float(n + 1);
 }
-#endif

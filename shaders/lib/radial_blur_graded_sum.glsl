@@ -19,6 +19,8 @@
 // its end), so that the sum is the midpoint (offset 0.5), end (1) or jittered estimate of
 // rayWeight * integral over s of decay^(R s) image ds, the integral every spacing and
 // tap count converges to.
+// Needs: expm1.glsl, log1p.glsl.
+// Options: none.
 #include "expm1.glsl"
 #include "log1p.glsl"
 

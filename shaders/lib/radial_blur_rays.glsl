@@ -10,6 +10,23 @@
 //            samples == R it is classic exactly. Midpoint taps get there with fewer taps,
 //            graded spacing (radial_blur_graded_sum.glsl) with fewer still, and jittered
 //            taps trade the rings that remain for noise that frames average away.
+// Needs: radial_blur_values.glsl, radial_blur_sum.glsl, radial_blur_graded_sum.glsl,
+//   interleaved_gradient_noise.glsl, constant GOLDEN_RATIO_FRACTION, constant
+//   REFERENCE_SAMPLES.
+// Options: MODE (radial_blur's mode), TAP_PLACEMENT (radial_blur's tap_placement),
+//   TAP_SPACING (radial_blur's tap_spacing).
+
+// Without a pass's #defines (compiled by itself), the manifest's defaults.
+#ifndef MODE
+#define MODE MODE_DEFAULT
+#endif
+#ifndef TAP_PLACEMENT
+#define TAP_PLACEMENT TAP_PLACEMENT_DEFAULT
+#endif
+#ifndef TAP_SPACING
+#define TAP_SPACING TAP_SPACING_DEFAULT
+#endif
+
 #include "radial_blur_values.glsl"
 #include "radial_blur_sum.glsl"
 #include "radial_blur_graded_sum.glsl"

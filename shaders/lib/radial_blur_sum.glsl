@@ -11,6 +11,8 @@
 // Tap i lies at uv - (i + first) delta, computed from i rather than by stepping: GPU
 // Gems's `uv -= delta` drifts in float32 by about i ulps, which at 4096 taps moved the
 // rays by 0.25 % of their peak next to the sun's edge.
+// Needs: nothing.
+// Options: none.
 vec3 radialBlurSum(sampler2D image, vec2 uv, vec2 lightUv, float density, int samples, int taps,
                    float tapWeight, float tapDecay, float first, float firstDecay) {
     vec2 delta = (uv - lightUv) * density / float(samples);

@@ -2,6 +2,8 @@
 // once for both programs that make rays: radial_blur.frag and the composite's near-light
 // program (composite_near_light.frag, which reads them through reads_params_of). `frame`
 // is the sequence's frame number (manifest sequence_params), which moves the jitter on.
+// Needs: nothing.
+// Options: none.
 uniform int samples;
 uniform float density;
 uniform float weight;

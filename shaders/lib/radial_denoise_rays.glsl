@@ -6,6 +6,8 @@
 // neighbour: no weights from depth or occlusion are needed, since nothing is mixed
 // across an edge. Positions follow upsample_rays.glsl: low texel i holds the ray of
 // full-resolution position (i + 0.5) * divisor.
+// Needs: nothing.
+// Options: none.
 vec3 radialDenoiseRays(sampler2D rays, vec2 fragCoord, vec2 fullSize, vec2 lightUv, int divisor, int taps) {
     vec2 lowSize = vec2(textureSize(rays, 0));
     vec2 toLight = lightUv * fullSize - fragCoord;  // in full-resolution pixels

@@ -1,6 +1,8 @@
 // 1 where a world point is lit by a light with a depth shadow map, 0 in its shadow.
 // The map stores each texel's nearest occluder as a distance along the light's view
 // axis (0: nothing there). Nearest texel, so the reference can read the same one.
+// Needs: nothing.
+// Options: none.
 float shadowVisibility(sampler2D shadowMap, mat4 lightView, mat4 lightProjection, vec3 p, float bias) {
     vec4 view = lightView * vec4(p, 1.0);
     vec4 clip = lightProjection * view;

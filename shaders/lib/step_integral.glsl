@@ -8,6 +8,8 @@
 // exp and the division are added (measured 1.2e-6 at x = 0.1).
 // stepTransmittance: exp(-sigmaT dt), which a caller that needs it anyway (to dim what
 // lies beyond the step) passes in rather than have it computed twice.
+// Needs: nothing.
+// Options: none.
 vec3 stepIntegral(vec3 sigmaT, float dt, vec3 stepTransmittance) {
     vec3 x = sigmaT * dt;
     vec3 series = dt * (1.0 - x * (1.0 / 2.0 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x / 120.0))));

@@ -5,6 +5,8 @@
 // depth_aware: the same four texels, each bilinear weight times a depth weight, so the
 //              rays of the sky do not bleed over a foreground edge (nor the reverse);
 //              each low texel's depth is the full-resolution depth where its ray was.
+// Needs: depth_gap.glsl, constant BILATERAL_DEPTH_SIGMA.
+// Options: none.
 #include "depth_gap.glsl"
 
 // fullSize is the output's size (depth is read only when depthAware); divisor is the

@@ -1,5 +1,7 @@
 // Smooth 3D value noise in [0, 1]: an integer hash at lattice points (exact in any
 // runtime, so the NumPy reference reproduces it bit for bit), blended with smoothstep.
+// Needs: nothing.
+// Options: none.
 uint hashLattice(ivec3 cell) {
     // Shift to non-negative before the unsigned conversion (ES leaves negative ones
     // undefined); cells stay within +-2^16 for any scene at the manifest's noise scales.

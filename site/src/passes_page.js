@@ -15,7 +15,7 @@ import {
 } from "three";
 import { ImagePasses } from "./gl/image_passes.js";
 import { defaults } from "./gl/params.js";
-import { freeSize, outputSize, plan } from "./gl/pass_graph.js";
+import { freeSize, outputSize, plan } from "./core/pass_graph.js";
 import { Pipeline } from "./gl/pipeline.js";
 import { ScenePasses, makeCamera } from "./gl/scene_passes.js";
 import { manifest } from "./gl/shader_library.js";
@@ -63,14 +63,14 @@ window.passLab = {
       texture.wrapS = texture.wrapT = ClampToEdgeWrapping;
       texture.needsUpdate = true;
       textures[slot] = texture;
-      if (!freeSize(slot)) full.add(`${image.width}x${image.height}`);
+      if (!freeSize(manifest, slot)) full.add(`${image.width}x${image.height}`);
     }
     // The output is the full-resolution inputs' size over the pass's own divisor, as
     // run_image_pass in pass_graph.py has it: not any input's size, since the composite
     // reads rays at a reduced resolution and the blur may write them at one.
     if (full.size !== 1) throw new Error(`${passName}: full-resolution inputs must be one size, not ${[...full].join(", ") || "none"}`);
     const [width, height] = [...full][0].split("x").map(Number);
-    const size = outputSize(manifest.passes[passName], { ...defaults(passName), ...values }, [width, height]);
+    const size = outputSize(manifest, manifest.passes[passName], { ...defaults(passName), ...values }, [width, height]);
     const target = half
       ? new WebGLRenderTarget(size[0], size[1], { type: HalfFloatType, format: RGBAFormat, depthBuffer: false })
       : makeTarget(renderer, size[0], size[1], false);
@@ -100,13 +100,13 @@ window.passLab = {
     return result;
   },
   /** The site's plan of `stage` for a scene seen from its own camera at width x height
-   * (pass_graph.js plan(), nothing drawn): the passes in order and the slots known to be
+   * (core/pass_graph.js plan(), nothing drawn): the passes in order and the slots known to be
    * constant, for holding the planner to py_reference/pass_graph.py's. */
   plan(sceneJson, stage, values, { width, height }) {
     const scenePasses = new ScenePasses(sceneJson);
     const camera = makeCamera(sceneJson, width / height);
     camera.updateMatrixWorld();
-    const { order, constants } = plan(stage, { ...allDefaults, ...values }, { light: () => scenePasses.lightUv(camera) });
+    const { order, constants } = plan(manifest, stage, { ...allDefaults, ...values }, { light: () => scenePasses.lightUv(camera) });
     scenePasses.dispose();
     return { order, constants };
   },

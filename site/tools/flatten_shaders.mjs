@@ -5,7 +5,8 @@
 import { readFileSync, readdirSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
-import { buildSource, glslDefines, optionDefines, passParams } from "../src/gl/glsl_include.js";
+import { buildSource } from "../src/core/glsl_include.js";
+import { glslDefines, optionDefines, passParams } from "../src/core/manifest.js";
 
 const shaders = fileURLToPath(new URL("../../shaders/", import.meta.url));
 const files = {};

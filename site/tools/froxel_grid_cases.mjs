@@ -1,8 +1,8 @@
-// Prints, as JSON, the site's froxel grid layout and size check (src/gl/froxel_grid.js)
+// Prints, as JSON, the site's froxel grid layout and size check (src/core/froxel_grid.js)
 // for the cases given as JSON in the first argument ([{values, maxSize}], values by
 // parameter name); tests/test_site_froxel_grid.py holds them to py_reference/froxel_grid.py.
 import { readFileSync } from "node:fs";
-import { atlasSize, atlasTiles, gridOf, gridProblem } from "../src/gl/froxel_grid.js";
+import { atlasSize, atlasTiles, gridOf, gridProblem } from "../src/core/froxel_grid.js";
 
 const manifest = JSON.parse(readFileSync(new URL("../../shaders/manifest.json", import.meta.url), "utf8"));
 const grid = Object.values(manifest.passes).find((p) => p.grid).grid;

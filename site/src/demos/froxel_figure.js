@@ -9,7 +9,7 @@ import { prepareCanvas } from "../ui/canvas2d.js";
 import { paramControl, rangeControl } from "../ui/controls.js";
 import { announcer } from "../ui/announcer.js";
 import { defaults } from "../gl/params.js";
-import { boundaryDepth } from "../gl/froxel_grid.js";
+import { boundaryDepth } from "../core/froxel_grid.js";
 
 const HALF_ANGLE = (30 * Math.PI) / 180; // of the frustum seen from above
 // The shaft: sunlight crossing the view at an angle, between two occluders, in metres.

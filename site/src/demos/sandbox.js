@@ -5,7 +5,7 @@ import { Color, LinearSRGBColorSpace } from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults, params } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
-import { stages } from "../gl/pass_graph.js";
+import { stages } from "../core/pass_graph.js";
 import { foldedGroup, paramControl, presetControl, rangeControl, toggleButton } from "../ui/controls.js";
 import { createSway, sunAngles, sunDirection, sunInView, visibleSway } from "../ui/sun_motion.js";
 import { readUrl, writeUrl } from "../ui/url_state.js";
@@ -43,7 +43,7 @@ export const PRESETS = [
 const DERIVED = new Set(Object.values(params).filter((p) => p.from_scene || p.pass === "sequence").map((p) => p.name));
 const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
 // The screen-space stages; the ray-marching stages join with their own demo.
-const SANDBOX_STAGES = stages.filter((s) => s in STAGE_LABELS);
+const SANDBOX_STAGES = stages(manifest).filter((s) => s in STAGE_LABELS);
 const SWAY_DEGREES = 12; // the widest sway either way of where the sun was
 
 export function mountSandbox(root) {

@@ -2,9 +2,9 @@
 // with the shared shaders: fullscreen.vert ignores the camera, so any camera will do.
 import { DataTexture, FloatType, Mesh, OrthographicCamera, PlaneGeometry, RGBAFormat, Scene } from "three";
 import { manifest, passMaterial, isUniform } from "./shader_library.js";
-import { optionDefines, passParams } from "./glsl_include.js";
+import { optionDefines, passParams } from "../core/manifest.js";
 import { uniformValue } from "./params.js";
-import { atlasTiles, gridOf } from "./froxel_grid.js";
+import { atlasTiles, gridOf } from "../core/froxel_grid.js";
 
 export class ImagePasses {
   constructor(renderer) {

@@ -4,14 +4,16 @@
 // history slot carries (temporal accumulation), with that frame's camera.
 import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, historySlots, identityInput, needs, outputSize, plan, producerOf, waitsOn } from "./pass_graph.js";
+import { DISPLAY_PASS, identityInput, needs, outputSize, plan, waitsOn } from "../core/pass_graph.js";
 import { blueNoiseTexture } from "./data_textures.js";
 import { OcclusionQueries } from "./occlusion_queries.js";
 import { manifest } from "./shader_library.js";
-import { passParams } from "./glsl_include.js";
+import { historySlots as historySlotsOf, passParams, producerOf as producerIn } from "../core/manifest.js";
 import { makeTarget } from "./targets.js";
-import { gridProblem } from "./froxel_grid.js";
+import { gridProblem } from "../core/froxel_grid.js";
 
+const historySlots = historySlotsOf(manifest);
+const producerOf = (slot) => producerIn(manifest, slot);
 const HISTORY_SOURCES = new Set(Object.values(historySlots));
 // Passes whose output is black when an input slot's colour is black everywhere (the
 // manifest's black_when_black: the blur sums taps of its occlusion map). That map's
@@ -75,7 +77,7 @@ export class Pipeline {
   }
 
   sizeOf(pass, values) {
-    return outputSize(pass, values, this.size);
+    return outputSize(manifest, pass, values, this.size);
   }
 
   /** Forget the history: the next frame starts a new shot (a camera cut). */
@@ -116,7 +118,7 @@ export class Pipeline {
         ? `its ${slot} map is black: an occlusion query of an earlier frame with the same view found nothing bright`
         : null;
     };
-    const { order, constants, why } = plan(stage, frame.values, { light, shortcuts: this.shortcuts, knownBlack });
+    const { order, constants, why } = plan(manifest, stage, frame.values, { light, shortcuts: this.shortcuts, knownBlack });
     frame.constants = constants;
     this.produced = {};
     this.producedTargets = {};
@@ -200,7 +202,7 @@ export class Pipeline {
       const problem = gridProblem(pass.grid, values, this.maxTextureSize);
       if (problem) throw new GridError(problem);
     }
-    const identity = this.shortcuts ? identityInput(passName, values, constants) : null;
+    const identity = this.shortcuts ? identityInput(manifest, passName, values, constants) : null;
     if (identity) {
       this.produced[slot] = this.produced[identity]; // e.g. no rays, no fog: the scene itself
       this.producedTargets[slot] = this.producedTargets[identity];
@@ -209,9 +211,9 @@ export class Pipeline {
     }
     const inputs = {};
     for (const input of pass.inputs) {
-      if (!needs(passName, input, values)) continue;
+      if (!needs(manifest, passName, input, values)) continue;
       // Not made this frame (see plan): bound to black, never to an earlier frame's image.
-      if (waitsOn(passName, input) in constants) continue;
+      if (waitsOn(manifest, passName, input) in constants) continue;
       if (input in constants && !this.produced[input]) this.fill(input, frame);
       if (manifest.data?.[input]) inputs[input] = blueNoiseTexture();
       else if (input in historySlots) {

@@ -2,7 +2,8 @@
 // copied), turned into three.js materials with the WebGL2 prelude.
 import { GLSL3, RawShaderMaterial } from "three";
 import manifest from "../../../shaders/manifest.json";
-import { DIALECT_HEADERS, buildSource, glslDefines, optionDefines, passParams, remapLog } from "./glsl_include.js";
+import { DIALECT_HEADERS, buildSource, remapLog } from "../core/glsl_include.js";
+import { glslDefines, optionDefines, passParams } from "../core/manifest.js";
 
 // The passes' files and lib/; the benchmark-only folders (peers/, polar_integral/) stay out.
 const raw = import.meta.glob(["../../../shaders/*.{vert,frag}", "../../../shaders/lib/*.glsl"], {

@@ -2,7 +2,7 @@
 // before the edit goes to the preview, so that a broken edit never replaces the last
 // program that drew. Errors come back at their own file and line, through the include
 // resolver's line map (the same map the Python resolver makes; a test holds them equal).
-import { ShaderSourceError, buildSource, originOf } from "../gl/glsl_include.js";
+import { ShaderSourceError, buildSource, originOf } from "../core/glsl_include.js";
 
 const LOG_LINE = /^(?:ERROR|WARNING):\s*0:(\d+):\s*(.*)$/;
 

@@ -15,9 +15,10 @@ import { sceneNames, scenes } from "../demos/scenes.js";
 import { Pipeline } from "../gl/pipeline.js";
 import { ScenePasses } from "../gl/scene_passes.js";
 import { extraUniforms, manifest, shaderFiles, useShaderFiles } from "../gl/shader_library.js";
-import { flatten, glslDefines, optionDefines } from "../gl/glsl_include.js";
+import { flatten } from "../core/glsl_include.js";
+import { glslDefines, optionDefines } from "../core/manifest.js";
 import { defaults, params } from "../gl/params.js";
-import { stages } from "../gl/pass_graph.js";
+import { stages } from "../core/pass_graph.js";
 import { paramControl, rangeControl } from "../ui/controls.js";
 import { limitCamera } from "../ui/camera_limits.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
@@ -28,7 +29,7 @@ import { allShaderFiles } from "./shader_folder.js";
 const DEBOUNCE_MS = 400;
 // `uniform float NAME; // slider MIN MAX [DEFAULT]` in an edited file gives NAME a slider.
 const SLIDER_COMMENT = /^\s*uniform\s+float\s+(\w+)\s*;\s*\/\/\s*slider\s+(-?[\d.]+)\s+(-?[\d.]+)(?:\s+(-?[\d.]+))?/;
-const IMAGE_STAGES = stages.filter((s) => !["depth", "sun_shadow", "spot_shadow"].includes(s));
+const IMAGE_STAGES = stages(manifest).filter((s) => !["depth", "sun_shadow", "spot_shadow"].includes(s));
 const FOG_PASSES = new Set(["volumetric", "volumetric_upsample", "temporal"]);
 
 /** The files a pass's programs read, entry files first, in include order. */

@@ -1,28 +1,19 @@
-// The pass graph read from the manifest's slots, as py_reference/pass_graph.py does:
+// The pass graph read from the manifest's slots, the twin of py_reference/pass_graph.py:
 // a pass's inputs name the outputs of the passes it needs, and plan() decides which of
-// them a frame runs (skip_when, passes_constant, identity_when).
-import { manifest } from "./shader_library.js";
-import { outputDivisor } from "./glsl_include.js";
+// them a frame runs (skip_when, passes_constant, identity_when). Pure functions of the
+// parsed manifest, so Node runs them against the Python (tests/test_site_core.py).
+import { historySlots, outputDivisor, producerOf } from "./manifest.js";
 import { atlasSize, gridOf } from "./froxel_grid.js";
 
 export const DISPLAY_PASS = "display";
 
-/** Slots that carry a slot of the previous frame (e.g. history -> volumetric). */
-export const historySlots = Object.assign({}, ...Object.values(manifest.passes).map((p) => p.history ?? {}));
-
-export function producerOf(slot) {
-  const entry = Object.entries(manifest.passes).find(([, p]) => p.outputs.includes(slot));
-  if (!entry) throw new Error(`no pass produces slot ${slot}`);
-  return entry[0];
+/** Slots a viewer can look at: every pass output but the display step's. */
+export function stages(manifest) {
+  return Object.entries(manifest.passes).filter(([name]) => name !== DISPLAY_PASS).flatMap(([, p]) => p.outputs);
 }
 
-/** Slots a viewer can look at: every pass output but the display step's. */
-export const stages = Object.entries(manifest.passes)
-  .filter(([name]) => name !== DISPLAY_PASS)
-  .flatMap(([, p]) => p.outputs);
-
 /** Whether a pass reads `slot` with these parameter values (the manifest's input_when). */
-export function needs(passName, slot, values) {
+export function needs(manifest, passName, slot, values) {
   const condition = manifest.passes[passName].input_when?.[slot];
   return !condition || Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
 }
@@ -31,7 +22,7 @@ export function needs(passName, slot, values) {
  * shadow maps), its froxel grid's atlas, else ceil(n / divisor) with the divisor its
  * output_divisor names, as pass_graph.py sizes them (e.g. rays at quarter resolution,
  * 157x91 -> 40x23). */
-export function outputSize(pass, values, [width, height]) {
+export function outputSize(manifest, pass, values, [width, height]) {
   if (pass.size) {
     const n = manifest.constants[pass.size].value;
     return [n, n];
@@ -44,16 +35,16 @@ export function outputSize(pass, values, [width, height]) {
 
 /** Input slots of their own size, not the output's (_free_size in pass_graph.py): data
  * textures, shadow maps, reduced-resolution results and froxel grids (and their histories). */
-export function freeSize(slot) {
+export function freeSize(manifest, slot) {
   if (manifest.data?.[slot]) return true;
-  const made = historySlots[slot] ?? slot;
+  const made = historySlots(manifest)[slot] ?? slot;
   return Object.values(manifest.passes).some((p) => p.outputs.includes(made) && (p.size || p.output_divisor || p.grid));
 }
 
 const same = (a, b) => (Array.isArray(a) ? a.length === b.length && a.every((x, i) => x === b[i]) : a === b);
 
 /** Whether these values make a pass's output a constant (the manifest's skip_when). */
-export function skipped(passName, values) {
+export function skipped(manifest, passName, values) {
   const skip = manifest.passes[passName].skip_when;
   return !!skip && skip.any.some((condition) => Object.entries(condition).every(([k, v]) => same(values[k], v)));
 }
@@ -66,7 +57,7 @@ const BLACK = [0, 0, 0, 1];
  * would throw rays the opposite way, and one so far aside that its screen position leaves
  * the named parameter's range (at 90 degrees it is at infinity) has none; screen space
  * has no answer, so the pass adds nothing. */
-export function lightUnusable(passName, light) {
+export function lightUnusable(manifest, passName, light) {
   const pass = manifest.passes[passName];
   const range = pass.params[pass.needs_light_on_screen.param];
   return light.w <= 0 || light.uv.some((c) => !(c >= range.min && c <= range.max));
@@ -75,12 +66,12 @@ export function lightUnusable(passName, light) {
 /** A pass's output when its own values (or the sun) make it a constant, with why; null
  * when it must run (own_constant in pass_graph.py: skip_when first, then the light; then
  * what the runtime knows from earlier frames, knownBlack). */
-function ownConstant(passName, values, light, shortcuts, knownBlack) {
+function ownConstant(manifest, passName, values, light, shortcuts, knownBlack) {
   const pass = manifest.passes[passName];
-  if (shortcuts && pass.kind === "image" && skipped(passName, values)) {
+  if (shortcuts && pass.kind === "image" && skipped(manifest, passName, values)) {
     return { value: pass.skip_when.output ?? BLACK, why: pass.skip_when.about };
   }
-  if (pass.needs_light_on_screen && lightUnusable(passName, light())) {
+  if (pass.needs_light_on_screen && lightUnusable(manifest, passName, light())) {
     return { value: BLACK, why: "the sun is behind the camera or too far aside" };
   }
   const black = shortcuts && knownBlack ? knownBlack(passName) : null;
@@ -99,17 +90,18 @@ function ownConstant(passName, values, light, shortcuts, knownBlack) {
  * of an occlusion map that a query found black: pass_graph.py finds that at run time on
  * the CPU), else null; a shortcut too.
  * Returns {order: [pass], constants: {slot: rgba}, why: {pass: reason}}. */
-export function plan(stage, values, { light, shortcuts = true, knownBlack = null }) {
+export function plan(manifest, stage, values, { light, shortcuts = true, knownBlack = null }) {
   const order = [];
   const constants = {};
   const why = {};
   const decided = {}; // pass -> its constant output, or null when it runs
+  const histories = historySlots(manifest);
   const visit = (slot) => {
-    if (manifest.data?.[slot] || slot in historySlots) return null; // no pass makes it
-    const name = producerOf(slot);
+    if (manifest.data?.[slot] || slot in histories) return null; // no pass makes it
+    const name = producerOf(manifest, slot);
     if (name in decided) return decided[name];
     const pass = manifest.passes[name];
-    let constant = ownConstant(name, values, light, shortcuts, knownBlack);
+    let constant = ownConstant(manifest, name, values, light, shortcuts, knownBlack);
     if (!constant && shortcuts && pass.passes_constant) {
       const passed = visit(pass.passes_constant);
       if (passed) constant = { value: passed, why: `passes on a constant ${pass.passes_constant}` };
@@ -121,7 +113,7 @@ export function plan(stage, values, { light, shortcuts = true, knownBlack = null
     }
     for (const input of pass.inputs) {
       // input_with: read only while another input (visited first) is computed.
-      if (needs(name, input, values) && !(waitsOn(name, input) in constants)) visit(input);
+      if (needs(manifest, name, input, values) && !(waitsOn(manifest, name, input) in constants)) visit(input);
     }
     decided[name] = null;
     order.push(name);
@@ -133,20 +125,20 @@ export function plan(stage, values, { light, shortcuts = true, knownBlack = null
 
 /** The slot that must be computed for a pass to read `slot` (the manifest's input_with),
  * or undefined. */
-export function waitsOn(passName, slot) {
+export function waitsOn(manifest, passName, slot) {
   return slot === "about" ? undefined : manifest.passes[passName].input_with?.[slot];
 }
 
 /** The input slot a pass's output equals when every input it would add is known to add
  * nothing (identity_when: not read with these values, or the constant named there);
  * null otherwise. E.g. no rays and no fog: the composite is the scene itself. */
-export function identityInput(passName, values, constants) {
+export function identityInput(manifest, passName, values, constants) {
   const identity = manifest.passes[passName].identity_when;
   if (!identity) return null;
   // By values (of any pass: names are unique), e.g. the temporal pass under a froxel grid.
   if (identity.values) {
     return Object.entries(identity.values).every(([name, allowed]) => allowed.includes(values[name])) ? identity.input : null;
   }
-  const addsNothing = ([slot, value]) => !needs(passName, slot, values) || (slot in constants && same(constants[slot], value));
+  const addsNothing = ([slot, value]) => !needs(manifest, passName, slot, values) || (slot in constants && same(constants[slot], value));
   return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
 }

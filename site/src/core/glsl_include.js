@@ -81,66 +81,6 @@ export function flatten(files, entry) {
   return { text: lines.join("\n"), lineMap };
 }
 
-/** GLSL #defines from the manifest: constants, then each enum option's index. */
-export function glslDefines(manifest) {
-  const defines = {};
-  // A float constant stays a float literal: JSON gives JavaScript 1.0 as 1 (GLSL's int).
-  for (const [name, spec] of Object.entries(manifest.constants ?? {})) {
-    defines[name] = spec.type === "float" && Number.isInteger(spec.value) ? spec.value.toFixed(1) : spec.value;
-  }
-  for (const pass of Object.values(manifest.passes)) {
-    for (const [name, param] of Object.entries(pass.params)) {
-      if (param.type !== "enum") continue;
-      param.options.forEach((option, i) => {
-        defines[`${name}_${option}`.toUpperCase()] = i;
-      });
-    }
-  }
-  return defines;
-}
-
-/** Every parameter a pass's programs read: the sequence's (frame), its own and those of
- * the pass it reads the values of (reads_params_of), as Pass.all_params in
- * py_reference/manifest.py. */
-export function passParams(manifest, passName) {
-  const pass = manifest.passes[passName];
-  const shared = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass].params : {};
-  const sequence = manifest.sequence_params ?? {};
-  return Object.fromEntries(Object.entries({ ...sequence, ...shared, ...pass.params }).filter(([name]) => name !== "about"));
-}
-
-/** The #defines that pick a pass's program for these values, the twin of Pass.option_defines
- * in py_reference/manifest.py (which says why enums are compiled in): each enum's option
- * index under its name in capitals (MODE 1), the output divisor as OUTPUT_DIVISOR, and
- * the divisor of an input made by the pass whose values it reads (RAYS_DIVISOR). */
-export function optionDefines(manifest, passName, values) {
-  const pass = manifest.passes[passName];
-  const defines = {};
-  for (const [name, param] of Object.entries(passParams(manifest, passName))) {
-    if (param.type !== "enum") continue;
-    const index = param.options.indexOf(values?.[name]);
-    if (index < 0) throw new Error(`option ${name}: ${values?.[name]} is not one of ${param.options.join(", ")}`);
-    defines[name.toUpperCase()] = index;
-  }
-  if (pass.output_divisor) defines.OUTPUT_DIVISOR = outputDivisor(pass, values);
-  const other = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass] : null;
-  if (other?.output_divisor) {
-    for (const slot of other.outputs) if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = outputDivisor(other, values);
-  }
-  return defines;
-}
-
-/** How many times smaller than the screen a pass's output is: its output_divisor's value
- * for these values, or 1 where its only_when does not hold (a froxel grid is read at full
- * resolution), as Pass.divisor in py_reference/manifest.py. */
-export function outputDivisor(pass, values) {
-  const d = pass.output_divisor;
-  if (!d) return 1;
-  const when = Object.entries(d.only_when ?? {}).filter(([name]) => name !== "about");
-  if (!when.every(([name, allowed]) => allowed.includes(values[name]))) return 1;
-  return d.values[values[d.param]];
-}
-
 /** Prelude plus flattened file: exactly what the compiler sees. */
 export function buildSource(files, entry, dialect, defines) {
   const header = DIALECT_HEADERS[dialect];

@@ -1,0 +1,31 @@
+// Runs the site's core (src/core/: parameter checks, option #defines, the planner) on
+// cases read as JSON from stdin and prints each result, or its error's message, as JSON;
+// tests/test_site_core.py holds them to py_reference/manifest.py and pass_graph.py.
+// A case: {call: "check", name, value} | {call: "parse", name, text} |
+// {call: "optionDefines", pass, values} | {call: "plan", stage, values, light: {uv, w}}.
+import { readFileSync } from "node:fs";
+import { check, defaults, optionDefines, param, parse } from "../src/core/manifest.js";
+import { plan } from "../src/core/pass_graph.js";
+
+const manifest = JSON.parse(readFileSync(new URL("../../shaders/manifest.json", import.meta.url), "utf8"));
+const every = Object.assign({}, ...Object.keys(manifest.passes).map((name) => defaults(manifest, name)));
+
+const calls = {
+  check: ({ name, value }) => check(param(manifest, name), value),
+  parse: ({ name, text }) => parse(param(manifest, name), text),
+  optionDefines: ({ pass, values }) => optionDefines(manifest, pass, values),
+  plan: ({ stage, values, light }) => {
+    const { order, constants } = plan(manifest, stage, { ...every, ...values }, { light: () => light });
+    return { order, constants };
+  },
+};
+
+const cases = JSON.parse(readFileSync(0, "utf8"));
+const out = cases.map((c) => {
+  try {
+    return { value: calls[c.call](c) };
+  } catch (error) {
+    return { error: error.message };
+  }
+});
+process.stdout.write(JSON.stringify(out));

@@ -1,0 +1,157 @@
+"""The site's core (site/src/core/, run by Node) against the harness on shared vectors:
+parameter checks and parsing with their messages (py_reference/manifest.py), the option
+#defines that pick a pass's program, and the planner (py_reference/pass_graph.py) for
+random parameter sets on every stage with the sun in front of the camera, behind it and
+far aside. The browser runs the same modules (test_site_plan_parity.py holds its light
+projection and a plan per scene)."""
+from __future__ import annotations
+
+import json
+import random
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import SCENE_FILES
+from py_reference import pass_graph
+from py_reference.errors import HarnessError
+from py_reference.manifest import VECTOR_SIZES, load_manifest
+from py_reference.paths import REPO_ROOT, SHADERS_DIR
+from py_reference.scene import load_scene
+
+NODE = shutil.which("node")
+MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
+SIZE = (160, 90)
+pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed for the site")
+
+
+def run_js(cases: list[dict]) -> list[dict]:
+    result = subprocess.run([NODE, "site/tools/core_cases.mjs"], cwd=REPO_ROOT, input=json.dumps(cases),
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert len(out) == len(cases)
+    return out
+
+
+def run_python(call, *args) -> dict:
+    try:
+        return {"value": call(*args)}
+    except HarnessError as error:
+        return {"error": str(error)}
+
+
+def check_values(param) -> list:
+    """Values in range, at its ends, past them, of the wrong kind and the wrong size."""
+    wrong = [None, True, "0.5", {"x": 1}]
+    if param.type == "enum":
+        return [*param.options, "nope", param.options[0].upper(), 3, [param.default], *wrong]
+    lo, hi, step = param.min, param.max, param.step
+    scalars = [param.default, lo, hi, lo - step, hi + step, (lo + hi) / 2, 1e300, -1e-7, 1.5, 2.0]
+    if param.type in VECTOR_SIZES:
+        n = VECTOR_SIZES[param.type]
+        return [param.default, [lo] * n, [hi] * n, [hi + step] * n, [lo - step] + [lo] * (n - 1), [lo] * (n + 1),
+                [lo] * (n - 1), ["a"] * n, [True] * n, lo, *wrong]
+    return scalars + [[lo], *wrong]
+
+
+def parse_texts(param) -> list[str]:
+    if param.type == "enum":
+        return [*param.options, "", " " + param.options[0], "nope"]
+    common = ["", " ", "abc", "nan", "inf", "Infinity", "1e400", "-1e400", "0x10", "1_0", " 2 ", "2.0", "1.5",
+              "1e-7", ".5", "5.", "+3", "-0", "1,2", "1,,2", "1,2,3", "a,b", "0.5, 0.5", str(param.min),
+              str(param.max), repr(param.max + param.step)]
+    return common
+
+
+def test_parameter_checks_and_messages_match():
+    cases, python = [], []
+    for name, param in MANIFEST.params.items():
+        for value in check_values(param):
+            cases.append({"call": "check", "name": name, "value": value})
+            python.append(run_python(param.check, value))
+        for text in parse_texts(param):
+            cases.append({"call": "parse", "name": name, "text": text})
+            python.append(run_python(param.parse, text))
+    cases.append({"call": "check", "name": "dekay", "value": 0.9})
+    python.append(run_python(MANIFEST.param, "dekay"))
+    python[-1] = python[-1] if "error" in python[-1] else {"error": "unknown parameter accepted"}
+    js = run_js(cases)
+    refused = sum("error" in p for p in python)
+    assert 0.3 * len(cases) < refused < 0.9 * len(cases)  # both kinds of answer, many times
+    for case, p, j in zip(cases, python, js):
+        assert j == p, case
+
+
+def random_values(rng: random.Random, names: set[str]) -> dict:
+    """Each enum among `names` at a random option, and some skip rules' values."""
+    values = {}
+    for name in sorted(names):
+        param = MANIFEST.params[name]
+        if param.type == "enum" and rng.random() < 0.7:
+            values[name] = rng.choice(param.options)
+    for pass_ in MANIFEST.passes.values():
+        for condition in pass_.skip_when:
+            if set(condition) <= names and rng.random() < 0.25:
+                values.update(condition)
+    return values
+
+
+def test_option_defines_match():
+    rng = random.Random(13)
+    cases, python = [], []
+    for name, pass_ in MANIFEST.passes.items():
+        options = {n for n, p in pass_.all_params.items() if p.type == "enum"}
+        sets = [dict(MANIFEST.defaults(name), **random_values(rng, options)) for _ in range(20)]
+        if options:
+            missing = MANIFEST.defaults(name)
+            del missing[sorted(options)[0]]
+            sets += [missing, dict(MANIFEST.defaults(name), **{sorted(options)[-1]: "nope"})]
+        for values in sets:
+            cases.append({"call": "optionDefines", "pass": name, "values": values})
+            python.append(run_python(pass_.option_defines, values))
+    js = run_js(cases)
+    assert sum("error" in p for p in python) >= 2 * sum(1 for p in MANIFEST.passes.values()
+                                                        if any(q.type == "enum" for q in p.all_params.values()))
+    for case, p, j in zip(cases, python, js):
+        if "value" in p:
+            p = {"value": dict(p["value"])}
+            assert list(j["value"].items()) == list(p["value"].items()), case  # the order is the prelude's
+        assert j == p, case
+
+
+def scenes() -> list[tuple[str, object]]:
+    """The shipped scenes, and one with the sun behind the camera and one with it far aside."""
+    out = [(f.stem, load_scene(f)) for f in SCENE_FILES]
+    raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    for label, target in (("behind", [0.0, 2.0, 6.0]), ("aside", [-8.0, 2.0, -2.5])):  # aside: uv (12.0, 6.6)
+        moved = json.loads(json.dumps(raw))
+        moved["camera"]["position"], moved["camera"]["target"] = [0.0, 2.0, -2.0], target
+        out.append((f"window_wall, sun {label}", moved))
+    return out
+
+
+@pytest.mark.parametrize("label, scene", scenes(), ids=[n for n, _ in scenes()])
+def test_plans_match(tmp_path, label, scene):
+    if isinstance(scene, dict):
+        path = tmp_path / "scene.json"
+        path.write_text(json.dumps(scene))
+        scene = load_scene(path)
+    uv, w = scene.light_uv(*SIZE)
+    light = {"uv": [float(c) for c in uv], "w": float(w)}
+    rng = random.Random(label)
+    cases, python = [], []
+    for stage in pass_graph.stages(MANIFEST):
+        passes = pass_graph.passes_for(MANIFEST, stage)
+        read = {n for p in passes for n in p.all_params}
+        for values in [{}] + [random_values(rng, read) for _ in range(40)]:
+            params = pass_graph.resolve_params(MANIFEST, passes, values, from_scene_allowed=False)
+            order, constants = pass_graph.plan(MANIFEST, scene, SIZE, stage, params)
+            cases.append({"call": "plan", "stage": stage, "values": values, "light": light})
+            python.append({"order": [p.name for p in order], "constants": {s: list(v) for s, (v, _) in constants.items()}})
+    js = run_js(cases)
+    constant_plans = sum(bool(p["constants"]) for p in python)
+    assert 0.1 * len(cases) < constant_plans < len(cases)  # shortcuts taken and not taken
+    for case, p, j in zip(cases, python, js):
+        assert j == {"value": p}, case
