@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
+
 import pytest
 
 from conftest import SCENE_FILES
@@ -62,3 +64,25 @@ def test_site_and_harness_plan_alike(chromium, site_origin, tmp_path, name, raw)
         where = f"{name}, {stage}, {values}"
         assert js["order"] == [p.name for p in order], where
         assert {slot: list(value) for slot, (value, _) in constants.items()} == js["constants"], where
+
+
+def test_site_and_harness_bind_the_same_scene_uniforms(chromium, site_origin):
+    """Every scene-wide uniform (camera, sun, spot and their shadow cameras) that the
+    site binds for each scene is the harness's: the same names and values. Both build
+    them in float64 (three.js's matrices are plain arrays of doubles), so they agree to
+    float64 rounding: 1e-12 of each value's largest entry (measured: at most 3.4e-16,
+    the sun shadow camera's view matrix)."""
+    page = goto_pass_lab(chromium.new_page(), site_origin)
+    for file in SCENE_FILES:
+        scene = load_scene(file)
+        site = page.evaluate("([s, o]) => passLab.bindings(s, o)",
+                             [json.loads(file.read_text()), {"width": SIZE[0], "height": SIZE[1]}])
+        harness = scene.bindings(*SIZE)
+        assert sorted(site) == sorted(harness), file.stem
+        for name, value in harness.items():
+            expected = np.asarray(value, dtype=np.float64)
+            got = np.asarray(site[name], dtype=np.float64)
+            scale = max(float(np.abs(expected).max()), 1e-300)
+            assert got.shape == expected.shape and np.abs(got - expected).max() <= 1e-12 * scale, \
+                f"{file.stem}: {name} is {got.tolist()} in the site, {expected.tolist()} in the harness"
+    page.close()

@@ -221,20 +221,19 @@ SITE_FROXEL_RELATIVE = 1e-5
 # Every other stage of the site's pipeline (passLab.open/step, ANGLE on Mesa: the
 # harness's rasteriser) against render_sequence, window_wall at 317x191, the second of
 # two frames of a held view, as a fraction of the harness's peak. The programs are the
-# same files on the same driver; what differs is the camera and light matrices, which
-# three.js builds in float64 and rounds to float32 differently from NumPy by an ulp
-# (6e-8) per entry, carried through a few multiply-adds into positions and depths.
-# Measured (stage: measured, bound):
+# same files on the same driver, and the scene-wide uniforms agree to 3.4e-16 in float64
+# (test_site_plan_parity.py), so they reach the GPU as the same float32 numbers; what is
+# left is how ANGLE rewrites each shader before Mesa compiles it (and three.js's own
+# model matrices of the primitives), a few float32 ulps (F32_EPS = 1.2e-7) in a depth
+# or a position. Not isolated further. Measured (stage: measured, bound):
 # - scene 1.9e-10, occlusion 0, spot_shadow 0: colours and coverage of the same
-#   triangles; bound one float32 ulp, F32_EPS.
-# - depth 3.5e-7: a view depth through the model and view matrices (about 10 roundings
-#   of an ulp each: 1.2e-6); bound 2e-6.
-# - sun_shadow 1.1e-6: the same through the sun's look-at and orthographic matrices,
-#   built from its direction; bound 4e-6.
-# - volumetric_raw 2.8e-7, volumetric_frame 2.8e-7 (per-pixel march at half resolution
-#   and its upsample): the march's depths as above; its shadow lookups take the nearest
-#   texel, so a sample on a texel's edge could flip (none measured); bound 1e-5, as
-#   SITE_FROXEL_RELATIVE.
+#   triangles; bound one ulp, F32_EPS.
+# - depth 3.5e-7 (3 ulps); bound 2e-6 (16 ulps).
+# - sun_shadow 1.1e-6 (9 ulps of a distance along the sun's axis); bound 4e-6.
+# - volumetric_raw 2.8e-7, volumetric_frame 2.8e-7 (the per-pixel march at half
+#   resolution and its upsample): the march's depths as above; its shadow lookups take
+#   the nearest texel, so a sample on a texel's edge could flip (none measured); bound
+#   1e-5, as SITE_FROXEL_RELATIVE.
 # - volumetric 1.9e-5 (the temporal pass): the history is reprojected through both
 #   frames' matrices, a few ulps of a uv (~1e-7 x 317 texels = 3e-5 texel) read with the
 #   bilinear filter, which moves the value by that fraction of a neighbouring texel's

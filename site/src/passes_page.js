@@ -110,6 +110,18 @@ window.passLab = {
     scenePasses.dispose();
     return { order, constants };
   },
+  /** The scene-wide uniforms the site binds for a scene seen from its own camera at
+   * width x height (ScenePasses.bindings and the camera's matrices, which three.js binds
+   * itself), matrices as rows, for holding them to Scene.bindings in py_reference/scene.py. */
+  bindings(sceneJson, { width, height }) {
+    const scenePasses = new ScenePasses(sceneJson);
+    const camera = makeCamera(sceneJson, width / height);
+    camera.updateMatrixWorld();
+    const bound = { ...scenePasses.bindings(camera), viewMatrix: camera.matrixWorldInverse, projectionMatrix: camera.projectionMatrix };
+    scenePasses.dispose();
+    const plain = (v) => (v?.isMatrix4 ? [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => v.elements[c * 4 + r])) : v?.isVector3 ? v.toArray() : v);
+    return Object.fromEntries(Object.entries(bound).map(([name, value]) => [name, plain(value)]));
+  },
   /** Frames that learn from earlier ones (the occlusion queries): open() a pipeline on a
    * scene and keep it, step() one frame of it per call, close() it. One at a time. Each
    * step is a task of its own, as a browser's frames are: a query's answer can come only
