@@ -236,9 +236,11 @@ class Pass:
 
     def identity_by_values(self, values: dict) -> bool:
         """Whether these values (of every pass: names are unique) make the output its
-        identity_when input, by the rule's `values` (e.g. the temporal pass under a froxel grid)."""
-        rule = (self.identity_when or {}).get("values")
-        return bool(rule) and all(values.get(name) in allowed for name, allowed in rule.items())
+        identity_when input, by the rule's `values`: any one of its conditions, each a
+        {parameter: allowed values} that must all hold (e.g. the temporal pass under a
+        froxel grid, or with its blend off)."""
+        return any(all(values.get(name) in allowed for name, allowed in condition.items())
+                   for condition in (self.identity_when or {}).get("values", ()))
 
     def option_defines(self, params: dict) -> dict[str, int]:
         """The #defines of this pass's enum values (e.g. MODE 1), which pick its program.
@@ -482,9 +484,11 @@ def load_manifest(path: Path) -> Manifest:
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     every = set(sequence) | {n for p in passes.values() for n in p.params}
     for name, pass_ in passes.items():
-        rule = (pass_.identity_when or {}).get("values", {})
-        if rule and (pass_.identity_when.get("input") not in pass_.inputs or not set(rule) <= every):
-            raise HarnessError(f"manifest: pass {name}: identity_when's values must name parameters and its input a slot")
+        rule = (pass_.identity_when or {}).get("values", [])
+        if rule and (pass_.identity_when.get("input") not in pass_.inputs or not isinstance(rule, list)
+                     or not all(isinstance(c, dict) and c and set(c) <= every for c in rule)):
+            raise HarnessError(f"manifest: pass {name}: identity_when's values must be a list of conditions "
+                               "on parameters, and its input a slot")
     _check_define_names(constants, passes)
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data,
                     sequence_params=sequence)

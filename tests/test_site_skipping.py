@@ -42,6 +42,7 @@ CASES = {
     "no medium, full resolution": (WINDOW_WALL, "volumetric", dict(NO_MEDIUM, resolution="full")),
     "no medium, composite": (WINDOW_WALL, "composite", dict(NO_MEDIUM, method="volumetric")),
     "composite identity": (WINDOW_WALL, "composite", dict(NO_MEDIUM, method="both", exposure=0.0)),
+    "fog at full resolution, no blend": (WINDOW_WALL, "volumetric", {"resolution": "full", "temporal": "off"}),
 }
 
 

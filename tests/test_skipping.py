@@ -141,6 +141,30 @@ def test_no_march_without_a_medium(gl, window_wall):
     np.testing.assert_array_equal(slots["volumetric"], unskipped)  # upsample and temporal pass it on
 
 
+def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_wall):
+    """At full resolution the upsample would copy the march, and with the blend off the
+    temporal pass would copy the frame (identity_when): neither is drawn, and the fog is
+    what those two passes, run anyway, make of the march; with the blend on and a history
+    the temporal pass runs."""
+    values = {"resolution": "full", "temporal": "off"}
+    recording = Recording(gl)
+    slots = pass_graph.render_slots(recording, window_wall, SIZE, "volumetric", values)
+    assert recording.ran == ["depth", "sun_shadow", "spot_shadow", "volumetric"]
+    params = pass_graph.resolve_params(gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False)
+    raw = slots["volumetric_raw"]
+    upsampled = pass_graph.run_image_pass(gl, "volumetric_upsample", {"depth": slots["depth"], "volumetric_raw": raw},
+                                          params["volumetric_upsample"])
+    blended = pass_graph.run_image_pass(gl, "temporal", {"volumetric_frame": upsampled, "history": raw,
+                                                         "depth": slots["depth"]}, params["temporal"], window_wall)
+    assert raw[..., :3].max() > 0
+    np.testing.assert_array_equal(upsampled, raw)
+    np.testing.assert_array_equal(blended, raw)
+    np.testing.assert_array_equal(slots["volumetric"], raw)
+    recording.ran = []
+    pass_graph.render_sequence(recording, [window_wall] * 2, SIZE, "volumetric", dict(values, temporal="on"))
+    assert recording.ran.count("temporal") == 2 and "volumetric_upsample" not in recording.ran
+
+
 def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     """Ground fog under the eye: rays that climb never enter it and take no steps, and
     clipping each ray to the layer gives the integral of the unclipped march."""

@@ -135,9 +135,11 @@ export function waitsOn(manifest, passName, slot) {
 export function identityInput(manifest, passName, values, constants) {
   const identity = manifest.passes[passName].identity_when;
   if (!identity) return null;
-  // By values (of any pass: names are unique), e.g. the temporal pass under a froxel grid.
+  // By values (of any pass: names are unique), any one of its conditions: e.g. the
+  // temporal pass under a froxel grid, or with its blend off.
   if (identity.values) {
-    return Object.entries(identity.values).every(([name, allowed]) => allowed.includes(values[name])) ? identity.input : null;
+    const holds = (condition) => Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
+    return identity.values.some(holds) ? identity.input : null;
   }
   const addsNothing = ([slot, value]) => !needs(manifest, passName, slot, values) || (slot in constants && same(constants[slot], value));
   return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
