@@ -52,6 +52,8 @@ class GLPasses:
         self._meshes: dict[str, tuple[moderngl.Buffer, moderngl.Buffer, moderngl.Buffer]] = {}
         self.max_size = ctx.info["GL_MAX_TEXTURE_SIZE"]
         self._idle_fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((1, 1))])
+        self._vaos: dict[int, moderngl.VertexArray] = {}  # program id -> its full-screen quad
+        self._carries: dict[tuple[int, int], list] = {}  # atlas size -> a slice sweep's two carry targets
 
     def make_current(self) -> None:
         """Make this executor's context the current one. A process may hold several (the
@@ -133,6 +135,12 @@ class GLPasses:
         data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
         return np.flipud(data.reshape(height, width, 4)).copy()  # GL rows are bottom-up
 
+    def upload(self, image: np.ndarray) -> moderngl.Texture:
+        """An image (rows top-down) as a float32 RGBA texture, filtered bilinearly and
+        clamped to its edges, as every input of a pass is read."""
+        self.make_current()
+        return self._texture(image)
+
     def _texture(self, image: np.ndarray) -> moderngl.Texture:
         height, width = image.shape[:2]
         texture = self.ctx.texture(
@@ -141,6 +149,27 @@ class GLPasses:
         texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
         texture.repeat_x = texture.repeat_y = False  # clamp to edge
         return texture
+
+    def float_target(self, size: tuple[int, int]) -> tuple[moderngl.Framebuffer, moderngl.Texture]:
+        """A float32 RGBA target whose texture later passes read as an input (filtered
+        and clamped as upload's): for executors that keep their slots on the GPU."""
+        self.make_current()
+        fbo, (color, _) = self._target(*size, depth=False)
+        color.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        color.repeat_x = color.repeat_y = False
+        return fbo, color
+
+    def release_all(self, *resources) -> None:
+        """Release framebuffers and textures made here (float_target, upload)."""
+        self.make_current()
+        self._idle_fbo.use()  # see _release
+        for resource in resources:
+            resource.release()
+
+    @staticmethod
+    def read_texture(texture: moderngl.Texture) -> np.ndarray:
+        data = np.frombuffer(texture.read(), dtype=np.float32).reshape(texture.height, texture.width, 4)
+        return np.flipud(data).copy()
 
     # -- passes -------------------------------------------------------------------------
     def load_data(self, slot: str) -> np.ndarray:
@@ -155,37 +184,50 @@ class GLPasses:
 
     def _run_image(self, pass_name, inputs, params, bindings, size) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
-        if pass_.slice_sweep is not None:
-            return self._run_sweep(pass_, inputs, params, bindings, size)
-        program = self.program(pass_name, "main", params)
         width, height = size or inputs[pass_.inputs[0]].shape[1::-1]
         fbo, owned = self._target(width, height, depth=False)
-        textures = []
+        textures = {slot: self._texture(inputs[slot]) for slot in pass_.inputs}
         try:
-            for unit, slot in enumerate(pass_.inputs):
-                textures.append(self._texture(inputs[slot]))
-                textures[-1].use(location=unit)
-                if slot in program:
-                    program[slot].value = unit
-            self._set_all(program, pass_, bindings or {}, params)
-            fbo.use()
-            self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
-            self._draw_quad(program)
-            for role in pass_.programs:
-                if role != "main":
-                    # Drawn over main's output, where its vertex shader puts its quad (the
-                    # composite's near_light: a box around the light, or nothing).
-                    extra = self.program(pass_name, role, params)
-                    for unit, slot in enumerate(pass_.inputs):
-                        if slot in extra:
-                            extra[slot].value = unit
-                    self._set_all(extra, pass_, bindings or {}, params)
-                    self._draw_quad(extra)
+            self._draw_image(pass_, textures, params, bindings or {}, fbo, (width, height))
             return self._read(fbo, width, height)
         finally:
-            self._release(fbo, textures + owned)
+            self._release(fbo, list(textures.values()) + owned)
 
-    def _run_sweep(self, pass_: Pass, inputs, params, bindings, size) -> np.ndarray:
+    def draw_image(self, pass_name: str, textures: dict[str, moderngl.Texture], params: dict[str, Any],
+                   bindings: dict | None, fbo: moderngl.Framebuffer, size: tuple[int, int]) -> None:
+        """One image pass from textures already on the GPU (one per input slot) into `fbo`,
+        whose `size` is the pass's output's; nothing is read back. run_image is this with
+        an upload before and a read after; an executor that keeps its slots on the GPU
+        (the benchmark's GpuChain) calls it directly."""
+        self.make_current()
+        missing = [slot for slot in self.manifest.get_pass(pass_name).inputs if slot not in textures]
+        if missing:
+            raise HarnessError(f"pass {pass_name}: no texture for input slot {missing[0]!r}")
+        self._draw_image(self.manifest.get_pass(pass_name), textures, params, bindings or {}, fbo, size)
+
+    def _draw_image(self, pass_: Pass, textures: dict, params: dict, bindings: dict, fbo, size) -> None:
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+        if pass_.slice_sweep is not None:
+            self._draw_sweep(pass_, textures, params, bindings, fbo, size)
+            return
+        fbo.use()
+        fbo.viewport = (0, 0, *size)
+        for role in pass_.programs:
+            # main first; any other program is drawn over its output, where its vertex
+            # shader puts its quad (the composite's near_light: a box around the light, or
+            # nothing).
+            program = self.program(pass_.name, role, params)
+            self._bind_inputs(program, pass_, textures)
+            self._set_all(program, pass_, bindings, params)
+            self._draw_quad(program)
+
+    def _bind_inputs(self, program: moderngl.Program, pass_: Pass, textures: dict) -> None:
+        for unit, slot in enumerate(pass_.inputs):
+            textures[slot].use(location=unit)
+            if slot in program:
+                program[slot].value = unit
+
+    def _draw_sweep(self, pass_: Pass, textures: dict, params: dict, bindings: dict, fbo, size) -> None:
         """A pass with a slice_sweep (froxel_integrate): main once per row of the atlas's
         tiles, front to back, into that row of one of two atlases that take turns, each
         draw reading the other (which holds the slice before the row); then the merge
@@ -193,47 +235,39 @@ class GLPasses:
         sweep = pass_.slice_sweep
         width, height, slices = grid_of(pass_.grid, params)
         tiles = atlas_tiles(slices)
-        carries = [self._target(*size, depth=False) for _ in range(2)]
-        out, owned = self._target(*size, depth=False)
-        textures = [self._texture(inputs[slot]) for slot in pass_.inputs]
-        try:
-            self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
-            main = self.program(pass_.name, "main", params)
-            self._set_all(main, pass_, bindings or {}, params)
-            for unit, (slot, texture) in enumerate(zip(pass_.inputs, textures)):
-                texture.use(location=unit)
-                if slot in main:
-                    main[slot].value = unit
-            carry_unit = len(textures)
-            for row in range(ceil_div(slices, tiles)):
-                fbo = carries[row % 2][0]
-                fbo.use()
-                fbo.viewport = fbo.scissor = (0, row * height, tiles * width, height)
-                carries[(row + 1) % 2][1][0].use(location=carry_unit)
-                _write_uniform(main, sweep["carry"], carry_unit)
-                _write_uniform(main, sweep["slice"], row * tiles)
-                self._draw_quad(main)
-            for fbo, _ in carries:
-                fbo.viewport = fbo.scissor = (0, 0, *size)
-            merge = self.program(pass_.name, sweep["merge"], params)
-            self._set_all(merge, pass_, bindings or {}, params)
-            for unit, key in enumerate(("even", "odd")):
-                carries[unit][1][0].use(location=unit)
-                _write_uniform(merge, sweep[key], unit)
-            out.use()
-            self._draw_quad(merge)
-            return self._read(out, *size)
-        finally:
-            self._release(out, textures + owned)
-            for fbo, resources in carries:
-                self._release(fbo, resources)
+        if size not in self._carries:  # kept for the next sweep of this size
+            self._carries[size] = [self._target(*size, depth=False) for _ in range(2)]
+        carries = self._carries[size]
+        main = self.program(pass_.name, "main", params)
+        self._set_all(main, pass_, bindings, params)
+        self._bind_inputs(main, pass_, textures)
+        carry_unit = len(pass_.inputs)
+        for row in range(ceil_div(slices, tiles)):
+            carry = carries[row % 2][0]
+            carry.use()
+            carry.viewport = carry.scissor = (0, row * height, tiles * width, height)
+            carries[(row + 1) % 2][1][0].use(location=carry_unit)
+            _write_uniform(main, sweep["carry"], carry_unit)
+            _write_uniform(main, sweep["slice"], row * tiles)
+            self._draw_quad(main)
+        for carry, _ in carries:
+            carry.viewport = carry.scissor = (0, 0, *size)
+        merge = self.program(pass_.name, sweep["merge"], params)
+        self._set_all(merge, pass_, bindings, params)
+        for unit, key in enumerate(("even", "odd")):
+            carries[unit][1][0].use(location=unit)
+            _write_uniform(merge, sweep[key], unit)
+        fbo.use()
+        fbo.viewport = (0, 0, *size)
+        self._draw_quad(merge)
 
     def _draw_quad(self, program: moderngl.Program) -> None:
         if "position" not in program:
             return  # a vertex shader that, with these options, puts no quad anywhere (near_light.vert)
-        vao = self.ctx.vertex_array(program, [(self._quad, "3f", "position")])
-        vao.render(moderngl.TRIANGLES)
-        vao.release()
+        key = id(program)  # programs are built once and kept (self._programs), and so are their quads
+        if key not in self._vaos:
+            self._vaos[key] = self.ctx.vertex_array(program, [(self._quad, "3f", "position")])
+        self._vaos[key].render(moderngl.TRIANGLES)
 
     def _mesh_buffers(self, kind: str):
         if kind not in self._meshes:
@@ -287,9 +321,7 @@ class GLPasses:
                 background = self.program(pass_name, "background", params)
                 self._set_all(background, pass_, bindings, params)
                 self.ctx.depth_func = "<="
-                vao = self.ctx.vertex_array(background, [(self._quad, "3f", "position")])
-                vao.render(moderngl.TRIANGLES)
-                vao.release()
+                self._draw_quad(background)
                 self.ctx.depth_func = "<"
             self.ctx.disable(moderngl.DEPTH_TEST)
             return self._read(fbo, width, height)

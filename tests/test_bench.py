@@ -207,53 +207,51 @@ def test_out_must_be_a_directory(tmp_path, capsys):
     assert "not a directory" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("method, setting", [
-    ("classic (GPU Gems)", "64 taps, full"),
-    ("classic (GPU Gems)", "32 taps, quarter, bilinear"),
-    ("project: graded taps", "32 taps, half"),
-    ("project: graded jittered taps, radial denoise", "32 taps, quarter"),
-    ("project: even midpoint taps", "48 taps, quarter"),
+@pytest.mark.parametrize("family, method, setting", [
+    ("screen", "classic (GPU Gems)", "64 taps, full"),
+    ("screen", "classic (GPU Gems)", "32 taps, quarter, bilinear"),
+    ("screen", "project: graded taps", "32 taps, half"),
+    ("screen", "project: graded jittered taps, radial denoise", "32 taps, quarter"),
+    ("screen", "project: even midpoint taps", "48 taps, quarter"),
+    ("march", "uniform steps", "64 steps, full"),
+    ("march", "half resolution + bilateral upsample", "32 steps, half"),
+    ("march", "jitter + temporal accumulation", "8 steps x 8 frames, half"),
+    ("march", "froxel grid", "80x45x32"),
+    ("march", "froxel grid + history", "80x45x64 x 32 frames"),
 ])
-def test_the_benchmark_renders_what_the_pass_graph_does(gl, method, setting):
-    """A case's GPU chain (its steps, uniforms and compiled options) gives exactly the
-    pass graph's image for the same values: the errors the benchmark reports are those of
-    the product's own passes, not of a set-up of its own."""
+def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, setting):
+    """A case's GPU chain (graph_steps: the plan, its values, identities and histories,
+    each pass drawn on resident textures) gives exactly the pass graph's image: the
+    screen-space rays of the blur and composite over a black scene (the benchmark's), the
+    fog after the case's frames of a held view (render_sequence). The errors the benchmark
+    reports are those of the product's own passes, not of a set-up of its own."""
     from py_reference import pass_graph
     from py_reference.bench import run as bench_module
     from py_reference.bench.gpu_chain import GpuChain
+    from py_reference.bench.march_methods import march_cases
     from py_reference.bench.screen_methods import screen_cases
     from py_reference.paths import SCENES_DIR
     from py_reference.scene import load_scene
 
     scene = load_scene(SCENES_DIR / "window_wall.json")
     size = (96, 54)
-    light_uv = scene.from_scene("light_uv", *size, gl.manifest.constants)
-    light_radius = scene.from_scene("light_radius", *size, gl.manifest.constants)
     chain = GpuChain(gl)
     try:
         inputs = bench_module._upload_scene(gl, chain, scene, size)
-        cases, _ = screen_cases(gl, size, light_uv, light_radius)
+        cases, _ = (screen_cases if family == "screen" else march_cases)(gl, scene, size)
         case = next(c for c in cases if (c.method, c.setting) == (method, setting))
-        steps = case.build(chain)
-        chain.draw(steps)
-        from_chain = chain.read(steps[-1].output)
+        from_chain = bench_module._render(chain, case)
     finally:
         chain.release()
-    params = dict(gl.manifest.defaults("composite"), method="screen", light_uv=light_uv, light_radius=light_radius,
-                  **_case_values(case))
-    blur = {name: params[name] for name in gl.manifest.defaults("radial_blur")}
-    rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": inputs["occlusion"]}, blur)
-    images = {"scene": pass_graph.black(*size), "rays": rays, "occlusion": inputs["occlusion"]}
-    expected = pass_graph.run_image_pass(gl, "composite", images, params)
+    if family == "march":
+        expected = pass_graph.render_sequence(gl, [scene] * case.frames, size, "volumetric", case.values)[-1]["volumetric"]
+    else:
+        sun = {name: scene.from_scene(name, *size, gl.manifest.constants) for name in ("light_uv", "light_radius")}
+        params = dict(gl.manifest.defaults("composite"), **case.values, **sun)
+        blur = {name: params[name] for name in gl.manifest.defaults("radial_blur")}
+        rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": inputs["occlusion"]}, blur)
+        images = {"scene": pass_graph.black(*size), "rays": rays, "occlusion": inputs["occlusion"],
+                  "depth": inputs["depth"]}
+        expected = pass_graph.run_image_pass(gl, "composite", images, params)
     assert from_chain[..., :3].max() > 0
     np.testing.assert_array_equal(from_chain, expected)
-
-
-def _case_values(case) -> dict:
-    """The radial blur and composite values a benchmark case stands for."""
-    values = {"samples": case.extra["taps_per_ray"], "rays_resolution": case.extra["resolution"],
-              "rays_upsample": case.extra["upsample"]}
-    if case.method.startswith("classic"):
-        return dict(values, mode="classic", tap_cutoff=0.0, near_light_radius=0.0)
-    values.update(mode="invariant", tap_spacing=case.extra["tap_spacing"], tap_placement=case.extra["tap_placement"])
-    return values if case.extra["near_light"] else dict(values, near_light_radius=0.0)

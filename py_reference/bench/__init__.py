@@ -3,9 +3,14 @@ quality settings, times the GPU work of each frame, measures its error against a
 converged reference of the same look and writes tables, a plot and the results JSON.
 
     clock.py           which clock to trust on this driver (timer queries or finish + wall)
-    gpu_chain.py       GPU-resident passes: inputs uploaded once, nothing read back while timed
-    screen_methods.py  the screen-space methods (the project's, GPU Gems, three.js, pmndrs)
-    march_methods.py   the ray-marching variants
+    gpu_chain.py       GPU-resident passes: inputs uploaded once, nothing read back while timed;
+                       graph_steps, the executor of pass_graph.plan() on resident textures
+    screen_methods.py  the screen-space methods (the project's through the graph; GPU Gems,
+                       three.js, Unreal, pmndrs, the polar integral)
+    march_methods.py   the ray-marching variants and froxel grids, through the graph
+    froxel_study.py    the froxel grid's own tables
+    polar_steps.py     the polar integral's passes (a benchmark method, not a manifest pass)
+    upsample_floor.py  the error reduced-resolution rays keep however many taps they take
     calibration.py     the cost of one bilinear tap on this driver
     metrics.py         RMSE, PSNR, max error, FLIP
     pareto.py          the error-against-time front

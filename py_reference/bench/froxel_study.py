@@ -19,8 +19,8 @@ from ..gl_passes import GLPasses
 from ..reference.participating_media import henyey_greenstein
 from ..reference.raycast import view_directions
 from ..scene import Scene, load_scene
-from .gpu_chain import GpuChain, Step, pass_uniforms
-from .march_methods import BASELINE_STEPS, froxel_steps
+from .gpu_chain import GpuChain
+from .march_methods import BASELINE_STEPS, march_steps
 from .metrics import flip
 
 SCALING_SIZES = ((640, 360), (1280, 720), (1920, 1080))
@@ -76,19 +76,14 @@ def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, up
     """Steady-state frame time of the default grid with its history (the frame after one
     with a valid history), at each size, and of the per-pixel march (64 steps, half, the
     bilateral upsample) at the same sizes, one run."""
-    from .march_methods import _steps
-
     out = []
     for size in sizes:
         upload(size)
-        bindings = scene.bindings(*size)
-        base = dict(gl.manifest.defaults("volumetric"), frame=1)
-        grid = dict(base, integration="froxel")
-        froxel = froxel_steps(gl, chain, size, bindings, dict(grid, frame=0), first=True)
-        chain.draw(froxel)  # a history for the timed frame
-        froxel = froxel_steps(gl, chain, size, bindings, grid, first=False)
-        march = _steps(gl, chain, size, bindings, dict(base, **PER_PIXEL, jitter="none"), "bilateral", temporal=False,
-                       first=True)
+        defaults = gl.manifest.defaults("volumetric")
+        grid = dict(defaults, integration="froxel")
+        chain.draw(march_steps(gl, chain, scene, size, grid, frame=0))  # a history for the timed frame
+        froxel = march_steps(gl, chain, scene, size, grid, frame=1)
+        march = march_steps(gl, chain, scene, size, dict(defaults, **PER_PIXEL, jitter="none", temporal="off"), frame=1)
         row = {"width": size[0], "height": size[1], "grid": _grid_text(grid),
                "froxel_ms": statistics.median(clock.repeat(lambda: chain.draw(froxel), repeats)),
                "per_pixel_ms": statistics.median(clock.repeat(lambda: chain.draw(march), repeats))}

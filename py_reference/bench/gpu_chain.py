@@ -1,8 +1,12 @@
-"""GPU-resident image passes for timing: input images are uploaded once, each step draws a
-full-screen program into a float target that stays on the GPU, and nothing is read
-back until the timing is done. Programs are the same shader files the harness and the
-site run: manifest passes through GLPasses (same prelude, same uniform checks), the
-peer methods of shaders/peers/ through the same include resolver."""
+"""GPU-resident passes for timing: input images are uploaded once, each step draws into
+a float target that stays on the GPU, and nothing is read back until the timing is done.
+
+The product's passes reach the chain through graph_steps, an executor of
+pass_graph.plan(): the same plan, parameter values, identities, constants and histories
+as pass_graph.render_slots, each pass drawn by GLPasses.draw_image (the same programs,
+uniforms and slice sweep as the harness's run_image). The peer methods of shaders/peers/
+and shaders/polar_integral/ are not passes of the manifest; they are Steps of a program
+of their own, built by the same include resolver."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -11,43 +15,57 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from .. import pass_graph
 from ..errors import HarnessError
-from ..froxel_grid import atlas_tiles, grid_of
 from ..gl_passes import QUAD, GLPasses, _write_uniform
-from ..sizes import ceil_div
+from ..scene import Scene
+from ..sizes import reduced
 
 
 @dataclass
 class Step:
+    """A draw of a peer program (not a manifest pass) over the whole of its output."""
     program: moderngl.Program
     inputs: dict[str, str]  # sampler uniform -> name of a resident texture
     output: str  # name of the texture this step writes
     size: tuple[int, int]
     uniforms: dict[str, Any] = field(default_factory=dict)  # values already in GLSL form
-    viewport: tuple[int, int, int, int] | None = None  # the part of the output drawn (a slice's tile); None: all
+
+
+@dataclass
+class PassStep:
+    """A manifest pass drawn by GLPasses.draw_image."""
+    pass_name: str
+    params: dict[str, Any]
+    inputs: dict[str, str]  # input slot -> name of a resident texture
+    output: str
+    size: tuple[int, int]
+    bindings: dict[str, Any] | None = None
 
 
 class GpuChain:
     def __init__(self, gl: GLPasses):
         self.gl, self.ctx = gl, gl.ctx
         self.textures: dict[str, moderngl.Texture] = {}
-        self._targets: dict[str, tuple[moderngl.Framebuffer, moderngl.Texture]] = {}
+        self._targets: dict[str, moderngl.Framebuffer] = {}
         self._quad = self.ctx.buffer(QUAD.tobytes())
         self._vaos: dict[int, moderngl.VertexArray] = {}
         self._peer_programs: dict[str, moderngl.Program] = {}
 
     def upload(self, name: str, image: np.ndarray) -> None:
-        self.gl.make_current()
-        if name in self.textures:
-            self.textures[name].release()
-        self.textures[name] = self.gl._texture(image)
+        self._forget(name)
+        self.textures[name] = self.gl.upload(image)
 
-    def pass_program(self, pass_name: str, params: dict, role: str = "main") -> moderngl.Program:
-        """A manifest pass's program for these values (its enums are compiled in)."""
-        return self.gl.program(pass_name, role, params)
+    def constant(self, value, size: tuple[int, int]) -> str:
+        """The name of a resident texture of one colour, uploaded once."""
+        name = f"constant {tuple(float(v) for v in value)} {size[0]}x{size[1]}"
+        if name not in self.textures:
+            self.upload(name, np.broadcast_to(np.float32(value), (size[1], size[0], 4)).copy())
+        return name
 
     def peer_program(self, fragment: str) -> moderngl.Program:
-        """A program of shaders/peers/: fullscreen.vert with that fragment shader."""
+        """A program of shaders/peers/ or shaders/polar_integral/: fullscreen.vert with
+        that fragment shader."""
         if fragment not in self._peer_programs:
             self.gl.make_current()
             vertex, flat = self.gl.source("fullscreen.vert"), self.gl.source(fragment)
@@ -57,28 +75,28 @@ class GpuChain:
                 raise HarnessError(f"shader {fragment} does not build:\n{flat.remap_log(str(error))}") from None
         return self._peer_programs[fragment]
 
-    def _target(self, name: str, size: tuple[int, int]) -> moderngl.Framebuffer:
-        held = self._targets.get(name)
-        if held is None or held[1].size != size:
-            if held is not None:
-                self.gl._idle_fbo.use()
-                held[0].release()
-                held[1].release()
-            texture = self.ctx.texture(size, 4, dtype="f4")
-            texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
-            texture.repeat_x = texture.repeat_y = False
-            self._targets[name] = (self.ctx.framebuffer(color_attachments=[texture]), texture)
-            self.textures[name] = texture
-        return self._targets[name][0]
+    def _forget(self, name: str) -> None:
+        fbo, texture = self._targets.pop(name, None), self.textures.pop(name, None)
+        self.gl.release_all(*(r for r in (fbo, texture) if r is not None))
 
-    def draw(self, steps: list[Step]) -> None:
+    def _target(self, name: str, size: tuple[int, int]) -> moderngl.Framebuffer:
+        if name not in self._targets or self.textures[name].size != tuple(size):
+            self._forget(name)
+            self._targets[name], self.textures[name] = self.gl.float_target(size)
+        return self._targets[name]
+
+    def draw(self, steps: list[Step | PassStep]) -> None:
         """Issue every step's draw; returns before the GPU finishes."""
         self.gl.make_current()
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
         for step in steps:
             fbo = self._target(step.output, step.size)
+            if isinstance(step, PassStep):
+                textures = {slot: self.textures[name] for slot, name in step.inputs.items()}
+                self.gl.draw_image(step.pass_name, textures, step.params, step.bindings, fbo, step.size)
+                continue
+            self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
             fbo.use()
-            fbo.viewport = step.viewport or (0, 0, *step.size)
+            fbo.viewport = (0, 0, *step.size)
             for unit, (uniform, texture) in enumerate(step.inputs.items()):
                 self.textures[texture].use(location=unit)
                 if uniform in step.program:
@@ -89,59 +107,76 @@ class GpuChain:
             if key not in self._vaos:
                 self._vaos[key] = self.ctx.vertex_array(step.program, [(self._quad, "3f", "position")])
             self._vaos[key].render(moderngl.TRIANGLES)
-        self.gl._idle_fbo.use()
 
     def read(self, name: str) -> np.ndarray:
         """A resident texture as an image (rows top-down)."""
         self.gl.make_current()
-        texture = self.textures[name]
-        data = np.frombuffer(texture.read(), dtype=np.float32).reshape(texture.height, texture.width, 4)
-        return np.flipud(data).copy()
+        return self.gl.read_texture(self.textures[name])
 
     def release(self) -> None:
-        self.gl.make_current()
-        self.gl._idle_fbo.use()
-        for vao in self._vaos.values():
-            vao.release()
-        for fbo, _ in self._targets.values():
-            fbo.release()
-        for texture in self.textures.values():
-            texture.release()
-        for program in self._peer_programs.values():
-            program.release()
-        self._quad.release()
+        self.gl.release_all(*self._vaos.values(), *self._targets.values(), *self.textures.values(),
+                            *self._peer_programs.values(), self._quad)
         self._vaos, self._targets, self.textures, self._peer_programs = {}, {}, {}, {}
 
 
-def sweep_steps(gl: GLPasses, pass_name: str, params: dict, inputs: dict[str, str], output: str,
-                bindings: dict) -> list[Step]:
-    """A slice_sweep pass (froxel_integrate) as steps, as GLPasses draws it: main once per
-    row of the atlas's tiles into that row of two atlases taking turns, then the merge
-    into `output`."""
-    pass_ = gl.manifest.get_pass(pass_name)
-    sweep = pass_.slice_sweep
-    width, height, slices = grid_of(pass_.grid, params)
-    tiles = atlas_tiles(slices)
-    size = pass_.output_size(params, (0, 0))
-    main = gl.program(pass_name, "main", params)
-    uniforms = pass_uniforms(gl, pass_name, params, bindings)
-    carries = (f"{output}:even", f"{output}:odd")
-    # Row 0 reads no carry (any texture will do but the one it draws into). The draws
-    # after it share its program and set only the first slice: the uniforms stay set.
-    rows = ceil_div(slices, tiles)
-    steps = [Step(main, dict(inputs, **{sweep["carry"]: carries[(k + 1) % 2] if k else next(iter(inputs.values()))}),
-                  carries[k % 2], size, dict(uniforms if k == 0 else {}, **{sweep["slice"]: k * tiles}),
-                  (0, k * height, tiles * width, height)) for k in range(rows)]
-    merge = gl.program(pass_name, sweep["merge"], params)
-    steps.append(Step(merge, {sweep["even"]: carries[0], sweep["odd"]: carries[1]}, output, size, uniforms))
+def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, int], stage: str, overrides: dict,
+                given: dict[str, str], frame: int = 0, out: str | None = None) -> list[PassStep]:
+    """The steps of one frame of `stage`, as pass_graph.render_slots runs it: the plan's
+    passes in order with the values resolve_params gives (the sun's from the scene), an
+    identity pass handing on its input, a constant input filled with its colour. `given`
+    names the resident textures of slots drawn before the timed frame (the scene's maps,
+    the data textures, or a peer method's rays): their passes, and what only they read,
+    are not drawn. Frame `frame` of a held view: a slot that a history carries is drawn
+    into one of two textures by the frame's parity and read from the other by the next
+    frame; frame 0 has no history. `out`: the name the stage's texture gets."""
+    manifest = gl.manifest
+    params = pass_graph.resolve_params(manifest, pass_graph.passes_for(manifest, stage), dict(overrides, frame=frame),
+                                       from_scene_allowed=False)
+    order, constants = pass_graph.plan(manifest, scene, size, stage, params)
+    every_value = {name: value for values in params.values() for name, value in values.items()}
+    histories = manifest.history_slots
+    this_frame = {source: f"{source}@{frame % 2}" for source in histories.values()}
+    previous = {slot: f"{source}@{(frame - 1) % 2}" for slot, source in histories.items()} if frame else {}
+    bindings = scene.bindings(*size)
+    if frame:  # a held view: the history is of the same camera
+        bindings.update(previousViewMatrix=bindings["viewMatrix"], previousProjectionMatrix=bindings["projectionMatrix"],
+                        historyValid=1)
+    made = dict(given)
+    steps: list[PassStep] = []
+    for pass_ in order:
+        (slot,) = pass_.outputs
+        if slot in made:
+            continue
+        if pass_.kind == "geometry":
+            raise HarnessError(f"graph_steps draws image passes only: give the {slot} texture")
+        p = params[pass_.name]
+        identity = pass_.identity_when
+        if identity and (pass_.identity_by_values(every_value) or "constants" in identity and all(
+                not pass_.needs(s, p) or constants.get(s, (None,))[0] == tuple(v)
+                for s, v in identity["constants"].items())):
+            made[slot] = made[identity["input"]]
+            continue
+        # Unlike render_slots, a blur of an occlusion map that is black is drawn: the
+        # harness sees that on the CPU, and no benchmark scene has one.
+        p = dict(p, **{name: scene.from_scene(name, *size, manifest.constants)
+                       for name, param in pass_.all_params.items() if param.from_scene})
+        inputs = {}
+        for input_slot in pass_.inputs:  # as render_slots and run_image_pass fill them
+            if input_slot in made:
+                inputs[input_slot] = made[input_slot]
+            elif input_slot in constants:
+                value, divisor = constants[input_slot]
+                inputs[input_slot] = chain.constant(value, reduced(size, divisor))
+            elif input_slot in previous:
+                inputs[input_slot] = previous[input_slot]
+            else:  # not read with these values, or a history with no frames yet
+                inputs[input_slot] = chain.constant(pass_graph.EMPTY if input_slot in histories else
+                                                    (0.0, 0.0, 0.0, 1.0), size)
+        name = this_frame.get(slot) or (out if slot == stage and out else slot)
+        steps.append(PassStep(pass_.name, p, inputs, name, pass_.output_size(p, size),
+                              bindings if pass_.needs_scene or pass_.grid else None))
+        made[slot] = name
+    if not steps or steps[-1].output != made.get(stage):
+        raise HarnessError(f"graph_steps: the plan of {stage} draws nothing here; it is "
+                           f"{'a constant' if stage in constants else 'given'}")
     return steps
-
-
-def pass_uniforms(gl: GLPasses, pass_name: str, params: dict, bindings: dict | None = None) -> dict[str, Any]:
-    """A manifest pass's parameter values and bindings in the form its uniforms take."""
-    pass_ = gl.manifest.get_pass(pass_name)
-    values = dict(bindings or {})
-    known = pass_.all_params
-    values.update({name: known[name].uniform_value(v) for name, v in params.items()
-                   if known[name].type != "enum"})  # enums are compiled in: pass_program
-    return values

@@ -128,8 +128,7 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
             print(f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
                   file=progress)
             return []
-        light_uv = [float(uv[0]), float(uv[1])]
-        cases, looks = screen_cases(gl, size, light_uv, scene.from_scene("light_radius", *size, gl.manifest.constants))
+        cases, looks = screen_cases(gl, scene, size)
     else:
         cases, looks = march_cases(gl, scene, size)
     if methods:  # a partial run: the named methods and the baseline the ratios need
@@ -139,9 +138,10 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     if family == "screen":
         # The composite with full-resolution rays: the part of every screen-space frame that
         # no method can remove (it adds the rays to the scene), timed for the floor of the ratios.
-        from .screen_methods import composite_step
+        from .screen_methods import NO_NEAR_LIGHT, screen_steps
 
-        plain = [composite_step(gl, chain, "occlusion", size, "bilinear", "full")]
+        plain = screen_steps(gl, chain, scene, size, dict(NO_NEAR_LIGHT, rays_resolution="full", rays_upsample="bilinear",
+                                                          accumulate="off"), rays="occlusion")
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
     references = {}
     for key in sorted({c.look for c in cases}):
@@ -152,7 +152,7 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
         references[key] = (frame, float(effect.max()))
         if family == "screen" and key == "project look":
             floors += [dict(scene=scene_name, width=size[0], height=size[1], **f) for f in
-                       _floors(gl, chain, size, light_uv, effect, float(effect.max()))]
+                       _floors(gl, chain, scene, size, effect, float(effect.max()))]
     out = []
     for n, case in enumerate(cases, 1):
         frame, _ = _frame(family, inputs["scene"], _render(chain, case))
@@ -176,20 +176,17 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     return out
 
 
-def _floors(gl, chain, size, light_uv, effect, peak) -> list[dict]:
+def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:
     """The upsample's error floor at each reduced resolution (upsample_floor.py)."""
-    from ..sizes import reduced
-    from .screen_methods import blur_step, composite_step
+    from .screen_methods import NO_NEAR_LIGHT, screen_steps
 
-    divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]
+    def render(params):  # the upsampled rays alone: no near-light box
+        steps = screen_steps(gl, chain, scene, size, dict(params, **NO_NEAR_LIGHT, rays_upsample="bilinear",
+                                                          accumulate="off"))
+        chain.draw(steps)
+        return chain.read(steps[-1].output)
 
-    def render(params):
-        low = reduced(size, divisors[params["rays_resolution"]])
-        chain.draw([blur_step(gl, chain, "occlusion", "rays", low, params),
-                    composite_step(gl, chain, "rays", size, "bilinear", params["rays_resolution"])])
-        return chain.read("result")
-
-    return upsample_floors(gl, size, light_uv, effect, peak, render)
+    return upsample_floors(gl, size, [float(c) for c in scene.light_uv(*size)[0]], effect, peak, render)
 
 
 def _cpu_name() -> str:

@@ -31,11 +31,12 @@ occlusion renders are the same for every method and are not counted.
 from __future__ import annotations
 
 from ..gl_passes import GLPasses
+from ..scene import Scene
 from ..sizes import reduced
 from ..reference.composite import near_light_box
 from .cases import Case
 from ..reference.polar_integral import plan as polar_plan
-from .gpu_chain import GpuChain, Step, pass_uniforms
+from .gpu_chain import GpuChain, PassStep, Step, graph_steps
 from .polar_steps import PASSES as POLAR_PASSES, polar_steps
 
 CLASSIC_TAPS = (16, 32, 64, 128, 256)
@@ -52,50 +53,43 @@ UNREAL_REACH = tuple(0.1 * (0.4 * 12) ** k for k in range(3))  # r.LightShaftFir
 UNREAL_TAPS = 12
 CONVERGED_TAPS = 4096  # the end rule's error falls as 1/N (BRIEF section 3), the midpoint's faster
 PEER_CONVERGED_TAPS = 96  # per pass, for the multi-pass peers: the same segments sampled 8-16 times as densely
+# The timed frame starts from the scene's maps, drawn before it; a black scene, so that
+# the composite's output is the upsampled rays alone.
+SCREEN_GIVEN = {"scene": "black_full", "occlusion": "occlusion", "depth": "depth"}
+NO_NEAR_LIGHT = {"near_light_radius": 0.0}  # the composite makes no rays again around the light
 
 
-
-def composite_step(gl: GLPasses, chain: GpuChain, rays: str, size, upsample: str, resolution: str,
-                   history: str | None = None, out: str = "result", light_uv=None) -> Step:
-    """The composite of rays made at `resolution` (its program knows their divisor); with
-    a history (a resident texture), accumulated into the held view's mean. light_uv: the
-    blur's, which the radial upsample reads."""
-    params = dict(gl.manifest.defaults("composite"), method="screen", rays_upsample=upsample,
-                  rays_resolution=resolution, accumulate="on" if history else "off",
-                  **({"light_uv": light_uv} if light_uv is not None else {}))
-    inputs = {"scene": "black_full", "rays": rays, "volumetric": "black_full", "depth": "depth"}
-    return Step(chain.pass_program("composite", params), dict(inputs, **({"composite_history": history} if history else {})),
-                out, size, pass_uniforms(gl, "composite", params))
+def screen_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict, frame: int = 0,
+                 rays: str | None = None) -> list[PassStep]:
+    """One frame of the screen-space rays through the pass graph, from the occlusion map
+    to the composite (graph_steps), with `values` of the blur and the composite (the
+    sun's come from the scene). `rays`: a resident texture of rays that a peer method
+    made, which the composite reads instead of the blur's."""
+    given = dict(SCREEN_GIVEN, **({"rays": rays} if rays else {}))
+    return graph_steps(gl, chain, scene, size, "composite", dict(values, method="screen"), given, frame, out="result")
 
 
-def near_light_step(gl: GLPasses, chain: GpuChain, size, blur: dict, history: str | None = None,
-                    out: str = "result") -> Step:
-    """The composite's near-light program over its output: the rays around the light made
-    again at full resolution with the blur's values (composite_near_light.frag)."""
-    params = dict(gl.manifest.defaults("composite"), **blur, method="screen", accumulate="on" if history else "off")
-    inputs = {"scene": "black_full", "volumetric": "black_full", "occlusion": "occlusion"}
-    return Step(chain.pass_program("composite", params, "near_light"),
-                dict(inputs, **({"composite_history": history} if history else {})), out, size,
-                pass_uniforms(gl, "composite", params))
+def own_defaults(gl: GLPasses, pass_name: str) -> dict:
+    """A pass's own defaults without the values that come from the scene (light_uv,
+    light_radius): graph_steps takes those from the scene."""
+    return {name: value for name, value in gl.manifest.defaults(pass_name).items()
+            if not gl.manifest.params[name].from_scene}
 
 
-def blur_step(gl: GLPasses, chain: GpuChain, source: str, out: str, out_size, params: dict) -> Step:
-    return Step(chain.pass_program("radial_blur", params), {"occlusion": source}, out, out_size,
-                pass_uniforms(gl, "radial_blur", params))
-
-
-def invariant_look(gl: GLPasses, light_uv, **values) -> dict:
+def invariant_look(gl: GLPasses, **values) -> dict:
     """Blur parameters of a converged look: invariant, full resolution, every tap, evenly
     spaced midpoint taps (which converge from their side as graded taps do from theirs)."""
-    return dict(gl.manifest.defaults("radial_blur"), mode="invariant", samples=CONVERGED_TAPS, tap_cutoff=0.0,
-                tap_spacing="uniform", tap_placement="middle", rays_resolution="full", light_uv=light_uv, **values)
+    return dict(own_defaults(gl, "radial_blur"), mode="invariant", samples=CONVERGED_TAPS, tap_cutoff=0.0,
+                tap_spacing="uniform", tap_placement="middle", rays_resolution="full", **values)
 
 
-def screen_cases(gl: GLPasses, size, light_uv, light_radius: float) -> tuple[list[Case], dict]:
+def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
     """The cases and the looks they converge to ({key: a Case that renders the look})."""
-    defaults = dict(gl.manifest.defaults("radial_blur"), light_uv=light_uv, light_radius=light_radius)
+    light_uv = [float(c) for c in scene.light_uv(*size)[0]]
+    defaults = own_defaults(gl, "radial_blur")
     divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]  # {"full": 1, "half": 2, "quarter": 4}
     reference_samples = int(gl.manifest.constants["REFERENCE_SAMPLES"])
+    sun = {"light_uv": light_uv, "light_radius": scene.from_scene("light_radius", *size, gl.manifest.constants)}
     cases: list[Case] = []
     looks: dict[str, Case] = {}
 
@@ -106,43 +100,35 @@ def screen_cases(gl: GLPasses, size, light_uv, light_radius: float) -> tuple[lis
         # depth-aware, four texels and five depths; accumulating, its history once more.
         reads = {"depth_aware": 9, "radial": gl.manifest.defaults("composite")["denoise_taps"]}.get(upsample, 1)
         upsample_taps = (reads if divisor > 1 else 1) + (1 if frames > 1 else 0)
-        taps = params["samples"] if params["tap_cutoff"] <= 0 else _taps_taken(params, reference_samples)
+        taps = params["samples"] if params["tap_cutoff"] <= 0 else _taps_taken(dict(params, **sun), reference_samples)
         near_taps = 0.0
-        box = near_light_box(dict(gl.manifest.defaults("composite"), **params, method="screen"), *size, divisor)
+        box = near_light_box(dict(gl.manifest.defaults("composite"), **params, **sun, method="screen"), *size, divisor)
         if near_light and box is not None:  # None: the light is off the image, no box is drawn
             (x0, y0), (x1, y1) = box
             near_taps = taps * (x1 - x0) * (y1 - y0) / (size[0] * size[1])
+        values = dict(params, rays_upsample=upsample, accumulate="on" if frames > 1 else "off",
+                      **({} if near_light else NO_NEAR_LIGHT))
 
-        def build(chain, frame=0, params=params, resolution=resolution, upsample=upsample):
-            out = reduced(size, divisors[resolution])
-            values = dict(params, frame=frame)
-            # A held view's frames ping-pong between two targets; frame 0 starts the mean.
-            history, result = (None, "result") if frames == 1 else \
-                ("empty_full" if frame == 0 else f"result_{(frame - 1) % 2}", f"result_{frame % 2}")
-            steps = [blur_step(gl, chain, "occlusion", "rays", out, values),
-                     composite_step(gl, chain, "rays", size, upsample, resolution, history, result, params["light_uv"])]
-            return steps + ([near_light_step(gl, chain, size, values, history, result)] if near_light else [])
+        def build(chain, frame=0):
+            return screen_steps(gl, chain, scene, size, values, frame)
 
         return Case("screen", method, setting, taps / divisor ** 2 + upsample_taps + near_taps, build, look, frames=frames,
                     extra={"taps_per_ray": taps, "resolution": resolution, "upsample": upsample, "look": look,
                            "near_light": near_light, "passes": 2, "tap_spacing": params["tap_spacing"],
-                           "tap_placement": params["tap_placement"]})
+                           "tap_placement": params["tap_placement"]}, values=dict(values, method="screen"))
 
     def look_case(key, params):
-        looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: [
-            blur_step(gl, chain, "occlusion", "rays", size, p),
-            composite_step(gl, chain, "rays", size, "bilinear", "full")],
-            key)
+        looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: screen_steps(
+            gl, chain, scene, size, dict(p, rays_upsample="bilinear", accumulate="off")), key)
 
     # GPU Gems classic: its look at N taps is an invariant blur with rescaled values.
-    look_case("project look", invariant_look(gl, light_uv))
+    look_case("project look", invariant_look(gl))
     for taps in CLASSIC_TAPS:
         ratio = taps / reference_samples
         # At REFERENCE_SAMPLES taps classic has the project's own look: one reference.
         key = "project look" if taps == reference_samples else f"classic look, {taps} taps"
         if key not in looks:
-            look_case(key, invariant_look(gl, light_uv, weight=defaults["weight"] * ratio,
-                                          decay=defaults["decay"] ** ratio))
+            look_case(key, invariant_look(gl, weight=defaults["weight"] * ratio, decay=defaults["decay"] ** ratio))
         classic = dict(defaults, mode="classic", samples=taps, tap_cutoff=0.0)
         for resolution in divisors:
             for upsample in (("bilinear",) if resolution == "full" else ("bilinear", "depth_aware")):
@@ -169,23 +155,30 @@ def screen_cases(gl: GLPasses, size, light_uv, light_radius: float) -> tuple[lis
 
     for resolution, settings in POLAR.items():
         for moments, cells in settings:
-            cases.append(_polar_case(gl, size, dict(defaults, mode="invariant"), resolution, divisors[resolution],
-                                     moments, cells, reference_samples))
+            cases.append(_polar_case(gl, scene, size, dict(defaults, mode="invariant"), sun, resolution,
+                                     divisors[resolution], moments, cells, reference_samples))
 
-    cases.append(_threejs_case(gl, size, light_uv, THREEJS_TAPS, (4, 4, 4), "three.js legacy (3 x 6 taps)",
+    cases.append(_threejs_case(gl, scene, size, light_uv, THREEJS_TAPS, (4, 4, 4), "three.js legacy (3 x 6 taps)",
                                "3 x 6 taps, quarter", "three.js look"))
-    looks["three.js look"] = _threejs_case(gl, size, light_uv, PEER_CONVERGED_TAPS, (1, 1, 1), "reference",
+    looks["three.js look"] = _threejs_case(gl, scene, size, light_uv, PEER_CONVERGED_TAPS, (1, 1, 1), "reference",
                                            "three.js look", "three.js look")
-    cases.append(_unreal_case(gl, size, light_uv, UNREAL_TAPS, 2, "Unreal light shafts (3 x 12 taps)",
+    cases.append(_unreal_case(gl, scene, size, light_uv, UNREAL_TAPS, 2, "Unreal light shafts (3 x 12 taps)",
                               "3 x 12 taps, half", "Unreal look"))
-    looks["Unreal look"] = _unreal_case(gl, size, light_uv, PEER_CONVERGED_TAPS, 1, "reference", "Unreal look",
+    looks["Unreal look"] = _unreal_case(gl, scene, size, light_uv, PEER_CONVERGED_TAPS, 1, "reference", "Unreal look",
                                         "Unreal look")
 
     ratio = PMNDRS["samples"] / reference_samples
-    look_case("pmndrs look", invariant_look(gl, light_uv, density=PMNDRS["density"], exposure=PMNDRS["exposure"],
+    look_case("pmndrs look", invariant_look(gl, density=PMNDRS["density"], exposure=PMNDRS["exposure"],
                                             weight=PMNDRS["weight"] * ratio, decay=PMNDRS["decay"] ** ratio))
-    cases.append(_pmndrs_case(gl, size, light_uv, defaults))
+    cases.append(_pmndrs_case(gl, scene, size, defaults, sun))
     return cases, looks
+
+
+def peer_composite(gl, chain, scene, size, rays: str, divisor: int) -> list[PassStep]:
+    """The composite of a peer method's rays, made at 1/divisor resolution: bilinear,
+    without the near-light box (which is the project's, not the peer's)."""
+    return screen_steps(gl, chain, scene, size, dict(NO_NEAR_LIGHT, rays_resolution=_resolution(gl, divisor),
+                                                     rays_upsample="bilinear", accumulate="off"), rays=rays)
 
 
 def _resolution(gl: GLPasses, divisor: int) -> str:
@@ -200,7 +193,7 @@ def _taps_taken(params: dict, reference_samples: int) -> int:
     return taps_to_take(params, tap_weight_and_decay(params, reference_samples)[1])
 
 
-def _threejs_case(gl, size, light_uv, taps, divisors, method, setting, look) -> Case:
+def _threejs_case(gl, scene, size, light_uv, taps, divisors, method, setting, look) -> Case:
     def build(chain, frame=0):
         steps, source = [], "occlusion"
         for k, (step_size, divisor) in enumerate(zip(THREEJS_STEPS, divisors)):
@@ -210,15 +203,14 @@ def _threejs_case(gl, size, light_uv, taps, divisors, method, setting, look) -> 
                 "light_uv": tuple(light_uv), "output_size": (float(out[0]), float(out[1])),
                 "step_size": step_size * THREEJS_TAPS / taps, "taps": taps}))
             source = f"threejs_{k}"
-        steps.append(composite_step(gl, chain, source, size, "bilinear", _resolution(gl, divisors[-1])))
-        return steps
+        return steps + peer_composite(gl, chain, scene, size, source, divisors[-1])
 
     per_pixel = sum(taps / d ** 2 for d in divisors) + 1
     return Case("screen", method, setting, per_pixel, build, look,
                 extra={"taps_per_ray": taps, "look": look, "passes": len(divisors) + 1})
 
 
-def _unreal_case(gl, size, light_uv, taps, divisor, method, setting, look) -> Case:
+def _unreal_case(gl, scene, size, light_uv, taps, divisor, method, setting, look) -> Case:
     def build(chain, frame=0):
         steps, source = [], "occlusion"
         out = reduced(size, divisor)
@@ -227,15 +219,14 @@ def _unreal_case(gl, size, light_uv, taps, divisor, method, setting, look) -> Ca
             steps.append(Step(program, {"source": source}, f"unreal_{k % 2}", out, {
                 "light_uv": tuple(light_uv), "output_size": (float(out[0]), float(out[1])), "reach": reach, "taps": taps}))
             source = f"unreal_{k % 2}"
-        steps.append(composite_step(gl, chain, source, size, "bilinear", _resolution(gl, divisor)))
-        return steps
+        return steps + peer_composite(gl, chain, scene, size, source, divisor)
 
     per_pixel = len(UNREAL_REACH) * taps / divisor ** 2 + 1
     return Case("screen", method, setting, per_pixel, build, look,
                 extra={"taps_per_ray": taps, "look": look, "passes": len(UNREAL_REACH) + 1})
 
 
-def _pmndrs_case(gl, size, light_uv, defaults) -> Case:
+def _pmndrs_case(gl, scene, size, defaults, sun) -> Case:
     half = reduced(size, 2)
 
     def build(chain, frame=0):
@@ -244,32 +235,36 @@ def _pmndrs_case(gl, size, light_uv, defaults) -> Case:
             steps.append(Step(chain.peer_program("peers/kawase_blur.frag"), {"source": source}, f"kawase_{k % 2}", half,
                               {"output_size": (float(half[0]), float(half[1])), "offset": float(offset)}))
             source = f"kawase_{k % 2}"
-        params = dict(defaults, mode="classic", tap_cutoff=0.0, rays_resolution="full", **PMNDRS)
-        steps.append(blur_step(gl, chain, source, "rays", half, params))
-        steps.append(composite_step(gl, chain, "rays", size, "bilinear", _resolution(gl, 2)))
-        return steps
+        # The project's blur, but on the pre-blurred half-size map with every output
+        # texel its own (rays_resolution full over a half-size input): the peer's wiring,
+        # not the graph's, which blurs the full-size map.
+        params = dict(defaults, **sun, mode="classic", tap_cutoff=0.0, rays_resolution="full", **PMNDRS)
+        steps.append(PassStep("radial_blur", params, {"occlusion": source}, "pmndrs_rays", half))
+        return steps + peer_composite(gl, chain, scene, size, "pmndrs_rays", 2)
 
     per_pixel = (len(KAWASE_OFFSETS) * 4 + PMNDRS["samples"]) / 4 + 1
     return Case("screen", "pmndrs/postprocessing", "Kawase x 5 + 60 taps, half", per_pixel, build, "pmndrs look",
                 extra={"taps_per_ray": PMNDRS["samples"], "look": "pmndrs look", "passes": len(KAWASE_OFFSETS) + 2})
 
 
-def _polar_case(gl, size, blur: dict, resolution: str, divisor: int, moments: int, cells_per_pixel: float,
-                reference_samples: int) -> Case:
-    plan = polar_plan(size, divisor, blur, reference_samples, moments, cells_per_pixel)
+def _polar_case(gl: GLPasses, scene: Scene, size, blur: dict, sun: dict, resolution: str, divisor: int,
+                moments: int, cells_per_pixel: float, reference_samples: int) -> Case:
+    plan = polar_plan(size, divisor, dict(blur, **sun), reference_samples, moments, cells_per_pixel)
     near_light = divisor > 1
-    box = near_light_box(dict(gl.manifest.defaults("composite"), **blur, method="screen"), *size, divisor) \
+    box = near_light_box(dict(gl.manifest.defaults("composite"), **blur, **sun, method="screen"), *size, divisor) \
         if near_light else None
     near_taps = 0.0
     if box is not None:
         (x0, y0), (x1, y1) = box
         near_taps = blur["samples"] * (x1 - x0) * (y1 - y0) / (size[0] * size[1])
+    # The composite of the polar rays, with the near-light box made by the blur's values
+    # at reduced resolution, as the project's other methods there.
+    values = dict(blur, rays_resolution=resolution, rays_upsample="bilinear", accumulate="off",
+                  **({} if near_light else NO_NEAR_LIGHT))
 
     def build(chain, frame=0):
-        values = dict(blur, rays_resolution=resolution, frame=frame)
-        steps = polar_steps(chain, plan) + [
-            composite_step(gl, chain, "rays", size, "bilinear", resolution, light_uv=blur["light_uv"])]
-        return steps + ([near_light_step(gl, chain, size, values)] if near_light else [])
+        return polar_steps(chain, plan, out="polar_rays") + screen_steps(gl, chain, scene, size, values, frame,
+                                                                         rays="polar_rays")
 
     per_pixel = plan.fetches() / (size[0] * size[1]) + 1 + near_taps
     cells = "" if cells_per_pixel == 1 else f", {cells_per_pixel:g} cells per pixel"

@@ -35,8 +35,8 @@ def upsample_floors(gl: GLPasses, size, light_uv, reference: np.ndarray, peak: f
     for resolution, divisor in divisors.items():
         if divisor == 1:
             continue
-        params = dict(invariant_look(gl, light_uv), rays_resolution=resolution)
-        near = near_light_mask(dict(composite, **params), size, divisor)
+        params = dict(invariant_look(gl), rays_resolution=resolution)
+        near = near_light_mask(dict(composite, **params, light_uv=light_uv), size, divisor)
         upsampled = render(params)
         out.append(dict(resolution=resolution, near_light_radius=composite["near_light_radius"],
                         **floor_record(upsampled, reference, peak, near)))
