@@ -56,7 +56,7 @@ export class ImagePasses {
     if (viewport) renderer.setScissorTest(false);
   }
 
-  /** A pass with a slice_sweep (froxel_integrate), as GLPasses._run_sweep draws it:
+  /** A pass with a slice_sweep (froxel_integrate), as GLPasses._draw_sweep draws it:
    * main once per row of the atlas's tiles, front to back, into that row of one of two
    * atlases (carries) that take turns, each draw reading the other, which holds the
    * slice before the row; then the merge program over the whole of `target`. */
