@@ -24,6 +24,7 @@ import OpenImageIO as oiio
 from . import pass_graph
 from .errors import HarnessError
 from .image_io import read_image, write_image
+from .manifest import SEQUENCE
 from .paths import GOLDEN_DIR, REPO_ROOT
 from .scene import load_scene, scene_files
 
@@ -31,20 +32,57 @@ FAIL_THRESHOLD = 1e-3
 FAIL_PERCENT = 0.1
 HARD_FAIL = 0.1
 GOLDEN_SIZE = (160, 90)
-FINAL_STAGE = "composite"
-# Everything the composite can add, so every stage is rendered; shadow maps (1024^2)
-# are checked through the volumetric stage that reads them. Each run of the graph: its
-# settings, and the golden name of each slot it keeps. The second draws the fog through
-# the froxel grid (its atlases as goldens too).
+# Each run of the graph: its settings, and the golden name of each slot it keeps. The
+# first keeps every slot it computes on the way to the graph's ends (the stages no pass
+# reads), under the slot's own name, but the fixed-size shadow maps (1024^2), which are
+# checked through the fog that reads them: a new pass of the default graph has a golden
+# without a line here. Its settings add everything the composite can: the fog beside the
+# rays. The second draws the fog through the froxel grid and keeps what differs (its
+# atlases, and the fog and composite under other names).
 GOLDEN_SETTINGS = {"method": "both"}
 GOLDEN_RUNS = (
-    (GOLDEN_SETTINGS, {s: s for s in ("scene", "occlusion", "rays", "depth", "volumetric", "composite")}),
+    (GOLDEN_SETTINGS, None),
     (dict(GOLDEN_SETTINGS, integration="froxel"), {"froxel_scattering": "froxel_scattering",
                                                    "froxel_integrated": "froxel_integrated",
                                                    "volumetric": "volumetric_froxel", "composite": "composite_froxel"}),
 )
-GOLDEN_STAGES = tuple(name for _, kept in GOLDEN_RUNS for name in kept.values())
-GOLDEN_SLOTS = {slot for _, kept in GOLDEN_RUNS for slot in kept}  # the slots some golden shows
+
+
+def ends(manifest) -> list[str]:
+    """The stages no pass reads: rendering each of them computes every other stage."""
+    read = {slot for p in manifest.passes.values() for slot in p.inputs}
+    return [slot for slot in pass_graph.stages(manifest) if slot not in read]
+
+
+def _run_values(manifest, settings: dict, stage: str) -> dict:
+    """The run's settings that belong to a pass on the way to `stage` (or to the sequence)."""
+    names = {p.name for p in pass_graph.passes_for(manifest, stage)}
+    names |= {p.reads_params_of for p in pass_graph.passes_for(manifest, stage) if p.reads_params_of}
+    return {k: v for k, v in settings.items() if manifest.param(k).pass_name in names | {SEQUENCE}}
+
+
+def golden_runs(manifest) -> list[tuple[dict, dict[str, str]]]:
+    """GOLDEN_RUNS with the first run's slots spelled out for this manifest."""
+    out = []
+    for settings, kept in GOLDEN_RUNS:
+        if kept is None:
+            kept = {}
+            for stage in ends(manifest):
+                values = _run_values(manifest, settings, stage)
+                passes = pass_graph.passes_for(manifest, stage)
+                params = pass_graph.resolve_params(manifest, passes, values, from_scene_allowed=False)
+                for pass_ in pass_graph.passes_for(manifest, stage, params):
+                    if pass_.size is None:
+                        kept.update({slot: slot for slot in pass_.outputs})
+        out.append((settings, kept))
+    return out
+
+
+def golden_stages(manifest) -> list[str]:
+    """The names of a scene's goldens."""
+    return [name for _, kept in golden_runs(manifest) for name in kept.values()]
+
+
 FAILURE_DIR = REPO_ROOT / "tests" / "output" / "golden"
 
 
@@ -92,11 +130,15 @@ def golden_path(scene_stem: str, stage: str) -> Path:
 
 def render_stages(executor, scene_file: Path) -> dict[str, np.ndarray]:
     """Every golden of a scene at the golden size, by name, from one run of the graph per
-    GOLDEN_RUNS entry."""
+    GOLDEN_RUNS entry (each rendering the graph's ends)."""
     scene = load_scene(scene_file)
+    manifest = executor.manifest
     out = {}
-    for settings, kept in GOLDEN_RUNS:
-        slots = pass_graph.render_slots(executor, scene, GOLDEN_SIZE, FINAL_STAGE, settings)
+    for settings, kept in golden_runs(manifest):
+        slots = {}
+        for stage in ends(manifest):
+            slots.update(pass_graph.render_slots(executor, scene, GOLDEN_SIZE, stage,
+                                                 _run_values(manifest, settings, stage)))
         out.update({name: slots[slot] for slot, name in kept.items()})
     return out
 

@@ -201,6 +201,8 @@ class Pass:
     # (the manifest's slice_sweep: uniform names of the slice, the carry atlas, even and odd, the merge role)
     grid: dict[str, str] | None = None  # role (width, height, slices, near, far) -> parameter: the output is that
     # froxel grid's atlas (froxel_grid.py), sized by those values, not by the image
+    reference: str | None = None  # "module.function" of py_reference/reference/ that computes the output in
+    # NumPy; None only for a geometry pass whose map is taken from GL (depth, shadow maps: rasterised only)
 
     def input_divisor(self, slot: str, params: dict) -> int | None:
         """How many times smaller than the output an input is, where this pass knows it."""
@@ -434,6 +436,11 @@ def load_manifest(path: Path) -> Manifest:
                                   or not {sweep[k] for k in ("slice", "carry", "even", "odd")} <= set(bindings)):
             raise HarnessError(f"manifest: pass {pass_name}: slice_sweep needs a grid, a merge program and "
                                "bindings for slice, carry, even and odd")
+        reference = spec.get("reference")
+        if (reference is None and spec["kind"] == "image") or \
+                (reference is not None and not re.fullmatch(r"[a-z_][a-z0-9_]*\.[a-z_][a-z0-9_]*", str(reference))):
+            raise HarnessError(f"manifest: pass {pass_name}: reference must name a module.function of "
+                               "py_reference/reference/ (only a geometry pass may have none: its map is rasterised only)")
         if spec.get("size") is not None and spec["size"] not in constants:
             raise HarnessError(f"manifest: pass {pass_name}: size {spec['size']!r} is not a constant")
         passes[pass_name] = Pass(
@@ -463,6 +470,7 @@ def load_manifest(path: Path) -> Manifest:
             reads_params_of=(spec.get("reads_params_of") or {}).get("pass"),
             input_with={k: v for k, v in spec.get("input_with", {}).items() if k != "about"} or None,
             grid=grid,
+            reference=reference,
             slice_sweep=sweep,
             # false: never reads it; {param: values}: reads it under those values
             reads_frame_when={k: tuple(v) for k, v in (spec["reads_frame_when"] or {}).items() if k != "about"}

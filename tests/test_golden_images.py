@@ -11,9 +11,12 @@ from conftest import SCENE_FILES
 from py_reference import goldens
 from py_reference.errors import HarnessError
 from py_reference.image_io import read_image
+from py_reference.manifest import load_manifest
+from py_reference.paths import SHADERS_DIR
 from image_checks import assert_informative
 
-STAGES = list(goldens.GOLDEN_STAGES)
+MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
+STAGES = goldens.golden_stages(MANIFEST)
 
 
 @pytest.fixture(scope="module")
@@ -38,9 +41,11 @@ def test_matches_golden(rendered, scene_name, stage):
 def test_every_stage_is_covered(gl):
     from py_reference import pass_graph
 
-    # Checked through the volumetric stage that reads them: shadow maps, the raw march.
-    intermediate = {"sun_shadow", "spot_shadow", "volumetric_raw", "volumetric_frame"}
-    assert goldens.GOLDEN_SLOTS | intermediate == set(pass_graph.stages(gl.manifest))
+    # Checked through the fog that reads them: the fixed-size shadow maps.
+    fixed = {slot for p in gl.manifest.passes.values() if p.size is not None for slot in p.outputs}
+    kept = {slot for _, slots in goldens.golden_runs(gl.manifest) for slot in slots}
+    assert kept | fixed == set(pass_graph.stages(gl.manifest))
+    assert len(STAGES) == len(set(STAGES))  # no two goldens of one name
 
 
 def test_compare_catches_a_changed_parameter(gl, rendered):

@@ -141,12 +141,37 @@ def test_planner_rules_name_what_the_pass_has(tmp_path):
 
 
 def test_every_pass_has_a_reference():
-    """The NumPy executor has an entry for every pass of the manifest, of its kind; the
-    rasterised depth and shadow maps are the one exception, declared as such (the ground
-    truth ray-casts instead)."""
-    from py_reference.reference import GEOMETRY_REFERENCES, IMAGE_REFERENCES, NOT_RASTERISED
+    """The manifest names each pass's NumPy reference (`reference`), and it is a function
+    of py_reference/reference/ of its kind's one signature; the rasterised depth and
+    shadow maps are the one exception (the passes that read them take GL's, and the
+    ground truth ray-casts instead)."""
+    import inspect
 
+    from py_reference.reference import reference_of
+
+    rasterised_only = set()
     for name, pass_ in MANIFEST.passes.items():
-        table = IMAGE_REFERENCES if pass_.kind == "image" else GEOMETRY_REFERENCES
-        assert name in table or (pass_.kind == "geometry" and name in NOT_RASTERISED), f"pass {name} has no reference"
-    assert set(IMAGE_REFERENCES) | set(GEOMETRY_REFERENCES) | set(NOT_RASTERISED) == set(MANIFEST.passes)
+        function = reference_of(MANIFEST, pass_)
+        if function is None:
+            rasterised_only.add(name)
+            continue
+        arity = 5 if pass_.kind == "image" else 3  # (manifest, pass, inputs, values, bindings); (scene, size, values)
+        assert len(inspect.signature(function).parameters) == arity, f"{name}: {pass_.reference}"
+    assert rasterised_only == {"depth", "sun_shadow", "spot_shadow"}
+
+
+def test_a_reference_that_is_not_there_is_refused(tmp_path):
+    from py_reference.reference import reference_of
+
+    def missing(raw):
+        raw["passes"]["display"]["reference"] = "display.no_such_function"
+
+    broken = load_manifest(edited(tmp_path / "missing", missing))
+    with pytest.raises(HarnessError, match="is not a function of py_reference/reference/"):
+        reference_of(broken, broken.get_pass("display"))
+
+    def none(raw):
+        del raw["passes"]["display"]["reference"]
+
+    with pytest.raises(HarnessError, match="reference must name a module.function"):
+        load_manifest(edited(tmp_path / "none", none))

@@ -116,3 +116,9 @@ def upsample_rays(rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_
     sy = np.minimum(np.arange(low_h) * divisor + divisor // 2, full_h - 1)
     sx = np.minimum(np.arange(low_w) * divisor + divisor // 2, full_w - 1)
     return np.flipud(depth_weighted(np.flipud(values), full[np.ix_(sy, sx)], full, divisor, sigma))
+
+
+def composite_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """The pass's reference, in the one signature of every image pass (the manifest's `reference`)."""
+    return composite(inputs["scene"], inputs["rays"], inputs["volumetric"], inputs.get("depth"), inputs.get("occlusion"),
+                     inputs.get("composite_history"), values, manifest.constants, pass_.input_divisor("rays", values))

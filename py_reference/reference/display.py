@@ -21,3 +21,8 @@ def srgb_encode(linear: np.ndarray) -> np.ndarray:
 def display(image: np.ndarray, params: dict) -> np.ndarray:
     x = image[..., :3].astype(np.float64) * 2.0 ** params["display_exposure"]
     return rgba(srgb_encode(np.clip(tonemap(x, params["tonemap"]), 0, 1)))
+
+
+def display_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """The pass's reference, in the one signature of every image pass (the manifest's `reference`)."""
+    return display(inputs["image"], values)

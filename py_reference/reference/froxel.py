@@ -207,3 +207,13 @@ def lookup(pass_grid: dict, inputs: dict, params: dict, bindings: dict, divisor:
     else:
         out = np.concatenate([integrated[:, :3], transmitted], axis=1)
     return np.flipud(out.reshape(low_h, low_w, 4))
+
+
+def scatter_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """froxel_scatter's reference, in the one signature of every image pass (the manifest's `reference`)."""
+    return scatter(pass_.grid, inputs, values, bindings, manifest.constants)
+
+
+def integrate_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """froxel_integrate's reference, in the one signature of every image pass."""
+    return integrate(pass_.grid, inputs, values, bindings, manifest.constants)

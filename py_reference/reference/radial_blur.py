@@ -236,3 +236,9 @@ def rays_at(occlusion: np.ndarray, u: np.ndarray, v: np.ndarray, params: dict, r
         f = (s_k * params["density"]).astype(f32)
         total += bilinear(image, (u - f * du).astype(np.float64), (v - f * dv).astype(np.float64)) * w_k[..., None]
     return total
+
+
+def radial_blur_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """The pass's reference, in the one signature of every image pass (the manifest's `reference`)."""
+    return radial_blur(inputs["occlusion"], values, manifest.constants["REFERENCE_SAMPLES"], pass_.divisor(values),
+                       manifest.constants["GOLDEN_RATIO_FRACTION"])

@@ -31,3 +31,8 @@ def temporal(frame: np.ndarray, history: np.ndarray, depth: np.ndarray, params: 
     previous = np.clip(previous, low, high)
     blended = previous + (current - previous) * params["temporal_blend"]
     return np.where(valid[..., None], blended, current)
+
+
+def temporal_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """The pass's reference, in the one signature of every image pass (the manifest's `reference`)."""
+    return temporal(inputs["volumetric_frame"], inputs["history"], inputs["depth"], values, bindings)

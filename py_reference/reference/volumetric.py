@@ -164,3 +164,20 @@ def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict, divi
         return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(height, width, 4)
     out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
     return out.reshape(height, width, 4)
+
+
+def volumetric_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """The fog's reference, in the one signature of every image pass (the manifest's
+    `reference`): the march, or the lookup in the froxel grid that made its input."""
+    if values["integration"] == "froxel":
+        from .froxel import lookup  # froxel.py builds on this module
+
+        grids = [manifest.producer_of(slot) for slot in pass_.inputs if pass_.needs(slot, values)]
+        grid = next(producer.grid for producer in grids if producer is not None and producer.grid)
+        return lookup(grid, inputs, values, bindings, pass_.divisor(values))
+    return volumetric(inputs, values, bindings, manifest.constants, pass_.divisor(values))
+
+
+def upsample_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
+    """volumetric_upsample's reference, in the one signature of every image pass."""
+    return upsample(inputs["volumetric_raw"], inputs["depth"], values, manifest.constants)
