@@ -40,7 +40,7 @@ def _pairs(items: list[str], flag: str) -> dict[str, str]:
 
 
 def _split_display(manifest, overrides: dict[str, str]) -> tuple[dict, dict]:
-    display = {k: v for k, v in overrides.items() if k in manifest.passes[pass_graph.DISPLAY_PASS].params}
+    display = {k: v for k, v in overrides.items() if k in manifest.passes[manifest.display_pass].params}
     return {k: v for k, v in overrides.items() if k not in display}, display
 
 
@@ -93,7 +93,7 @@ def cmd_pass(args) -> None:
             f"use `render SCENE --stage {pass_.outputs[0]}`"
         )
     overrides = _pairs(args.set, "--set")
-    if pass_.name != pass_graph.DISPLAY_PASS:
+    if pass_.name != manifest.display_pass:
         overrides, display = _split_display(manifest, overrides)
     else:
         display = {}

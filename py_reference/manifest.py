@@ -277,6 +277,7 @@ class Manifest:
     bindings: dict[str, str]  # uniform name -> GLSL type
     data: dict[str, str]  # slot -> file (relative to the manifest) that fills it
     sequence_params: dict[str, Param] = dataclasses.field(default_factory=dict)  # e.g. frame: read by every pass
+    display_pass: str = ""  # the pass that puts a stage on screen (tone map, sRGB): not a stage of its own
 
     @property
     def params(self) -> dict[str, Param]:
@@ -497,9 +498,12 @@ def load_manifest(path: Path) -> Manifest:
                      or not all(isinstance(c, dict) and c and set(c) <= every for c in rule)):
             raise HarnessError(f"manifest: pass {name}: identity_when's values must be a list of conditions "
                                "on parameters, and its input a slot")
+    display = raw.get("display_pass")
+    if display not in passes or passes[display].kind != "image" or len(passes[display].inputs) != 1:
+        raise HarnessError("manifest: display_pass must name an image pass with one input")
     _check_define_names(constants, passes)
     return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data,
-                    sequence_params=sequence)
+                    sequence_params=sequence, display_pass=display)
 
 
 def input_divisor_define(slot: str) -> str:

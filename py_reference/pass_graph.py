@@ -21,9 +21,6 @@ from .manifest import SEQUENCE, Manifest, Pass
 from .scene import Scene
 from .sizes import ceil_div, reduced
 
-DISPLAY_PASS = "display"
-
-
 class Executor(Protocol):
     manifest: Manifest
 
@@ -37,7 +34,7 @@ class Executor(Protocol):
 
 def stages(manifest: Manifest) -> list[str]:
     """Slots that `render --stage` can write: every pass output but the display step's."""
-    return [slot for p in manifest.passes.values() if p.name != DISPLAY_PASS for slot in p.outputs]
+    return [slot for p in manifest.passes.values() if p.name != manifest.display_pass for slot in p.outputs]
 
 
 def passes_for(manifest: Manifest, slot: str, params: dict[str, dict] | None = None) -> list[Pass]:
@@ -395,6 +392,6 @@ def render_sequence(
 def display(executor: Executor, image: np.ndarray, overrides: dict[str, Any]) -> np.ndarray:
     """The display step (tone map, sRGB) of a linear HDR image."""
     manifest = executor.manifest
-    pass_ = manifest.get_pass(DISPLAY_PASS)
-    params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[DISPLAY_PASS]
-    return executor.run_image(DISPLAY_PASS, {pass_.inputs[0]: image}, params, None, image.shape[1::-1])
+    pass_ = manifest.get_pass(manifest.display_pass)
+    params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[pass_.name]
+    return executor.run_image(pass_.name, {pass_.inputs[0]: image}, params, None, image.shape[1::-1])

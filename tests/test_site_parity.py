@@ -295,9 +295,9 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
     # The display step (each tone map, sRGB) on the harness's HDR composite.
     image = pass_graph.render(gl, scene, ODD_SIZE, "composite", {"method": "both"})
     for tonemap in gl.manifest.params["tonemap"].options:
-        params = dict(gl.manifest.defaults(pass_graph.DISPLAY_PASS), tonemap=tonemap)
+        params = dict(gl.manifest.defaults(gl.manifest.display_pass), tonemap=tonemap)
         harness = pass_graph.display(gl, image, {"tonemap": tonemap})
-        site = run_in_browser(page, pass_graph.DISPLAY_PASS, {"image": image}, params)
+        site = run_in_browser(page, gl.manifest.display_pass, {"image": image}, params)
         measured[f"display/{tonemap}"] = float(np.abs(site - harness).max()) / float(np.abs(harness).max())
     print({k: f"{v:.3g}" for k, v in measured.items()})
     for stage, error in measured.items():

@@ -5,11 +5,9 @@
 import { historySlots, outputDivisor, producerOf } from "./manifest.js";
 import { atlasSize, gridOf } from "./froxel_grid.js";
 
-export const DISPLAY_PASS = "display";
-
-/** Slots a viewer can look at: every pass output but the display step's. */
+/** Slots a viewer can look at: every pass output but the display step's (display_pass). */
 export function stages(manifest) {
-  return Object.entries(manifest.passes).filter(([name]) => name !== DISPLAY_PASS).flatMap(([, p]) => p.outputs);
+  return Object.entries(manifest.passes).filter(([name]) => name !== manifest.display_pass).flatMap(([, p]) => p.outputs);
 }
 
 /** Whether a pass reads `slot` with these parameter values (the manifest's input_when). */

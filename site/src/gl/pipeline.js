@@ -4,7 +4,7 @@
 // history slot carries (temporal accumulation), with that frame's camera.
 import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { DISPLAY_PASS, identityInput, needs, outputSize, plan, waitsOn } from "../core/pass_graph.js";
+import { identityInput, needs, outputSize, plan, waitsOn } from "../core/pass_graph.js";
 import { blueNoiseTexture } from "./data_textures.js";
 import { OcclusionQueries } from "./occlusion_queries.js";
 import { manifest } from "./shader_library.js";
@@ -285,8 +285,8 @@ export class Pipeline {
 
   /** Display step of a computed stage onto the canvas, in a viewport if given. */
   display(stage, values, viewport = null) {
-    const slot = manifest.passes[DISPLAY_PASS].inputs[0];
-    this.images.run(DISPLAY_PASS, { [slot]: this.atFullSize(stage) }, values, null, viewport);
+    const slot = manifest.passes[manifest.display_pass].inputs[0];
+    this.images.run(manifest.display_pass, { [slot]: this.atFullSize(stage) }, values, null, viewport);
   }
 
   /** The stage's texture at the canvas size. The display pass reads texel for texel (its
