@@ -207,6 +207,23 @@ def test_out_must_be_a_directory(tmp_path, capsys):
     assert "not a directory" in capsys.readouterr().err
 
 
+def test_the_skips_table_names_what_each_case_runs(capsys):
+    """`bench-skips` at a tiny size: one row per case with the passes it ran, the
+    scene-only baseline first (ratio 1.00), and the fog at full resolution with no blend
+    drawing neither the upsample nor the temporal copy."""
+    from py_reference.bench.skips import cases
+    from py_reference.paths import SCENES_DIR
+    from py_reference.scene import load_scene
+
+    assert main(["bench-skips", "--size", "32x18", "--repeats", "1"]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    names = [name for name, *_ in cases(load_scene(SCENES_DIR / "window_wall.json"))]
+    assert [row.split(" | ")[0][2:] for row in rows] == names
+    assert rows[0].endswith("| 1.00 |")
+    full = next(row for row in rows if "no blend" in row).split(" | ")[1]
+    assert "volumetric" in full and "volumetric_upsample" not in full and "temporal" not in full
+
+
 @pytest.mark.parametrize("family, method, setting", [
     ("screen", "classic (GPU Gems)", "64 taps, full"),
     ("screen", "classic (GPU Gems)", "32 taps, quarter, bilinear"),

@@ -26,6 +26,8 @@ def cases(scene):
         ("screen space, exposure 0", scene, "composite", {"method": "screen", "exposure": 0.0}),
         ("screen space, sun hidden, no sky", hidden, "composite", {"method": "screen", "sky": 0.0}),
         ("ray marching, nothing skipped", scene, "composite", {"method": "volumetric"}),
+        ("ray marching at full resolution, no blend (no upsample, no temporal copy)", scene, "composite",
+         {"method": "volumetric", "resolution": "full", "temporal": "off"}),
         ("ray marching, ground fog below the eye (rays that climb skip)", scene, "composite",
          {"method": "volumetric", "fog_top": 1.0}),
         ("ray marching, no medium", scene, "composite", {"method": "volumetric", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}),
@@ -33,8 +35,8 @@ def cases(scene):
 
 
 def main(size=(640, 360), repeats=5) -> None:
-    from .gl_context import create_context, renderer
-    from .gl_passes import GLPasses
+    from ..gl_context import create_context, renderer
+    from ..gl_passes import GLPasses
 
     gl = GLPasses(create_context())
     scene = load_scene(next(f for f in scene_files() if f.stem == "window_wall"))
