@@ -304,3 +304,27 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
         bound = SITE_STAGE_RELATIVE[stage.split("/")[0]]
         assert error <= bound, f"{stage}: {error:.3g} of the peak apart, more than {bound:.3g}"
     page.close()
+
+
+def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site_origin, gl):
+    """With the blend off the temporal pass draws nothing and hands on the fog's own
+    target as the frame's output, which the next frame reads as its history. Turned on
+    again, the next frame must blend the previous frame's fog, not its own that it has
+    just drawn into that target: the site against render_slots with that history."""
+    page = goto_pass_lab(launch("mesa").new_page(), site_origin)
+    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
+    scene = load_scene(scene_file)
+    values = {"resolution": "full"}
+    first = pass_graph.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
+    second = pass_graph.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="on", frame=1),
+                                     previous=(scene, first))
+    page.evaluate("([s, o]) => passLab.open(s, o)", [json.loads(scene_file.read_text()),
+                                                     {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
+    page.evaluate("(v) => passLab.step('volumetric', v)", dict(values, temporal="off"))
+    site = decode(page.evaluate("(v) => passLab.step('volumetric', v)", dict(values, temporal="on"))["image"])
+    page.evaluate("passLab.close()")
+    page.close()
+    harness = second["volumetric"]
+    assert not np.array_equal(harness, second["volumetric_frame"]), "the harness blended no history"
+    error = float(np.abs(site - harness).max()) / float(np.abs(harness).max())
+    assert error <= SITE_STAGE_RELATIVE["volumetric"], f"{error:.3g} of the peak apart"

@@ -148,10 +148,12 @@ export class Pipeline {
   slotTarget(passName, { values, parity }, depth) {
     const slot = manifest.passes[passName].outputs[0];
     let key = HISTORY_SOURCES.has(slot) ? `${slot}:${parity}` : slot;
-    // Never the one the previous frame's history is read from (a kept froxel grid may sit
-    // in this frame's parity).
-    if (HISTORY_SOURCES.has(slot) && this.targets[key] && this.targets[key].texture === this.previous?.textures[slot]) {
-      key = `${slot}:${1 - parity}`;
+    // Never a target the previous frame's history is read from: a kept froxel grid may sit
+    // in this frame's parity, and a pass that was an identity (the temporal pass with the
+    // blend off) handed on another slot's target as the frame's output, its history.
+    const held = new Set(Object.values(this.previous?.textures ?? {}));
+    if (this.targets[key] && held.has(this.targets[key].texture)) {
+      key = HISTORY_SOURCES.has(slot) ? `${slot}:${1 - parity}` : `${slot}:spare`;
     }
     return this.target(key, this.sizeOf(manifest.passes[passName], values), depth);
   }
