@@ -260,13 +260,10 @@ def render_slots(
             if shadow_cache is not None and key is not None:
                 shadow_cache[out] = (key, slots[out])
             continue
-        identity = pass_.identity_when
-        if identity and (pass_.identity_by_values(every_value) or "constants" in identity and all(
-            not pass_.needs(s, p) or constants.get(s, (None,))[0] == tuple(v)
-            for s, v in identity["constants"].items()
-        )):
+        identity = identity_input(pass_, p, every_value, constants)
+        if identity is not None:
             # e.g. no rays and no fog: the scene itself; a froxel grid: no per-pixel history
-            slots[out] = slots[identity["input"]]
+            slots[out] = slots[identity]
             continue
         for slot, (value, divisor) in constants.items():
             if slot in pass_.inputs and slot not in slots:
@@ -283,9 +280,7 @@ def render_slots(
             divisor = pass_.divisor(p)
             slots[out] = black(*reduced(size, divisor))  # the size the blur would write
             continue
-        derived = [name for name, param in pass_.all_params.items() if param.from_scene]
-        if derived:  # e.g. light_uv, light_radius: the scene's sun as this camera sees it
-            p = dict(p, **{name: scene.from_scene(name, *size, manifest.constants) for name in derived})
+        p = with_scene_values(manifest, pass_, p, scene, size)
         if pass_.grid is not None:
             slots[out] = _grid(executor, pass_, inputs, p, scene, extra, size, grid_cache)
             continue
@@ -293,6 +288,28 @@ def render_slots(
     for slot, (value, divisor) in constants.items():
         slots.setdefault(slot, constant(*reduced(size, divisor), value))
     return slots
+
+
+def identity_input(pass_: Pass, params: dict, every_value: dict, constants: dict) -> str | None:
+    """The input slot a pass's output equals with these values (its identity_when): by
+    values of any pass (`every_value`), or when every input it would add is a known
+    constant that adds nothing (`constants` from plan()); None when it must be drawn."""
+    identity = pass_.identity_when
+    if not identity:
+        return None
+    if pass_.identity_by_values(every_value) or "constants" in identity and all(
+            not pass_.needs(slot, params) or constants.get(slot, (None,))[0] == tuple(value)
+            for slot, value in identity["constants"].items()):
+        return identity["input"]
+    return None
+
+
+def with_scene_values(manifest: Manifest, pass_: Pass, params: dict, scene: Scene, size: tuple[int, int]) -> dict:
+    """A pass's values with those marked from_scene (light_uv, light_radius) set to the
+    scene's sun as this camera sees it."""
+    derived = {name: scene.from_scene(name, *size, manifest.constants)
+               for name, param in pass_.all_params.items() if param.from_scene}
+    return dict(params, **derived) if derived else params
 
 
 def _grid(executor: Executor, pass_: Pass, inputs: dict, params: dict, scene: Scene, extra: dict,

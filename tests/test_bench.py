@@ -207,16 +207,23 @@ def test_out_must_be_a_directory(tmp_path, capsys):
     assert "not a directory" in capsys.readouterr().err
 
 
-def test_the_skips_table_names_what_each_case_runs(capsys):
-    """`bench-skips` at a tiny size: one row per case with the passes it ran, the
-    scene-only baseline first (ratio 1.00), and the fog at full resolution with no blend
-    drawing neither the upsample nor the temporal copy."""
+def test_the_skips_table_names_what_each_case_runs():
+    """`bench-skips` at a tiny size, run as the README runs it: one row per case with the
+    passes it ran, the scene-only baseline first (ratio 1.00), and the fog at full
+    resolution with no blend drawing neither the upsample nor the temporal copy. (In a
+    process of its own: run in this one, after the froxel study's test, its second GL
+    context left the session's to crash llvmpipe in a later draw; not isolated further.)"""
+    import subprocess
+    import sys
+
     from py_reference.bench.skips import cases
-    from py_reference.paths import SCENES_DIR
+    from py_reference.paths import REPO_ROOT, SCENES_DIR
     from py_reference.scene import load_scene
 
-    assert main(["bench-skips", "--size", "32x18", "--repeats", "1"]) == 0
-    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    run = subprocess.run([sys.executable, "-m", "py_reference", "bench-skips", "--size", "32x18", "--repeats", "1"],
+                         cwd=REPO_ROOT, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    rows = [line for line in run.stdout.splitlines() if line.startswith("| ") and "---" not in line][1:]
     names = [name for name, *_ in cases(load_scene(SCENES_DIR / "window_wall.json"))]
     assert [row.split(" | ")[0][2:] for row in rows] == names
     assert rows[0].endswith("| 1.00 |")

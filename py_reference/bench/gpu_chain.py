@@ -128,7 +128,8 @@ def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, in
     the data textures, or a peer method's rays): their passes, and what only they read,
     are not drawn. Frame `frame` of a held view: a slot that a history carries is drawn
     into one of two textures by the frame's parity and read from the other by the next
-    frame; frame 0 has no history. `out`: the name the stage's texture gets."""
+    frame; frame 0 has no history. `out`: the name the stage's texture gets, unless a
+    history carries it (then it is drawn by parity as above)."""
     manifest = gl.manifest
     params = pass_graph.resolve_params(manifest, pass_graph.passes_for(manifest, stage), dict(overrides, frame=frame),
                                        from_scene_allowed=False)
@@ -150,16 +151,13 @@ def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, in
         if pass_.kind == "geometry":
             raise HarnessError(f"graph_steps draws image passes only: give the {slot} texture")
         p = params[pass_.name]
-        identity = pass_.identity_when
-        if identity and (pass_.identity_by_values(every_value) or "constants" in identity and all(
-                not pass_.needs(s, p) or constants.get(s, (None,))[0] == tuple(v)
-                for s, v in identity["constants"].items())):
-            made[slot] = made[identity["input"]]
+        identity = pass_graph.identity_input(pass_, p, every_value, constants)
+        if identity is not None:
+            made[slot] = made[identity]
             continue
         # Unlike render_slots, a blur of an occlusion map that is black is drawn: the
         # harness sees that on the CPU, and no benchmark scene has one.
-        p = dict(p, **{name: scene.from_scene(name, *size, manifest.constants)
-                       for name, param in pass_.all_params.items() if param.from_scene})
+        p = pass_graph.with_scene_values(manifest, pass_, p, scene, size)
         inputs = {}
         for input_slot in pass_.inputs:  # as render_slots and run_image_pass fill them
             if input_slot in made:

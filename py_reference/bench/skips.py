@@ -12,6 +12,8 @@ import time
 import numpy as np
 
 from .. import pass_graph
+from ..gl_context import create_context, renderer
+from ..gl_passes import GLPasses
 from ..scene import load_scene, scene_files
 
 
@@ -35,10 +37,14 @@ def cases(scene):
 
 
 def main(size=(640, 360), repeats=5) -> None:
-    from ..gl_context import create_context, renderer
-    from ..gl_passes import GLPasses
-
     gl = GLPasses(create_context())
+    try:
+        _table(gl, size, repeats)
+    finally:
+        gl.ctx.release()  # as the benchmark does: a context left to the garbage collector may go at any GL call
+
+
+def _table(gl, size, repeats) -> None:
     scene = load_scene(next(f for f in scene_files() if f.stem == "window_wall"))
     print(f"window_wall at {size[0]}x{size[1]}, {repeats} runs after a warm-up, on {renderer(gl.ctx)}\n")
     print("| case | passes run | median ms | spread ms | ratio to scene only |\n|---|---|---:|---:|---:|")
