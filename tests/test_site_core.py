@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 import shutil
 import subprocess
 
@@ -155,3 +156,16 @@ def test_plans_match(tmp_path, label, scene):
     assert 0.1 * len(cases) < constant_plans < len(cases)  # shortcuts taken and not taken
     for case, p, j in zip(cases, python, js):
         assert j == {"value": p}, case
+
+
+def test_the_core_imports_only_itself():
+    """site/src/core/ stays runnable by Node: no three.js, no Vite (import.meta.glob, ?raw
+    imports), no module outside the folder."""
+    core = REPO_ROOT / "site" / "src" / "core"
+    files = sorted(core.glob("*.js"))
+    assert {f.name for f in files} >= {"manifest.js", "pass_graph.js", "glsl_include.js", "froxel_grid.js"}
+    for file in files:
+        text = file.read_text()
+        for target in re.findall(r'^\s*import\b[^"\']*["\']([^"\']+)["\']', text, re.M):
+            assert target.startswith("./") and "/" not in target[2:], f"{file.name} imports {target}"
+        assert "import.meta" not in text, file.name
