@@ -207,28 +207,42 @@ def test_out_must_be_a_directory(tmp_path, capsys):
     assert "not a directory" in capsys.readouterr().err
 
 
-def test_the_skips_table_names_what_each_case_runs():
-    """`bench-skips` at a tiny size, run as the README runs it: one row per case with the
-    passes it ran, the scene-only baseline first (ratio 1.00), and the fog at full
-    resolution with no blend drawing neither the upsample nor the temporal copy. (In a
-    process of its own: run in this one, after the froxel study's test, its second GL
-    context left the session's to crash llvmpipe in a later draw; not isolated further.)"""
-    import subprocess
-    import sys
-
+def test_the_skips_table_names_what_each_case_runs(capsys):
+    """`bench-skips` at a tiny size: one row per case with the passes it ran, the
+    scene-only baseline first (ratio 1.00), and the fog at full resolution with no blend
+    drawing neither the upsample nor the temporal copy."""
     from py_reference.bench.skips import cases
-    from py_reference.paths import REPO_ROOT, SCENES_DIR
+    from py_reference.paths import SCENES_DIR
     from py_reference.scene import load_scene
 
-    run = subprocess.run([sys.executable, "-m", "py_reference", "bench-skips", "--size", "32x18", "--repeats", "1"],
-                         cwd=REPO_ROOT, capture_output=True, text=True, timeout=600)
-    assert run.returncode == 0, run.stderr
-    rows = [line for line in run.stdout.splitlines() if line.startswith("| ") and "---" not in line][1:]
+    assert main(["bench-skips", "--size", "32x18", "--repeats", "1"]) == 0
+    rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ") and "---" not in line][1:]
     names = [name for name, *_ in cases(load_scene(SCENES_DIR / "window_wall.json"))]
     assert [row.split(" | ")[0][2:] for row in rows] == names
     assert rows[0].endswith("| 1.00 |")
     full = next(row for row in rows if "no blend" in row).split(" | ")[1]
     assert "volumetric" in full and "volumetric_upsample" not in full and "temporal" not in full
+
+
+def test_a_chain_made_after_another_context_ended_draws_in_its_own(gl):
+    """A command run in this process (bench-skips, render) makes a GL context of its own and
+    releases it, which leaves no context current. A GpuChain made then must make its
+    objects in its executor's context: its quad was made in none, and llvmpipe crashed in
+    a later draw of the session's context."""
+    from py_reference.bench.gpu_chain import GpuChain, Step
+    from py_reference.gl_context import create_context
+
+    create_context().release()
+    chain = GpuChain(gl)
+    try:
+        image = np.random.default_rng(1).random((9, 16, 4), dtype=np.float32)
+        chain.upload("source", image)
+        program = chain.peer_program("peers/kawase_blur.frag")
+        chain.draw([Step(program, {"source": "source"}, "out", (16, 9), {"output_size": (16.0, 9.0), "offset": 0.0})])
+        out = chain.read("out")
+    finally:
+        chain.release()
+    assert out.shape == image.shape and np.isfinite(out).all() and out[..., :3].max() > 0
 
 
 @pytest.mark.parametrize("family, method, setting", [

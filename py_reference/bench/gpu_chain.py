@@ -46,6 +46,7 @@ class PassStep:
 class GpuChain:
     def __init__(self, gl: GLPasses):
         self.gl, self.ctx = gl, gl.ctx
+        gl.make_current()  # its quad must be made in this context, whichever was current before
         self.textures: dict[str, moderngl.Texture] = {}
         self._targets: dict[str, moderngl.Framebuffer] = {}
         self._quad = self.ctx.buffer(QUAD.tobytes())
