@@ -39,6 +39,13 @@ def _write_uniform(program: moderngl.Program, name: str, value: Any) -> None:
         program[name].value = value
 
 
+def _as_input(texture: moderngl.Texture) -> moderngl.Texture:
+    """Sampled as every input of a pass is: bilinear, clamped to its edges."""
+    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    texture.repeat_x = texture.repeat_y = False
+    return texture
+
+
 class GLPasses:
     """The GL executor of the pass graph (pass_graph.py); see reference/ for the NumPy one."""
 
@@ -91,6 +98,26 @@ class GLPasses:
             self._programs[key] = program
         return self._programs[key]
 
+    def fullscreen_program(self, fragment: str) -> moderngl.Program:
+        """fullscreen.vert with a fragment shader that no manifest pass names (the
+        benchmark's peers and polar integral, whose uniforms their callers set), built
+        once and kept, as the passes' programs are."""
+        self.make_current()
+        key = ("fullscreen", fragment)
+        if key not in self._programs:
+            vertex, flat = self.source("fullscreen.vert"), self.source(fragment)
+            try:
+                self._programs[key] = self.ctx.program(vertex_shader=vertex.text, fragment_shader=flat.text)
+            except moderngl.Error as error:
+                raise HarnessError(f"shader {fragment} does not build:\n{flat.remap_log(str(error))}") from None
+        return self._programs[key]
+
+    def draw_quad(self, program: moderngl.Program) -> None:
+        """The full-screen quad (or wherever the program's vertex shader puts it) into
+        the bound framebuffer, for a program made here."""
+        self.make_current()
+        self._draw_quad(program)
+
     def _check_uniforms(self, pass_: Pass, program: moderngl.Program, file: str) -> None:
         params = pass_.all_params
         options = {name for name, p in params.items() if p.type == "enum"}
@@ -135,6 +162,12 @@ class GLPasses:
         data = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype=np.float32)
         return np.flipud(data.reshape(height, width, 4)).copy()  # GL rows are bottom-up
 
+    def read_texture(self, texture: moderngl.Texture) -> np.ndarray:
+        """A float RGBA texture made here as an image (rows top-down)."""
+        self.make_current()
+        data = np.frombuffer(texture.read(), dtype=np.float32)
+        return np.flipud(data.reshape(texture.height, texture.width, 4)).copy()
+
     def upload(self, image: np.ndarray) -> moderngl.Texture:
         """An image (rows top-down) as a float32 RGBA texture, filtered bilinearly and
         clamped to its edges, as every input of a pass is read."""
@@ -146,18 +179,14 @@ class GLPasses:
         texture = self.ctx.texture(
             (width, height), 4, np.ascontiguousarray(np.flipud(image), dtype=np.float32).tobytes(), dtype="f4"
         )
-        texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
-        texture.repeat_x = texture.repeat_y = False  # clamp to edge
-        return texture
+        return _as_input(texture)
 
     def float_target(self, size: tuple[int, int]) -> tuple[moderngl.Framebuffer, moderngl.Texture]:
         """A float32 RGBA target whose texture later passes read as an input (filtered
         and clamped as upload's): for executors that keep their slots on the GPU."""
         self.make_current()
         fbo, (color, _) = self._target(*size, depth=False)
-        color.filter = (moderngl.LINEAR, moderngl.LINEAR)
-        color.repeat_x = color.repeat_y = False
-        return fbo, color
+        return fbo, _as_input(color)
 
     def release_all(self, *resources) -> None:
         """Release framebuffers and textures made here (float_target, upload)."""
@@ -165,11 +194,6 @@ class GLPasses:
         self._idle_fbo.use()  # see _release
         for resource in resources:
             resource.release()
-
-    @staticmethod
-    def read_texture(texture: moderngl.Texture) -> np.ndarray:
-        data = np.frombuffer(texture.read(), dtype=np.float32).reshape(texture.height, texture.width, 4)
-        return np.flipud(data).copy()
 
     # -- passes -------------------------------------------------------------------------
     def load_data(self, slot: str) -> np.ndarray:

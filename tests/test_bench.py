@@ -226,23 +226,29 @@ def test_the_skips_table_names_what_each_case_runs(capsys):
 
 def test_a_chain_made_after_another_context_ended_draws_in_its_own(gl):
     """A command run in this process (bench-skips, render) makes a GL context of its own and
-    releases it, which leaves no context current. A GpuChain made then must make its
-    objects in its executor's context: its quad was made in none, and llvmpipe crashed in
-    a later draw of the session's context."""
+    releases it, which leaves no context current. A GpuChain made then must draw in its
+    executor's context, the same image as a chain made before: its quad was once made in
+    none, and llvmpipe crashed in a later draw of the session's context."""
     from py_reference.bench.gpu_chain import GpuChain, Step
     from py_reference.gl_context import create_context
 
+    image = np.random.default_rng(1).random((9, 16, 4), dtype=np.float32)
+
+    def blurred() -> np.ndarray:
+        chain = GpuChain(gl)
+        try:
+            chain.upload("source", image)
+            program = chain.peer_program("peers/kawase_blur.frag")
+            chain.draw([Step(program, {"source": "source"}, "out", (16, 9), {"output_size": (16.0, 9.0), "offset": 1.0})])
+            return chain.read("out")
+        finally:
+            chain.release()
+
+    before = blurred()
     create_context().release()
-    chain = GpuChain(gl)
-    try:
-        image = np.random.default_rng(1).random((9, 16, 4), dtype=np.float32)
-        chain.upload("source", image)
-        program = chain.peer_program("peers/kawase_blur.frag")
-        chain.draw([Step(program, {"source": "source"}, "out", (16, 9), {"output_size": (16.0, 9.0), "offset": 0.0})])
-        out = chain.read("out")
-    finally:
-        chain.release()
-    assert out.shape == image.shape and np.isfinite(out).all() and out[..., :3].max() > 0
+    after = blurred()
+    assert 0 < np.abs(before - image).max() and np.isfinite(after).all()  # the blur changed the image
+    np.testing.assert_array_equal(after, before)
 
 
 @pytest.mark.parametrize("family, method, setting", [

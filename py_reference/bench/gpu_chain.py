@@ -6,7 +6,7 @@ pass_graph.plan(): the same plan, parameter values, identities, constants and hi
 as pass_graph.render_slots, each pass drawn by GLPasses.draw_image (the same programs,
 uniforms and slice sweep as the harness's run_image). The peer methods of shaders/peers/
 and shaders/polar_integral/ are not passes of the manifest; they are Steps of a program
-of their own, built by the same include resolver."""
+of their own (GLPasses.fullscreen_program, the same include resolver and prelude)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import pass_graph
 from ..errors import HarnessError
-from ..gl_passes import QUAD, GLPasses, _write_uniform
+from ..gl_passes import GLPasses, _write_uniform
 from ..scene import Scene
 from ..sizes import reduced
 
@@ -46,12 +46,8 @@ class PassStep:
 class GpuChain:
     def __init__(self, gl: GLPasses):
         self.gl, self.ctx = gl, gl.ctx
-        gl.make_current()  # its quad must be made in this context, whichever was current before
         self.textures: dict[str, moderngl.Texture] = {}
         self._targets: dict[str, moderngl.Framebuffer] = {}
-        self._quad = self.ctx.buffer(QUAD.tobytes())
-        self._vaos: dict[int, moderngl.VertexArray] = {}
-        self._peer_programs: dict[str, moderngl.Program] = {}
 
     def upload(self, name: str, image: np.ndarray) -> None:
         self._forget(name)
@@ -65,16 +61,8 @@ class GpuChain:
         return name
 
     def peer_program(self, fragment: str) -> moderngl.Program:
-        """A program of shaders/peers/ or shaders/polar_integral/: fullscreen.vert with
-        that fragment shader."""
-        if fragment not in self._peer_programs:
-            self.gl.make_current()
-            vertex, flat = self.gl.source("fullscreen.vert"), self.gl.source(fragment)
-            try:
-                self._peer_programs[fragment] = self.ctx.program(vertex_shader=vertex.text, fragment_shader=flat.text)
-            except moderngl.Error as error:
-                raise HarnessError(f"shader {fragment} does not build:\n{flat.remap_log(str(error))}") from None
-        return self._peer_programs[fragment]
+        """A program of shaders/peers/ or shaders/polar_integral/ (GLPasses.fullscreen_program)."""
+        return self.gl.fullscreen_program(fragment)
 
     def _forget(self, name: str) -> None:
         fbo, texture = self._targets.pop(name, None), self.textures.pop(name, None)
@@ -104,20 +92,16 @@ class GpuChain:
                     step.program[uniform].value = unit
             for name, value in step.uniforms.items():
                 _write_uniform(step.program, name, value)
-            key = id(step.program)
-            if key not in self._vaos:
-                self._vaos[key] = self.ctx.vertex_array(step.program, [(self._quad, "3f", "position")])
-            self._vaos[key].render(moderngl.TRIANGLES)
+            self.gl.draw_quad(step.program)
 
     def read(self, name: str) -> np.ndarray:
         """A resident texture as an image (rows top-down)."""
-        self.gl.make_current()
         return self.gl.read_texture(self.textures[name])
 
     def release(self) -> None:
-        self.gl.release_all(*self._vaos.values(), *self._targets.values(), *self.textures.values(),
-                            *self._peer_programs.values(), self._quad)
-        self._vaos, self._targets, self.textures, self._peer_programs = {}, {}, {}, {}
+        """Its textures and targets; the programs and their quads are the executor's."""
+        self.gl.release_all(*self._targets.values(), *self.textures.values())
+        self._targets, self.textures = {}, {}
 
 
 def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, int], stage: str, overrides: dict,

@@ -138,10 +138,9 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     if family == "screen":
         # The composite with full-resolution rays: the part of every screen-space frame that
         # no method can remove (it adds the rays to the scene), timed for the floor of the ratios.
-        from .screen_methods import NO_NEAR_LIGHT, screen_steps
+        from .screen_methods import PLAIN_COMPOSITE, screen_steps
 
-        plain = screen_steps(gl, chain, scene, size, dict(NO_NEAR_LIGHT, rays_resolution="full", rays_upsample="bilinear",
-                                                          accumulate="off"), rays="occlusion")
+        plain = screen_steps(gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution="full"), rays="occlusion")
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
     references = {}
     for key in sorted({c.look for c in cases}):
@@ -178,11 +177,10 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
 
 def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:
     """The upsample's error floor at each reduced resolution (upsample_floor.py)."""
-    from .screen_methods import NO_NEAR_LIGHT, screen_steps
+    from .screen_methods import PLAIN_COMPOSITE, screen_steps
 
     def render(params):  # the upsampled rays alone: no near-light box
-        steps = screen_steps(gl, chain, scene, size, dict(params, **NO_NEAR_LIGHT, rays_upsample="bilinear",
-                                                          accumulate="off"))
+        steps = screen_steps(gl, chain, scene, size, dict(params, **PLAIN_COMPOSITE))
         chain.draw(steps)
         return chain.read(steps[-1].output)
 

@@ -57,6 +57,9 @@ PEER_CONVERGED_TAPS = 96  # per pass, for the multi-pass peers: the same segment
 # the composite's output is the upsampled rays alone.
 SCREEN_GIVEN = {"scene": "black_full", "occlusion": "occlusion", "depth": "depth"}
 NO_NEAR_LIGHT = {"near_light_radius": 0.0}  # the composite makes no rays again around the light
+# The composite of rays alone (a look, a peer's rays, the floors): one bilinear read, no
+# near-light box, nothing accumulated.
+PLAIN_COMPOSITE = dict(NO_NEAR_LIGHT, rays_upsample="bilinear", accumulate="off")
 
 
 def screen_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict, frame: int = 0,
@@ -119,7 +122,7 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
 
     def look_case(key, params):
         looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: screen_steps(
-            gl, chain, scene, size, dict(p, rays_upsample="bilinear", accumulate="off")), key)
+            gl, chain, scene, size, dict(p, **PLAIN_COMPOSITE)), key)
 
     # GPU Gems classic: its look at N taps is an invariant blur with rescaled values.
     look_case("project look", invariant_look(gl))
@@ -177,8 +180,8 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
 def peer_composite(gl, chain, scene, size, rays: str, divisor: int) -> list[PassStep]:
     """The composite of a peer method's rays, made at 1/divisor resolution: bilinear,
     without the near-light box (which is the project's, not the peer's)."""
-    return screen_steps(gl, chain, scene, size, dict(NO_NEAR_LIGHT, rays_resolution=_resolution(gl, divisor),
-                                                     rays_upsample="bilinear", accumulate="off"), rays=rays)
+    return screen_steps(gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution=_resolution(gl, divisor)),
+                        rays=rays)
 
 
 def _resolution(gl: GLPasses, divisor: int) -> str:
