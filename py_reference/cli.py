@@ -137,11 +137,13 @@ def cmd_bench_skips(args) -> None:
     bench_skips.main(_size(args.size), args.repeats)
 
 
-def cmd_bench(args) -> None:
+def cmd_bench(args) -> int:
     from .bench.report import write_all
     from .bench.run import FAMILIES, run
     from .scene import scene_files
 
+    if args.verify:
+        return _verify(args)
     sizes = list(dict.fromkeys(_size(text, "--sizes") for text in args.sizes.split(",")))
     if args.repeats < 1:
         raise HarnessError("--repeats: at least 1")
@@ -160,6 +162,24 @@ def cmd_bench(args) -> None:
     results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip, methods=methods)
     for path in write_all(results, out):
         print(f"wrote {path}")
+    return 0
+
+
+def _verify(args) -> int:
+    """bench --verify: 0 when every replayed ratio holds, 1 naming those that do not."""
+    from .bench.verify import DEFAULT_CASES, TOLERANCE, table, verify
+
+    cases = DEFAULT_CASES if args.cases is None else args.cases
+    tolerance = TOLERANCE if args.tolerance is None else args.tolerance
+    rows = verify(Path(args.against), cases, tolerance, args.seed)
+    print(table(rows, tolerance))
+    outside = [r["case"] for r in rows if not r["holds"]]
+    if outside:
+        print(f"error: {len(outside)} of {len(rows)} replayed ratios fall outside the committed interval widened by "
+              f"{tolerance:.0%}: {'; '.join(outside)}", file=sys.stderr)
+        return 1
+    print(f"all {len(rows)} replayed ratios hold")
+    return 0
 
 
 def cmd_blue_noise(args) -> None:
@@ -232,6 +252,13 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--out", default="bench-out",
                        help=f"directory for results.json/.csv/.md and the plot; {BENCHMARK_DIR.name}/ holds the "
                             "committed results the article draws")
+    bench.add_argument("--verify", action="store_true",
+                       help="replay cases of committed results (--against), each paired with its baseline, and fail "
+                            "naming those whose ratio falls outside the committed interval widened by --tolerance")
+    bench.add_argument("--against", default=str(BENCHMARK_DIR / "results.json"), help="results.json to verify")
+    bench.add_argument("--cases", type=int, default=None, help="how many cases --verify replays (the targets' first)")
+    bench.add_argument("--tolerance", type=float, default=None, help="--verify's widening of each interval, a fraction")
+    bench.add_argument("--seed", type=int, default=0, help="--verify's draw of the cases beyond the targets'")
     bench.set_defaults(run=cmd_bench)
 
     noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")
@@ -248,7 +275,7 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
-        args.run(args)
+        code = args.run(args)
     except HarnessError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -256,4 +283,4 @@ def main(argv: list[str] | None = None) -> int:
         for executor in _opened:
             executor.ctx.release()  # a command's GL context ends with it
         _opened.clear()
-    return 0
+    return code or 0

@@ -19,9 +19,10 @@ from ..gl_passes import GLPasses
 from ..reference.participating_media import henyey_greenstein
 from ..reference.raycast import view_directions
 from ..scene import Scene, load_scene
-from .gpu_chain import GpuChain
+from .gpu_chain import GpuChain, renamed
 from .march_methods import BASELINE_STEPS, march_steps
 from .metrics import flip
+from .pairing import time_pairs
 
 SCALING_SIZES = ((640, 360), (1280, 720), (1920, 1080))
 CLOSED_FORM_SIZE = (320, 180)
@@ -74,8 +75,9 @@ def closed_form(gl: GLPasses, scene_file: Path) -> list[dict]:
 def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, upload,
             sizes=SCALING_SIZES) -> list[dict]:
     """Steady-state frame time of the default grid with its history (the frame after one
-    with a valid history), at each size, and of the per-pixel march (64 steps, half, the
-    bilateral upsample) at the same sizes, one run."""
+    with a valid history), at each size, timed in `repeats` ABBA pairs (pairing.py) with
+    the per-pixel march (64 steps, half, the bilateral upsample) at the same size: the
+    speed-up is the median of the pairs' ratios, with its interval."""
     out = []
     for size in sizes:
         upload(size)
@@ -83,11 +85,14 @@ def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, up
         grid = dict(defaults, integration="froxel")
         chain.draw(march_steps(gl, chain, scene, size, grid, frame=0))  # a history for the timed frame
         froxel = march_steps(gl, chain, scene, size, grid, frame=1)
-        march = march_steps(gl, chain, scene, size, dict(defaults, **PER_PIXEL, jitter="none", temporal="off"), frame=1)
+        march = renamed(march_steps(gl, chain, scene, size, dict(defaults, **PER_PIXEL, jitter="none", temporal="off"),
+                                    frame=1), "per-pixel ")
+        clock.time_ms(lambda: chain.draw(march))  # warm, as the sweep's baselines
+        paired = time_pairs(clock.time_ms, lambda: chain.draw(march), lambda: chain.draw(froxel), repeats)
         row = {"width": size[0], "height": size[1], "grid": _grid_text(grid),
-               "froxel_ms": statistics.median(clock.repeat(lambda: chain.draw(froxel), repeats)),
-               "per_pixel_ms": statistics.median(clock.repeat(lambda: chain.draw(march), repeats))}
-        row["speedup"] = row["per_pixel_ms"] / row["froxel_ms"]
+               "froxel_ms": statistics.median(paired.case_ms), "per_pixel_ms": statistics.median(paired.baseline_ms),
+               "speedup": 1 / paired.ratio, "speedup_low": 1 / paired.high, "speedup_high": 1 / paired.low,
+               "pairs": len(paired.ratios)}
         out.append(row)
     return out
 

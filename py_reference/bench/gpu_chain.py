@@ -163,3 +163,15 @@ def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, in
         raise HarnessError(f"graph_steps: the plan of {stage} draws nothing here; it is "
                            f"{'a constant' if stage in constants else 'given'}")
     return steps
+
+
+def renamed(steps: list[Step | PassStep], prefix: str) -> list[Step | PassStep]:
+    """The same draws writing textures of their own (`prefix` + name), read by the later
+    steps of the list: a baseline drawn in alternation with a case then never resizes or
+    overwrites the case's targets (nor its histories)."""
+    import dataclasses
+
+    written = {step.output for step in steps}
+    name = lambda n: prefix + n if n in written else n  # noqa: E731
+    return [dataclasses.replace(step, output=name(step.output), inputs={k: name(v) for k, v in step.inputs.items()})
+            for step in steps]

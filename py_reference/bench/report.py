@@ -19,7 +19,7 @@ from .pareto import pareto_front
 from .calibration import tap_cost_text
 
 COLUMNS = ("family", "scene", "width", "height", "method", "setting", "time_ms_median", "time_ms_min", "time_ms_max",
-           "time_ratio", "taps_per_pixel", "passes", "frames", "rmse", "psnr", "max_error", "flip", "flip_p99",
+           "time_ratio", "time_ratio_low", "time_ratio_high", "baseline_ms_median", "pairs", "taps_per_pixel", "passes", "frames", "rmse", "psnr", "max_error", "flip", "flip_p99",
            "looks_converged", "tap_rate_fraction")
 # Speed-up a family's fastest converged-looking case should reach over its baseline: screen
 # space 10x from 1280 pixels wide, 5x below (issue 11); ray marching 4x.
@@ -58,28 +58,43 @@ def front_of(records: list[dict], metric: str = "rmse") -> list[dict]:
     return [measured[i] for i in pareto_front([(r["time_ms_median"], r[metric]) for r in measured])]
 
 
+def drifted_groups(results: dict) -> set[tuple]:
+    """The groups whose baseline drifted past the run's bound (run.py's drift checks)."""
+    return {(g["family"], g["scene"], g["width"], g["height"]) for g in results.get("groups", []) if g["drifted"]}
+
+
+def speedup_of(record: dict) -> tuple[float, float, float]:
+    """A case's speed-up over its group's baseline and its interval, from the pairs."""
+    return 1 / record["time_ratio"], 1 / record["time_ratio_high"], 1 / record["time_ratio_low"]
+
+
 def targets(results: dict) -> list[dict]:
-    """Per group: the fastest single-frame case that looks converged, and its speed-up
-    over the baseline. Only cases that converge to the baseline's own look compete: a
-    look of its own (classic at other tap counts, the peers) is another picture."""
+    """Per group: the fastest single-frame case that looks converged (by its paired ratio
+    to the baseline), and its speed-up over the baseline with the pairs' interval. Only
+    cases that converge to the baseline's own look compete: a look of its own (classic
+    at other tap counts, the peers) is another picture. A drifted group's speed-up is
+    kept but marked, and never counts as a target met."""
     out = []
-    for (family, scene, width, height), records in groups(results["records"]).items():
+    drifted = drifted_groups(results)
+    for key, records in groups(results["records"]).items():
+        family, scene, width, height = key
         base = results["baselines"][family]
         baseline = next((r for r in records if (r["method"], r["setting"]) == (base["method"], base["setting"])), None)
         if baseline is None:
             continue
         good = [r for r in records if r["looks_converged"] and r["frames"] == 1 and r["look"] == baseline["look"]]
-        best = min(good, key=lambda r: r["time_ms_median"], default=None)
-        speedup = baseline["time_ms_median"] / best["time_ms_median"] if best else None
+        best = min(good, key=lambda r: r["time_ratio"], default=None)
+        speedup, low, high = speedup_of(best) if best else (None, None, None)
         held = [r for r in records if r["frames"] > 1 and r["look"] == baseline["look"] and r["flip"] is not None]
         settled = min(held, key=lambda r: r["flip"], default=None)
         target = target_for(family, width)
         out.append({"family": family, "scene": scene, "width": width, "height": height,
-                    "baseline": f"{base['method']}, {base['setting']}", "baseline_ms": baseline["time_ms_median"],
+                    "baseline": f"{base['method']}, {base['setting']}", "baseline_ms": baseline["baseline_ms_median"],
                     "baseline_flip": baseline["flip"], "baseline_flip_p99": baseline["flip_p99"],
                     "best": f"{best['method']}, {best['setting']}" if best else None,
                     "best_flip": best["flip"] if best else None, "best_flip_p99": best["flip_p99"] if best else None,
-                    "speedup": speedup, "target": target, "met": bool(speedup and speedup >= target),
+                    "speedup": speedup, "speedup_low": low, "speedup_high": high, "drifted": key in drifted,
+                    "target": target, "met": bool(speedup and speedup >= target and key not in drifted),
                     "held_view": f"{settled['method']}, {settled['setting']}" if settled else None,
                     "held_view_flip": settled["flip"] if settled else None})
     return out
@@ -104,13 +119,18 @@ def froxel_targets(results: dict) -> dict | None:
             continue
         base = next((r for r in records if (r["method"], r["setting"]) == PER_PIXEL_HALF), None)
         good = [r for r in records if r["method"].startswith("froxel") and r["looks_converged"]]
-        best = min(good, key=lambda r: r["time_ms_median"], default=None)
+        best = min(good, key=lambda r: r["time_ratio"], default=None)
+        # Both are paired with the group's baseline: the speed-up is the ratio of their
+        # ratios, its interval the widest the two intervals allow.
+        both = best is not None and base is not None
         speedups.append({"scene": scene, "per_pixel_ms": base["time_ms_median"] if base else None,
                          "per_pixel_flip": base["flip"] if base else None,
                          "per_pixel_flip_p99": base["flip_p99"] if base else None,
                          "best": f"{best['method']}, {best['setting']}" if best else None,
                          "best_ms": best["time_ms_median"] if best else None,
-                         "speedup": base["time_ms_median"] / best["time_ms_median"] if best and base else None})
+                         "speedup": base["time_ratio"] / best["time_ratio"] if both else None,
+                         "speedup_low": base["time_ratio_low"] / best["time_ratio_high"] if both else None,
+                         "speedup_high": base["time_ratio_high"] / best["time_ratio_low"] if both else None})
     scaling = {(r["width"], r["height"]): r["froxel_ms"] for r in study["scaling"]}
     moving = {}
     for r in study["moving_camera"]:
@@ -148,14 +168,14 @@ def _froxel_markdown(results: dict) -> list[str]:
     for r in met["speedups"]:
         lines.append(f"| {r['scene']} | {_number(r['per_pixel_ms'], 4)} ({_number(r['per_pixel_flip'])} / "
                      f"{_number(r['per_pixel_flip_p99'])}) | {r['best'] or 'none'} | {_number(r['best_ms'], 4)} | "
-                     f"{_number(r['speedup'])}{'x' if r['speedup'] else ''} |")
+                     f"{_speedup_text(r)} |")
     lines += [f"\nCost of a frame of the default grid with its history, by screen size ({study['scene']}), beside the "
               f"per-pixel march of {PER_PIXEL_HALF[1]}; 1920x1080 over 640x360: "
               f"{_number(met['flatness'])}x for the grid.\n",
-              "| size | grid | grid ms | per-pixel ms | speed-up |\n|---|---|---:|---:|---:|"]
+              "| size | grid | grid ms | per-pixel ms | speed-up (pairs, interval) |\n|---|---|---:|---:|---:|"]
     for r in study["scaling"]:
         lines.append(f"| {r['width']}x{r['height']} | {r['grid']} | {r['froxel_ms']:.1f} | {r['per_pixel_ms']:.1f} | "
-                     f"{r['speedup']:.2f}x |")
+                     f"{_speedup_text(r)} |")
     first = study["moving_camera"][0]
     lines += [f"\nA moving camera ({study['scene']}, sideways, {first['frames']} frames, scored on frames "
               f"{first['scored']}): each frame against the ground truth of that frame (the march of the same shadow "
@@ -198,29 +218,63 @@ def _number(value, digits=3) -> str:
     return f"{value:.{digits}g}"
 
 
+def _speedup_text(row: dict) -> str:
+    if row.get("speedup") is None:
+        return "-"
+    text = f"{row['speedup']:.3g}x ({row['speedup_low']:.3g}-{row['speedup_high']:.3g})"
+    return text + (", drifted" if row.get("drifted") else "")
+
+
+def _load(values) -> str:
+    return "unknown" if not values else " / ".join(f"{v:.2f}" for v in values)
+
+
+def _confidence(results: dict) -> str:
+    levels = {r["interval_confidence"] for r in results["records"] if r.get("interval_confidence") is not None}
+    return "a " + "/".join(f"{c:.1%}" for c in sorted(levels)) if levels else "a"
+
+
+def _drift_markdown(results: dict) -> list[str]:
+    """The drift checks: each group's baseline spread over its cases and against the other scenes."""
+    if not results.get("groups"):
+        return []
+    lines = [f"## Drift\n\nThe baseline is timed beside every case of its group. Its medians over the group's cases "
+             f"may spread (greatest over least) at most {results['drift_bound']:g}x, and a group's baseline median may "
+             "lie at most as far from the other scenes' at the same size; a group past either is timed again, and "
+             "marked drifted if it stays past (its speed-ups are then not findings).\n",
+             "| family | scene | size | baseline ms | spread over the cases | against the other scenes | timed | "
+             "load before / after | drifted |\n|---|---|---|---:|---:|---:|---:|---|---|"]
+    for g in results["groups"]:
+        lines.append(f"| {g['family']} | {g['scene']} | {g['width']}x{g['height']} | {g['baseline_ms_median']:.1f} | "
+                     f"{g['baseline_spread']:.3f}x | {_number(g.get('across_scenes'))}x | {len(g['attempts'])} | "
+                     f"{_load(g['load_before'][:1])} / {_load(g['load_after'][:1])} | "
+                     f"{'yes' if g['drifted'] else 'no'} |")
+    return lines + [""]
+
+
 def markdown(results: dict) -> str:
     m = results["machine"]
     lines = [f"# Run time against error\n",
              f"Measured {results['generated']} on {m['cpu']} ({m['cpus']} cores), {m['gl_renderer']}; "
-             f"clock: {m['clock']}; median of {results['repeats']} runs after a warm-up (min-max in brackets). "
+             f"clock: {m['clock']}; each case timed in {results['pairs']} ABBA pairs with its group's baseline after "
+             f"a warm-up: ms is the case's median (min-max in brackets), the ratio the median of the pairs' ratios "
+             f"with its interval ({_confidence(results)} distribution-free interval of that median). Load average "
+             f"{_load(m.get('load_average_start'))} at the start, {_load(m.get('load_average_end'))} at the end. "
              f"Errors against a converged reference of the same look: RMSE and max as fractions of the effect's "
-             f"peak, PSNR in dB, mean HDR-FLIP. Ratio: time over the family's baseline in the same run. "
-             f"{tap_cost_text(results['calibration']['ns_per_tap'])}\n"]
-    for again in results.get("remeasured", []):  # groups run again on their own, whole, baseline included
-        lines.append(f"The group {again['family']}: {again['scene']}, {again['width']}x{again['height']} was measured "
-                     f"again at {again['generated']}: {again['why']}.\n")
+             f"peak, PSNR in dB, mean HDR-FLIP. {tap_cost_text(results['calibration']['ns_per_tap'])}\n"]
+    lines += _drift_markdown(results)
     bounds = ", ".join(f"{k.replace('_', ' ')} <= {v:g}" for k, v in LOOKS_CONVERGED.items())
     lines.append(f"## Targets\n\nA case looks converged when its HDR-FLIP against the converged look has {bounds}. "
                  "The fastest single-frame case that does, per group, and its speed-up over the baseline; the held "
                  "view is the accumulated case with the lowest mean FLIP.\n\n"
                  "| family | scene | size | baseline (ms, FLIP mean / p99) | fastest that looks converged | FLIP mean / p99 | "
-                 "speed-up | target | met | held view: mean FLIP |\n|---|---|---|---|---|---|---:|---:|---|---|")
+                 "speed-up (interval) | target | met | held view: mean FLIP |\n|---|---|---|---|---|---|---:|---:|---|---|")
     for t in targets(results):
         held = f"{t['held_view']}: {_number(t['held_view_flip'])}" if t["held_view"] else "-"
         lines.append(f"| {t['family']} | {t['scene']} | {t['width']}x{t['height']} | {t['baseline']} "
                      f"({t['baseline_ms']:.1f}, {_number(t['baseline_flip'])} / {_number(t['baseline_flip_p99'])}) | "
                      f"{t['best'] or '-'} | {_number(t['best_flip'])} / {_number(t['best_flip_p99'])} | "
-                     f"{_number(t['speedup'])}x | {t['target']:g}x | {'yes' if t['met'] else 'no'} | {held} |")
+                     f"{_speedup_text(t)} | {t['target']:g}x | {'yes' if t['met'] else 'no'} | {held} |")
     if results.get("upsample_floors"):
         lines.append("\n## Upsample floors\n\nThe error reduced-resolution rays keep however many taps they take: the "
                      "converged blur (4096 taps) at half or quarter resolution, upsampled, against the converged blur "
@@ -239,12 +293,13 @@ def markdown(results: dict) -> str:
             floor = records[0]["composite_ms"]
             lines.append(f"Every case ends in the composite that adds its rays to the scene; with full-resolution "
                          f"rays it took {floor:.2f} ms alone (one median, as noisy as the rest).\n")
-        lines.append("| method | setting | ms | ratio | taps/px | passes | RMSE | PSNR | max | FLIP | FLIP p99 | converged | "
-                     "tap rate | front |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
+        lines.append("| method | setting | ms | ratio (interval) | taps/px | passes | RMSE | PSNR | max | FLIP | FLIP p99 | "
+                     "converged | tap rate | front |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
         for r in records:
             lines.append(
                 f"| {r['method']} | {r['setting']} | {r['time_ms_median']:.2f} ({r['time_ms_min']:.2f}-"
-                f"{r['time_ms_max']:.2f}) | {_number(r['time_ratio'])} | {_number(r['taps_per_pixel'])} | "
+                f"{r['time_ms_max']:.2f}) | {_number(r['time_ratio'])} ({_number(r['time_ratio_low'])}-"
+                f"{_number(r['time_ratio_high'])}) | {_number(r['taps_per_pixel'])} | "
                 f"{r.get('passes') or '-'} | {_number(r['rmse'])} | {_number(r['psnr'])} | {_number(r['max_error'])} | "
                 f"{_number(r['flip'])} | {_number(r['flip_p99'])} | {'yes' if r['looks_converged'] else ''} | "
                 f"{_number(r['tap_rate_fraction'], 2)} | {'*' if id(r) in front else ''} |")
@@ -258,35 +313,38 @@ def write_markdown(results: dict, path: Path) -> None:
 def write_plot(results: dict, path: Path) -> None:
     """The 99th percentile of HDR-FLIP against time, one panel per group, log-log; the
     converged-look bound as a line, filled markers for the cases that look converged
-    (both FLIP bounds), the Pareto front of (time, FLIP p99) joined by a line."""
+    (both FLIP bounds), the Pareto front of (time, FLIP p99) joined by a line. A run
+    without FLIP (--no-flip) plots RMSE instead, with no bound and nothing filled."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     grouped = groups(results["records"])
+    metric = "flip_p99" if any(r["flip_p99"] is not None for r in results["records"]) else "rmse"
     columns = len({(w, h) for (_, _, w, h) in grouped})
     rows = ceil_div(len(grouped), columns)
     fig, axes = plt.subplots(rows, columns, figsize=(6.8 * columns, 5.2 * rows), squeeze=False)
     for ax in axes.flat[len(grouped):]:
         ax.set_visible(False)
     for ax, ((family, scene, width, height), records) in zip(axes.flat, grouped.items()):
-        plotted = [r for r in records if r["flip_p99"] is not None]
+        plotted = [r for r in records if r[metric] is not None and r[metric] > 0]  # a log axis
         methods = sorted({r["method"] for r in plotted})
         for k, method in enumerate(methods):
             mine = [r for r in plotted if r["method"] == method]
             colour = f"C{k % 10}"
-            ax.scatter([r["time_ms_median"] for r in mine], [r["flip_p99"] for r in mine], s=24, label=method,
+            ax.scatter([r["time_ms_median"] for r in mine], [r[metric] for r in mine], s=24, label=method,
                        marker="os^vD<>p"[k % 8], edgecolors=colour,
                        facecolors=[colour if r["looks_converged"] else "none" for r in mine])
-        front = front_of(records, "flip_p99")
-        ax.plot([r["time_ms_median"] for r in front], [r["flip_p99"] for r in front], color="black", lw=0.8,
+        front = front_of(plotted, metric)
+        ax.plot([r["time_ms_median"] for r in front], [r[metric] for r in front], color="black", lw=0.8,
                 label="Pareto front")
-        ax.axhline(LOOKS_CONVERGED["flip_p99"], color="grey", ls="--", lw=1, label="looks converged (p99 bound)")
+        if metric == "flip_p99":
+            ax.axhline(LOOKS_CONVERGED["flip_p99"], color="grey", ls="--", lw=1, label="looks converged (p99 bound)")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("time per frame, ms (median)")
-        ax.set_ylabel("HDR-FLIP, 99th percentile")
+        ax.set_ylabel("HDR-FLIP, 99th percentile" if metric == "flip_p99" else "RMSE (of the peak); no FLIP measured")
         ax.set_title(f"{family}: {scene}, {width}x{height}")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6, loc="best")

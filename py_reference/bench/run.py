@@ -8,6 +8,7 @@ import platform
 import statistics
 import sys
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -18,15 +19,22 @@ from ..scene import Scene, load_scene
 from .calibration import tap_cost, tap_cost_text
 from .cases import Case
 from .clock import choose_clock
-from .gpu_chain import GpuChain
+from .gpu_chain import GpuChain, renamed
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
+from .pairing import spread, time_pairs
 from .screen_methods import screen_cases
 from .upsample_floor import upsample_floors
 
 BASELINES = {"screen": ("classic (GPU Gems)", "64 taps, full"), "march": ("uniform steps", f"{BASELINE_STEPS} steps, full")}
 FAMILIES = ("screen", "march")
 CLOCK_CHECK_SIZE = (512, 512)
+# A group's baseline times the same draw for every case: its medians over the cases may
+# spread this far (greatest over least) before the group is timed again (RETIMES at most)
+# and then marked drifted. The same bound holds a group's baseline against the other
+# scenes' at that size.
+DRIFT_BOUND = 1.25
+RETIMES = 2
 
 
 def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
@@ -64,18 +72,28 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
     chain = GpuChain(gl)
     records: list[dict] = []
     floors: list[dict] = []
+    groups: list[dict] = []
+    load_start = os.getloadavg()
     try:
         # The clock check needs a draw long enough to tell the clocks apart, whatever the sizes.
         clock, evidence = choose_clock(gl.ctx, _calibration_draw(chain, CLOCK_CHECK_SIZE))
         calibration = tap_cost(chain, clock, sizes[0], repeats)
         print(f"clock: {clock.kind} ({evidence}); {tap_cost_text(calibration['ns_per_tap'])}", file=progress)
+        retimers = {}
         for file in scene_files:
             scene = load_scene(file)
             for size in sizes:
                 inputs = _upload_scene(gl, chain, scene, size)
                 for family in families:
-                    records += _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats, with_flip,
-                                      calibration, progress, floors, methods)
+                    found, time_group = _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats,
+                                               with_flip, calibration, progress, floors, methods)
+                    if not found:
+                        continue
+                    key = (family, file.stem, size)
+                    groups.append(_timed_within_bound(key, time_group, progress))
+                    records += found
+                    retimers[key] = (scene, time_group)
+        _check_across_scenes(gl, chain, groups, retimers, progress)
         froxel = None
         # The froxel grid's own tables are measured at the issue's sizes: only in a whole
         # run that includes 1280x720 (a small exploratory run skips them).
@@ -83,14 +101,60 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
             froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress)
         machine = {"machine": platform.node(), "cpu": _cpu_name(), "cpus": os.cpu_count(),
                    "system": f"{platform.system()} {platform.release()}", "gl_renderer": renderer(gl.ctx),
-                   "clock": clock.kind, "clock_check": evidence}
+                   "clock": clock.kind, "clock_check": evidence,
+                   "load_average_start": list(load_start), "load_average_end": list(os.getloadavg())}
         return {"generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                "machine": machine, "repeats": repeats, "calibration": calibration,
+                "machine": machine, "repeats": repeats, "pairs": repeats, "calibration": calibration,
                 "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
+                "drift_bound": DRIFT_BOUND, "groups": groups,
                 "records": records, "upsample_floors": floors, **({"froxel": froxel} if froxel else {})}
     finally:
         chain.release()
         gl.ctx.release()
+
+
+def _timed_within_bound(key, time_group, progress) -> dict:
+    """Time a group; while its baseline's medians spread past DRIFT_BOUND over its cases,
+    time it again (RETIMES at most), keeping the steadiest attempt; still past the bound,
+    it is marked drifted and its ratios are not quoted as findings."""
+    family, scene, size = key
+    attempts = []
+    for attempt in range(1 + RETIMES):
+        drift = time_group()
+        attempts.append(drift["baseline_spread"])
+        if drift["baseline_spread"] <= DRIFT_BOUND:
+            break
+        print(f"[drift] {family} {scene} {size[0]}x{size[1]}: the baseline's medians spread "
+              f"{drift['baseline_spread']:.2f}x over the group (bound {DRIFT_BOUND:g}x)"
+              + ("; timing it again" if attempt < RETIMES else "; marked drifted"), file=progress, flush=True)
+    return {"family": family, "scene": scene, "width": size[0], "height": size[1], **drift,
+            "attempts": attempts, "drifted": drift["baseline_spread"] > DRIFT_BOUND}
+
+
+def _check_across_scenes(gl, chain, groups: list[dict], retimers: dict, progress) -> None:
+    """The baseline does the same work on every scene of one size (the screen-space blur
+    exactly; the march nearly: its early exit depends on the fog). A group whose baseline
+    median lies further than DRIFT_BOUND from the others' median is timed again (its
+    scene's inputs uploaded anew); if it still does, it is marked drifted."""
+    by_size: dict[tuple, list[dict]] = {}
+    for g in groups:
+        by_size.setdefault((g["family"], g["width"], g["height"]), []).append(g)
+    for (family, width, height), same in by_size.items():
+        if len(same) < 2:
+            continue
+        for g in same:
+            others = statistics.median(o["baseline_ms_median"] for o in same if o is not g)
+            g["across_scenes"] = g["baseline_ms_median"] / others
+            if spread([g["baseline_ms_median"], others]) <= DRIFT_BOUND:
+                continue
+            print(f"[drift] {family} {g['scene']} {width}x{height}: its baseline took {g['across_scenes']:.2f}x the "
+                  f"other scenes'; timing it again", file=progress, flush=True)
+            scene, time_group = retimers[(family, g["scene"], (width, height))]
+            _upload_scene(gl, chain, scene, (width, height))
+            again = _timed_within_bound((family, g["scene"], (width, height)), time_group, progress)
+            g.update({k: v for k, v in again.items() if k != "attempts"}, attempts=g["attempts"] + again["attempts"])
+            g["across_scenes"] = g["baseline_ms_median"] / others
+            g["drifted"] = g["drifted"] or spread([g["baseline_ms_median"], others]) > DRIFT_BOUND
 
 
 def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
@@ -119,7 +183,9 @@ def _calibration_draw(chain: GpuChain, size):
 
 
 def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, with_flip, calibration, progress,
-           floors: list, methods: tuple[str, ...] = ()):
+           floors: list, methods: tuple[str, ...] = ()) -> tuple[list[dict], Callable[[], dict]]:
+    """The group's records (errors measured, then every case timed in pairs with the
+    baseline) and a function that times the group again (pairs only), for the drift checks."""
     if family == "screen":
         uv, w = scene.light_uv(*size)
         limit = gl.manifest.params["light_uv"]
@@ -127,7 +193,7 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
             # As pass_graph.plan: screen space draws no rays here, so there is nothing to time.
             print(f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
                   file=progress)
-            return []
+            return [], lambda: {}
         cases, looks = screen_cases(gl, scene, size)
     else:
         cases, looks = march_cases(gl, scene, size)
@@ -157,22 +223,51 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
         frame, _ = _frame(family, inputs["scene"], _render(chain, case))
         reference, peak = references[case.look]
         measured = errors(frame, reference, peak, with_flip)
-        steps = case.build(chain, case.frames - 1)  # the steady-state frame
-        times = clock.repeat(lambda: chain.draw(steps), repeats)
-        record = {"family": family, "scene": scene_name, "method": case.method, "setting": case.setting,
-                  "width": size[0], "height": size[1], "time_ms_median": statistics.median(times),
-                  "time_ms_min": min(times), "time_ms_max": max(times), "taps_per_pixel": case.taps_per_pixel,
-                  "frames": case.frames, "composite_ms": floor_ms, **measured, **case.extra}
-        tap_rate = case.taps_per_pixel * size[0] * size[1] / (record["time_ms_median"] * 1e6)
-        known = family == "screen" and calibration["ns_per_tap"] is not None
-        record["tap_rate_fraction"] = tap_rate * calibration["ns_per_tap"] if known else None
-        out.append(record)
+        out.append({"family": family, "scene": scene_name, "method": case.method, "setting": case.setting,
+                    "width": size[0], "height": size[1], "taps_per_pixel": case.taps_per_pixel,
+                    "frames": case.frames, "composite_ms": floor_ms, **measured, **case.extra})
         print(f"[{family} {n}/{len(cases)}] {scene_name} {size[0]}x{size[1]} {case.method}, {case.setting}: "
-              f"{record['time_ms_median']:.2f} ms, rmse {record['rmse']:.3g}", file=progress, flush=True)
-    baseline = next((r for r in out if (r["method"], r["setting"]) == BASELINES[family]), None)
-    for r in out:
-        r["time_ratio"] = r["time_ms_median"] / baseline["time_ms_median"] if baseline else None
-    return out
+              f"rmse {measured['rmse']:.3g}", file=progress, flush=True)
+    baseline = next((c for c in cases if (c.method, c.setting) == BASELINES[family]), None)
+    if baseline is None:
+        raise HarnessError(f"{family}: no baseline case ({', '.join(BASELINES[family])}) to pair the cases with")
+
+    def time_group() -> dict:
+        group = time_cases(chain, clock, cases, baseline, repeats, f"{family} {scene_name} {size[0]}x{size[1]}",
+                           progress)
+        for record, timed in zip(out, group["cases"]):
+            record.update(timed)
+            tap_rate = record["taps_per_pixel"] * size[0] * size[1] / (record["time_ms_median"] * 1e6)
+            known = family == "screen" and calibration["ns_per_tap"] is not None
+            record["tap_rate_fraction"] = tap_rate * calibration["ns_per_tap"] if known else None
+        return group["drift"]
+
+    return out, time_group
+
+
+def time_cases(chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs: int, label: str,
+               progress=None) -> dict:
+    """Every case timed in `pairs` ABBA pairs with the baseline (pairing.py), the
+    baseline's steps drawn into textures of their own. Returns each case's timing fields
+    and the group's drift: the spread of the baseline's medians over the group's cases,
+    and the load average before and after."""
+    base_steps = renamed(baseline.build(chain, baseline.frames - 1), "baseline ")
+    draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
+    clock.time_ms(draw_baseline)  # compiled and warm for the group
+    load_before = os.getloadavg()
+    timed = []
+    for case in cases:
+        steps = case.build(chain, case.frames - 1)  # the steady-state frame
+        paired = time_pairs(clock.time_ms, draw_baseline, lambda: chain.draw(steps), pairs)
+        timed.append({"time_ms_median": statistics.median(paired.case_ms), "time_ms_min": min(paired.case_ms),
+                      "time_ms_max": max(paired.case_ms), **paired.record()})
+        if progress:
+            print(f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
+                  f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})", file=progress, flush=True)
+    medians = [t["baseline_ms_median"] for t in timed]
+    drift = {"baseline_ms_median": statistics.median(medians), "baseline_spread": spread(medians),
+             "load_before": list(load_before), "load_after": list(os.getloadavg())}
+    return {"cases": timed, "drift": drift}
 
 
 def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:

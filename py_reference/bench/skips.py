@@ -1,8 +1,8 @@
 """What a skipped case costs: `python -m py_reference bench-skips` renders one scene's
 composite in each case where a pass is skipped, and prints the median wall time of a
-frame (repeated after a warm-up, the whole graph in the harness, read-backs included) as
-a ratio to the frame that draws the scene alone. Ratios measured in one run only: the
-machines are shared and noisy."""
+frame (the whole graph in the harness, read-backs included) as a ratio to the frame that
+draws the scene alone, each ratio the median of ABBA pairs with that frame (pairing.py),
+with its interval: the machines are shared and noisy."""
 from __future__ import annotations
 
 import dataclasses
@@ -15,6 +15,7 @@ from .. import pass_graph
 from ..gl_context import create_context, renderer
 from ..gl_passes import GLPasses
 from ..scene import load_scene, scene_files
+from .pairing import time_pairs
 
 
 def cases(scene):
@@ -46,9 +47,11 @@ def main(size=(640, 360), repeats=5) -> None:
 
 def _table(gl, size, repeats) -> None:
     scene = load_scene(next(f for f in scene_files() if f.stem == "window_wall"))
-    print(f"window_wall at {size[0]}x{size[1]}, {repeats} runs after a warm-up, on {renderer(gl.ctx)}\n")
-    print("| case | passes run | median ms | spread ms | ratio to scene only |\n|---|---|---:|---:|---:|")
-    baseline = None
+    print(f"window_wall at {size[0]}x{size[1]}, {repeats} ABBA pairs with the scene-only frame after a warm-up, on {renderer(gl.ctx)}\n")
+    print("| case | passes run | median ms | ratio to scene only | interval |\n|---|---|---:|---:|---|")
+    baseline = cases(scene)[0]
+    draw_baseline = _timed_render(gl, baseline, size)
+    draw_baseline()  # warm
     for name, shot, stage, overrides in cases(scene):
         ran = []
 
@@ -67,12 +70,21 @@ def _table(gl, size, repeats) -> None:
                 return gl.load_data(slot)
 
         pass_graph.render(Counting(), shot, size, stage, overrides)  # warm-up, and the passes it runs
-        passes = list(ran)
-        times = []
-        for _ in range(repeats):
-            start = time.perf_counter()
-            pass_graph.render(gl, shot, size, stage, overrides)
-            times.append(1000 * (time.perf_counter() - start))
-        median = statistics.median(times)
-        baseline = baseline or median
-        print(f"| {name} | {', '.join(passes)} | {median:.1f} | {min(times):.1f}-{max(times):.1f} | {median / baseline:.2f} |")
+        draw = _timed_render(gl, (name, shot, stage, overrides), size)
+        # In ABBA pairs with the scene-only frame (pairing.py), so that a slow stretch of the
+        # machine slows both sides of a ratio.
+        paired = time_pairs(lambda f: f(), draw_baseline, draw, repeats, warm_case=False)
+        print(f"| {name} | {', '.join(ran)} | {statistics.median(paired.case_ms):.1f} | {paired.ratio:.2f} | "
+              f"{paired.low:.2f}-{paired.high:.2f} |")
+
+
+def _timed_render(gl, case, size):
+    """A function that renders the case's stage through the harness and returns its wall time in ms."""
+    _, shot, stage, overrides = case
+
+    def timed() -> float:
+        start = time.perf_counter()
+        pass_graph.render(gl, shot, size, stage, overrides)
+        return 1000 * (time.perf_counter() - start)
+
+    return timed
