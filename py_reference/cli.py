@@ -144,6 +144,8 @@ def cmd_bench(args) -> int:
 
     if args.verify:
         return _verify(args)
+    if args.rewrite:
+        return _rewrite(Path(args.out))
     sizes = list(dict.fromkeys(_size(text, "--sizes") for text in args.sizes.split(",")))
     if args.repeats < 1:
         raise HarnessError("--repeats: at least 1")
@@ -160,6 +162,17 @@ def cmd_bench(args) -> int:
         raise HarnessError(f"--out {out}: {writable} is not writable")  # found now, not after the run
     methods = tuple(m for m in args.methods.split(",") if m)
     results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip, methods=methods)
+    for path in write_all(results, out):
+        print(f"wrote {path}")
+    return 0
+
+
+def _rewrite(out: Path) -> int:
+    """bench --rewrite: the tables, plot and figures of a run again from its results.json."""
+    from .bench.report import write_all
+    from .bench.verify import load_results
+
+    results = load_results(out / "results.json", "--out")
     for path in write_all(results, out):
         print(f"wrote {path}")
     return 0
@@ -255,6 +268,9 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--verify", action="store_true",
                        help="replay cases of committed results (--against), each paired with its baseline, and fail "
                             "naming those whose ratio falls outside the committed interval widened by --tolerance")
+    bench.add_argument("--rewrite", action="store_true",
+                       help="write the tables, plot and article figures of --out again from its results.json, "
+                            "timing nothing (after a change to the report)")
     bench.add_argument("--against", default=str(BENCHMARK_DIR / "results.json"), help="results.json to verify")
     bench.add_argument("--cases", type=int, default=None, help="how many cases --verify replays (the targets' first)")
     bench.add_argument("--tolerance", type=float, default=None, help="--verify's widening of each interval, a fraction")

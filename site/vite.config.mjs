@@ -46,11 +46,38 @@ function siteNav() {
   };
 }
 
+// The article's benchmark figures: where the text writes {{bench.NAME}}, the build puts
+// results.json's figures[NAME] (py_reference/bench/figures.py derives each from the run),
+// so no sentence quotes a number that the committed results do not hold. A name the
+// results lack fails the build.
+const benchmarkResults = () => JSON.parse(readFileSync(`${repo}/benchmark/results.json`, "utf8"));
+
+function escapeHtml(text) {
+  return text.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
+}
+
+function benchmarkFiguresInText() {
+  return {
+    name: "benchmark-figures-in-text",
+    transformIndexHtml(html, context) {
+      if (!html.includes("{{bench.")) return html;
+      const figures = benchmarkResults().figures ?? {};
+      return html.replace(/\{\{bench\.([a-z0-9_]+)\}\}/g, (_, name) => {
+        if (!(name in figures)) {
+          throw new Error(`${basename(context.filename)} quotes {{bench.${name}}}, which benchmark/results.json's `
+            + "figures do not hold (py_reference/bench/figures.py; `bench --rewrite --out benchmark`)");
+        }
+        return escapeHtml(String(figures[name]));
+      });
+    },
+  };
+}
+
 // The performance figure reads benchmark/results.json; the page ships only the fields it
 // draws (site/src/demos/benchmark_figure.js), times and errors to four significant
 // digits: a third of the file's weight.
-const FIGURE_FIELDS = ["family", "scene", "width", "height", "method", "setting", "time_ratio", "time_ms_median", "flip",
-  "flip_p99", "looks_converged", "frames"];
+const FIGURE_FIELDS = ["family", "scene", "width", "height", "method", "setting", "time_ratio", "time_ratio_low",
+  "time_ratio_high", "time_ms_median", "flip", "flip_p99", "rmse", "looks_converged", "frames"];
 
 function benchmarkForTheFigure() {
   const round = (v) => (typeof v === "number" && !Number.isInteger(v) ? Number(v.toPrecision(4)) : v);
@@ -61,8 +88,9 @@ function benchmarkForTheFigure() {
       if (!id.endsWith("/benchmark/results.json")) return null;
       const results = JSON.parse(code);
       const records = results.records.map((r) => Object.fromEntries(FIGURE_FIELDS.map((f) => [f, round(r[f])])));
-      const { generated, machine, repeats, calibration, targets, looks_converged } = results;
-      return { code: JSON.stringify({ generated, machine, repeats, calibration, targets, looks_converged, records }), map: null };
+      const { generated, machine, repeats, pairs, calibration, targets, looks_converged } = results;
+      const shipped = { generated, machine, repeats, pairs, calibration, targets, looks_converged, records };
+      return { code: JSON.stringify(shipped), map: null };
     },
   };
 }
@@ -70,7 +98,7 @@ function benchmarkForTheFigure() {
 export default defineConfig({
   root,
   base: "./",
-  plugins: [siteNav(), katexAtBuildTime(), benchmarkForTheFigure()],
+  plugins: [siteNav(), benchmarkFiguresInText(), katexAtBuildTime(), benchmarkForTheFigure()],
   build: {
     outDir: `${repo}/dist`,
     emptyOutDir: true,

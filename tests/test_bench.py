@@ -209,7 +209,7 @@ def test_out_must_be_a_directory(tmp_path, capsys):
 
 def test_the_skips_table_names_what_each_case_runs(capsys):
     """`bench-skips` at a tiny size: one row per case with the passes it ran, the
-    scene-only baseline first (ratio 1.00), and the fog at full resolution with no blend
+    scene-only baseline first (ratio 1.00, its pairs with itself beside it), and the fog at full resolution with no blend
     drawing neither the upsample nor the temporal copy."""
     from py_reference.bench.skips import cases
     from py_reference.paths import SCENES_DIR
@@ -219,7 +219,7 @@ def test_the_skips_table_names_what_each_case_runs(capsys):
     rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ") and "---" not in line][1:]
     names = [name for name, *_ in cases(load_scene(SCENES_DIR / "window_wall.json"))]
     assert [row.split(" | ")[0][2:] for row in rows] == names
-    assert rows[0].endswith("| 1.00 |")
+    assert rows[0].split(" | ")[3] == "1.00" and "against itself" in rows[0]
     full = next(row for row in rows if "no blend" in row).split(" | ")[1]
     assert "volumetric" in full and "volumetric_upsample" not in full and "temporal" not in full
 

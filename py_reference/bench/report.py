@@ -51,11 +51,12 @@ def groups(records: list[dict]) -> dict[tuple, list[dict]]:
     return out
 
 
-def front_of(records: list[dict], metric: str = "rmse") -> list[dict]:
+def front_of(records: list[dict], metric: str = "rmse", time: str = "time_ms_median") -> list[dict]:
     """The records on the Pareto front of (time, metric); those without the metric (no
-    FLIP measured) take no part."""
+    FLIP measured) take no part. time: the case's median ms (the plot's axis) or its
+    paired ratio to the baseline (the site's figure's axis)."""
     measured = [r for r in records if r[metric] is not None]
-    return [measured[i] for i in pareto_front([(r["time_ms_median"], r[metric]) for r in measured])]
+    return [measured[i] for i in pareto_front([(r[time], r[metric]) for r in measured])]
 
 
 def drifted_groups(results: dict) -> set[tuple]:
@@ -200,9 +201,12 @@ def write_csv(results: dict, path: Path) -> None:
 
 
 def write_json(results: dict, path: Path) -> None:
+    from .figures import article_figures
+
     data = dict(results, targets=targets(results), looks_converged=LOOKS_CONVERGED)
     if results.get("froxel"):
         data["froxel_targets"] = froxel_targets(results)
+    data["figures"] = article_figures(data)  # what the article's text quotes (site/vite.config.mjs)
     _atomic_write(path, (json.dumps(data, indent=1, allow_nan=False, default=_finite) + "\n").encode())
 
 
@@ -256,7 +260,7 @@ def markdown(results: dict) -> str:
     m = results["machine"]
     lines = [f"# Run time against error\n",
              f"Measured {results['generated']} on {m['cpu']} ({m['cpus']} cores), {m['gl_renderer']}; "
-             f"clock: {m['clock']}; each case timed in {results['pairs']} ABBA pairs with its group's baseline after "
+             f"clock: {m['clock']}; each case timed in {results.get('pairs', results['repeats'])} ABBA pairs with its group's baseline after "
              f"a warm-up: ms is the case's median (min-max in brackets), the ratio the median of the pairs' ratios "
              f"with its interval ({_confidence(results)} distribution-free interval of that median). Load average "
              f"{_load(m.get('load_average_start'))} at the start, {_load(m.get('load_average_end'))} at the end. "

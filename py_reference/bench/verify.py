@@ -23,26 +23,27 @@ DEFAULT_CASES = 6
 NEEDED = ("family", "scene", "width", "height", "method", "setting", "time_ratio", "time_ratio_low", "time_ratio_high")
 
 
-def load_results(path: Path) -> dict:
+def load_results(path: Path, option: str = "--against") -> dict:
+    """A results.json of `bench`, checked for what replaying and reporting it need."""
     try:
         results = json.loads(path.read_text())
     except OSError as error:
-        raise HarnessError(f"--against {path}: {error.strerror}") from None
+        raise HarnessError(f"{option} {path}: {error.strerror}") from None
     except json.JSONDecodeError as error:
-        raise HarnessError(f"--against {path}: not JSON ({error.msg}, line {error.lineno})") from None
+        raise HarnessError(f"{option} {path}: not JSON ({error.msg}, line {error.lineno})") from None
     records = results.get("records") if isinstance(results, dict) else None
     if not records or not all(isinstance(r, dict) for r in records):
-        raise HarnessError(f"--against {path}: no benchmark records in it")
+        raise HarnessError(f"{option} {path}: no benchmark records in it")
     if any("time_ratio_low" not in r for r in records):
-        raise HarnessError(f"--against {path}: its ratios have no intervals: it predates paired timing; run `bench` "
+        raise HarnessError(f"{option} {path}: its ratios have no intervals: it predates paired timing; run `bench` "
                            "again")
     incomplete = next((r for r in records if any(r.get(k) is None for k in NEEDED)), None)
     if incomplete is not None:
         missing = next(k for k in NEEDED if incomplete.get(k) is None)
-        raise HarnessError(f"--against {path}: a record has no {missing}")
+        raise HarnessError(f"{option} {path}: a record has no {missing}")
     if not isinstance(results.get("baselines"), dict) or set(results["baselines"]) != {r["family"] for r in records} \
             | set(results["baselines"]):
-        raise HarnessError(f"--against {path}: it names no baseline for some of its families")
+        raise HarnessError(f"{option} {path}: it names no baseline for some of its families")
     return results
 
 

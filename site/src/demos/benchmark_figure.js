@@ -54,7 +54,7 @@ export function mountBenchmark(root) {
   select.value = keys.find((k) => k.startsWith("screen|window_wall|1280")) ?? keys[0];
   const m = results.machine;
   machine.textContent = `Measured ${results.generated.slice(0, 10)} on ${m.cpu} (${m.cpus} cores) with ${m.gl_renderer}, `
-    + `clock: ${m.clock.replaceAll("_", " ")}, median of ${results.repeats} runs. `
+    + `clock: ${m.clock.replaceAll("_", " ")}; each ratio the median of ${results.pairs} pairs with the baseline. `
     + (results.calibration.ns_per_tap === null ? "The cost of one bilinear tap was not measured in this run."
       : `One bilinear tap cost ${results.calibration.ns_per_tap.toPrecision(3)} ns.`);
   fillTargets(root.querySelector("tbody"));
@@ -69,7 +69,8 @@ export function mountBenchmark(root) {
     const point = drawn[index];
     if (!point) return;
     const r = point.record;
-    tipSay(`${r.method}, ${r.setting}: ${r.time_ratio.toPrecision(3)} times the baseline's time (${r.time_ms_median.toPrecision(3)} ms); `
+    tipSay(`${r.method}, ${r.setting}: ${r.time_ratio.toPrecision(3)} times the baseline's time `
+      + `(${r.time_ratio_low.toPrecision(3)} to ${r.time_ratio_high.toPrecision(3)}; ${r.time_ms_median.toPrecision(3)} ms); `
       + `HDR-FLIP mean ${r.flip.toPrecision(2)}, 99th percentile ${r.flip_p99.toPrecision(2)}`
       + `${r.looks_converged ? ": looks converged" : ""}${r.frames > 1 ? ` (after ${r.frames} frames of a held view)` : ""}.`);
     tip.hidden = false;
@@ -137,7 +138,7 @@ export function mountBenchmark(root) {
     g.setLineDash([5, 4]);
     g.beginPath(); g.moveTo(pad.left, y(bound.flip_p99)); g.lineTo(w - pad.right, y(bound.flip_p99)); g.stroke();
     g.setLineDash([]);
-    const front = paretoFront(records.map((r) => [r.time_ms_median, r.flip_p99])).map((i) => records[i]);
+    const front = paretoFront(records.map((r) => [r.time_ratio, r.flip_p99])).map((i) => records[i]);
     g.strokeStyle = "#e8edf2";
     g.beginPath();
     front.forEach((r, i) => (i ? g.lineTo(x(r.time_ratio), y(r.flip_p99)) : g.moveTo(x(r.time_ratio), y(r.flip_p99))));
@@ -163,7 +164,7 @@ export function mountBenchmark(root) {
       return item;
     }));
     const listed = front.map((r) => `${r.method}, ${r.setting} (${r.time_ratio.toPrecision(2)}x, FLIP p99 ${r.flip_p99.toPrecision(2)})`);
-    const converged = records.filter((r) => r.looks_converged && r.frames === 1).sort((a, b) => a.time_ms_median - b.time_ms_median)[0];
+    const converged = records.filter((r) => r.looks_converged && r.frames === 1).sort((a, b) => a.time_ratio - b.time_ratio)[0];
     const fastest = converged ? `The fastest that looks converged in one frame: ${converged.method}, ${converged.setting} (${converged.time_ratio.toPrecision(2)}x). ` : "";
     const text = `${records.length} settings; filled points look converged (mean FLIP at most ${bound.flip}, 99th percentile at most ${bound.flip_p99}). ${fastest}On the Pareto front, fastest first: ${listed.join("; ")}.`;
     canvas.setAttribute("role", "img");
@@ -177,8 +178,12 @@ function fillTargets(body) {
   for (const t of results.targets) {
     const row = document.createElement("tr");
     // best: the fastest single-frame case that looks converged (none for most ray-marching groups).
-    const cells = [`${FAMILY_NAMES[t.family]}`, `${t.scene}, ${t.width}x${t.height}`,
-      t.best ?? "none in one frame", t.speedup ? `${t.speedup.toPrecision(3)} times` : "-"];
+    // The speed-up is the median of the pairs' ratios with its interval; a drifted group's is no finding.
+    const speedup = t.speedup
+      ? `${t.speedup.toPrecision(3)} times (${t.speedup_low.toPrecision(3)} to ${t.speedup_high.toPrecision(3)})`
+        + (t.drifted ? ", drifted: not a finding" : "")
+      : "-";
+    const cells = [`${FAMILY_NAMES[t.family]}`, `${t.scene}, ${t.width}x${t.height}`, t.best ?? "none in one frame", speedup];
     for (const text of cells) {
       const cell = document.createElement("td");
       cell.textContent = text;

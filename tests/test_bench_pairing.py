@@ -1,0 +1,131 @@
+"""Paired timing (py_reference/bench/pairing.py), the drift fields of a run, `bench
+--no-flip` and `bench --verify`. No test here passes or fails on a time, except that
+verify must name a ratio edited by 2x: a factor that no machine's noise here reaches
+(the replayed ratios moved by at most the committed tolerance between whole runs)."""
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from py_reference.bench.pairing import median_interval, summarise, time_pairs
+from py_reference.cli import main
+
+
+def test_pairs_alternate_abba():
+    """Baseline first in even pairs, the case first in odd ones, after one warm-up of the case."""
+    order = []
+    draws = {"B": lambda: order.append("B"), "C": lambda: order.append("C")}
+
+    def time_ms(draw):
+        draw()
+        return 2.0 if order[-1] == "C" else 1.0
+
+    paired = time_pairs(time_ms, draws["B"], draws["C"], pairs=4)
+    assert "".join(order) == "C" + "BC" + "CB" + "BC" + "CB"
+    assert paired.ratios == [2.0] * 4 and paired.ratio == 2.0 and (paired.low, paired.high) == (2.0, 2.0)
+
+
+def test_a_ratio_is_the_median_of_its_pairs_not_of_its_sides():
+    """A slow stretch that slows both sides of one pair moves neither the ratio nor the interval's middle."""
+    baseline = [10.0, 10.0, 30.0, 10.0, 10.0]  # the third pair ran in a slow minute
+    case = [5.0, 5.0, 15.0, 5.0, 5.0]
+    paired = summarise(baseline, case)
+    assert paired.ratios == [0.5] * 5 and paired.ratio == 0.5
+    assert paired.record()["baseline_ms_median"] == 10.0
+
+
+@pytest.mark.parametrize("n, k", [(5, 1), (8, 2), (10, 2), (20, 6), (40, 15)])
+def test_the_interval_is_the_binomial_order_statistic_one(n, k):
+    """[x_(k), x_(n-k+1)] covers the median with 1 - 2 P(B < k), B ~ Binomial(n, 1/2): the
+    largest k with coverage >= 0.9 (n=5: k=1, 93.75 %; n=20: k=6, 95.9 %)."""
+    values = [float(i) for i in range(1, n + 1)]
+    low, high, coverage = median_interval(values, 0.9)
+    assert (low, high) == (float(k), float(n - k + 1))
+    expected = 1 - 2 * sum(math.comb(n, i) for i in range(k)) / 2 ** n
+    assert coverage == pytest.approx(expected) and coverage >= 0.9
+    assert 1 - 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n < 0.9  # k + 1 would not do
+
+
+def test_too_few_pairs_give_the_whole_range_and_say_its_coverage():
+    low, high, coverage = median_interval([3.0, 1.0, 2.0], 0.9)
+    assert (low, high) == (1.0, 3.0) and coverage == pytest.approx(0.75)
+
+
+SLICE = ["--sizes", "160x90", "--scenes", "window_wall", "--families", "screen", "--methods", "graded taps"]
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("paired")
+    assert main(["bench", *SLICE, "--out", str(out)]) == 0
+    return out, json.loads((out / "results.json").read_text())
+
+
+def test_every_ratio_comes_from_pairs(small_run):
+    _, results = small_run
+    for r in results["records"]:
+        assert r["pairs"] == results["pairs"] == 5
+        assert r["time_ratio_low"] <= r["time_ratio"] <= r["time_ratio_high"]
+        assert r["baseline_ms_median"] > 0 and r["interval_confidence"] == pytest.approx(0.9375)
+    for t in results["targets"]:
+        assert t["speedup"] is None or t["speedup_low"] <= t["speedup"] <= t["speedup_high"]
+    (group,) = results["groups"]
+    assert group["baseline_spread"] >= 1 and len(group["attempts"]) >= 1 and isinstance(group["drifted"], bool)
+    assert len(results["machine"]["load_average_start"]) == 3 and len(results["machine"]["load_average_end"]) == 3
+
+
+def test_no_flip_writes_its_tables_and_an_rmse_plot(tmp_path):
+    out = tmp_path / "no_flip"
+    assert main(["bench", "--sizes", "48x27", "--scenes", "window_wall", "--families", "screen", "--methods", "graded",
+                 "--repeats", "1", "--no-flip", "--out", str(out)]) == 0
+    results = json.loads((out / "results.json").read_text())
+    assert all(r["flip"] is None and r["rmse"] > 0 for r in results["records"])
+    assert (out / "error_vs_time.png").stat().st_size > 10_000 and (out / "results.md").exists()
+
+
+def _edited(results: dict, tmp_path, factor: float = 2.0):
+    """A copy with the steadiest non-baseline case's ratio and interval multiplied by factor."""
+    base = results["baselines"]["screen"]
+    records = [r for r in results["records"] if (r["method"], r["setting"]) != (base["method"], base["setting"])]
+    steadiest = min(records, key=lambda r: r["time_ratio_high"] / r["time_ratio_low"])
+    edited = json.loads(json.dumps(results))
+    for r in edited["records"]:
+        if (r["method"], r["setting"]) == (steadiest["method"], steadiest["setting"]):
+            for key in ("time_ratio", "time_ratio_low", "time_ratio_high"):
+                r[key] *= factor
+    path = tmp_path / "edited.json"
+    path.write_text(json.dumps(edited))
+    return path, f"{steadiest['method']}, {steadiest['setting']}"
+
+
+def test_verify_fails_naming_a_ratio_edited_by_2x(small_run, tmp_path, capsys):
+    _, results = small_run
+    path, name = _edited(results, tmp_path)
+    code = main(["bench", "--verify", "--against", str(path), "--cases", str(len(results["records"]))])
+    err = capsys.readouterr().err
+    assert code == 1, err
+    assert name in err.splitlines()[-1], err  # the closing line names it
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda r: r["machine"].update(gl_renderer="NVIDIA H100/PCIe/SSE2"), "ratios of another driver are not comparable"),
+    (lambda r: [x.pop("time_ratio_low") for x in r["records"]], "predates paired timing"),
+    (lambda r: r.update(records=[]), "no benchmark records"),
+    (lambda r: [x.update(scene="moon") for x in r["records"]], "no scene 'moon'"),
+])
+def test_verify_refuses_results_it_cannot_replay(small_run, tmp_path, capsys, edit, message):
+    _, results = small_run
+    copy = json.loads(json.dumps(results))
+    edit(copy)
+    path = tmp_path / "results.json"
+    path.write_text(json.dumps(copy))
+    assert main(["bench", "--verify", "--against", str(path), "--cases", "1"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and message in err, err
+
+
+def test_verify_refuses_a_missing_file(tmp_path, capsys):
+    assert main(["bench", "--verify", "--against", str(tmp_path / "none.json")]) == 2
+    assert "No such file" in capsys.readouterr().err
