@@ -1,6 +1,8 @@
-"""Figures the article's text derives from the code's defaults, held to the manifest and
-the scenes (as the benchmark's figures are held to the results): a default changed in
-shaders/manifest.json or a scene fails here until the sentence is changed with it."""
+"""The article's text held to what it quotes. Figures derived from the code's defaults
+are held to the manifest and the scenes (as the benchmark's figures are held to the
+results): a default changed in shaders/manifest.json or a scene fails here until the
+sentence changes with it. And every citation has its reference, every reference a
+citation."""
 from __future__ import annotations
 
 import json
@@ -38,7 +40,7 @@ def test_the_froxel_cell_shape_is_the_defaults_own():
 
 def test_the_froxel_defaults_are_assassins_creed_ivs():
     assert (DEFAULTS["froxel_width"], DEFAULTS["froxel_height"], DEFAULTS["froxel_slices"]) == (160, 90, 64)
-    assert "160×90 columns and 64 slices (Wroński 2014), the grid's defaults here" in ARTICLE
+    assert re.search(r"160×90 columns and 64 slices \(<a [^>]+>Wroński 2014</a>\), the grid's defaults here", ARTICLE)
 
 
 def test_the_temporal_variance_figure_is_the_blends():
@@ -51,3 +53,24 @@ def test_no_sentence_of_the_step_integral_loses_a_digit_it_keeps():
     """#step-integral: 6e-8 / 1e-3 = 6e-5: three digits lost, about four kept (issue 23, item 4)."""
     assert re.search(r"6\\times10\^\{-5\}\\\): of float32's seven digits, three are lost and about four are kept",
                      ARTICLE)
+
+
+def _citations(html: str) -> tuple[list[str], list[str]]:
+    cited = re.findall(r'<a class="cite" href="#ref-([a-z0-9-]+)"', html)
+    listed = re.findall(r'<li id="ref-([a-z0-9-]+)"', html)
+    return cited, listed
+
+
+def test_every_citation_has_its_reference_and_every_reference_is_cited():
+    """The article's references (footer, li id="ref-KEY") and its citations (a class="cite"
+    href="#ref-KEY"): none dangling, none listed but never cited, none listed twice."""
+    cited, listed = _citations(ARTICLE)
+    assert len(listed) == len(set(listed)), "a reference is listed twice"
+    assert sorted(set(cited) - set(listed)) == [], "citations without a reference"
+    assert sorted(set(listed) - set(cited)) == [], "references the text never cites"
+    assert {"baran2010", "engelhardt2010", "chen2011", "yusov2013", "andersson2021"} <= set(cited)
+
+
+def test_a_dangling_citation_is_caught():
+    cited, listed = _citations(ARTICLE.replace('href="#ref-chen2011"', 'href="#ref-chen2012"', 1))
+    assert set(cited) - set(listed) == {"chen2012"}
