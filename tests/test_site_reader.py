@@ -218,12 +218,20 @@ def test_the_sun_sway_keeps_the_sun_in_sight(chromium, site_origin):
 def test_every_try_this_look_link_opens_its_preset(chromium, site_origin):
     opened = OpenedPage(chromium, f"{site_origin}/games.html", viewport=VIEWPORTS["desktop"])
     links = opened.page.eval_on_selector_all("article.game", """arts => arts.map(a => [
-        a.id, a.querySelector('a.try')?.getAttribute('href'), a.querySelector('.source a')?.href])""")
+        a.id, a.querySelector('a.try')?.getAttribute('href'), a.querySelector('.source a')?.href,
+        a.querySelector('.family').textContent])""")
     assert len(links) >= 10
-    for game, href, source in links:
-        assert href and source, f"{game}: needs a 'try this look' link and a linked source"
-        demo = "#" + urlparse(href).fragment  # the sandbox, or the ray-marching demo for the froxel engines
-        assert demo in ("#sandbox", "#raymarch"), f"{game}: links to {demo}"
+    for game, href, source, family in links:
+        assert source, f"{game}: needs a linked source"
+        if family == "Not published":  # no technique to show: no look either
+            assert href is None, f"{game}: offers a look for a technique nobody published"
+            continue
+        assert href, f"{game}: needs a 'try this look' link"
+        demo = "#" + urlparse(href).fragment
+        # Each look opens the demo of its own family: screen space in the sandbox, marches and grids in
+        # the ray-marching demo.
+        expected = "#sandbox" if family.startswith("Screen space") else "#raymarch"
+        assert family.startswith(("Screen space", "Ray marching")) and demo == expected, f"{game}: links to {demo}"
         opened.page.goto(f"{site_origin}/{href.lstrip('./')}")
         opened.wait_frames(f"{demo} .demo-view" if demo == "#raymarch" else SANDBOX)
         notice = opened.page.locator("#sandbox .notice[role=status]")
