@@ -219,3 +219,94 @@ def test_a_link_too_long_for_an_address_is_refused_with_a_message(sandbox):
     result.wait_for()
     assert "No link" in result.inner_text() and "download the shader folder" in result.inner_text()
     assert "#edits=" not in sandbox.page.url
+
+
+DIMMER = BLUR.replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "0.5 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)")
+SAVED = "localStorage.getItem('god-rays-shader-edits') ?? ''"
+
+
+def _shared_link(sandbox, text: str) -> str:
+    """A link to an edit of radial_blur.frag, made in the sandbox's own browser context."""
+    edit(sandbox, "radial_blur.frag", text)
+    sandbox.page.locator(f"{PAGE} button.share").click()
+    sandbox.page.wait_for_function("location.hash.startsWith('#edits=')")
+    return sandbox.page.url
+
+
+def test_a_shared_link_is_a_view_that_keeps_the_readers_own_edits(chromium, site_origin, sandbox):
+    """Issue 23, item 23: the reader's own edit, then someone's link, then the plain page:
+    the own edit is still there; 'Keep' takes the link's instead, and says so."""
+    link = _shared_link(sandbox, DIMMER)
+    reader = OpenedPage(chromium, f"{site_origin}/shader_sandbox.html", viewport=(1440, 900))
+    reader.wait_frames(VIEW)
+    edit(reader, "radial_blur.frag", BRIGHTER)
+    own = reader.page.evaluate(SAVED)
+    assert "2.0 * radialBlurRays" in own
+    reader.page.goto(link)
+    reader.wait_frames(VIEW)
+    notice = reader.page.locator(f"{PAGE} .notice")
+    assert "shared link" in notice.inner_text() and "Your own saved edits (1 file) are kept" in notice.inner_text()
+    assert reader.page.evaluate(SAVED) == own, "opening a link overwrote the reader's saved edits"
+    edit(reader, "radial_blur.frag", DIMMER + "\n// changed while looking\n")  # an edit of the link's view
+    assert reader.page.evaluate(SAVED) == own, "an edit of a link's view was saved over the reader's own"
+    reader.page.goto(f"{site_origin}/shader_sandbox.html")
+    reader.wait_frames(VIEW)
+    reader.page.wait_for_function("document.querySelector('#shader-sandbox').dataset.drawn === '1'")
+    assert "radial_blur.frag *" in reader.page.locator(f"{PAGE} .tabs").inner_text()
+    assert reader.page.evaluate(SAVED) == own
+    reader.page.goto(link)
+    reader.wait_frames(VIEW)
+    reader.page.locator(f"{PAGE} .notice button.keep-link").click()
+    assert "now your own" in notice.inner_text()
+    assert "0.5 * radialBlurRays" in reader.page.evaluate(SAVED)
+    reader.page.evaluate("localStorage.clear()")
+    reader.close()
+
+
+def test_back_to_own_edits_leaves_the_link(chromium, site_origin, sandbox):
+    link = _shared_link(sandbox, DIMMER)
+    reader = OpenedPage(chromium, f"{site_origin}/shader_sandbox.html", viewport=(1440, 900))
+    reader.wait_frames(VIEW)
+    edit(reader, "radial_blur.frag", BRIGHTER)
+    reader.page.goto(link)
+    reader.wait_frames(VIEW)
+    reader.page.locator(f"{PAGE} .notice button.back-to-own").click()
+    reader.page.wait_for_function("document.querySelector('#shader-sandbox .notice').textContent.includes('Back to')")
+    assert "#edits=" not in reader.page.url
+    assert "2.0 * radialBlurRays" in reader.page.evaluate("window.shaderSandbox.text('radial_blur.frag')")
+    reader.page.evaluate("localStorage.clear()")
+    reader.close()
+
+
+def _raw_deflate_link(payload: str) -> str:
+    import base64
+    import zlib
+
+    packer = zlib.compressobj(9, zlib.DEFLATED, -15)  # raw DEFLATE, as fflate's deflateSync writes
+    packed = packer.compress(payload.encode()) + packer.flush()
+    return base64.urlsafe_b64encode(packed).decode().rstrip("=")
+
+
+@pytest.mark.parametrize("size, message", [(4_000_000, "unpack to more than 256 KB"),
+                                           (20_000_000, "characters long, more than the 8000")])
+def test_a_crafted_link_is_refused_before_it_is_unpacked(chromium, site_origin, size, message):
+    """Issue 23, item 24: a link under 8000 characters carrying a 4 MB file, and a longer
+    one carrying 20 MB, each refused with its notice within seconds, nothing saved."""
+    import json
+
+    encoded = _raw_deflate_link(json.dumps({"version": "x", "changed": {"radial_blur.frag": "/" * size}}))
+    assert (len(encoded) < 8000) == (size < 10_000_000)
+    opened = OpenedPage(chromium, f"{site_origin}/shader_sandbox.html#edits={encoded}", viewport=(1440, 900))
+    opened.page.wait_for_function(f"document.querySelector('{PAGE} .notice').textContent.includes('{message}')",
+                                  timeout=5000)  # the crafted 4 MB link took 18.5 s before the bound
+    opened.wait_frames(VIEW)
+    assert opened.page.evaluate(SAVED) == ""
+    assert "*" not in opened.page.locator(f"{PAGE} .tabs").inner_text()
+    opened.close()
+
+
+def test_a_file_past_the_editors_bound_is_refused(sandbox):
+    sandbox.page.evaluate("(t) => window.shaderSandbox.edit('radial_blur.frag', t)", BLUR + "//" + "x" * 70000)
+    notice = sandbox.page.locator(f"{PAGE} .notice")
+    assert "more than the 65536 the editor takes for one file" in notice.inner_text()
+    assert "*" not in sandbox.page.locator(f"{PAGE} .tabs").inner_text()

@@ -23,7 +23,7 @@ import { paramControl, rangeControl } from "../ui/controls.js";
 import { limitCamera } from "../ui/camera_limits.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { checkProgram } from "./check_program.js";
-import { Edits } from "./edits.js";
+import { Edits, MAX_FILE } from "./edits.js";
 import { allShaderFiles } from "./shader_folder.js";
 
 const DEBOUNCE_MS = 400;
@@ -56,9 +56,35 @@ export function mountShaderSandbox(root) {
   const edits = new Edits(shaderFiles);
   const fromLink = new URLSearchParams(location.hash.slice(1)).get("edits");
   const said = fromLink ? edits.fromLink(fromLink) : edits.load();
-  if (said) {
+  const say = (text, ...buttons) => {
     notice.hidden = false;
-    notice.textContent = said;
+    notice.replaceChildren(text, ...buttons);
+  };
+  if (said) say(said);
+  else if (edits.viewingLink) sayViewingLink();
+
+  // A shared link is shown over the reader's own edits, which stay saved; one click takes either.
+  function sayViewingLink() {
+    const own = edits.ownCount();
+    const keep = Object.assign(document.createElement("button"), { type: "button", className: "keep-link",
+      textContent: own ? "Keep the link's edits (they replace my own)" : "Keep the link's edits" });
+    const back = Object.assign(document.createElement("button"), { type: "button", className: "back-to-own",
+      textContent: own ? "Back to my own edits" : "Back to the unedited shaders" });
+    keep.addEventListener("click", () => {
+      edits.keepLink();
+      say("The link's edits are now your own, saved in this browser.");
+    });
+    back.addEventListener("click", () => {
+      const problem = edits.backToOwn();
+      history.replaceState(null, "", location.pathname);
+      goodFiles = edits.files();
+      openFile(passFiles(edits.files(), passName)[0]);
+      check();
+      say(problem ?? (own ? "Back to your own edits." : "Back to the unedited shaders."));
+    });
+    say(`You are looking at the edits of a shared link (${edits.count} file${edits.count === 1 ? "" : "s"}). `
+      + (own ? `Your own saved edits (${own} file${own === 1 ? "" : "s"}) are kept: ` : "")
+      + "nothing is saved in this browser while you look, and what you change here stays in this page. ", keep, " ", back);
   }
   let goodFiles = edits.files(); // the last set that compiled: what the preview draws
   let drawnFiles = null; // the last set that drew a frame
@@ -147,9 +173,8 @@ export function mountShaderSandbox(root) {
   demo.canvas.addEventListener("webglcontextlost", () => {
     if (drawnFiles && goodFiles !== drawnFiles) {
       goodFiles = drawnFiles;
-      notice.hidden = false;
-      notice.textContent = "The GPU stopped while drawing your latest edit (an endless loop, or too much work for one frame), "
-        + "so the page restarted it and went back to the last version that drew a frame.";
+      say("The GPU stopped while drawing your latest edit (an endless loop, or too much work for one frame), "
+        + "so the page restarted it and went back to the last version that drew a frame.");
     }
   });
   demo.canvas.addEventListener("webglcontextrestored", () => {
@@ -170,7 +195,13 @@ export function mountShaderSandbox(root) {
   const editor = new EditorView({ parent: $(".editor") });
   const stateFor = (f) => EditorState.create({
     doc: edits.text(f),
-    extensions: [basicSetup, cpp(), darkTheme, EditorView.updateListener.of((update) => {
+    extensions: [basicSetup, cpp(), darkTheme, EditorState.transactionFilter.of((tr) => {
+      // A file past the editor's bound is refused before it is checked or compiled.
+      if (!tr.docChanged || tr.newDoc.length <= MAX_FILE) return tr;
+      say(`That change would make ${file} ${tr.newDoc.length} characters long, more than the ${MAX_FILE} the editor `
+        + "takes for one file; it was not made.");
+      return [];
+    }), EditorView.updateListener.of((update) => {
       if (!update.docChanged) return;
       edits.set(file, update.state.doc.toString());
       tabs();
@@ -359,6 +390,7 @@ export function mountShaderSandbox(root) {
       clearTimeout(checkTimer);
       check();
     },
+    text: (f) => edits.text(f),
   };
 
   openFile(passFiles(edits.files(), passName)[0]);
