@@ -161,9 +161,29 @@ def cmd_bench(args) -> int:
     if not os.access(writable, os.W_OK):
         raise HarnessError(f"--out {out}: {writable} is not writable")  # found now, not after the run
     methods = tuple(m for m in args.methods.split(",") if m)
-    results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip, methods=methods)
+    from .bench.busy_core import busy_core
+
+    with busy_core(args.busy_core):
+        results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip, methods=methods)
+    results["machine"]["busy_core"] = args.busy_core
     for path in write_all(results, out):
         print(f"wrote {path}")
+    return 0
+
+
+def cmd_bench_compare(args) -> int:
+    """bench-compare A B: 0 when every target of A holds in B (bench/compare.py), 1 naming those that do not."""
+    from .bench.compare import compare, table
+    from .bench.verify import load_results
+
+    first, second = load_results(Path(args.first), "first"), load_results(Path(args.second), "second")
+    result = compare(first, second, args.bound)
+    print(table(result, "A", "B"))
+    failing = [f"{' '.join(map(str, r['group']))}" for r in result["targets"] if not r["holds"]]
+    if failing:
+        print(f"error: {len(failing)} target speed-ups of A do not hold in B (intervals apart, or more than "
+              f"{args.bound:.0%} moved): {'; '.join(failing)}", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -268,6 +288,9 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--verify", action="store_true",
                        help="replay cases of committed results (--against), each paired with its baseline, and fail "
                             "naming those whose ratio falls outside the committed interval widened by --tolerance")
+    bench.add_argument("--busy-core", action="store_true",
+                       help="keep one core busy with a spinning process for the whole run (the check that paired "
+                            "ratios hold on a loaded machine; not for benchmark/)")
     bench.add_argument("--rewrite", action="store_true",
                        help="write the tables, plot and article figures of --out again from its results.json, "
                             "timing nothing (after a change to the report)")
@@ -276,6 +299,12 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--tolerance", type=float, default=None, help="--verify's widening of each interval, a fraction")
     bench.add_argument("--seed", type=int, default=0, help="--verify's draw of the cases beyond the targets'")
     bench.set_defaults(run=cmd_bench)
+
+    compare = sub.add_parser("bench-compare", help="two benchmark runs' targets and ratios side by side")
+    compare.add_argument("first", help="results.json of the first run (A)")
+    compare.add_argument("second", help="results.json of the second run (B)")
+    compare.add_argument("--bound", type=float, default=0.2, help="how far (a fraction) a target speed-up may move")
+    compare.set_defaults(run=cmd_bench_compare)
 
     noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")
     noise.set_defaults(run=cmd_blue_noise)

@@ -129,3 +129,29 @@ def test_verify_refuses_results_it_cannot_replay(small_run, tmp_path, capsys, ed
 def test_verify_refuses_a_missing_file(tmp_path, capsys):
     assert main(["bench", "--verify", "--against", str(tmp_path / "none.json")]) == 2
     assert "No such file" in capsys.readouterr().err
+
+
+def test_compare_holds_a_run_to_itself_and_names_a_target_that_moved(small_run, tmp_path, capsys):
+    out, results = small_run
+    assert main(["bench-compare", str(out / "results.json"), str(out / "results.json")]) == 0
+    moved = json.loads(json.dumps(results))
+    for t in results["targets"]:
+        for r in moved["records"]:
+            if (r["method"], r["setting"]) == (t["best_method"], t["best_setting"]):
+                for key in ("time_ratio", "time_ratio_low", "time_ratio_high"):
+                    r[key] *= 1.5  # the winner 1.5x slower: its speed-up 33 % lower, intervals apart
+    path = tmp_path / "moved.json"
+    path.write_text(json.dumps(moved))
+    capsys.readouterr()
+    assert main(["bench-compare", str(out / "results.json"), str(path)]) == 1
+    assert "screen window_wall 160 90" in capsys.readouterr().err
+
+
+def test_a_busy_core_runs_beside_the_run_and_ends_with_it(tmp_path):
+    import multiprocessing
+
+    out = tmp_path / "busy"
+    assert main(["bench", "--sizes", "32x18", "--scenes", "window_wall", "--families", "screen", "--methods", "graded",
+                 "--repeats", "1", "--no-flip", "--busy-core", "--out", str(out)]) == 0
+    assert json.loads((out / "results.json").read_text())["machine"]["busy_core"] is True
+    assert not [p for p in multiprocessing.active_children() if p.name == "busy-core"]

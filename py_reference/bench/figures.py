@@ -25,7 +25,8 @@ def _n(value: float, digits: int = 3) -> str:
     return f"{mantissa.rstrip('0').rstrip('.')}e{int(exponent)}"
 
 
-def _range(values: list[float], digits: int = 3, unit: str = "") -> str:
+def _range(values: list, digits: int = 3, unit: str = "") -> str:
+    values = [v for v in values if v is not None]  # a run without FLIP has no FLIP figures
     if not values:
         return MISSING
     low, high = _n(min(values), digits), _n(max(values), digits)

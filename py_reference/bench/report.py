@@ -93,6 +93,7 @@ def targets(results: dict) -> list[dict]:
                     "baseline": f"{base['method']}, {base['setting']}", "baseline_ms": baseline["baseline_ms_median"],
                     "baseline_flip": baseline["flip"], "baseline_flip_p99": baseline["flip_p99"],
                     "best": f"{best['method']}, {best['setting']}" if best else None,
+                    "best_method": best["method"] if best else None, "best_setting": best["setting"] if best else None,
                     "best_flip": best["flip"] if best else None, "best_flip_p99": best["flip_p99"] if best else None,
                     "speedup": speedup, "speedup_low": low, "speedup_high": high, "drifted": key in drifted,
                     "target": target, "met": bool(speedup and speedup >= target and key not in drifted),

@@ -32,8 +32,12 @@ CLOCK_CHECK_SIZE = (512, 512)
 # A group's baseline times the same draw for every case: its medians over the cases may
 # spread this far (greatest over least) before the group is timed again (RETIMES at most)
 # and then marked drifted. The same bound holds a group's baseline against the other
-# scenes' at that size.
-DRIFT_BOUND = 1.25
+# scenes' at that size. Measured on this machine (2026-12-18, llvmpipe, 2 cores): over
+# the four minutes of one group the baseline's medians spread 1.73x, while the group's
+# paired ratios matched another scene's of another day's run to within about 10 % (the
+# committed run's colonnade, timed unpaired, was 2.2x off). So the bound is where the
+# machine's state changes within a group by more than pairing is shown to absorb.
+DRIFT_BOUND = 2.0
 RETIMES = 2
 
 

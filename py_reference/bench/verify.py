@@ -12,6 +12,7 @@ from pathlib import Path
 
 from ..errors import HarnessError
 from ..scene import load_scene, scene_files
+from .report import targets
 from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene, time_cases
 
 # A replayed ratio may lie this far (as a factor) outside the committed interval. The
@@ -52,9 +53,10 @@ def chosen(results: dict, count: int, seed: int) -> list[dict]:
     records = results["records"]
     baseline = {f: (b["method"], b["setting"]) for f, b in results["baselines"].items()}
     is_baseline = lambda r: (r["method"], r["setting"]) == baseline[r["family"]]  # noqa: E731
-    best = {(t["family"], t["scene"], t["width"], t["height"], t["best"]) for t in results.get("targets", [])}
-    quoted = [r for r in records if (r["family"], r["scene"], r["width"], r["height"],
-                                     f"{r['method']}, {r['setting']}") in best and not is_baseline(r)]
+    best = {(t["family"], t["scene"], t["width"], t["height"], t["best_method"], t["best_setting"])
+            for t in targets(results)}
+    quoted = [r for r in records if (r["family"], r["scene"], r["width"], r["height"], r["method"], r["setting"])
+              in best and not is_baseline(r)]
     rest = [r for r in records if r not in quoted and not is_baseline(r)]
     random.Random(seed).shuffle(rest)
     return (quoted + rest)[:count]
