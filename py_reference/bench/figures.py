@@ -12,6 +12,8 @@ from ..paths import SHADERS_DIR
 from .metrics import LOOKS_CONVERGED
 
 MISSING = "not measured"
+# The sizes the article's sentences name: the benchmark's default sizes (cli.py's --sizes).
+ARTICLE_SIZES = ((1280, 720), (640, 360))
 SCREEN_DEFAULT_METHOD = {("graded", "middle"): "project: graded taps", ("graded", "jittered"): "project: graded jittered taps",
                          ("uniform", "middle"): "project: even midpoint taps"}
 
@@ -60,11 +62,10 @@ def article_figures(results: dict) -> dict[str, str]:
     out["even_most_taps"] = " or ".join(str(t) for t in sorted(set(most.values()))) if most else MISSING
     out["even_most_taps_p99"] = _range([r["flip_p99"] for r in even if int(r["setting"].split()[0]) == most[r["resolution"]]
                                         and r["flip_p99"] is not None], 2)
-    for width in sorted({t["width"] for t in screen}, reverse=True):
-        mine = [t for t in screen if t["width"] == width and t["speedup"]]
-        size = f"{width}x{mine[0]['height']}" if mine else str(width)
+    for width, height in ARTICLE_SIZES:  # always both, "not measured" in a run without one
+        mine = [t for t in screen if (t["width"], t["height"]) == (width, height) and t["speedup"]]
         out[f"screen_speedups_{width}"] = (_range([t["speedup"] for t in mine], 3) + " times") if mine else MISSING
-        out[f"screen_size_{width}"] = size
+        out[f"screen_size_{width}"] = f"{width}x{height}"
         out[f"screen_drifted_{width}"] = str(sum(t["drifted"] for t in mine))
     out.update(_default_case(results))
     held = [t["held_view_flip"] for t in screen if t["held_view_flip"] is not None]
