@@ -204,7 +204,10 @@ def _verify(args) -> int:
 
     cases = DEFAULT_CASES if args.cases is None else args.cases
     tolerance = TOLERANCE if args.tolerance is None else args.tolerance
-    rows = verify(Path(args.against), cases, tolerance, args.seed)
+    from .bench.busy_core import busy_core
+
+    with busy_core(args.busy_core):
+        rows = verify(Path(args.against), cases, tolerance, args.seed)
     print(table(rows, tolerance))
     outside = [r["case"] for r in rows if not r["holds"]]
     if outside:
@@ -289,8 +292,8 @@ def parser() -> argparse.ArgumentParser:
                        help="replay cases of committed results (--against), each paired with its baseline, and fail "
                             "naming those whose ratio falls outside the committed interval widened by --tolerance")
     bench.add_argument("--busy-core", action="store_true",
-                       help="keep one core busy with a spinning process for the whole run (the check that paired "
-                            "ratios hold on a loaded machine; not for benchmark/)")
+                       help="keep one core busy with a spinning process for the whole run or --verify (the check "
+                            "that paired ratios hold on a loaded machine; not for benchmark/)")
     bench.add_argument("--rewrite", action="store_true",
                        help="write the tables, plot and article figures of --out again from its results.json, "
                             "timing nothing (after a change to the report)")

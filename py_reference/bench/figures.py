@@ -14,8 +14,6 @@ from .metrics import LOOKS_CONVERGED
 MISSING = "not measured"
 # The sizes the article's sentences name: the benchmark's default sizes (cli.py's --sizes).
 ARTICLE_SIZES = ((1280, 720), (640, 360))
-SCREEN_DEFAULT_METHOD = {("graded", "middle"): "project: graded taps", ("graded", "jittered"): "project: graded jittered taps",
-                         ("uniform", "middle"): "project: even midpoint taps"}
 
 
 def _n(value: float, digits: int = 3) -> str:
@@ -85,15 +83,17 @@ def article_figures(results: dict) -> dict[str, str]:
 
 
 def _default_case(results: dict) -> dict:
-    """The sandbox's default screen-space setting (the manifest's) among the cases."""
-    defaults = load_manifest(SHADERS_DIR / "manifest.json").defaults("radial_blur")
-    method = SCREEN_DEFAULT_METHOD.get((defaults["tap_spacing"], defaults["tap_placement"]))
-    setting = f"{defaults['samples']} taps, {defaults['rays_resolution']}"
-    mine = [r for r in results["records"] if r["family"] == "screen" and r["method"] == method and r["setting"] == setting]
+    """The sandbox's default screen-space setting (the manifest's defaults) among the cases:
+    the project's blur with the default spacing, placement, resolution, upsample and taps."""
+    manifest = load_manifest(SHADERS_DIR / "manifest.json")
+    blur, composite = manifest.defaults("radial_blur"), manifest.defaults("composite")
+    wanted = {"tap_spacing": blur["tap_spacing"], "tap_placement": blur["tap_placement"],
+              "resolution": blur["rays_resolution"], "upsample": composite["rays_upsample"], "frames": 1}
+    mine = [r for r in results["records"] if r["family"] == "screen" and r["method"].startswith("project:")
+            and all(r.get(k) == v for k, v in wanted.items()) and r["setting"].startswith(f"{blur['samples']} taps,")]
     groups = {(r["scene"], r["width"]) for r in results["records"] if r["family"] == "screen"}
     converged = sum(r["looks_converged"] for r in mine)
-    return {"default_setting": f"{defaults['samples']} {defaults['tap_spacing']} taps at {defaults['rays_resolution']} "
-                               "resolution",
+    return {"default_setting": f"{blur['samples']} {blur['tap_spacing']} taps at {blur['rays_resolution']} resolution",
             "default_converged": (MISSING if not mine else "on every scene at every size" if converged == len(groups)
                                   else f"in {converged} of the {len(groups)} scenes and sizes"),
             "default_ratio": _range([r["time_ratio"] for r in mine], 2) if mine else MISSING}
