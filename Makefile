@@ -7,7 +7,7 @@ PY := $(VENV)/bin/python
 HOST ?= 127.0.0.1
 PORT ?= 5173
 
-.PHONY: serve test build setup update-goldens site-metrics
+.PHONY: serve test build setup update-goldens site-metrics lint format
 
 serve: build
 	npx vite preview --config site/vite.config.mjs --host $(HOST) --port $(PORT) --strictPort
@@ -24,8 +24,21 @@ site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*
 	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --set method=both --out site/public/stills/window_wall_fog.png
 	@touch $@
 
-test: setup node_modules/.installed site/public/stills/.made
+test: setup node_modules/.installed site/public/stills/.made lint
 	$(PY) -m pytest
+
+# Style, checked by `make test`: ruff (lint and format, 120 columns, pyproject.toml) for the
+# Python, prettier (.prettierrc.json) for the site's scripts and styles. `make format` fixes both.
+PRETTIER_FILES := "site/**/*.{js,mjs,css}"
+lint: setup node_modules/.installed
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+	npx prettier --check $(PRETTIER_FILES)
+
+format: setup node_modules/.installed
+	$(VENV)/bin/ruff check --fix .
+	$(VENV)/bin/ruff format .
+	npx prettier --write $(PRETTIER_FILES)
 
 setup: .stamps/system $(VENV)/.installed
 

@@ -5,6 +5,7 @@ neighbouring ranks lie far apart, so any threshold of it is evenly spread with n
 low-frequency clumps. `python -m py_reference blue-noise` rewrites shaders/data/blue_noise.json;
 the site and the harness both read that file.
 """
+
 from __future__ import annotations
 
 import json

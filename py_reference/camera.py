@@ -3,6 +3,7 @@
 Matrices are float64 NumPy arrays, row-major, acting on column vectors (M @ v); the GL
 side uploads their transpose, which is GL's column-major order.
 """
+
 from __future__ import annotations
 
 import math

@@ -1,4 +1,5 @@
 """Command line of the harness: `python -m py_reference --help`."""
+
 from __future__ import annotations
 
 import argparse
@@ -89,8 +90,7 @@ def cmd_pass(args) -> None:
     pass_ = manifest.get_pass(args.pass_name)
     if pass_.kind != "image":
         raise HarnessError(
-            f"pass {pass_.name} draws scene geometry and takes no images; "
-            f"use `render SCENE --stage {pass_.outputs[0]}`"
+            f"pass {pass_.name} draws scene geometry and takes no images; use `render SCENE --stage {pass_.outputs[0]}`"
         )
     overrides = _pairs(args.set, "--set")
     if pass_.name != manifest.display_pass:
@@ -118,15 +118,19 @@ def cmd_goldens(args) -> None:
 
     if args.action == "update":
         if Path(args.shaders).resolve() != SHADERS_DIR.resolve():
-            raise HarnessError(f"goldens update renders the project's own shaders ({SHADERS_DIR}); a folder of "
-                               f"edited shaders ({args.shaders}) is checked against the goldens, never made them: "
-                               "use `goldens check --shaders DIR`")
+            raise HarnessError(
+                f"goldens update renders the project's own shaders ({SHADERS_DIR}); a folder of "
+                f"edited shaders ({args.shaders}) is checked against the goldens, never made them: "
+                "use `goldens check --shaders DIR`"
+            )
         goldens.update(args.shaders, args.scene)
     else:
         failures = goldens.check(args.shaders, args.scene)
         if failures:
-            raise HarnessError(f"{len(failures)} golden image(s) differ: {', '.join(failures)} (actual, expected and "
-                               f"diff images in {goldens.FAILURE_DIR})")
+            raise HarnessError(
+                f"{len(failures)} golden image(s) differ: {', '.join(failures)} (actual, expected and "
+                f"diff images in {goldens.FAILURE_DIR})"
+            )
 
 
 def cmd_bench_skips(args) -> None:
@@ -181,8 +185,11 @@ def cmd_bench_compare(args) -> int:
     print(table(result, "A", "B"))
     failing = [f"{' '.join(map(str, r['group']))}" for r in result["targets"] if not r["holds"]]
     if failing:
-        print(f"error: {len(failing)} target speed-ups of A do not hold in B (intervals apart, or more than "
-              f"{args.bound:.0%} moved): {'; '.join(failing)}", file=sys.stderr)
+        print(
+            f"error: {len(failing)} target speed-ups of A do not hold in B (intervals apart, or more than "
+            f"{args.bound:.0%} moved): {'; '.join(failing)}",
+            file=sys.stderr,
+        )
         return 1
     return 0
 
@@ -211,8 +218,11 @@ def _verify(args) -> int:
     print(table(rows, tolerance))
     outside = [r["case"] for r in rows if not r["holds"]]
     if outside:
-        print(f"error: {len(outside)} of {len(rows)} replayed ratios fall outside the committed interval widened by "
-              f"{tolerance:.0%}: {'; '.join(outside)}", file=sys.stderr)
+        print(
+            f"error: {len(outside)} of {len(rows)} replayed ratios fall outside the committed interval widened by "
+            f"{tolerance:.0%}: {'; '.join(outside)}",
+            file=sys.stderr,
+        )
         return 1
     print(f"all {len(rows)} replayed ratios hold")
     return 0
@@ -240,25 +250,41 @@ def parser() -> argparse.ArgumentParser:
 
     def shaders_option(p):
         # Also after the command (`goldens check --shaders DIR`); absent, the top level's holds.
-        p.add_argument("--shaders", type=Path, default=argparse.SUPPRESS,
-                       help="shader folder with manifest.json (for example one downloaded from the Shader Sandbox)")
+        p.add_argument(
+            "--shaders",
+            type=Path,
+            default=argparse.SUPPRESS,
+            help="shader folder with manifest.json (for example one downloaded from the Shader Sandbox)",
+        )
 
     def common(p):
         shaders_option(p)
-        p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                       help="a parameter from the manifest (vectors as 0.4,0.6); repeatable")
+        p.add_argument(
+            "--set",
+            action="append",
+            default=[],
+            metavar="NAME=VALUE",
+            help="a parameter from the manifest (vectors as 0.4,0.6); repeatable",
+        )
         p.add_argument("--out", required=True, help=".exr (float data) or .png (display step applied)")
         p.add_argument("--reference", action="store_true", help="run the NumPy reference instead of GL")
 
     render = sub.add_parser("render", help="a scene through the pass graph")
     render.add_argument("scene", help="scene JSON file (see scenes/)")
     render.add_argument("--size", default=DEFAULT_SIZE, help=f"WIDTHxHEIGHT (default {DEFAULT_SIZE})")
-    render.add_argument("--frames", type=int, default=1,
-                        help="render this many frames of a held camera (jitter moving on, temporal history "
-                             "accumulating) and write the last")
-    render.add_argument("--stage", default="composite",
-                        help="slot to write: scene, occlusion, rays, depth, sun_shadow, spot_shadow, volumetric, composite, "
-                             "or an intermediate one (volumetric_raw, froxel_scattering, froxel_integrated, ...)")
+    render.add_argument(
+        "--frames",
+        type=int,
+        default=1,
+        help="render this many frames of a held camera (jitter moving on, temporal history "
+        "accumulating) and write the last",
+    )
+    render.add_argument(
+        "--stage",
+        default="composite",
+        help="slot to write: scene, occlusion, rays, depth, sun_shadow, spot_shadow, volumetric, composite, "
+        "or an intermediate one (volumetric_raw, froxel_scattering, froxel_integrated, ...)",
+    )
     common(render)
     render.set_defaults(run=cmd_render)
 
@@ -281,22 +307,37 @@ def parser() -> argparse.ArgumentParser:
     bench.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
     bench.add_argument("--families", default="screen,march", help="comma-separated: screen, march")
     bench.add_argument("--repeats", type=int, default=5, help="timed runs per case after one warm-up")
-    bench.add_argument("--methods", default="",
-                       help="comma-separated parts of method names: time only those (and the baseline); "
-                            "a partial run, not for benchmark/")
+    bench.add_argument(
+        "--methods",
+        default="",
+        help="comma-separated parts of method names: time only those (and the baseline); "
+        "a partial run, not for benchmark/",
+    )
     bench.add_argument("--no-flip", action="store_true", help="skip the FLIP metric (the slowest part at 1280x720)")
-    bench.add_argument("--out", default="bench-out",
-                       help=f"directory for results.json/.csv/.md and the plot; {BENCHMARK_DIR.name}/ holds the "
-                            "committed results the article draws")
-    bench.add_argument("--verify", action="store_true",
-                       help="replay cases of committed results (--against), each paired with its baseline, and fail "
-                            "naming those whose ratio falls outside the committed interval widened by --tolerance")
-    bench.add_argument("--busy-core", action="store_true",
-                       help="keep one core busy with a spinning process for the whole run or --verify (the check "
-                            "that paired ratios hold on a loaded machine; not for benchmark/)")
-    bench.add_argument("--rewrite", action="store_true",
-                       help="write the tables, plot and article figures of --out again from its results.json, "
-                            "timing nothing (after a change to the report)")
+    bench.add_argument(
+        "--out",
+        default="bench-out",
+        help=f"directory for results.json/.csv/.md and the plot; {BENCHMARK_DIR.name}/ holds the "
+        "committed results the article draws",
+    )
+    bench.add_argument(
+        "--verify",
+        action="store_true",
+        help="replay cases of committed results (--against), each paired with its baseline, and fail "
+        "naming those whose ratio falls outside the committed interval widened by --tolerance",
+    )
+    bench.add_argument(
+        "--busy-core",
+        action="store_true",
+        help="keep one core busy with a spinning process for the whole run or --verify (the check "
+        "that paired ratios hold on a loaded machine; not for benchmark/)",
+    )
+    bench.add_argument(
+        "--rewrite",
+        action="store_true",
+        help="write the tables, plot and article figures of --out again from its results.json, "
+        "timing nothing (after a change to the report)",
+    )
     bench.add_argument("--against", default=str(BENCHMARK_DIR / "results.json"), help="results.json to verify")
     bench.add_argument("--cases", type=int, default=None, help="how many cases --verify replays (the targets' first)")
     bench.add_argument("--tolerance", type=float, default=None, help="--verify's widening of each interval, a fraction")

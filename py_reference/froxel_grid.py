@@ -1,6 +1,7 @@
 """The froxel grid's layout (lib/froxel_grid.glsl): how its slices tile a 2D atlas, and
 whether an atlas fits the GL driver's largest texture. The GLSL, site/src/gl/
 froxel_grid.js and this file hold the same rules; the tests hold them together."""
+
 from __future__ import annotations
 
 import math
@@ -33,8 +34,10 @@ def check_grid(grid: dict[str, str], params: dict, max_size: int | None) -> None
     or when its atlas is larger than the driver's largest texture (naming the largest
     grids that fit)."""
     if not params[grid["near"]] < params[grid["far"]]:
-        raise HarnessError(f"parameter {grid['near']} ({params[grid['near']]:g}) must be less than "
-                           f"{grid['far']} ({params[grid['far']]:g}): the grid's first slice ends there")
+        raise HarnessError(
+            f"parameter {grid['near']} ({params[grid['near']]:g}) must be less than "
+            f"{grid['far']} ({params[grid['far']]:g}): the grid's first slice ends there"
+        )
     width, height, slices = grid_of(grid, params)
     atlas = atlas_size(width, height, slices)
     if max_size is not None and max(atlas) > max_size:
@@ -51,5 +54,7 @@ def fit_message(names: tuple[str, str, str], grid: tuple[int, int, int], atlas: 
     options = [f"{names[2]} {fewer} at {width}x{height}"] if fewer else []
     if max(atlas_size(*smaller, slices)) <= max_size:
         options.append(f"{smaller[0]}x{smaller[1]} columns at {slices} slices")
-    return (f"froxel grid {width}x{height}x{slices} needs a {atlas[0]}x{atlas[1]} texture atlas, larger than this GL "
-            f"driver's largest texture ({max_size}); the largest that fit: {' or '.join(options) or 'none'}")
+    return (
+        f"froxel grid {width}x{height}x{slices} needs a {atlas[0]}x{atlas[1]} texture atlas, larger than this GL "
+        f"driver's largest texture ({max_size}); the largest that fit: {' or '.join(options) or 'none'}"
+    )

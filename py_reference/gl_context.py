@@ -2,6 +2,7 @@
 
 On a machine without a GPU this is Mesa's llvmpipe; with an EGL GPU driver, that GPU.
 """
+
 from __future__ import annotations
 
 import moderngl

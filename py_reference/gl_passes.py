@@ -4,6 +4,7 @@ prelude, float32 RGBA targets, bilinear clamp-to-edge inputs.
 Every active uniform of a program must be a manifest parameter of its pass, one of its
 input slots or a manifest binding; anything else is a manifest and shader that drifted.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -15,12 +16,12 @@ import numpy as np
 from .blue_noise import load_noise
 from .errors import HarnessError
 from .froxel_grid import atlas_tiles, grid_of
-from .sizes import ceil_div
 from .glsl_include import FlatSource, build_source
 from .manifest import Manifest, Pass, load_manifest
 from .meshes import unit_mesh
 from .paths import SHADERS_DIR
 from .scene import Scene
+from .sizes import ceil_div
 
 DIALECT = "gl330"
 # Two triangles covering clip space; z is set by the vertex shader.
@@ -200,7 +201,11 @@ class GLPasses:
         return load_noise(self.manifest.path.parent / self.manifest.data[slot])
 
     def run_image(
-        self, pass_name: str, inputs: dict[str, np.ndarray], params: dict[str, Any], bindings: dict | None = None,
+        self,
+        pass_name: str,
+        inputs: dict[str, np.ndarray],
+        params: dict[str, Any],
+        bindings: dict | None = None,
         size: tuple[int, int] | None = None,
     ) -> np.ndarray:
         self.make_current()
@@ -217,8 +222,15 @@ class GLPasses:
         finally:
             self._release(fbo, list(textures.values()) + owned)
 
-    def draw_image(self, pass_name: str, textures: dict[str, moderngl.Texture], params: dict[str, Any],
-                   bindings: dict | None, fbo: moderngl.Framebuffer, size: tuple[int, int]) -> None:
+    def draw_image(
+        self,
+        pass_name: str,
+        textures: dict[str, moderngl.Texture],
+        params: dict[str, Any],
+        bindings: dict | None,
+        fbo: moderngl.Framebuffer,
+        size: tuple[int, int],
+    ) -> None:
         """One image pass from textures already on the GPU (one per input slot) into `fbo`,
         whose `size` is the pass's output's; nothing is read back. run_image is this with
         an upload before and a read after; an executor that keeps its slots on the GPU
@@ -303,9 +315,7 @@ class GLPasses:
             )
         return self._meshes[kind]
 
-    def run_geometry(
-        self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict[str, Any]
-    ) -> np.ndarray:
+    def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict[str, Any]) -> np.ndarray:
         self.make_current()
         return self._run_geometry(pass_name, scene, size, params)
 

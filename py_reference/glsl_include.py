@@ -18,6 +18,7 @@ the two to the same output):
 Every output line is mapped back to (file, line), so a compiler message that names line
 N of the flattened source can name the original file instead.
 """
+
 from __future__ import annotations
 
 import posixpath
@@ -75,7 +76,7 @@ def flatten(root: Path, file: str) -> FlatSource:
 
     def expand(rel: str, stack: tuple[str, ...]) -> None:
         if rel in stack:
-            chain = " -> ".join(stack[stack.index(rel):] + (rel,))
+            chain = " -> ".join(stack[stack.index(rel) :] + (rel,))
             raise HarnessError(f"shader include cycle: {chain}")
         if rel in emitted:
             return
@@ -89,8 +90,7 @@ def flatten(root: Path, file: str) -> FlatSource:
         for number, line in enumerate(text.split("\n"), start=1):
             if VERSION_LINE.match(line):
                 raise HarnessError(
-                    f"{rel}:{number}: shared shader files carry no #version line; "
-                    "each runtime prepends its own"
+                    f"{rel}:{number}: shared shader files carry no #version line; each runtime prepends its own"
                 )
             match = INCLUDE_LINE.match(line)
             if match:

@@ -13,6 +13,7 @@ the stages are HDR (a sun disc of 20 next to a sky of 0.01):
 - and it fails at once when any pixel is off by more than HARD_FAIL: 0.1 of peak, which
   no rounding makes, only a changed shape or parameter.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -42,9 +43,15 @@ GOLDEN_SIZE = (160, 90)
 GOLDEN_SETTINGS = {"method": "both"}
 GOLDEN_RUNS = (
     (GOLDEN_SETTINGS, None),
-    (dict(GOLDEN_SETTINGS, integration="froxel"), {"froxel_scattering": "froxel_scattering",
-                                                   "froxel_integrated": "froxel_integrated",
-                                                   "volumetric": "volumetric_froxel", "composite": "composite_froxel"}),
+    (
+        dict(GOLDEN_SETTINGS, integration="froxel"),
+        {
+            "froxel_scattering": "froxel_scattering",
+            "froxel_integrated": "froxel_integrated",
+            "volumetric": "volumetric_froxel",
+            "composite": "composite_froxel",
+        },
+    ),
 )
 
 
@@ -137,8 +144,9 @@ def render_stages(executor, scene_file: Path) -> dict[str, np.ndarray]:
     for settings, kept in golden_runs(manifest):
         slots = {}
         for stage in ends(manifest):
-            slots.update(pass_graph.render_slots(executor, scene, GOLDEN_SIZE, stage,
-                                                 _run_values(manifest, settings, stage)))
+            slots.update(
+                pass_graph.render_slots(executor, scene, GOLDEN_SIZE, stage, _run_values(manifest, settings, stage))
+            )
         out.update({name: slots[slot] for slot, name in kept.items()})
     return out
 
@@ -197,7 +205,9 @@ def update(shaders_dir: Path, only: list[str] | None = None) -> None:
             path = golden_path(file.stem, stage)
             old = read_image(path) if path.is_file() else None
             if old is not None and old.shape != image.shape:
-                state = f"replaced: size changed from {old.shape[1]}x{old.shape[0]} to {image.shape[1]}x{image.shape[0]}"
+                state = (
+                    f"replaced: size changed from {old.shape[1]}x{old.shape[0]} to {image.shape[1]}x{image.shape[0]}"
+                )
             elif old is not None:
                 result = compare(image, old)
                 if result.max_error == 0:

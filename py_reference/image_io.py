@@ -4,6 +4,7 @@ rows top-down as a person views it; the GL layer flips to GL's bottom-up order.
 Writes go to a temporary file beside the target and are renamed into place, so a failed
 run never leaves a half-written file.
 """
+
 from __future__ import annotations
 
 import os

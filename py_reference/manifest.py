@@ -3,6 +3,7 @@
 Everything about a parameter (type, default, range, step, unit, meaning) is read from
 the manifest; nothing here repeats a value from it.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -123,7 +124,9 @@ class Param:
             if not math.isfinite(part):
                 raise HarnessError(f"{where}: {shown(value)} is not finite")
             if not (self.min <= part <= self.max):
-                raise HarnessError(f"{where}: {shown(value)} is outside its range [{shown(self.min)}, {shown(self.max)}]")
+                raise HarnessError(
+                    f"{where}: {shown(value)} is outside its range [{shown(self.min)}, {shown(self.max)}]"
+                )
         if self.type in VECTOR_SIZES:
             return list(parts)
         return parts[0]
@@ -197,6 +200,7 @@ class Pass:
     def reads_frame(self, params: dict) -> bool:
         when = self.reads_frame_when
         return when is None or (bool(when) and all(params[k] in v for k, v in when.items()))
+
     slice_sweep: dict[str, str] | None = None  # main drawn once per slice of its grid, then a merge program
     # (the manifest's slice_sweep: uniform names of the slice, the carry atlas, even and odd, the merge role)
     grid: dict[str, str] | None = None  # role (width, height, slices, near, far) -> parameter: the output is that
@@ -241,8 +245,10 @@ class Pass:
         identity_when input, by the rule's `values`: any one of its conditions, each a
         {parameter: allowed values} that must all hold (e.g. the temporal pass under a
         froxel grid, or with its blend off)."""
-        return any(all(values.get(name) in allowed for name, allowed in condition.items())
-                   for condition in (self.identity_when or {}).get("values", ()))
+        return any(
+            all(values.get(name) in allowed for name, allowed in condition.items())
+            for condition in (self.identity_when or {}).get("values", ())
+        )
 
     def option_defines(self, params: dict) -> dict[str, int]:
         """The #defines of this pass's enum values (e.g. MODE 1), which pick its program.
@@ -282,7 +288,10 @@ class Manifest:
     @property
     def params(self) -> dict[str, Param]:
         """Every parameter of every pass and of the sequence, by its (globally unique) name."""
-        return {**self.sequence_params, **{name: p for pass_ in self.passes.values() for name, p in pass_.params.items()}}
+        return {
+            **self.sequence_params,
+            **{name: p for pass_ in self.passes.values() for name, p in pass_.params.items()},
+        }
 
     def param(self, name: str) -> Param:
         """A parameter by its name, or a HarnessError naming every one there is."""
@@ -374,13 +383,14 @@ def load_manifest(path: Path) -> Manifest:
         # Typed, since JSON writes 1.0 as 1 to a JavaScript reader: a float constant must
         # reach GLSL as a float literal in both runtimes (glsl_defines; glslDefines in the site).
         kind = spec.get("type")
-        if kind not in SCALAR_TYPES or not isinstance(spec.get("value"), (int, float)) or \
-                (kind == "int" and not float(spec["value"]).is_integer()):
+        if (
+            kind not in SCALAR_TYPES
+            or not isinstance(spec.get("value"), (int, float))
+            or (kind == "int" and not float(spec["value"]).is_integer())
+        ):
             raise HarnessError(f"manifest: constant {name} needs a type (int or float) and a number of that type")
         constants[name] = int(spec["value"]) if kind == "int" else float(spec["value"])
-    bindings = {
-        name: spec["type"] for name, spec in raw.get("bindings", {}).items() if name != "about"
-    }
+    bindings = {name: spec["type"] for name, spec in raw.get("bindings", {}).items() if name != "about"}
     passes: dict[str, Pass] = {}
     seen_params: dict[str, str] = {}
     sequence = {}
@@ -400,10 +410,7 @@ def load_manifest(path: Path) -> Manifest:
                 )
             seen_params[name] = pass_name
             params[name] = _param(pass_name, name, pspec)
-        programs = {
-            role: Program(vertex=p["vertex"], fragment=p["fragment"])
-            for role, p in spec["programs"].items()
-        }
+        programs = {role: Program(vertex=p["vertex"], fragment=p["fragment"]) for role, p in spec["programs"].items()}
         for program in programs.values():
             for file in (program.vertex, program.fragment):
                 if not (Path(path).parent / file).is_file():
@@ -421,27 +428,40 @@ def load_manifest(path: Path) -> Manifest:
             raise HarnessError(f"manifest: pass {pass_name}: black_when_black names {black_when_black!r}, not an input")
         light_param = (spec.get("needs_light_on_screen") or {}).get("param")
         if light_param is not None and (light_param not in params or params[light_param].type != "vec2"):
-            raise HarnessError(f"manifest: pass {pass_name}: needs_light_on_screen names {light_param!r}, "
-                               "not a vec2 parameter of the pass")
+            raise HarnessError(
+                f"manifest: pass {pass_name}: needs_light_on_screen names {light_param!r}, "
+                "not a vec2 parameter of the pass"
+            )
         grid = {k: v for k, v in spec.get("grid", {}).items() if k != "about"} or None
         if grid is not None:
             kinds = {**{r: "int" for r in GRID_ROLES[:3]}, **{r: "float" for r in GRID_ROLES[3:]}}
             merged = {**shared, **spec.get("params", {})}
-            if set(grid) != set(GRID_ROLES) or any(merged.get(name, {}).get("type") != kinds[role]
-                                                   for role, name in grid.items()):
-                raise HarnessError(f"manifest: pass {pass_name}: grid must name int parameters for "
-                                   f"width, height and slices and float ones for near and far")
+            if set(grid) != set(GRID_ROLES) or any(
+                merged.get(name, {}).get("type") != kinds[role] for role, name in grid.items()
+            ):
+                raise HarnessError(
+                    f"manifest: pass {pass_name}: grid must name int parameters for "
+                    f"width, height and slices and float ones for near and far"
+                )
         sweep = {k: v for k, v in spec.get("slice_sweep", {}).items() if k != "about"} or None
-        if sweep is not None and (grid is None or set(sweep) != {"slice", "carry", "even", "odd", "merge"}
-                                  or sweep["merge"] not in programs
-                                  or not {sweep[k] for k in ("slice", "carry", "even", "odd")} <= set(bindings)):
-            raise HarnessError(f"manifest: pass {pass_name}: slice_sweep needs a grid, a merge program and "
-                               "bindings for slice, carry, even and odd")
+        if sweep is not None and (
+            grid is None
+            or set(sweep) != {"slice", "carry", "even", "odd", "merge"}
+            or sweep["merge"] not in programs
+            or not {sweep[k] for k in ("slice", "carry", "even", "odd")} <= set(bindings)
+        ):
+            raise HarnessError(
+                f"manifest: pass {pass_name}: slice_sweep needs a grid, a merge program and "
+                "bindings for slice, carry, even and odd"
+            )
         reference = spec.get("reference")
-        if (reference is None and spec["kind"] == "image") or \
-                (reference is not None and not re.fullmatch(r"[a-z_][a-z0-9_]*\.[a-z_][a-z0-9_]*", str(reference))):
-            raise HarnessError(f"manifest: pass {pass_name}: reference must name a module.function of "
-                               "py_reference/reference/ (only a geometry pass may have none: its map is rasterised only)")
+        if (reference is None and spec["kind"] == "image") or (
+            reference is not None and not re.fullmatch(r"[a-z_][a-z0-9_]*\.[a-z_][a-z0-9_]*", str(reference))
+        ):
+            raise HarnessError(
+                f"manifest: pass {pass_name}: reference must name a module.function of "
+                "py_reference/reference/ (only a geometry pass may have none: its map is rasterised only)"
+            )
         if spec.get("size") is not None and spec["size"] not in constants:
             raise HarnessError(f"manifest: pass {pass_name}: size {spec['size']!r} is not a constant")
         passes[pass_name] = Pass(
@@ -457,9 +477,14 @@ def load_manifest(path: Path) -> Manifest:
             size=spec.get("size"),
             input_when=input_when or None,
             output_divisor=(spec["output_divisor"]["param"], spec["output_divisor"]["values"])
-            if "output_divisor" in spec else None,
-            divisor_only_when={k: tuple(v) for k, v in spec["output_divisor"].get("only_when", {}).items() if k != "about"}
-            or None if "output_divisor" in spec else None,
+            if "output_divisor" in spec
+            else None,
+            divisor_only_when={
+                k: tuple(v) for k, v in spec["output_divisor"].get("only_when", {}).items() if k != "about"
+            }
+            or None
+            if "output_divisor" in spec
+            else None,
             history=spec.get("history"),
             held_view_history="held_view_history" in spec,
             skip_when=tuple(spec.get("skip_when", {}).get("any", ())),
@@ -475,35 +500,51 @@ def load_manifest(path: Path) -> Manifest:
             slice_sweep=sweep,
             # false: never reads it; {param: values}: reads it under those values
             reads_frame_when={k: tuple(v) for k, v in (spec["reads_frame_when"] or {}).items() if k != "about"}
-            if "reads_frame_when" in spec else None,
+            if "reads_frame_when" in spec
+            else None,
         )
     for name, pass_ in list(passes.items()):
         if pass_.reads_params_of is not None:
             other = passes.get(pass_.reads_params_of)
             if other is None or other.reads_params_of is not None:
                 raise HarnessError(f"manifest: pass {name}: reads_params_of names no pass with parameters of its own")
-            divisors = {slot: other.output_divisor for slot in other.outputs
-                        if other.output_divisor and slot in pass_.inputs}
+            divisors = {
+                slot: other.output_divisor for slot in other.outputs if other.output_divisor and slot in pass_.inputs
+            }
             passes[name] = dataclasses.replace(pass_, shared_params=dict(other.params), input_divisors=divisors or None)
         passes[name] = dataclasses.replace(passes[name], sequence_params=sequence)
         for slot, needed in (pass_.input_with or {}).items():
-            if slot not in pass_.inputs or needed not in pass_.inputs[:pass_.inputs.index(slot)]:
-                raise HarnessError(f"manifest: pass {name}: input_with must name two of its inputs, the one "
-                                   "that must be computed first")
+            if slot not in pass_.inputs or needed not in pass_.inputs[: pass_.inputs.index(slot)]:
+                raise HarnessError(
+                    f"manifest: pass {name}: input_with must name two of its inputs, the one "
+                    "that must be computed first"
+                )
     data = {slot: d["file"] for slot, d in raw.get("data", {}).items() if slot != "about"}
     every = set(sequence) | {n for p in passes.values() for n in p.params}
     for name, pass_ in passes.items():
         rule = (pass_.identity_when or {}).get("values", [])
-        if rule and (pass_.identity_when.get("input") not in pass_.inputs or not isinstance(rule, list)
-                     or not all(isinstance(c, dict) and c and set(c) <= every for c in rule)):
-            raise HarnessError(f"manifest: pass {name}: identity_when's values must be a list of conditions "
-                               "on parameters, and its input a slot")
+        if rule and (
+            pass_.identity_when.get("input") not in pass_.inputs
+            or not isinstance(rule, list)
+            or not all(isinstance(c, dict) and c and set(c) <= every for c in rule)
+        ):
+            raise HarnessError(
+                f"manifest: pass {name}: identity_when's values must be a list of conditions "
+                "on parameters, and its input a slot"
+            )
     display = raw.get("display_pass")
     if display not in passes or passes[display].kind != "image" or len(passes[display].inputs) != 1:
         raise HarnessError("manifest: display_pass must name an image pass with one input")
     _check_define_names(constants, passes)
-    return Manifest(path=Path(path), constants=constants, passes=passes, bindings=bindings, data=data,
-                    sequence_params=sequence, display_pass=display)
+    return Manifest(
+        path=Path(path),
+        constants=constants,
+        passes=passes,
+        bindings=bindings,
+        data=data,
+        sequence_params=sequence,
+        display_pass=display,
+    )
 
 
 def input_divisor_define(slot: str) -> str:
@@ -523,9 +564,11 @@ def _check_define_names(constants: dict, passes: dict[str, Pass]) -> None:
         for param in pass_.params.values():
             if param.type != "enum":
                 continue
-            names = {**{n: f"an option of {param.name}" for n in param.define_names()},
-                     param.default_define: f"the default of {param.name}",
-                     param.option_define: f"the value of {param.name}"}
+            names = {
+                **{n: f"an option of {param.name}" for n in param.define_names()},
+                param.default_define: f"the default of {param.name}",
+                param.option_define: f"the value of {param.name}",
+            }
             for name, meaning in names.items():
                 if name in seen:
                     raise HarnessError(f"manifest: GLSL define {name} would be both {seen[name]} and {meaning}")

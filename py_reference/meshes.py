@@ -5,6 +5,7 @@ Unit shapes: box [-0.5, 0.5]^3; sphere of radius 1; cylinder of radius 1 along Y
 Every triangle winds counter-clockwise seen from the side its normals point to, so
 gl_FrontFacing tells the outside.
 """
+
 from __future__ import annotations
 
 import json

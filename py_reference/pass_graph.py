@@ -9,6 +9,7 @@ it read. Rendering a stage runs exactly the passes that stage needs with those v
 Both executors, GL (gl_passes.GLPasses) and NumPy (reference.ReferencePasses), have
 the same methods, run_geometry, run_image and load_data, so the graph logic is shared.
 """
+
 from __future__ import annotations
 
 from typing import Any, Protocol
@@ -21,13 +22,20 @@ from .manifest import SEQUENCE, Manifest, Pass
 from .scene import Scene
 from .sizes import ceil_div, reduced
 
+
 class Executor(Protocol):
     manifest: Manifest
 
     def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray: ...
 
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict,
-                  bindings: dict | None = None, size: tuple[int, int] | None = None) -> np.ndarray: ...
+    def run_image(
+        self,
+        pass_name: str,
+        inputs: dict[str, np.ndarray],
+        params: dict,
+        bindings: dict | None = None,
+        size: tuple[int, int] | None = None,
+    ) -> np.ndarray: ...
 
     def load_data(self, slot: str) -> np.ndarray: ...
 
@@ -78,8 +86,10 @@ def resolve_params(
             )
         checked = param.parse(value) if isinstance(value, str) else param.check(value)
         (sequence if param.pass_name == SEQUENCE else resolved[param.pass_name])[name] = checked
-    return {p.name: {**sequence, **(resolved[p.reads_params_of] if p.reads_params_of else {}), **resolved[p.name]}
-            for p in passes}
+    return {
+        p.name: {**sequence, **(resolved[p.reads_params_of] if p.reads_params_of else {}), **resolved[p.name]}
+        for p in passes
+    }
 
 
 def _divided(manifest: Manifest, slot: str, width: int, height: int) -> list[tuple[int, tuple[int, int]]]:
@@ -97,13 +107,19 @@ def _free_size(manifest: Manifest, slot: str) -> bool:
     if slot in manifest.data:
         return True
     slot = manifest.history_slots.get(slot, slot)
-    return any(slot in p.outputs and (p.size is not None or p.output_divisor or p.grid)
-               for p in manifest.passes.values())
+    return any(
+        slot in p.outputs and (p.size is not None or p.output_divisor or p.grid) for p in manifest.passes.values()
+    )
 
 
 def run_image_pass(
-    executor: Executor, pass_name: str, inputs: dict[str, np.ndarray], params: dict, scene: Scene | None = None,
-    extra_bindings: dict | None = None, screen: tuple[int, int] | None = None,
+    executor: Executor,
+    pass_name: str,
+    inputs: dict[str, np.ndarray],
+    params: dict,
+    scene: Scene | None = None,
+    extra_bindings: dict | None = None,
+    screen: tuple[int, int] | None = None,
 ) -> np.ndarray:
     """One image pass on given images, after checking the slots and sizes agree. Inputs
     the parameters do not read may be left out; they are filled with black. A froxel
@@ -113,8 +129,7 @@ def run_image_pass(
     pass_ = manifest.get_pass(pass_name)
     if pass_.kind != "image":
         raise HarnessError(
-            f"pass {pass_name} draws scene geometry and takes no images; "
-            f"use `render SCENE --stage {pass_.outputs[0]}`"
+            f"pass {pass_name} draws scene geometry and takes no images; use `render SCENE --stage {pass_.outputs[0]}`"
         )
     if pass_.needs_scene and scene is None:
         raise HarnessError(
@@ -122,26 +137,32 @@ def run_image_pass(
         )
     unknown = set(inputs) - set(pass_.inputs)
     if unknown:
-        raise HarnessError(f"pass {pass_name} has no input slot {sorted(unknown)[0]!r}; its slots: {', '.join(pass_.inputs)}")
+        raise HarnessError(
+            f"pass {pass_name} has no input slot {sorted(unknown)[0]!r}; its slots: {', '.join(pass_.inputs)}"
+        )
     inputs = dict(inputs)
     for slot in pass_.inputs:
         if slot not in inputs and slot in manifest.data:
             inputs[slot] = executor.load_data(slot)
     # A missing history is the first frame of a shot: black, with historyValid 0.
-    missing = [s for s in pass_.inputs if s not in inputs and pass_.needs(s, params) and s not in manifest.history_slots]
+    missing = [
+        s for s in pass_.inputs if s not in inputs and pass_.needs(s, params) and s not in manifest.history_slots
+    ]
     if missing:
         raise HarnessError(f"pass {pass_name} needs input slot {missing[0]!r} (--in {missing[0]}=IMAGE)")
     if pass_.grid is not None:
         if screen is None:
-            raise HarnessError(f"pass {pass_name} divides a screen camera's frustum; use `render SCENE --stage "
-                               f"{pass_.outputs[0]}`")
+            raise HarnessError(
+                f"pass {pass_name} divides a screen camera's frustum; use `render SCENE --stage {pass_.outputs[0]}`"
+            )
         check_grid(pass_.grid, params, getattr(executor, "max_size", None))
         for slot in pass_.inputs:
             if slot not in inputs:
                 inputs[slot] = constant(1, 1, EMPTY) if slot in manifest.history_slots else black(1, 1)
         bindings = dict(scene.bindings(*screen), **(extra_bindings or {}))
-        return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings,
-                                  pass_.output_size(params, screen))
+        return executor.run_image(
+            pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings, pass_.output_size(params, screen)
+        )
     sized = [s for s in pass_.inputs if s in inputs and not _free_size(manifest, s)]
     sizes = {slot: inputs[slot].shape[1::-1] for slot in sized}
     if len(set(sizes.values())) > 1:
@@ -158,24 +179,31 @@ def run_image_pass(
             if inputs[slot].shape[1::-1] != expected:
                 w, h = inputs[slot].shape[1::-1]
                 name = pass_.input_divisors[slot][0]
-                raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
-                                   f"inputs and {name}={params[name]} take {expected[0]}x{expected[1]})")
+                raise HarnessError(
+                    f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
+                    f"inputs and {name}={params[name]} take {expected[0]}x{expected[1]})"
+                )
             continue
         made_at = [size for _, size in _divided(manifest, slot, width, height)]  # the sizes a reduced slot may have
         if slot in inputs and made_at and inputs[slot].shape[1::-1] not in made_at:
             w, h = inputs[slot].shape[1::-1]
             allowed = " or ".join(f"{a}x{b}" for a, b in sorted(set(made_at)))
-            raise HarnessError(f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} "
-                               f"inputs take {allowed})")
+            raise HarnessError(
+                f"pass {pass_name}: input sizes differ ({slot} {w}x{h}, where {width}x{height} inputs take {allowed})"
+            )
         if slot in inputs and made_at:
             # A reader infers the divisor as ceil(full / reduced) (volumetric_upsample.frag): at
             # widths of a few pixels two divisors give one size and it would guess wrong.
             w = inputs[slot].shape[1]
             implied = ceil_div(width, w)
-            if reduced((width, height), implied) != inputs[slot].shape[1::-1] or \
-                    (implied, inputs[slot].shape[1::-1]) not in _divided(manifest, slot, width, height):
-                raise HarnessError(f"pass {pass_name}: {width}x{height} is too small to tell which resolution "
-                                   f"{slot} ({w}x{inputs[slot].shape[0]}) was made at; use a larger size")
+            if reduced((width, height), implied) != inputs[slot].shape[1::-1] or (
+                implied,
+                inputs[slot].shape[1::-1],
+            ) not in _divided(manifest, slot, width, height):
+                raise HarnessError(
+                    f"pass {pass_name}: {width}x{height} is too small to tell which resolution "
+                    f"{slot} ({w}x{inputs[slot].shape[0]}) was made at; use a larger size"
+                )
     for slot in pass_.inputs:
         if slot not in inputs:
             # An absent history is empty: alpha 0 says no frames (accumulate.glsl), and the
@@ -206,9 +234,15 @@ LIGHT_CAMERAS = ("sun", "spot")
 
 
 def _light_key(scene: Scene, which: str):
-    light = (tuple(scene.sun_direction),) if which == "sun" else (
-        (tuple(scene.spot.position), tuple(scene.spot.direction), scene.spot.cone_angle_deg, scene.spot.range)
-        if scene.spot else None,)
+    light = (
+        (tuple(scene.sun_direction),)
+        if which == "sun"
+        else (
+            (tuple(scene.spot.position), tuple(scene.spot.direction), scene.spot.cone_angle_deg, scene.spot.range)
+            if scene.spot
+            else None,
+        )
+    )
     return light + tuple((p.type, p.model.tobytes()) for p in scene.primitives)
 
 
@@ -220,9 +254,14 @@ def render(
 
 
 def render_slots(
-    executor: Executor, scene: Scene, size: tuple[int, int], stage: str, overrides: dict[str, Any],
+    executor: Executor,
+    scene: Scene,
+    size: tuple[int, int],
+    stage: str,
+    overrides: dict[str, Any],
     previous: tuple[Scene, dict[str, np.ndarray]] | None = None,
-    shadow_cache: dict | None = None, grid_cache: dict | None = None,
+    shadow_cache: dict | None = None,
+    grid_cache: dict | None = None,
 ) -> dict[str, np.ndarray]:
     """Every slot computed on the way to `stage`: only the passes it needs are run.
     `previous` (the scene and slots of the frame before, same shot) feeds history slots.
@@ -241,8 +280,11 @@ def render_slots(
             reader = next(p for p in manifest.passes.values() if slot in p.inputs)
             if source in previous_slots and (held or not reader.held_view_history):
                 slots[slot] = previous_slots[source]
-        extra = {"previousViewMatrix": previous_scene.view(),
-                 "previousProjectionMatrix": previous_scene.projection(*size), "historyValid": 1}
+        extra = {
+            "previousViewMatrix": previous_scene.view(),
+            "previousProjectionMatrix": previous_scene.projection(*size),
+            "historyValid": 1,
+        }
     order, constants = plan(manifest, scene, size, stage, params)
     every_value = {name: value for values in params.values() for name, value in values.items()}
     for pass_ in order:
@@ -297,9 +339,14 @@ def identity_input(pass_: Pass, params: dict, every_value: dict, constants: dict
     identity = pass_.identity_when
     if not identity:
         return None
-    if pass_.identity_by_values(every_value) or "constants" in identity and all(
+    if (
+        pass_.identity_by_values(every_value)
+        or "constants" in identity
+        and all(
             not pass_.needs(slot, params) or constants.get(slot, (None,))[0] == tuple(value)
-            for slot, value in identity["constants"].items()):
+            for slot, value in identity["constants"].items()
+        )
+    ):
         return identity["input"]
     return None
 
@@ -307,13 +354,24 @@ def identity_input(pass_: Pass, params: dict, every_value: dict, constants: dict
 def with_scene_values(manifest: Manifest, pass_: Pass, params: dict, scene: Scene, size: tuple[int, int]) -> dict:
     """A pass's values with those marked from_scene (light_uv, light_radius) set to the
     scene's sun as this camera sees it."""
-    derived = {name: scene.from_scene(name, *size, manifest.constants)
-               for name, param in pass_.all_params.items() if param.from_scene}
+    derived = {
+        name: scene.from_scene(name, *size, manifest.constants)
+        for name, param in pass_.all_params.items()
+        if param.from_scene
+    }
     return dict(params, **derived) if derived else params
 
 
-def _grid(executor: Executor, pass_: Pass, inputs: dict, params: dict, scene: Scene, extra: dict,
-          screen: tuple[int, int], cache: dict | None) -> np.ndarray:
+def _grid(
+    executor: Executor,
+    pass_: Pass,
+    inputs: dict,
+    params: dict,
+    scene: Scene,
+    extra: dict,
+    screen: tuple[int, int],
+    cache: dict | None,
+) -> np.ndarray:
     """A froxel grid pass, or its output of an earlier frame where nothing it depends on
     changed: the camera, the lights, the geometry, its values (the frame number only
     where it moves the jitter: reads_frame_when) and its inputs (the same arrays). A grid
@@ -324,8 +382,13 @@ def _grid(executor: Executor, pass_: Pass, inputs: dict, params: dict, scene: Sc
     read = {slot: image for slot, image in inputs.items() if pass_.needs(slot, params)}
     blends = any(slot in executor.manifest.history_slots for slot in read) and extra.get("historyValid") == 1
     held = cache.get(pass_.name) if cache is not None else None
-    if held is not None and not blends and held[0] == key and held[1].keys() == read.keys() and \
-            all(image is held[1][slot] for slot, image in read.items()):
+    if (
+        held is not None
+        and not blends
+        and held[0] == key
+        and held[1].keys() == read.keys()
+        and all(image is held[1][slot] for slot, image in read.items())
+    ):
         return held[2]
     out = run_image_pass(executor, pass_.name, inputs, params, scene, extra, screen)
     if cache is not None:
@@ -336,8 +399,11 @@ def _grid(executor: Executor, pass_: Pass, inputs: dict, params: dict, scene: Sc
 def same_view(a: Scene, b: Scene, size: tuple[int, int]) -> bool:
     """Whether two frames see the same thing: camera and sun unchanged (a held view, whose
     history needs no reprojection)."""
-    return (np.array_equal(a.view(), b.view()) and np.array_equal(a.projection(*size), b.projection(*size))
-            and np.array_equal(a.sun_direction, b.sun_direction))
+    return (
+        np.array_equal(a.view(), b.view())
+        and np.array_equal(a.projection(*size), b.projection(*size))
+        and np.array_equal(a.sun_direction, b.sun_direction)
+    )
 
 
 def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, params: dict):
@@ -391,7 +457,11 @@ def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, pa
 
 
 def render_sequence(
-    executor: Executor, shots: list[Scene], size: tuple[int, int], stage: str, overrides: dict[str, Any],
+    executor: Executor,
+    shots: list[Scene],
+    size: tuple[int, int],
+    stage: str,
+    overrides: dict[str, Any],
     cuts: set[int] = frozenset(),
 ) -> list[dict[str, np.ndarray]]:
     """Frames of a camera path (one scene per frame, differing in camera): frame i jitters
@@ -401,8 +471,9 @@ def render_sequence(
     grid_cache: dict = {}
     for i, scene in enumerate(shots):
         previous = None if i == 0 or i in cuts else (shots[i - 1], frames[-1])
-        frames.append(render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous, shadow_cache,
-                                   grid_cache))
+        frames.append(
+            render_slots(executor, scene, size, stage, dict(overrides, frame=i), previous, shadow_cache, grid_cache)
+        )
     return frames
 
 

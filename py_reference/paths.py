@@ -1,4 +1,5 @@
 """Where the repository's shared data lives."""
+
 from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parent.parent

@@ -1,5 +1,6 @@
 """Scene files (scenes/*.json): loading, validation, and the uniforms a pass derives
 from them. The format is described in scenes/README.md; the site reads the same files."""
+
 from __future__ import annotations
 
 import json
@@ -167,12 +168,20 @@ class Scene:
         radius = max(float(np.linalg.norm(high - low)) / 2, 1e-3)
         eye = centre + self.sun_direction * 2 * radius
         view = np.linalg.inv(cam.look_at(eye, centre, cam.any_up(self.sun_direction)))
-        cube = np.array([[x, y, z, 1.0] for x in (low[0], high[0]) for y in (low[1], high[1]) for z in (low[2], high[2])])
+        cube = np.array(
+            [[x, y, z, 1.0] for x in (low[0], high[0]) for y in (low[1], high[1]) for z in (low[2], high[2])]
+        )
         seen = cube @ view.T
         near, far = -seen[:, 2].max(), -seen[:, 2].min()
         pad = 1e-3 * radius
-        projection = cam.orthographic(seen[:, 0].min() - pad, seen[:, 0].max() + pad, seen[:, 1].min() - pad,
-                                      seen[:, 1].max() + pad, max(near - pad, 1e-3), far + pad)
+        projection = cam.orthographic(
+            seen[:, 0].min() - pad,
+            seen[:, 0].max() + pad,
+            seen[:, 1].min() - pad,
+            seen[:, 1].max() + pad,
+            max(near - pad, 1e-3),
+            far + pad,
+        )
         return view, projection
 
     def spot_shadow_camera(self) -> tuple[np.ndarray, np.ndarray]:
@@ -269,9 +278,7 @@ def load_scene(path: Path | str) -> Scene:
         if p.get("type") not in PRIMITIVE_SIZES:
             raise HarnessError(f"{p['_where']}: type must be one of {', '.join(PRIMITIVE_SIZES)}")
         scale = PRIMITIVE_SIZES[p["type"]](p)
-        model = cam.compose(
-            _vector(p, "position", 3), _vector(p, "rotation_deg", 3, default=[0.0, 0.0, 0.0]), scale
-        )
+        model = cam.compose(_vector(p, "position", 3), _vector(p, "rotation_deg", 3, default=[0.0, 0.0, 0.0]), scale)
         color = tuple(_vector(p, "color", 3, nonnegative=True))
         primitives.append(Primitive(p["type"], model, color))
     spot = None
@@ -286,9 +293,14 @@ def load_scene(path: Path | str) -> Scene:
         cone = _number(spec, "cone_angle_deg", positive=True)
         if cone >= 80:
             raise HarnessError(f"{path.name}: spot light cone_angle_deg must be below 80")
-        spot = SpotLight(spot_position, cam.normalized(spot_target - spot_position), cone,
-                         np.array(_vector(spec, "color", 3, nonnegative=True)),
-                         _number(spec, "intensity", nonnegative=True), _number(spec, "range", positive=True))
+        spot = SpotLight(
+            spot_position,
+            cam.normalized(spot_target - spot_position),
+            cone,
+            np.array(_vector(spec, "color", 3, nonnegative=True)),
+            _number(spec, "intensity", nonnegative=True),
+            _number(spec, "range", positive=True),
+        )
     return Scene(
         spot=spot,
         name=str(raw.get("name", path.stem)),

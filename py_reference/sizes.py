@@ -1,6 +1,7 @@
 """Whole-number sizes. An image at 1/divisor resolution has ceil(n / divisor) pixels a side,
 so that its last pixel covers the full image's last ones (157x91 at quarter: 40x23); the
 site sizes its targets the same way (outputSize in site/src/core/pass_graph.js)."""
+
 from __future__ import annotations
 
 

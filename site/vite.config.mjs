@@ -39,7 +39,9 @@ function siteNav() {
       const page = basename(context.filename, ".html");
       if (!PAGES.includes(page)) return html; // the pass lab, a test page, is not the reader's
       const nav = readFileSync(`${root}/nav.html`, "utf8").replace(
-        `data-page="${page}"`, `data-page="${page}" aria-current="page"`);
+        `data-page="${page}"`,
+        `data-page="${page}" aria-current="page"`,
+      );
       if (!html.includes("<!-- site-nav -->")) throw new Error(`${page}.html has no <!-- site-nav --> placeholder`);
       return html.replace("<!-- site-nav -->", nav.trim());
     },
@@ -64,8 +66,10 @@ function benchmarkFiguresInText() {
       const figures = benchmarkResults().figures ?? {};
       return html.replace(/\{\{bench\.([a-z0-9_]+)\}\}/g, (_, name) => {
         if (!(name in figures)) {
-          throw new Error(`${basename(context.filename)} quotes {{bench.${name}}}, which benchmark/results.json's `
-            + "figures do not hold (py_reference/bench/figures.py; `bench --rewrite --out benchmark`)");
+          throw new Error(
+            `${basename(context.filename)} quotes {{bench.${name}}}, which benchmark/results.json's ` +
+              "figures do not hold (py_reference/bench/figures.py; `bench --rewrite --out benchmark`)",
+          );
         }
         return escapeHtml(String(figures[name]));
       });
@@ -76,8 +80,23 @@ function benchmarkFiguresInText() {
 // The performance figure reads benchmark/results.json; the page ships only the fields it
 // draws (site/src/demos/benchmark_figure.js), times and errors to four significant
 // digits: a third of the file's weight.
-const FIGURE_FIELDS = ["family", "scene", "width", "height", "method", "setting", "time_ratio", "time_ratio_low",
-  "time_ratio_high", "time_ms_median", "flip", "flip_p99", "rmse", "looks_converged", "frames"];
+const FIGURE_FIELDS = [
+  "family",
+  "scene",
+  "width",
+  "height",
+  "method",
+  "setting",
+  "time_ratio",
+  "time_ratio_low",
+  "time_ratio_high",
+  "time_ms_median",
+  "flip",
+  "flip_p99",
+  "rmse",
+  "looks_converged",
+  "frames",
+];
 
 function benchmarkForTheFigure() {
   const round = (v) => (typeof v === "number" && !Number.isInteger(v) ? Number(v.toPrecision(4)) : v);

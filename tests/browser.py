@@ -3,6 +3,7 @@
 
 Two GL back ends: Chromium's default for headless, SwiftShader, and ANGLE on desktop GL
 through EGL, which on this machine is the same Mesa llvmpipe the harness uses."""
+
 from __future__ import annotations
 
 import functools
@@ -18,8 +19,13 @@ from py_reference.paths import REPO_ROOT
 CHROMIUM = Path("/usr/bin/chromium")
 # Closed network here: without these Chromium keeps trying to reach Google's hosts.
 QUIET = [
-    "--no-sandbox", "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--no-first-run", "--disable-quic", "--disable-default-apps",
+    "--no-sandbox",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--disable-quic",
+    "--disable-default-apps",
 ]
 BACKENDS = {
     "swiftshader": ["--enable-unsafe-swiftshader"],
@@ -32,8 +38,21 @@ def build_site(out_dir: Path) -> Path:
     if npx is None:
         raise HarnessError("npx not found: the site tests need Node.js (make test installs the npm packages)")
     result = subprocess.run(
-        [npx, "vite", "build", "--config", "site/vite.config.mjs", "--outDir", str(out_dir), "--emptyOutDir", "--logLevel", "error"],
-        cwd=REPO_ROOT, capture_output=True, text=True,
+        [
+            npx,
+            "vite",
+            "build",
+            "--config",
+            "site/vite.config.mjs",
+            "--outDir",
+            str(out_dir),
+            "--emptyOutDir",
+            "--logLevel",
+            "error",
+        ],
+        cwd=REPO_ROOT,
+        capture_output=True,
+        text=True,
     )
     if result.returncode != 0:
         raise HarnessError(f"vite build failed:\n{result.stdout}{result.stderr}")

@@ -1,14 +1,14 @@
 """Fixtures: one GL context for the session (moderngl's own tests do the same), the GL
 and NumPy executors, the shipped scenes, and a GL error check after every test."""
+
 from __future__ import annotations
 
 import pytest
 
 from py_reference.gl_context import create_context
 from py_reference.gl_passes import GLPasses
-from py_reference.scene import scene_files
 from py_reference.reference import ReferencePasses
-from py_reference.scene import load_scene
+from py_reference.scene import load_scene, scene_files
 
 SCENE_FILES = scene_files()
 
@@ -80,7 +80,9 @@ def _launch(playwright_instance, backend: str, extra=()):
     from browser import BACKENDS, CHROMIUM, QUIET
 
     assert CHROMIUM.exists(), "Debian's chromium is missing: run `make test`, which installs it"
-    return playwright_instance.chromium.launch(executable_path=str(CHROMIUM), args=QUIET + BACKENDS[backend] + list(extra))
+    return playwright_instance.chromium.launch(
+        executable_path=str(CHROMIUM), args=QUIET + BACKENDS[backend] + list(extra)
+    )
 
 
 @pytest.fixture(scope="session")

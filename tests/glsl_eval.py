@@ -1,5 +1,6 @@
 """Evaluate one shaders/lib function on the GL driver, texel by texel: the way to test a
 GLSL function's float32 numerics directly against a float64 NumPy form."""
+
 from __future__ import annotations
 
 import moderngl
@@ -15,13 +16,18 @@ def evaluate_glsl(gl, lib_file: str, expression: str, data: np.ndarray) -> np.nd
     expression (in q) with lib_file included; returns (h, w) float32."""
     defines = load_manifest(SHADERS_DIR / "manifest.json").glsl_defines()
     body = flatten(SHADERS_DIR, lib_file).text
-    source = "\n".join(prelude_lines("gl330", defines)) + "\n" + body + f"""
+    source = (
+        "\n".join(prelude_lines("gl330", defines))
+        + "\n"
+        + body
+        + f"""
 uniform sampler2D grid;
 layout(location = 0) out vec4 fragColor;
 void main() {{
     vec4 q = texelFetch(grid, ivec2(gl_FragCoord.xy), 0);
     fragColor = vec4(float({expression}), 0.0, 0.0, 1.0);
 }}"""
+    )
     gl.make_current()
     ctx = gl.ctx
     vertex = "#version 330 core\nin vec2 p;\nvoid main() { gl_Position = vec4(p, 0.0, 1.0); }"

@@ -1,5 +1,6 @@
 """Assertions on images shared by the tests. Each comparison that fails leaves actual,
 expected and difference images under tests/output/ (EXR for data, PNG to look at)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -29,7 +30,5 @@ def assert_close_to_peak(actual, expected, tolerance: float, name: str, mask=Non
     relative = float(error.max()) / peak(expected)
     if relative > tolerance:
         folder = write_failure(name, np.asarray(actual, np.float32), np.asarray(expected, np.float32))
-        raise AssertionError(
-            f"{name}: max error {relative:.3g} of peak exceeds {tolerance:g}; images in {folder}"
-        )
+        raise AssertionError(f"{name}: max error {relative:.3g} of peak exceeds {tolerance:g}; images in {folder}")
     return relative

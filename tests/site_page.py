@@ -1,4 +1,5 @@
 """Helpers to open the article in Chromium and read what its canvases show."""
+
 from __future__ import annotations
 
 import base64
@@ -18,7 +19,9 @@ BROWSER_CHATTER = ("GL Driver Message",)
 
 class OpenedPage:
     def __init__(self, browser, url: str, reduced_motion: str = "reduce", viewport=(1000, 1700)):
-        self.context = browser.new_context(viewport={"width": viewport[0], "height": viewport[1]}, reduced_motion=reduced_motion)
+        self.context = browser.new_context(
+            viewport={"width": viewport[0], "height": viewport[1]}, reduced_motion=reduced_motion
+        )
         self.page = self.context.new_page()
         self.messages: list[str] = []
         self.requests: list[str] = []
@@ -35,13 +38,17 @@ class OpenedPage:
 
     def wait_frames(self, selector: str, at_least: int = 1, timeout: float = 20000) -> None:
         self.page.wait_for_function(
-            "([s, n]) => Number(document.querySelector(s)?.dataset.frames || 0) >= n", arg=[selector, at_least], timeout=timeout
+            "([s, n]) => Number(document.querySelector(s)?.dataset.frames || 0) >= n",
+            arg=[selector, at_least],
+            timeout=timeout,
         )
 
     def wait_settled(self, demo: str = "#sandbox", timeout: float = 60000) -> None:
         """Until the demo has drawn all it will for the view it holds (its refinement of a
         held view finished): a picture to compare with."""
-        self.page.wait_for_function("(s) => document.querySelector(s)?.dataset.settled === 'true'", arg=demo, timeout=timeout)
+        self.page.wait_for_function(
+            "(s) => document.querySelector(s)?.dataset.settled === 'true'", arg=demo, timeout=timeout
+        )
 
     def unfold(self, demo: str) -> None:
         """Open a demo's folded controls ("More settings")."""

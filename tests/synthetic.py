@@ -1,5 +1,6 @@
 """Deterministic synthetic inputs: HDR images with texel-to-texel jumps as large as the
 values themselves, at odd sizes, so that the image passes are tested off the scenes."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -25,5 +26,5 @@ def edge_classes(hits_index: np.ndarray, disc: np.ndarray) -> np.ndarray:
     edge = np.zeros_like(classes, dtype=bool)
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
-            edge |= padded[1 + dy:1 + dy + height, 1 + dx:1 + dx + width] != classes
+            edge |= padded[1 + dy : 1 + dy + height, 1 + dx : 1 + dx + width] != classes
     return edge

@@ -3,6 +3,7 @@ are held to the manifest and the scenes (as the benchmark's figures are held to 
 results): a default changed in shaders/manifest.json or a scene fails here until the
 sentence changes with it. And every citation has its reference, every reference a
 citation."""
+
 from __future__ import annotations
 
 import json
@@ -19,7 +20,7 @@ DEFAULTS = MANIFEST.defaults("volumetric")
 
 def _paragraph(anchor: str) -> str:
     start = ARTICLE.index(anchor)
-    return ARTICLE[ARTICLE.rindex("<p>", 0, start):ARTICLE.index("</p>", start)]
+    return ARTICLE[ARTICLE.rindex("<p>", 0, start) : ARTICLE.index("</p>", start)]
 
 
 def test_the_froxel_cell_shape_is_the_defaults_own():
@@ -32,9 +33,19 @@ def test_the_froxel_cell_shape_is_the_defaults_own():
     depth = (far / near) ** (1 / (slices - 1)) - 1
     width = 2 * math.tan(math.radians(fov / 2)) / rows
     cubic = math.log(far / near) / math.log1p(width)
-    for figure in (f"{columns}×{rows} columns", f"{slices} slices", f"ending {near:g} m", f"at {far:g} m", f"{fov}°",
-                   f"{far:g}^{{1/{slices - 1}}}", f"{depth * 100:.1f}\\,\\%", f"{fov / 2:g}^\\circ / {rows}",
-                   f"{width * 100:.2f}\\,\\%", f"about {depth / width:.1f} times deeper", f"about {cubic:.0f} slices"):
+    for figure in (
+        f"{columns}×{rows} columns",
+        f"{slices} slices",
+        f"ending {near:g} m",
+        f"at {far:g} m",
+        f"{fov}°",
+        f"{far:g}^{{1/{slices - 1}}}",
+        f"{depth * 100:.1f}\\,\\%",
+        f"{fov / 2:g}^\\circ / {rows}",
+        f"{width * 100:.2f}\\,\\%",
+        f"about {depth / width:.1f} times deeper",
+        f"about {cubic:.0f} slices",
+    ):
         assert figure in text, figure
 
 
@@ -51,8 +62,9 @@ def test_the_temporal_variance_figure_is_the_blends():
 
 def test_no_sentence_of_the_step_integral_loses_a_digit_it_keeps():
     """#step-integral: 6e-8 / 1e-3 = 6e-5: three digits lost, about four kept (issue 23, item 4)."""
-    assert re.search(r"6\\times10\^\{-5\}\\\): of float32's seven digits, three are lost and about four are kept",
-                     ARTICLE)
+    assert re.search(
+        r"6\\times10\^\{-5\}\\\): of float32's seven digits, three are lost and about four are kept", ARTICLE
+    )
 
 
 def _citations(html: str) -> tuple[list[str], list[str]]:

@@ -1,6 +1,7 @@
 """The benchmark command at a tiny size, so that it runs in seconds: every output is
 written and well formed, the Pareto front is right, and errors fall as quality rises.
 No test here asserts a time: timings belong to the benchmark's own tables."""
+
 from __future__ import annotations
 
 import csv
@@ -14,17 +15,33 @@ from py_reference.bench.report import front_of, groups
 from py_reference.cli import main
 from py_reference.image_io import read_image
 
-RECORD_FIELDS = ("method", "setting", "width", "height", "time_ms_median", "time_ratio", "taps_per_pixel", "rmse",
-                 "psnr", "flip", "flip_p99", "looks_converged", "max_error")
+RECORD_FIELDS = (
+    "method",
+    "setting",
+    "width",
+    "height",
+    "time_ms_median",
+    "time_ratio",
+    "taps_per_pixel",
+    "rmse",
+    "psnr",
+    "flip",
+    "flip_p99",
+    "looks_converged",
+    "max_error",
+)
 
 
-@pytest.mark.parametrize("points, front", [
-    ([(1, 5), (2, 4), (3, 6), (4, 1)], [0, 1, 3]),  # (3, 6) is slower and worse than (2, 4)
-    ([(1, 1), (2, 2)], [0]),  # one point better in both
-    ([(2, 3), (2, 1), (1, 4)], [2, 1]),  # equal times: only the more accurate one
-    ([(1, 2), (1, 2)], [0]),  # duplicates: one of them
-    ([], []),
-])
+@pytest.mark.parametrize(
+    "points, front",
+    [
+        ([(1, 5), (2, 4), (3, 6), (4, 1)], [0, 1, 3]),  # (3, 6) is slower and worse than (2, 4)
+        ([(1, 1), (2, 2)], [0]),  # one point better in both
+        ([(2, 3), (2, 1), (1, 4)], [2, 1]),  # equal times: only the more accurate one
+        ([(1, 2), (1, 2)], [0]),  # duplicates: one of them
+        ([], []),
+    ],
+)
 def test_pareto_front(points, front):
     assert pareto_front(points) == front
 
@@ -62,19 +79,33 @@ def test_records_hold_what_the_issue_asks(bench_run):
         assert len(baseline) == 1
     for target in results["targets"]:  # winners converge to the baseline's look, nothing else
         base = results["baselines"][target["family"]]
-        group = [r for r in results["records"] if (r["family"], r["scene"], r["width"]) ==
-                 (target["family"], target["scene"], target["width"])]
+        group = [
+            r
+            for r in results["records"]
+            if (r["family"], r["scene"], r["width"]) == (target["family"], target["scene"], target["width"])
+        ]
         look = next(r["look"] for r in group if (r["method"], r["setting"]) == (base["method"], base["setting"]))
         if target["best"]:
             best = next(r for r in group if f"{r['method']}, {r['setting']}" == target["best"])
             assert best["look"] == look and best["looks_converged"] and best["frames"] == 1
-            faster = [r for r in group if r["time_ms_median"] < best["time_ms_median"] and r["look"] == look
-                      and r["frames"] == 1]
+            faster = [
+                r
+                for r in group
+                if r["time_ms_median"] < best["time_ms_median"] and r["look"] == look and r["frames"] == 1
+            ]
             assert not any(r["looks_converged"] for r in faster), "a faster case looks converged too"
     methods = {r["method"] for r in results["records"]}
-    assert {"classic (GPU Gems)", "three.js legacy (3 x 6 taps)", "pmndrs/postprocessing", "Unreal light shafts (3 x 12 taps)",
-            "project: graded taps", "project: graded jittered taps, radial denoise",
-            "project: graded jittered taps, accumulated", "uniform steps", "jitter + temporal accumulation"} <= methods
+    assert {
+        "classic (GPU Gems)",
+        "three.js legacy (3 x 6 taps)",
+        "pmndrs/postprocessing",
+        "Unreal light shafts (3 x 12 taps)",
+        "project: graded taps",
+        "project: graded jittered taps, radial denoise",
+        "project: graded jittered taps, accumulated",
+        "uniform steps",
+        "jitter + temporal accumulation",
+    } <= methods
     # A time, so not held to a value here: only never negative (None when out of order).
     assert results["calibration"]["ns_per_tap"] is None or results["calibration"]["ns_per_tap"] > 0
 
@@ -88,19 +119,23 @@ def test_the_front_in_the_table_is_the_pareto_front(bench_run):
         errors = [r["rmse"] for r in front]
         assert times == sorted(times) and errors == sorted(errors, reverse=True)
         for r in records:  # nothing off the front beats a front point in both
-            assert r in front or any(f["time_ms_median"] <= r["time_ms_median"] and f["rmse"] <= r["rmse"]
-                                     for f in front)
+            assert r in front or any(
+                f["time_ms_median"] <= r["time_ms_median"] and f["rmse"] <= r["rmse"] for f in front
+            )
         section = table.split(f"## {family}: {scene}, {width}x{height}")[1].split("\n## ")[0]
         assert section.count("| * |") == len(front)
 
 
-@pytest.mark.parametrize("method, settings", [
-    ("classic (GPU Gems)", ["16 taps, full", "64 taps, full", "256 taps, full"]),
-    ("project: even midpoint taps", ["32 taps, full", "64 taps, full"]),
-    ("project: graded taps", ["16 taps, full", "32 taps, full"]),
-    ("uniform steps", ["8 steps, full", "32 steps, full", "128 steps, full"]),
-    ("jitter + temporal accumulation", ["8 steps x 8 frames, full", "8 steps x 32 frames, full"]),
-])
+@pytest.mark.parametrize(
+    "method, settings",
+    [
+        ("classic (GPU Gems)", ["16 taps, full", "64 taps, full", "256 taps, full"]),
+        ("project: even midpoint taps", ["32 taps, full", "64 taps, full"]),
+        ("project: graded taps", ["16 taps, full", "32 taps, full"]),
+        ("uniform steps", ["8 steps, full", "32 steps, full", "128 steps, full"]),
+        ("jitter + temporal accumulation", ["8 steps x 8 frames, full", "8 steps x 32 frames, full"]),
+    ],
+)
 def test_errors_fall_as_quality_rises(bench_run, method, settings):
     _, results = bench_run
     by_setting = {r["setting"]: r for r in results["records"] if r["method"] == method}
@@ -116,14 +151,21 @@ def test_upsample_floors_are_measured(bench_run):
     for f in floors:
         assert f["rmse"] > 0 and 0.0 <= f["near_light_share"] <= 1.0
         # The two parts of the squared error add up to the whole (float64 sums of one array).
-        assert f["rmse_without_near_light"] ** 2 == pytest.approx(f["rmse"] ** 2 * (1 - f["near_light_share"]), rel=1e-9)
+        assert f["rmse_without_near_light"] ** 2 == pytest.approx(
+            f["rmse"] ** 2 * (1 - f["near_light_share"]), rel=1e-9
+        )
 
 
 def test_near_light_mask_is_the_composites_box(gl):
     from py_reference.reference.composite import near_light_mask
 
-    params = dict(gl.manifest.defaults("composite"), method="screen", rays_resolution="quarter",
-                  light_uv=[0.25, 0.75], near_light_radius=0.05)
+    params = dict(
+        gl.manifest.defaults("composite"),
+        method="screen",
+        rays_resolution="quarter",
+        light_uv=[0.25, 0.75],
+        near_light_radius=0.05,
+    )
     mask = near_light_mask(params, (200, 100), 4)  # uv has y up: the light is in the top half
     ys, xs = np.nonzero(mask)
     assert (xs.min(), xs.max() + 1, ys.min(), ys.max() + 1) == (45, 55, 20, 30)  # 5 px either side of (50, 25)
@@ -144,8 +186,11 @@ def test_committed_results_are_complete():
     assert results["machine"]["gl_renderer"] and results["targets"]
     assert {(f["scene"], f["width"]) for f in results["upsample_floors"]} == {(r["scene"], r["width"]) for r in records}
     froxel = results["froxel"]  # issue 12's own tables, and its targets worked out from them
-    assert len(froxel["closed_form"]) == 2 and {(r["width"], r["height"]) for r in froxel["scaling"]} == \
-        {(640, 360), (1280, 720), (1920, 1080)}
+    assert len(froxel["closed_form"]) == 2 and {(r["width"], r["height"]) for r in froxel["scaling"]} == {
+        (640, 360),
+        (1280, 720),
+        (1920, 1080),
+    }
     assert {r["step_m"] for r in froxel["moving_camera"]} == {0.005, 0.05, 0.3}
     assert set(results["froxel_targets"]["history_wins"]) == {str(s) for s in (0.005, 0.05, 0.3)}
     assert any(r["method"].startswith("froxel") for r in records)
@@ -169,32 +214,44 @@ def test_the_froxel_study_at_a_small_scale(gl, tmp_path):
         closed = froxel_study.closed_form(gl, file)
         assert [r["case"] for r in closed] == ["fog everywhere", "layer top 3 m over the eye"]
         assert all(0 < r["p99"] < 1e-2 for r in closed)  # the issue's bound (tests/test_froxel_pass.py measures it)
-        scaling = froxel_study.scaling(gl, chain, clock, scene, 1, lambda size: _upload_scene(gl, chain, scene, size),
-                                       sizes=((32, 18), (48, 27)))
+        scaling = froxel_study.scaling(
+            gl, chain, clock, scene, 1, lambda size: _upload_scene(gl, chain, scene, size), sizes=((32, 18), (48, 27))
+        )
         assert [(r["width"], r["height"]) for r in scaling] == [(32, 18), (48, 27)]
         assert all(r["froxel_ms"] > 0 and r["per_pixel_ms"] > 0 for r in scaling)
     finally:
         chain.release()
     moving = froxel_study.moving_camera(gl, scene, size=(32, 18), frames=3, scored=range(1, 3))
     assert len(moving) == 3 * 5 and all(np.isfinite(r["rmse"]) and r["rmse"] > 0 for r in moving)
-    results = {"froxel": {"scene": "colonnade", "closed_form": closed, "scaling": scaling, "moving_camera": moving},
-               "records": [], "machine": {"cpu": "-", "cpus": 2, "gl_renderer": "-", "clock": "-"}, "repeats": 1,
-               "generated": "-", "calibration": {"ns_per_tap": None}}
+    results = {
+        "froxel": {"scene": "colonnade", "closed_form": closed, "scaling": scaling, "moving_camera": moving},
+        "records": [],
+        "machine": {"cpu": "-", "cpus": 2, "gl_renderer": "-", "clock": "-"},
+        "repeats": 1,
+        "generated": "-",
+        "calibration": {"ns_per_tap": None},
+    }
     targets = froxel_targets(results)
     assert targets["closed_form_met"] and set(targets["history_wins"]) == {"0.005", "0.05", "0.3"}
     assert "## Froxel grid" in markdown(results)
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--sizes", "12x"], "expected WIDTHxHEIGHT"),
-    (["--families", "screen,fourier"], "unknown 'fourier'"),
-    (["--scenes", "moon"], "no scene 'moon'"),
-    (["--repeats", "0"], "at least 1"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--sizes", "12x"], "expected WIDTHxHEIGHT"),
+        (["--families", "screen,fourier"], "unknown 'fourier'"),
+        (["--scenes", "moon"], "no scene 'moon'"),
+        (["--repeats", "0"], "at least 1"),
+    ],
+)
 def test_bad_input_is_refused(tmp_path, capsys, args, message):
     out = tmp_path / "out"
-    code = main(["bench", "--sizes", "16x9", "--out", str(out), *args] if "--sizes" not in args
-                else ["bench", "--out", str(out), *args])
+    code = main(
+        ["bench", "--sizes", "16x9", "--out", str(out), *args]
+        if "--sizes" not in args
+        else ["bench", "--out", str(out), *args]
+    )
     err = capsys.readouterr().err
     assert code == 2 and err.startswith("error: ") and message in err, err
     assert not out.exists(), "a refused run wrote output"
@@ -209,8 +266,8 @@ def test_out_must_be_a_directory(tmp_path, capsys):
 
 def test_the_skips_table_names_what_each_case_runs(capsys):
     """`bench-skips` at a tiny size: one row per case with the passes it ran, the
-    scene-only baseline first (ratio 1.00, its pairs with itself beside it), and the fog at full resolution with no blend
-    drawing neither the upsample nor the temporal copy."""
+    scene-only baseline first (ratio 1.00, its pairs with itself beside it), and the fog at
+    full resolution with no blend drawing neither the upsample nor the temporal copy."""
     from py_reference.bench.skips import cases
     from py_reference.paths import SCENES_DIR
     from py_reference.scene import load_scene
@@ -239,7 +296,9 @@ def test_a_chain_made_after_another_context_ended_draws_in_its_own(gl):
         try:
             chain.upload("source", image)
             program = chain.peer_program("peers/kawase_blur.frag")
-            chain.draw([Step(program, {"source": "source"}, "out", (16, 9), {"output_size": (16.0, 9.0), "offset": 1.0})])
+            chain.draw(
+                [Step(program, {"source": "source"}, "out", (16, 9), {"output_size": (16.0, 9.0), "offset": 1.0})]
+            )
             return chain.read("out")
         finally:
             chain.release()
@@ -251,18 +310,21 @@ def test_a_chain_made_after_another_context_ended_draws_in_its_own(gl):
     np.testing.assert_array_equal(after, before)
 
 
-@pytest.mark.parametrize("family, method, setting", [
-    ("screen", "classic (GPU Gems)", "64 taps, full"),
-    ("screen", "classic (GPU Gems)", "32 taps, quarter, bilinear"),
-    ("screen", "project: graded taps", "32 taps, half"),
-    ("screen", "project: graded jittered taps, radial denoise", "32 taps, quarter"),
-    ("screen", "project: even midpoint taps", "48 taps, quarter"),
-    ("march", "uniform steps", "64 steps, full"),
-    ("march", "half resolution + bilateral upsample", "32 steps, half"),
-    ("march", "jitter + temporal accumulation", "8 steps x 8 frames, half"),
-    ("march", "froxel grid", "80x45x32"),
-    ("march", "froxel grid + history", "80x45x64 x 32 frames"),
-])
+@pytest.mark.parametrize(
+    "family, method, setting",
+    [
+        ("screen", "classic (GPU Gems)", "64 taps, full"),
+        ("screen", "classic (GPU Gems)", "32 taps, quarter, bilinear"),
+        ("screen", "project: graded taps", "32 taps, half"),
+        ("screen", "project: graded jittered taps, radial denoise", "32 taps, quarter"),
+        ("screen", "project: even midpoint taps", "48 taps, quarter"),
+        ("march", "uniform steps", "64 steps, full"),
+        ("march", "half resolution + bilateral upsample", "32 steps, half"),
+        ("march", "jitter + temporal accumulation", "8 steps x 8 frames, half"),
+        ("march", "froxel grid", "80x45x32"),
+        ("march", "froxel grid + history", "80x45x64 x 32 frames"),
+    ],
+)
 def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, setting):
     """A case's GPU chain (graph_steps: the plan, its values, identities and histories,
     each pass drawn on resident textures) gives exactly the pass graph's image: the
@@ -288,14 +350,20 @@ def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, sett
     finally:
         chain.release()
     if family == "march":
-        expected = pass_graph.render_sequence(gl, [scene] * case.frames, size, "volumetric", case.values)[-1]["volumetric"]
+        expected = pass_graph.render_sequence(gl, [scene] * case.frames, size, "volumetric", case.values)[-1][
+            "volumetric"
+        ]
     else:
         sun = {name: scene.from_scene(name, *size, gl.manifest.constants) for name in ("light_uv", "light_radius")}
         params = dict(gl.manifest.defaults("composite"), **case.values, **sun)
         blur = {name: params[name] for name in gl.manifest.defaults("radial_blur")}
         rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": inputs["occlusion"]}, blur)
-        images = {"scene": pass_graph.black(*size), "rays": rays, "occlusion": inputs["occlusion"],
-                  "depth": inputs["depth"]}
+        images = {
+            "scene": pass_graph.black(*size),
+            "rays": rays,
+            "occlusion": inputs["occlusion"],
+            "depth": inputs["depth"],
+        }
         expected = pass_graph.run_image_pass(gl, "composite", images, params)
     assert from_chain[..., :3].max() > 0
     np.testing.assert_array_equal(from_chain, expected)

@@ -2,6 +2,7 @@
 --no-flip` and `bench --verify`. No test here passes or fails on a time, except that
 verify must name a ratio edited by 2x: a factor that no machine's noise here reaches
 (the replayed ratios moved by at most the committed tolerance between whole runs)."""
+
 from __future__ import annotations
 
 import json
@@ -43,9 +44,9 @@ def test_the_interval_is_the_binomial_order_statistic_one(n, k):
     values = [float(i) for i in range(1, n + 1)]
     low, high, coverage = median_interval(values, 0.9)
     assert (low, high) == (float(k), float(n - k + 1))
-    expected = 1 - 2 * sum(math.comb(n, i) for i in range(k)) / 2 ** n
+    expected = 1 - 2 * sum(math.comb(n, i) for i in range(k)) / 2**n
     assert coverage == pytest.approx(expected) and coverage >= 0.9
-    assert 1 - 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n < 0.9  # k + 1 would not do
+    assert 1 - 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2**n < 0.9  # k + 1 would not do
 
 
 def test_too_few_pairs_give_the_whole_range_and_say_its_coverage():
@@ -78,8 +79,27 @@ def test_every_ratio_comes_from_pairs(small_run):
 
 def test_no_flip_writes_its_tables_and_an_rmse_plot(tmp_path):
     out = tmp_path / "no_flip"
-    assert main(["bench", "--sizes", "48x27", "--scenes", "window_wall", "--families", "screen", "--methods", "graded",
-                 "--repeats", "1", "--no-flip", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "bench",
+                "--sizes",
+                "48x27",
+                "--scenes",
+                "window_wall",
+                "--families",
+                "screen",
+                "--methods",
+                "graded",
+                "--repeats",
+                "1",
+                "--no-flip",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     results = json.loads((out / "results.json").read_text())
     assert all(r["flip"] is None and r["rmse"] > 0 for r in results["records"])
     assert (out / "error_vs_time.png").stat().st_size > 10_000 and (out / "results.md").exists()
@@ -109,12 +129,18 @@ def test_verify_fails_naming_a_ratio_edited_by_2x(small_run, tmp_path, capsys):
     assert name in err.splitlines()[-1], err  # the closing line names it
 
 
-@pytest.mark.parametrize("edit, message", [
-    (lambda r: r["machine"].update(gl_renderer="NVIDIA H100/PCIe/SSE2"), "ratios of another driver are not comparable"),
-    (lambda r: [x.pop("time_ratio_low") for x in r["records"]], "predates paired timing"),
-    (lambda r: r.update(records=[]), "no benchmark records"),
-    (lambda r: [x.update(scene="moon") for x in r["records"]], "no scene 'moon'"),
-])
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (
+            lambda r: r["machine"].update(gl_renderer="NVIDIA H100/PCIe/SSE2"),
+            "ratios of another driver are not comparable",
+        ),
+        (lambda r: [x.pop("time_ratio_low") for x in r["records"]], "predates paired timing"),
+        (lambda r: r.update(records=[]), "no benchmark records"),
+        (lambda r: [x.update(scene="moon") for x in r["records"]], "no scene 'moon'"),
+    ],
+)
 def test_verify_refuses_results_it_cannot_replay(small_run, tmp_path, capsys, edit, message):
     _, results = small_run
     copy = json.loads(json.dumps(results))
@@ -151,7 +177,27 @@ def test_a_busy_core_runs_beside_the_run_and_ends_with_it(tmp_path):
     import multiprocessing
 
     out = tmp_path / "busy"
-    assert main(["bench", "--sizes", "32x18", "--scenes", "window_wall", "--families", "screen", "--methods", "graded",
-                 "--repeats", "1", "--no-flip", "--busy-core", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "bench",
+                "--sizes",
+                "32x18",
+                "--scenes",
+                "window_wall",
+                "--families",
+                "screen",
+                "--methods",
+                "graded",
+                "--repeats",
+                "1",
+                "--no-flip",
+                "--busy-core",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     assert json.loads((out / "results.json").read_text())["machine"]["busy_core"] is True
     assert not [p for p in multiprocessing.active_children() if p.name == "busy-core"]

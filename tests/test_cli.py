@@ -1,5 +1,6 @@
 """The command line: real renders and passes through files, and every kind of bad input
 answered with one clear message, exit status 2 and no output file."""
+
 from __future__ import annotations
 
 import shutil
@@ -8,14 +9,14 @@ import sys
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
+from image_checks import assert_informative
+
 from py_reference.cli import main
 from py_reference.image_io import read_image, write_image
 from py_reference.manifest import load_manifest
 from py_reference.paths import REPO_ROOT, SHADERS_DIR
 from py_reference.scene import load_scene
-from image_checks import assert_informative
 
 SCENE = str(SCENE_FILES[0])
 
@@ -85,8 +86,21 @@ def test_pass_on_files_equals_the_render_graph(tmp_path, capsys):
     occ, rays, again = (tmp_path / n for n in ("occ.exr", "rays.exr", "again.exr"))
     run_ok(["render", SCENE, "--size", "120x80", "--stage", "occlusion", "--out", str(occ)], capsys)
     run_ok(["render", SCENE, "--size", "120x80", "--stage", "rays", "--out", str(rays)], capsys)
-    run_ok(["pass", "radial_blur", "--in", f"occlusion={occ}", "--set", f"light_uv={float(light[0])!r},{float(light[1])!r}",
-            "--set", f"light_radius={radius!r}", "--out", str(again)], capsys)
+    run_ok(
+        [
+            "pass",
+            "radial_blur",
+            "--in",
+            f"occlusion={occ}",
+            "--set",
+            f"light_uv={float(light[0])!r},{float(light[1])!r}",
+            "--set",
+            f"light_radius={radius!r}",
+            "--out",
+            str(again),
+        ],
+        capsys,
+    )
     expected = read_image(rays)
     assert_informative(expected, "rays")
     np.testing.assert_allclose(read_image(again), expected, rtol=0, atol=1e-6 * expected.max())
@@ -95,8 +109,23 @@ def test_pass_on_files_equals_the_render_graph(tmp_path, capsys):
 def test_set_changes_the_output(tmp_path, capsys):
     a, b = tmp_path / "a.exr", tmp_path / "b.exr"
     run_ok(["render", SCENE, "--size", "64x36", "--stage", "rays", "--out", str(a)], capsys)
-    run_ok(["render", SCENE, "--size", "64x36", "--stage", "rays", "--set", "mode=classic", "--set", "samples=8",
-            "--out", str(b)], capsys)
+    run_ok(
+        [
+            "render",
+            SCENE,
+            "--size",
+            "64x36",
+            "--stage",
+            "rays",
+            "--set",
+            "mode=classic",
+            "--set",
+            "samples=8",
+            "--out",
+            str(b),
+        ],
+        capsys,
+    )
     assert np.abs(read_image(a) - read_image(b)).max() > 1e-3
 
 
@@ -115,34 +144,54 @@ def test_params_lists_every_parameter(capsys):
         assert name in out
 
 
-@pytest.mark.parametrize("case, message", [
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good'].parent / 'missing.exr'}"], "does not exist"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['text']}"], "cannot read image"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['two']}"], "has 2 channel(s)"),
-    (lambda i: ["pass", "composite", "--in", f"scene={i['good']}", "--in", f"rays={i['small']}", "--in",
-                f"occlusion={i['good']}"], "input sizes differ"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['nan']}"], "NaN or Inf, the first at x=7, y=3"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['inf']}"], "NaN or Inf"),
-    (lambda i: ["pass", "blur", "--in", f"occlusion={i['good']}"], "unknown pass 'blur'"),
-    (lambda i: ["pass", "occlusion"], "draws scene geometry"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occ={i['good']}"], "no input slot 'occ'"),
-    (lambda i: ["pass", "composite", "--in", f"scene={i['good']}"], "needs input slot 'rays'"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "dekay=0.9"], "unknown parameter \"dekay\""),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "decay=1.5"], "outside its range"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "decay"], "expected NAME=VALUE"),
-    (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "sky=0.1"], "not run here"),
-    (lambda i: ["render", SCENE, "--set", "light_uv=0.5,0.5"], "comes from the scene"),
-    (lambda i: ["render", SCENE, "--size", "0x10"], "at least 1"),
-    (lambda i: ["render", SCENE, "--size", "big"], "expected WIDTHxHEIGHT"),
-    (lambda i: ["render", SCENE, "--size", "99999x10"], "outside 1.."),
-    (lambda i: ["render", SCENE, "--stage", "glow"], "unknown stage 'glow'"),
-    (lambda i: ["render", str(i["good"].parent / "none.json")], "cannot read scene"),
-    (lambda i: ["render", str(i["text"])], "not valid JSON"),
-    (lambda i: ["render", SCENE, "--stage", "rays", "--set", "tonemap=aces"], "only apply to .png"),
-    (lambda i: ["render", SCENE, "--frames", "0"], "at least 1"),
-    (lambda i: ["render", SCENE, "--reference", "--stage", "volumetric"], "does not rasterise"),
-    (lambda i: ["pass", "volumetric", "--in", f"depth={i['good']}"], "needs a scene"),
-])
+@pytest.mark.parametrize(
+    "case, message",
+    [
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good'].parent / 'missing.exr'}"], "does not exist"),
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['text']}"], "cannot read image"),
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['two']}"], "has 2 channel(s)"),
+        (
+            lambda i: [
+                "pass",
+                "composite",
+                "--in",
+                f"scene={i['good']}",
+                "--in",
+                f"rays={i['small']}",
+                "--in",
+                f"occlusion={i['good']}",
+            ],
+            "input sizes differ",
+        ),
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['nan']}"], "NaN or Inf, the first at x=7, y=3"),
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['inf']}"], "NaN or Inf"),
+        (lambda i: ["pass", "blur", "--in", f"occlusion={i['good']}"], "unknown pass 'blur'"),
+        (lambda i: ["pass", "occlusion"], "draws scene geometry"),
+        (lambda i: ["pass", "radial_blur", "--in", f"occ={i['good']}"], "no input slot 'occ'"),
+        (lambda i: ["pass", "composite", "--in", f"scene={i['good']}"], "needs input slot 'rays'"),
+        (
+            lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "dekay=0.9"],
+            'unknown parameter "dekay"',
+        ),
+        (
+            lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "decay=1.5"],
+            "outside its range",
+        ),
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "decay"], "expected NAME=VALUE"),
+        (lambda i: ["pass", "radial_blur", "--in", f"occlusion={i['good']}", "--set", "sky=0.1"], "not run here"),
+        (lambda i: ["render", SCENE, "--set", "light_uv=0.5,0.5"], "comes from the scene"),
+        (lambda i: ["render", SCENE, "--size", "0x10"], "at least 1"),
+        (lambda i: ["render", SCENE, "--size", "big"], "expected WIDTHxHEIGHT"),
+        (lambda i: ["render", SCENE, "--size", "99999x10"], "outside 1.."),
+        (lambda i: ["render", SCENE, "--stage", "glow"], "unknown stage 'glow'"),
+        (lambda i: ["render", str(i["good"].parent / "none.json")], "cannot read scene"),
+        (lambda i: ["render", str(i["text"])], "not valid JSON"),
+        (lambda i: ["render", SCENE, "--stage", "rays", "--set", "tonemap=aces"], "only apply to .png"),
+        (lambda i: ["render", SCENE, "--frames", "0"], "at least 1"),
+        (lambda i: ["render", SCENE, "--reference", "--stage", "volumetric"], "does not rasterise"),
+        (lambda i: ["pass", "volumetric", "--in", f"depth={i['good']}"], "needs a scene"),
+    ],
+)
 def test_bad_input_is_refused_without_output(images, tmp_path, capsys, case, message):
     out = tmp_path / "out.exr"
     run_bad(case(images) + ["--out", str(out)], capsys, message, out)
@@ -170,15 +219,21 @@ def test_shader_that_does_not_compile_names_file_and_line(tmp_path, capsys):
     lines[line] = "        illumination *= tapDecay"  # missing semicolon
     blur.write_text("\n".join(lines))
     out = tmp_path / "rays.exr"
-    err = run_bad(["--shaders", str(shaders), "render", SCENE, "--size", "32x18", "--stage", "rays",
-                   "--out", str(out)], capsys, "does not build", out)
+    err = run_bad(
+        ["--shaders", str(shaders), "render", SCENE, "--size", "32x18", "--stage", "rays", "--out", str(out)],
+        capsys,
+        "does not build",
+        out,
+    )
     assert f"lib/radial_blur_sum.glsl:{line + 2}" in err or f"lib/radial_blur_sum.glsl:{line + 1}" in err, err
 
 
 def test_module_entry_point_exits_non_zero(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "py_reference", "pass", "nope", "--out", str(tmp_path / "x.exr")],
-        capture_output=True, text=True, cwd=REPO_ROOT,
+        capture_output=True,
+        text=True,
+        cwd=REPO_ROOT,
     )
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
@@ -199,7 +254,11 @@ def test_goldens_check_takes_an_edited_shader_folder(tmp_path, capsys):
     blur = shaders / "radial_blur.frag"
     text = blur.read_text()
     assert "fragColor = vec4(radialBlurRays(occlusion, uv, gl_FragCoord.xy), 1.0);" in text
-    blur.write_text(text.replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "1.1 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)"))
+    blur.write_text(
+        text.replace(
+            "radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "1.1 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)"
+        )
+    )
     err = run_bad(["goldens", "check", "--shaders", str(shaders), "--scene", scene], capsys, "differ")
     assert f"{scene}/rays" in err and f"{scene}/composite" in err and f"{scene}/occlusion" not in err, err
     for stage in ("rays", "composite"):

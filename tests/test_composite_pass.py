@@ -1,17 +1,18 @@
 """Composite pass: scene + rays, per pixel, in linear HDR."""
+
 from __future__ import annotations
 
 import dataclasses
 
 import numpy as np
 import pytest
+from image_checks import assert_informative
+from synthetic import hdr_noise
+from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
 
 from py_reference import pass_graph
-from py_reference.sizes import reduced
-from synthetic import hdr_noise
-from image_checks import assert_informative
 from py_reference.reference.composite import near_light_mask
-from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
+from py_reference.sizes import reduced
 
 
 def params_of(gl, **overrides):
@@ -81,7 +82,9 @@ def test_reduced_resolution_rays_approach_the_full_resolution_ones(gl, scene, up
     full = pass_graph.render(gl, scene, size, "composite", {"rays_resolution": "full"})
     errors = []
     for resolution in ("half", "quarter"):
-        low = pass_graph.render(gl, scene, size, "composite", {"rays_resolution": resolution, "rays_upsample": upsample})
+        low = pass_graph.render(
+            gl, scene, size, "composite", {"rays_resolution": resolution, "rays_upsample": upsample}
+        )
         errors.append(float(np.sqrt(np.mean((low - full)[..., :3] ** 2))))
     assert 0 < errors[0] < errors[1], errors
 
@@ -101,8 +104,9 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     plain = pass_graph.run_image_pass(gl, "composite", inputs, dict(params, near_light_radius=0.0))
     blur = dict(gl.manifest.defaults("radial_blur"), rays_resolution="full", **light)
     full_rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]}, blur)
-    with_full = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": full_rays},
-                                          params_of(gl, **light))
+    with_full = pass_graph.run_image_pass(
+        gl, "composite", {"scene": slots["scene"], "rays": full_rays}, params_of(gl, **light)
+    )
     box = near_light_mask(params, size, gl.manifest.get_pass("radial_blur").output_divisor[1][resolution])
     radius = params["near_light_radius"] * size[1]
     assert box.sum() >= (2 * radius) ** 2 * 0.9, "the box is the light's neighbourhood"
@@ -136,8 +140,9 @@ def test_near_light_reduces_the_error_of_reduced_rays(gl, scene):
     reference = pass_graph.render(gl, scene, size, "composite", dict(converged, rays_resolution="full"))
     errors = {}
     for radius in (0.0, 0.05):
-        image = pass_graph.render(gl, scene, size, "composite",
-                                  dict(converged, rays_resolution="quarter", near_light_radius=radius))
+        image = pass_graph.render(
+            gl, scene, size, "composite", dict(converged, rays_resolution="quarter", near_light_radius=radius)
+        )
         errors[radius] = float(np.sqrt(np.mean((image - reference)[..., :3] ** 2)))
     # RMSE with the box over RMSE without, measured at 320x180, quarter resolution: 0.17
     # (colonnade), 0.12 (forest), 0.08 (window_wall); at half 0.07-0.17. A box in the wrong
@@ -169,8 +174,13 @@ def test_a_held_view_accumulates_and_a_moved_one_starts_again(gl, scene):
     jittered = {"tap_placement": "jittered", "samples": 8, "accumulate": "on"}
     frames = pass_graph.render_sequence(gl, [scene] * 8, size, "composite", jittered)
     assert [float(f["composite"][0, 0, 3]) for f in frames] == [float(n) for n in range(1, 9)]
-    converged = pass_graph.render(gl, scene, size, "composite",
-                                  {"samples": 4096, "rays_resolution": "full", "tap_spacing": "uniform", "tap_cutoff": 0.0})
+    converged = pass_graph.render(
+        gl,
+        scene,
+        size,
+        "composite",
+        {"samples": 4096, "rays_resolution": "full", "tap_spacing": "uniform", "tap_cutoff": 0.0},
+    )
     one = float(np.abs(frames[0]["composite"] - converged)[..., :3].mean())
     eight = float(np.abs(frames[-1]["composite"] - converged)[..., :3].mean())
     assert eight < 0.7 * one, f"8 frames {eight:.3g}, one {one:.3g}"
@@ -193,10 +203,18 @@ def test_radial_upsample_averages_along_the_rays_not_across(gl):
     black = np.zeros((size[1], size[0], 4), np.float32)
     inputs = {"scene": black, "rays": rays, "occlusion": black}  # no near-light box: radius 0
     common = dict(rays_resolution="half", near_light_radius=0.0, light_uv=light)
-    radial = pass_graph.run_image_pass(gl, "composite", inputs, params_of(gl, rays_upsample="radial", denoise_taps=8, **common))
+    radial = pass_graph.run_image_pass(
+        gl, "composite", inputs, params_of(gl, rays_upsample="radial", denoise_taps=8, **common)
+    )
     bilinear = pass_graph.run_image_pass(gl, "composite", inputs, params_of(gl, rays_upsample="bilinear", **common))
-    away = np.hypot(*np.meshgrid(np.arange(size[0]) + 0.5 - light[0] * size[0],
-                                 np.arange(size[1])[::-1] + 0.5 - light[1] * size[1])) > 40
+    away = (
+        np.hypot(
+            *np.meshgrid(
+                np.arange(size[0]) + 0.5 - light[0] * size[0], np.arange(size[1])[::-1] + 0.5 - light[1] * size[1]
+            )
+        )
+        > 40
+    )
     away[:8] = away[-8:] = False  # reads past the border are clamped to it: another pattern there
     away[:, :8] = away[:, -8:] = False
     assert_informative(bilinear, "shafts")

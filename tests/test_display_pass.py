@@ -1,14 +1,15 @@
 """Display pass: exposure, tone curve and sRGB encoding, shader against reference."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from image_checks import assert_informative
+from synthetic import hdr_noise
+from thresholds import DISPLAY_ABSOLUTE
 
 from py_reference import pass_graph
 from py_reference.image_io import quantize_8bit
-from synthetic import hdr_noise
-from image_checks import assert_informative
-from thresholds import DISPLAY_ABSOLUTE
 
 
 @pytest.mark.parametrize("tonemap", ["clamp", "reinhard", "aces"])

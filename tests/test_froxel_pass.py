@@ -2,20 +2,14 @@
 each pass against its same-inputs reference on every scene, homogeneous fog against the
 closed form, a history that follows a moving camera, the grid's size checks, and the
 skipping: no medium runs no grid pass, a grid nothing changed for is not drawn again."""
+
 from __future__ import annotations
 
 import dataclasses
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
-from py_reference import pass_graph
-from py_reference.errors import HarnessError
-from py_reference.froxel_grid import atlas_size, check_grid
-from py_reference.reference.participating_media import henyey_greenstein
-from py_reference.reference.raycast import view_directions
-from py_reference.scene import load_scene
 from image_checks import assert_informative, peak
 from test_skipping import Recording
 from thresholds import (
@@ -27,12 +21,23 @@ from thresholds import (
     VOLUMETRIC_OUTLIER_PERCENT,
 )
 
+from py_reference import pass_graph
+from py_reference.errors import HarnessError
+from py_reference.froxel_grid import atlas_size, check_grid
+from py_reference.reference.participating_media import henyey_greenstein
+from py_reference.reference.raycast import view_directions
+from py_reference.scene import load_scene
+
 SIZE = (96, 54)
 SMALL_GRID = {"integration": "froxel", "froxel_width": 24, "froxel_height": 14, "froxel_slices": 20}
 CONFIGS = {
     "jitter and history across a 30 cm step": {},
-    "no jitter, noisy density, naive steps, no spot": {"jitter": "none", "noise_amount": 0.7,
-                                                       "step_integration": "naive", "spot_light": "off"},
+    "no jitter, noisy density, naive steps, no spot": {
+        "jitter": "none",
+        "noise_amount": 0.7,
+        "step_integration": "naive",
+        "spot_light": "off",
+    },
 }
 
 
@@ -56,8 +61,11 @@ def test_each_pass_matches_its_reference(gl, ref, scene, config):
     frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", values)
     slots = frames[-1]
     params = dict(gl.manifest.defaults("volumetric"), **values, frame=1)
-    previous = {"previousViewMatrix": shots[0].view(), "previousProjectionMatrix": shots[0].projection(*SIZE),
-                "historyValid": 1}
+    previous = {
+        "previousViewMatrix": shots[0].view(),
+        "previousProjectionMatrix": shots[0].projection(*SIZE),
+        "historyValid": 1,
+    }
     inputs = {k: slots[k] for k in ("sun_shadow", "spot_shadow") if k in slots}
     inputs["froxel_scattering_history"] = frames[0]["froxel_scattering"]
     expected = pass_graph.run_image_pass(ref, "froxel_scatter", inputs, params, shots[1], previous, SIZE)
@@ -79,21 +87,33 @@ def test_each_pass_matches_its_reference(gl, ref, scene, config):
     assert worst <= FROXEL_LOOKUP_RELATIVE, f"lookup: {worst:.3g} of peak"
 
 
-@pytest.mark.parametrize("case, above_eye, bound", [
-    ("fog everywhere", 500.0, FROXEL_CLOSED_FORM_EVERYWHERE),
-    ("layer top 3 m over the eye", 3.0, FROXEL_CLOSED_FORM_LAYER),
-])
+@pytest.mark.parametrize(
+    "case, above_eye, bound",
+    [
+        ("fog everywhere", 500.0, FROXEL_CLOSED_FORM_EVERYWHERE),
+        ("layer top 3 m over the eye", 3.0, FROXEL_CLOSED_FORM_LAYER),
+    ],
+)
 def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, case, above_eye, bound):
     sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
     top = open_sky.camera_position[1] + above_eye if above_eye < 100 else above_eye
-    values = {"integration": "froxel", "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(), "height_falloff": 0.0,
-              "noise_amount": 0.0, "jitter": "none", "max_distance": distance, "fog_top": top}
+    values = {
+        "integration": "froxel",
+        "sigma_s": sigma_s.tolist(),
+        "sigma_a": sigma_a.tolist(),
+        "height_falloff": 0.0,
+        "noise_amount": 0.0,
+        "jitter": "none",
+        "max_distance": distance,
+        "fog_top": top,
+    }
     width, height = 320, 180
     shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", values).astype(np.float64)
     directions = view_directions(open_sky, width, height)
     params = dict(gl.manifest.defaults("volumetric"), **values)
-    phase = henyey_greenstein(params["g"], open_sky.sun_direction, directions,
-                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    phase = henyey_greenstein(
+        params["g"], open_sky.sun_direction, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"]
+    )[..., None]
     climb = directions[..., 1]
     with np.errstate(divide="ignore"):
         length = np.where(climb > 0, np.minimum(distance, (top - open_sky.camera_position[1]) / climb), distance)
@@ -114,13 +134,24 @@ def test_history_follows_a_moving_camera(gl):
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
     size = (160, 90)
     shots = [moved(scene, 0.005 * i) for i in range(12)]
-    truth = {i: pass_graph.render(gl, shots[i], size, "volumetric", {"steps": 256, "resolution": "full", "jitter": "none",
-                                                                     "transmittance_cutoff": 0.0}) for i in range(8, 12)}
+    truth = {
+        i: pass_graph.render(
+            gl,
+            shots[i],
+            size,
+            "volumetric",
+            {"steps": 256, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0},
+        )
+        for i in range(8, 12)
+    }
 
     def error(values):
         frames = pass_graph.render_sequence(gl, shots, size, "volumetric", dict(values, integration="froxel"))
-        return float(np.mean([np.sqrt(np.mean((frames[i]["volumetric"] - truth[i])[..., :3] ** 2)) / peak(truth[i])
-                              for i in truth]))
+        return float(
+            np.mean(
+                [np.sqrt(np.mean((frames[i]["volumetric"] - truth[i])[..., :3] ** 2)) / peak(truth[i]) for i in truth]
+            )
+        )
 
     with_history, without = error({}), error({"froxel_history": "off"})
     assert with_history < 0.8 * without, f"history {with_history:.3g}, none {without:.3g}"
@@ -132,8 +163,13 @@ def test_a_held_view_converges_with_the_history(gl):
     3.0e-3 (0.29)."""
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
     size = (160, 90)
-    truth = pass_graph.render(gl, scene, size, "volumetric", {"steps": 256, "resolution": "full", "jitter": "none",
-                                                             "transmittance_cutoff": 0.0})
+    truth = pass_graph.render(
+        gl,
+        scene,
+        size,
+        "volumetric",
+        {"steps": 256, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0},
+    )
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
     held = pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
     centres = pass_graph.render(gl, scene, size, "volumetric", {"integration": "froxel", "jitter": "none"})
@@ -155,14 +191,16 @@ def test_a_grid_over_the_texture_limit_names_the_largest_that_fits(gl):
 
 def test_a_first_slice_beyond_the_far_end_is_refused(gl, scene):
     with pytest.raises(HarnessError, match="froxel_near .* must be less than max_distance"):
-        pass_graph.render(gl, scene, (32, 18), "volumetric", {"integration": "froxel", "froxel_near": 20.0,
-                                                              "max_distance": 10.0})
+        pass_graph.render(
+            gl, scene, (32, 18), "volumetric", {"integration": "froxel", "froxel_near": 20.0, "max_distance": 10.0}
+        )
 
 
 def test_no_medium_runs_no_grid_pass(gl, scene):
     recording = Recording(gl)
-    out = pass_graph.render(recording, scene, (32, 18), "volumetric",
-                            {"integration": "froxel", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3})
+    out = pass_graph.render(
+        recording, scene, (32, 18), "volumetric", {"integration": "froxel", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}
+    )
     assert not {"froxel_scatter", "froxel_integrate", "volumetric"} & set(recording.ran), recording.ran
     assert (out == np.float32([0, 0, 0, 1])).all()
 
@@ -208,6 +246,10 @@ def test_a_held_view_approaches_the_ground_truth(gl):
     params = dict(gl.manifest.defaults("volumetric"), jitter="none")
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
-    grid = error(pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"])
-    march = error(pass_graph.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"}))
+    grid = error(
+        pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
+    )
+    march = error(
+        pass_graph.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
+    )
     assert grid < 0.8 * march, f"grid {grid:.3g}, march {march:.3g} of peak from the ground truth"

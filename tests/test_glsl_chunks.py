@@ -2,6 +2,7 @@
 includes and the prelude's constants it reads) and the options it reads, each option
 falls back on the manifest's default (#ifndef, MODE_DEFAULT from the prelude), and the
 chunk compiles by itself with nothing but the prelude."""
+
 from __future__ import annotations
 
 import re
@@ -26,11 +27,11 @@ def header_field(text: str, field: str) -> str:
         if not line.startswith("//"):
             break
         if line.startswith(f"// {field}: "):
-            parts = [line[len(f"// {field}: "):]]
-            for more in lines[i + 1:]:
+            parts = [line[len(f"// {field}: ") :]]
+            for more in lines[i + 1 :]:
                 if not more.startswith("//   "):
                     break
-                parts.append(more[len("//   "):])
+                parts.append(more[len("//   ") :])
             return " ".join(parts).rstrip(".")
     raise AssertionError(f"no '// {field}:' line in the header")
 

@@ -1,4 +1,5 @@
 """The include resolver: expansion, include guard, cycles, bad paths, the line map."""
+
 from __future__ import annotations
 
 import pytest
@@ -14,11 +15,14 @@ def write(root, files: dict[str, str]):
 
 
 def test_expands_relative_includes_once_and_maps_every_line(tmp_path):
-    write(tmp_path, {
-        "main.frag": '#include "lib/a.glsl"\n#include "lib/b.glsl"\nvoid main() {}\n',
-        "lib/a.glsl": "float a() { return 1.0; }\n",
-        "lib/b.glsl": '#include "a.glsl"  // b needs a\nfloat b() { return a(); }\n',
-    })
+    write(
+        tmp_path,
+        {
+            "main.frag": '#include "lib/a.glsl"\n#include "lib/b.glsl"\nvoid main() {}\n',
+            "lib/a.glsl": "float a() { return 1.0; }\n",
+            "lib/b.glsl": '#include "a.glsl"  // b needs a\nfloat b() { return a(); }\n',
+        },
+    )
     flat = flatten(tmp_path, "main.frag")
     lines = flat.text.split("\n")
     assert lines.count("float a() { return 1.0; }") == 1, "a.glsl must be emitted once"
@@ -39,12 +43,15 @@ def test_cycle_is_an_error_naming_the_chain(tmp_path):
         flatten(tmp_path, "a.glsl")
 
 
-@pytest.mark.parametrize("line, message", [
-    ('#include "missing.glsl"', "cannot read shader missing.glsl"),
-    ('#include "../outside.glsl"', "leaves"),
-    ("#include <system.glsl>", r'only #include "relative/path"'),
-    ("#version 330 core", "carry no #version line"),
-])
+@pytest.mark.parametrize(
+    "line, message",
+    [
+        ('#include "missing.glsl"', "cannot read shader missing.glsl"),
+        ('#include "../outside.glsl"', "leaves"),
+        ("#include <system.glsl>", r'only #include "relative/path"'),
+        ("#version 330 core", "carry no #version line"),
+    ],
+)
 def test_bad_lines_are_errors_with_file_and_line(tmp_path, line, message):
     write(tmp_path, {"main.frag": f"// first\n{line}\n"})
     with pytest.raises(HarnessError, match=message) as error:

@@ -2,18 +2,19 @@
 OpenImageIO's compare with the thresholds declared once in py_reference/goldens.py.
 Goldens change only through `make update-goldens`; a failure leaves actual, expected
 and diff images under tests/output/golden/."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
+from image_checks import assert_informative
+
 from py_reference import goldens
 from py_reference.errors import HarnessError
 from py_reference.image_io import read_image
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
-from image_checks import assert_informative
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 STAGES = goldens.golden_stages(MANIFEST)

@@ -1,4 +1,5 @@
 """The manifest is well formed, and bad manifests or values are refused clearly."""
+
 from __future__ import annotations
 
 import json
@@ -36,15 +37,18 @@ def test_enum_options_become_glsl_defines():
     assert defines["TONEMAP_ACES"] == MANIFEST.params["tonemap"].options.index("aces")
 
 
-@pytest.mark.parametrize("name, text, message", [
-    ("samples", "0", "outside its range"),
-    ("samples", "1.5", "not an integer"),
-    ("density", "nan", "not a number"),  # no "nan" or "inf" in NUMBER_TEXT
-    ("density", "1e400", "not finite"),
-    ("light_uv", "0.5", "needs 2"),
-    ("light_uv", "0.5,x", "needs 2 comma-separated numbers"),
-    ("mode", "fast", "not one of classic, invariant"),
-])
+@pytest.mark.parametrize(
+    "name, text, message",
+    [
+        ("samples", "0", "outside its range"),
+        ("samples", "1.5", "not an integer"),
+        ("density", "nan", "not a number"),  # no "nan" or "inf" in NUMBER_TEXT
+        ("density", "1e400", "not finite"),
+        ("light_uv", "0.5", "needs 2"),
+        ("light_uv", "0.5,x", "needs 2 comma-separated numbers"),
+        ("mode", "fast", "not one of classic, invariant"),
+    ],
+)
 def test_bad_values_are_refused(name, text, message):
     with pytest.raises(HarnessError, match=message):
         MANIFEST.params[name].parse(text)
@@ -66,6 +70,7 @@ def edited(tmp_path, edit):
 def test_duplicate_parameter_name_is_refused(tmp_path):
     def edit(raw):
         raw["passes"]["composite"]["params"]["decay"] = raw["passes"]["radial_blur"]["params"]["decay"]
+
     with pytest.raises(HarnessError, match="declared by both radial_blur and composite"):
         load_manifest(edited(tmp_path, edit))
 
@@ -73,6 +78,7 @@ def test_duplicate_parameter_name_is_refused(tmp_path):
 def test_default_outside_range_is_refused(tmp_path):
     def edit(raw):
         raw["passes"]["radial_blur"]["params"]["decay"]["default"] = 1.5
+
     with pytest.raises(HarnessError, match="default of parameter decay"):
         load_manifest(edited(tmp_path, edit))
 
@@ -80,6 +86,7 @@ def test_default_outside_range_is_refused(tmp_path):
 def test_missing_shader_file_is_refused(tmp_path):
     def edit(raw):
         raw["passes"]["composite"]["programs"]["main"]["fragment"] = "nope.frag"
+
     with pytest.raises(HarnessError, match="no shader file nope.frag"):
         load_manifest(edited(tmp_path, edit))
 

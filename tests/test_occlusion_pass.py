@@ -1,17 +1,15 @@
 """Occlusion pass: the shader's rasterised tessellation against the NumPy ray cast of
 the analytic primitives, on every scene."""
+
 from __future__ import annotations
 
 import numpy as np
-import pytest
+from image_checks import assert_informative, peak
+from synthetic import ODD_SIZE, edge_classes
+from thresholds import OCCLUSION_DIFFER, OCCLUSION_MAX_DIFFERING_PERCENT
 
 from py_reference import pass_graph
 from py_reference.reference.raycast import primary_hits, sun_disc
-from synthetic import ODD_SIZE, edge_classes
-from image_checks import assert_informative, peak
-from thresholds import OCCLUSION_DIFFER, OCCLUSION_MAX_DIFFERING_PERCENT
-
-
 
 
 def test_shader_matches_ray_cast_except_at_edges(gl, ref, scene):

@@ -1,16 +1,17 @@
 """Every parameter of every image pass swept over its manifest range (minimum, default,
 maximum; every enum option), shader against reference at each point."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from image_checks import assert_close_to_peak
+from synthetic import hdr_noise
+from thresholds import DISPLAY_ABSOLUTE, RADIAL_BLUR_RELATIVE
 
 from py_reference import pass_graph
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
-from synthetic import hdr_noise
-from image_checks import assert_close_to_peak
-from thresholds import DISPLAY_ABSOLUTE, RADIAL_BLUR_RELATIVE
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SIZE = (48, 27)  # small: 4096 taps of the float64 reference stay quick

@@ -2,12 +2,16 @@
 against the NumPy reference, on scene occlusion maps and on HDR noise with the light on,
 at the corner of and off the image; its convergence to the invariant blur's look; the
 kernel fit; and the values it refuses."""
+
 from __future__ import annotations
 
 import math
 
 import numpy as np
 import pytest
+from image_checks import assert_close_to_peak, assert_informative
+from synthetic import ODD_SIZE, hdr_noise
+from thresholds import POLAR_CELLS_GAIN, POLAR_CONVERGED_RMSE, POLAR_INTEGRAL_NOISE_RELATIVE, POLAR_INTEGRAL_RELATIVE
 
 from py_reference import pass_graph
 from py_reference.bench.gpu_chain import GpuChain
@@ -16,9 +20,6 @@ from py_reference.errors import HarnessError
 from py_reference.reference.polar_integral import fit_kernel, plan, polar_rays
 from py_reference.reference.radial_blur import radial_blur
 from py_reference.scene import load_scene
-from image_checks import assert_close_to_peak, assert_informative
-from synthetic import ODD_SIZE, hdr_noise
-from thresholds import POLAR_CELLS_GAIN, POLAR_CONVERGED_RMSE, POLAR_INTEGRAL_NOISE_RELATIVE, POLAR_INTEGRAL_RELATIVE
 
 SIZE = (320, 180)
 
@@ -61,8 +62,9 @@ def test_noise_matches_reference(gl, chain, light_uv, moments):
     occlusion = hdr_noise(7, ODD_SIZE)
     p = plan(ODD_SIZE, 1, invariant(gl, light_uv, decay=0.95, density=0.8), samples(gl), moments)
     expected = polar_rays(occlusion, p)
-    assert_close_to_peak(gl_rays(chain, occlusion, p), expected, POLAR_INTEGRAL_NOISE_RELATIVE,
-                         f"polar_noise_{moments}_{light_uv}")
+    assert_close_to_peak(
+        gl_rays(chain, occlusion, p), expected, POLAR_INTEGRAL_NOISE_RELATIVE, f"polar_noise_{moments}_{light_uv}"
+    )
 
 
 @pytest.mark.parametrize("name", ["colonnade", "window_wall"])
@@ -72,10 +74,17 @@ def test_converges_to_the_invariant_look(gl, name):
     scene = load_scene(f"scenes/{name}.json")
     occlusion = pass_graph.render(gl, scene, SIZE, "occlusion", {})
     light_uv, _ = scene.light_uv(*SIZE)
-    look = invariant(gl, [float(c) for c in light_uv], rays_resolution="full", tap_spacing="uniform",
-                     tap_placement="middle", tap_cutoff=0.0)
-    converged = radial_blur(occlusion, dict(look, samples=1024), samples(gl), 1,
-                            gl.manifest.constants["GOLDEN_RATIO_FRACTION"])
+    look = invariant(
+        gl,
+        [float(c) for c in light_uv],
+        rays_resolution="full",
+        tap_spacing="uniform",
+        tap_placement="middle",
+        tap_cutoff=0.0,
+    )
+    converged = radial_blur(
+        occlusion, dict(look, samples=1024), samples(gl), 1, gl.manifest.constants["GOLDEN_RATIO_FRACTION"]
+    )
     assert_informative(converged, f"{name}: converged rays")
     top = np.abs(converged[..., :3]).max()
 
@@ -101,11 +110,14 @@ def test_kernel_fit_within_chebyshev_bound(decay, moments):
     assert np.abs(fitted - np.exp(-a * (1 - x))).max() <= bound + 1e-12
 
 
-@pytest.mark.parametrize("values, message", [
-    ({"density": 1.5}, "density <= 1"),
-    ({"decay": 0.0}, "0 < decay"),
-    ({"mode": "classic"}, "mode invariant"),
-])
+@pytest.mark.parametrize(
+    "values, message",
+    [
+        ({"density": 1.5}, "density <= 1"),
+        ({"decay": 0.0}, "0 < decay"),
+        ({"mode": "classic"}, "mode invariant"),
+    ],
+)
 def test_refuses_what_it_cannot_integrate(gl, values, message):
     with pytest.raises(HarnessError, match=message):
         plan(SIZE, 1, invariant(gl, [0.5, 0.5], **values), samples(gl), 4)

@@ -2,16 +2,13 @@
 HDR noise, in both modes and every tap layout (spacing, placement), and the properties
 they promise: invariance, convergence, graded taps converging faster than even ones,
 jittered taps moving each frame and averaging to the integral."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from py_reference import pass_graph
-from py_reference.sizes import reduced
-from py_reference.reference.radial_blur import ambiguous_pixels
-from synthetic import ODD_SIZE, hdr_noise
 from image_checks import assert_close_to_peak, assert_informative, peak
+from synthetic import ODD_SIZE, hdr_noise
 from thresholds import (
     CLASSIC_DIVERGES,
     GRADED_GAIN,
@@ -22,6 +19,10 @@ from thresholds import (
     RADIAL_BLUR_RELATIVE,
     SPACINGS_AGREE,
 )
+
+from py_reference import pass_graph
+from py_reference.reference.radial_blur import ambiguous_pixels
+from py_reference.sizes import reduced
 
 LIGHTS = {"centre": [0.5, 0.5], "corner": [1.0, 0.0], "outside": [-0.7, 1.6]}
 
@@ -38,8 +39,12 @@ def check_against_reference(gl, ref, occlusion, params, name):
     side is right and the tap's weight differs by disc_tap_density."""
     shader = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
     expected = pass_graph.run_image_pass(ref, "radial_blur", {"occlusion": occlusion}, params)
-    ambiguous = ambiguous_pixels(occlusion.shape, params, gl.manifest.get_pass("radial_blur").divisor(params),
-                                 gl.manifest.constants["GOLDEN_RATIO_FRACTION"])
+    ambiguous = ambiguous_pixels(
+        occlusion.shape,
+        params,
+        gl.manifest.get_pass("radial_blur").divisor(params),
+        gl.manifest.constants["GOLDEN_RATIO_FRACTION"],
+    )
     assert ambiguous.mean() < 1e-3, f"{name}: {ambiguous.sum()} ambiguous pixels"
     assert_close_to_peak(shader, expected, RADIAL_BLUR_RELATIVE, name, mask=~ambiguous)
 
@@ -47,6 +52,7 @@ def check_against_reference(gl, ref, occlusion, params, name):
 @pytest.fixture(scope="module")
 def occlusion_maps(gl):
     from conftest import SCENE_FILES
+
     from py_reference.scene import load_scene
 
     return {f.stem: pass_graph.render(gl, load_scene(f), ODD_SIZE, "occlusion", {}) for f in SCENE_FILES}
@@ -66,23 +72,37 @@ def test_matches_reference_on_scene_occlusion(gl, ref, occlusion_maps, mode, sam
 
 # Every tap layout of the invariant mode: spacing x placement, with and without the disc's
 # zone (light_radius), densities short of the light and past it, several frames.
-LAYOUTS = [(spacing, placement, radius) for spacing in ("graded", "uniform") for placement in ("middle", "end", "jittered")
-           for radius in ((0.0, 0.03, 0.2) if spacing == "graded" else (0.0,))]
+LAYOUTS = [
+    (spacing, placement, radius)
+    for spacing in ("graded", "uniform")
+    for placement in ("middle", "end", "jittered")
+    for radius in ((0.0, 0.03, 0.2) if spacing == "graded" else (0.0,))
+]
 
 
 @pytest.mark.parametrize("spacing, placement, light_radius", LAYOUTS)
 @pytest.mark.parametrize("density, samples, frame", [(0.95, 48, 0), (1.5, 7, 3), (0.3, 64, 11)])
-def test_every_tap_layout_matches_reference(gl, ref, occlusion_maps, spacing, placement, light_radius, density, samples,
-                                            frame):
+def test_every_tap_layout_matches_reference(
+    gl, ref, occlusion_maps, spacing, placement, light_radius, density, samples, frame
+):
     # Toward a light outside the frame the scenes' taps can all land on black geometry:
     # HDR noise there.
     cases = [("colonnade", "centre"), ("window_wall", "centre"), ("noise", "outside")]
     for name, light in cases:
         occlusion = occlusion_maps[name] if name in occlusion_maps else hdr_noise(samples, peak=100.0)
-        params = blur_params(gl, tap_spacing=spacing, tap_placement=placement, light_radius=light_radius,
-                             density=density, samples=samples, frame=frame, light_uv=LIGHTS[light])
-        check_against_reference(gl, ref, occlusion, params,
-                                f"radial_blur/{name}-{spacing}-{placement}-{light_radius}-{density}-{light}")
+        params = blur_params(
+            gl,
+            tap_spacing=spacing,
+            tap_placement=placement,
+            light_radius=light_radius,
+            density=density,
+            samples=samples,
+            frame=frame,
+            light_uv=LIGHTS[light],
+        )
+        check_against_reference(
+            gl, ref, occlusion, params, f"radial_blur/{name}-{spacing}-{placement}-{light_radius}-{density}-{light}"
+        )
 
 
 @pytest.mark.parametrize("mode", ["classic", "invariant"])
@@ -97,15 +117,18 @@ def test_invariant_equals_classic_at_reference_samples(gl, occlusion_maps):
     occlusion = occlusion_maps["window_wall"]
     reference = gl.manifest.constants["REFERENCE_SAMPLES"]
     classic = gl.run_image("radial_blur", {"occlusion": occlusion}, blur_params(gl, mode="classic", samples=reference))
-    invariant = gl.run_image("radial_blur", {"occlusion": occlusion},
-                             blur_params(gl, mode="invariant", samples=reference, tap_placement="end",
-                                             tap_spacing="uniform"))
+    invariant = gl.run_image(
+        "radial_blur",
+        {"occlusion": occlusion},
+        blur_params(gl, mode="invariant", samples=reference, tap_placement="end", tap_spacing="uniform"),
+    )
     assert_informative(classic, "classic rays")
     assert np.abs(invariant - classic).max() <= INVARIANT_EQUALS_CLASSIC * peak(classic)
 
 
 def test_invariant_converges_and_classic_does_not(gl):
     from conftest import SCENE_FILES
+
     from py_reference.scene import load_scene
 
     scene = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
@@ -113,7 +136,9 @@ def test_invariant_converges_and_classic_does_not(gl):
     light = scene.light_uv(160, 90)[0].tolist()
 
     def rays(mode, samples):
-        return gl.run_image("radial_blur", {"occlusion": occlusion}, blur_params(gl, mode=mode, samples=samples, light_uv=light))
+        return gl.run_image(
+            "radial_blur", {"occlusion": occlusion}, blur_params(gl, mode=mode, samples=samples, light_uv=light)
+        )
 
     for mode in ("invariant", "classic"):
         coarse, fine = rays(mode, 256), rays(mode, 4096)
@@ -132,9 +157,13 @@ def test_midpoint_taps_converge_faster_than_end_taps(gl, occlusion_maps, samples
         light = [0.45, 0.62]
 
         def rays(placement, taps):
-            return gl.run_image("radial_blur", {"occlusion": occlusion},
-                                blur_params(gl, samples=taps, tap_placement=placement, tap_cutoff=0.0, light_uv=light,
-                                            tap_spacing="uniform"))
+            return gl.run_image(
+                "radial_blur",
+                {"occlusion": occlusion},
+                blur_params(
+                    gl, samples=taps, tap_placement=placement, tap_cutoff=0.0, light_uv=light, tap_spacing="uniform"
+                ),
+            )
 
         converged = rays("middle", 4096)
         assert_informative(converged, f"{name} rays")
@@ -186,6 +215,7 @@ def test_reduced_resolution_matches_reference(gl, ref, occlusion_maps, resolutio
 def scene_lights(gl):
     """Each scene's occlusion map at ODD_SIZE with its own sun's light_uv and light_radius."""
     from conftest import SCENE_FILES
+
     from py_reference.scene import load_scene
 
     out = {}
@@ -208,8 +238,9 @@ def test_graded_taps_converge_faster_than_even_taps(gl, scene_lights, samples):
     by how much."""
     for name, (occlusion, sun) in scene_lights.items():
         base = blur_params(gl, tap_cutoff=0.0, **sun)
-        converged = gl.run_image("radial_blur", {"occlusion": occlusion},
-                                 dict(base, samples=4096, tap_spacing="uniform"))
+        converged = gl.run_image(
+            "radial_blur", {"occlusion": occlusion}, dict(base, samples=4096, tap_spacing="uniform")
+        )
         assert_informative(converged, f"{name} rays")
         graded = rmse_against_converged(gl, occlusion, dict(base, tap_spacing="graded"), samples, converged)
         even = rmse_against_converged(gl, occlusion, dict(base, tap_spacing="uniform"), samples, converged)
@@ -232,8 +263,9 @@ def test_jittered_taps_move_each_frame_and_average_toward_the_integral(gl, scene
     16 frames is closer to the converged integral than one frame (JITTER_AVERAGE_GAIN)."""
     occlusion, sun = scene_lights["colonnade"]
     base = blur_params(gl, tap_cutoff=0.0, tap_placement="jittered", samples=16, **sun)
-    converged = gl.run_image("radial_blur", {"occlusion": occlusion},
-                             dict(base, samples=4096, tap_placement="middle", tap_spacing="uniform"))
+    converged = gl.run_image(
+        "radial_blur", {"occlusion": occlusion}, dict(base, samples=4096, tap_placement="middle", tap_spacing="uniform")
+    )
     frames = [gl.run_image("radial_blur", {"occlusion": occlusion}, dict(base, frame=f)) for f in range(16)]
     assert np.abs(frames[1] - frames[0]).max() > 0, "the jitter did not move on"
     single = float(np.sqrt(np.mean((frames[0] - converged)[..., :3] ** 2)))

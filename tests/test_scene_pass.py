@@ -1,13 +1,14 @@
 """Scene pass (lit colour): shader against the analytic ray cast, away from edges."""
+
 from __future__ import annotations
 
 import numpy as np
+from image_checks import assert_close_to_peak, peak
+from synthetic import ODD_SIZE, edge_classes
+from thresholds import OCCLUSION_MAX_DIFFERING_PERCENT, scene_shading_tolerance
 
 from py_reference import pass_graph
 from py_reference.reference.raycast import primary_hits, sun_disc
-from synthetic import ODD_SIZE, edge_classes
-from image_checks import assert_close_to_peak, peak
-from thresholds import OCCLUSION_MAX_DIFFERING_PERCENT, scene_shading_tolerance
 
 
 def test_shader_matches_analytic_shading(gl, ref, scene):

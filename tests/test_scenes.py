@@ -1,11 +1,12 @@
 """The shipped scenes are valid and show the effect; bad scene files are refused."""
+
 from __future__ import annotations
 
 import json
 
 import pytest
-
 from conftest import SCENE_FILES
+
 from py_reference.errors import HarnessError
 from py_reference.scene import load_scene
 
@@ -32,16 +33,32 @@ def broken(tmp_path, edit):
     return path
 
 
-@pytest.mark.parametrize("edit, message", [
-    (lambda r: r.pop("camera"), "missing section"),
-    (lambda r: r["sun"].update(direction=[0, 0, 0]), "must not be zero"),
-    (lambda r: r["sun"].update(intensity=-1), "must not be negative"),
-    (lambda r: r["camera"].update(near=10, far=1), "near < far"),
-    (lambda r: r["camera"].update(target=r["camera"]["position"]), "target equals its position"),
-    (lambda r: r["primitives"].append({"type": "torus", "position": [0, 0, 0], "color": [1, 1, 1]}), "type must be one of"),
-    (lambda r: r["primitives"].append({"type": "sphere", "radius": -1, "position": [0, 0, 0], "color": [1, 1, 1]}), "must be positive"),
-    (lambda r: r["primitives"].append({"type": "box", "size": [1, 1], "position": [0, 0, 0], "color": [1, 1, 1]}), "list of 3"),
-])
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda r: r.pop("camera"), "missing section"),
+        (lambda r: r["sun"].update(direction=[0, 0, 0]), "must not be zero"),
+        (lambda r: r["sun"].update(intensity=-1), "must not be negative"),
+        (lambda r: r["camera"].update(near=10, far=1), "near < far"),
+        (lambda r: r["camera"].update(target=r["camera"]["position"]), "target equals its position"),
+        (
+            lambda r: r["primitives"].append({"type": "torus", "position": [0, 0, 0], "color": [1, 1, 1]}),
+            "type must be one of",
+        ),
+        (
+            lambda r: r["primitives"].append(
+                {"type": "sphere", "radius": -1, "position": [0, 0, 0], "color": [1, 1, 1]}
+            ),
+            "must be positive",
+        ),
+        (
+            lambda r: r["primitives"].append(
+                {"type": "box", "size": [1, 1], "position": [0, 0, 0], "color": [1, 1, 1]}
+            ),
+            "list of 3",
+        ),
+    ],
+)
 def test_bad_scenes_are_refused(tmp_path, edit, message):
     with pytest.raises(HarnessError, match=message):
         load_scene(broken(tmp_path, edit))

@@ -4,6 +4,7 @@ stricter than a desktop driver) and as GLSL 3.30 (glslang and the real GL driver
 declares only uniforms the manifest knows. Enums are compiled in (Pass.option_defines):
 each program is built at the defaults and with each option changed alone, which reaches
 every option's code without building every combination."""
+
 from __future__ import annotations
 
 import re
@@ -31,16 +32,28 @@ def option_values(pass_) -> list[tuple[str, dict]]:
     return variants
 
 
-VARIANTS = [(p.name, role, label, values) for p in MANIFEST.passes.values() for role in p.programs
-            for label, values in option_values(p)]
+VARIANTS = [
+    (p.name, role, label, values)
+    for p in MANIFEST.passes.values()
+    for role in p.programs
+    for label, values in option_values(p)
+]
 VARIANT_IDS = [f"{p}.{r}[{label}]" for p, r, label, _ in VARIANTS]
 # The benchmark's peer methods (shaders/peers/) are built by the same resolver, without options.
 PEERS = sorted(f"peers/{f.name}" for f in (SHADERS_DIR / "peers").glob("*.frag"))
-SOURCES = sorted({(prog.vertex, pass_name, label) for pass_name, role, label, _ in VARIANTS
-                  for prog in [MANIFEST.passes[pass_name].programs[role]]}
-                 | {(prog.fragment, pass_name, label) for pass_name, role, label, _ in VARIANTS
-                    for prog in [MANIFEST.passes[pass_name].programs[role]]}
-                 | {(peer, "", "") for peer in PEERS})
+SOURCES = sorted(
+    {
+        (prog.vertex, pass_name, label)
+        for pass_name, role, label, _ in VARIANTS
+        for prog in [MANIFEST.passes[pass_name].programs[role]]
+    }
+    | {
+        (prog.fragment, pass_name, label)
+        for pass_name, role, label, _ in VARIANTS
+        for prog in [MANIFEST.passes[pass_name].programs[role]]
+    }
+    | {(peer, "", "") for peer in PEERS}
+)
 GLSLANG = shutil.which("glslangValidator")
 
 
@@ -50,7 +63,9 @@ def glslang(source: str, stage: str) -> subprocess.CompletedProcess:
 
 @pytest.mark.skipif(GLSLANG is None, reason="glslang-tools is installed by `make test`")
 @pytest.mark.parametrize("dialect", ["webgl2", "gl330"])
-@pytest.mark.parametrize("file, pass_name, label", SOURCES, ids=[f"{f}[{label}]" if label else f for f, _, label in SOURCES])
+@pytest.mark.parametrize(
+    "file, pass_name, label", SOURCES, ids=[f"{f}[{label}]" if label else f for f, _, label in SOURCES]
+)
 def test_glslang_accepts(file, pass_name, label, dialect):
     options = {}
     if pass_name:
@@ -94,19 +109,31 @@ def test_every_parameter_reaches_a_shader(gl, pass_name):
     defaults = MANIFEST.defaults(pass_name)
     # A uniform may serve one option only (accumulate_frames, with accumulate on): the
     # programs at the defaults and with each option alone.
-    values = [defaults] + [dict(defaults, **{name: option}) for name, p in pass_.params.items() if p.type == "enum"
-                           for option in p.options]
-    active = {name for v in values for reader in readers for role in reader.programs
-              for name in gl.program(reader.name, role, dict(MANIFEST.defaults(reader.name), **v))}
+    values = [defaults] + [
+        dict(defaults, **{name: option}) for name, p in pass_.params.items() if p.type == "enum" for option in p.options
+    ]
+    active = {
+        name
+        for v in values
+        for reader in readers
+        for role in reader.programs
+        for name in gl.program(reader.name, role, dict(MANIFEST.defaults(reader.name), **v))
+    }
     uniforms = {name for name, p in pass_.params.items() if p.type != "enum"}
     assert uniforms <= active, f"unused: {uniforms - active}"
-    text = "\n".join(flatten(SHADERS_DIR, f).text for reader in readers for prog in reader.programs.values()
-                     for f in (prog.vertex, prog.fragment))
+    text = "\n".join(
+        flatten(SHADERS_DIR, f).text
+        for reader in readers
+        for prog in reader.programs.values()
+        for f in (prog.vertex, prog.fragment)
+    )
     code = re.sub(r"//.*", "", text)
     for name, param in pass_.params.items():
         if param.type == "enum":
             # The divisor's option acts through OUTPUT_DIVISOR, the manifest's value for it.
-            reads = {param.option_define} | ({"OUTPUT_DIVISOR"} if (pass_.output_divisor or ("",))[0] == name else set())
+            reads = {param.option_define} | (
+                {"OUTPUT_DIVISOR"} if (pass_.output_divisor or ("",))[0] == name else set()
+            )
             assert any(re.search(rf"\b{d}\b", code) for d in reads), f"option {name}: no code reads {reads}"
 
 
@@ -121,8 +148,11 @@ def test_each_option_builds_its_own_program(gl):
 def test_an_option_as_a_uniform_is_refused(gl_ctx, tmp_path):
     shutil.copytree(SHADERS_DIR, tmp_path / "shaders")
     frag = tmp_path / "shaders" / "display.frag"
-    frag.write_text(frag.read_text().replace("if (TONEMAP == TONEMAP_REINHARD)", "if (tonemap == TONEMAP_REINHARD)")
-                    .replace("uniform float display_exposure;", "uniform float display_exposure;\nuniform int tonemap;"))
+    frag.write_text(
+        frag.read_text()
+        .replace("if (TONEMAP == TONEMAP_REINHARD)", "if (tonemap == TONEMAP_REINHARD)")
+        .replace("uniform float display_exposure;", "uniform float display_exposure;\nuniform int tonemap;")
+    )
     with pytest.raises(HarnessError, match="compiled in: read the define TONEMAP"):
         GLPasses(gl_ctx, tmp_path / "shaders").program("display", "main", MANIFEST.defaults("display"))
 
@@ -147,8 +177,10 @@ def test_compile_error_names_original_file_and_line(gl_ctx, tmp_path):
 def test_uniform_unknown_to_manifest_is_refused(gl_ctx, tmp_path):
     shutil.copytree(SHADERS_DIR, tmp_path / "shaders")
     frag = tmp_path / "shaders" / "composite.frag"
-    frag.write_text(frag.read_text().replace(
-        "uniform sampler2D rays;", "uniform sampler2D rays;\nuniform float gain;"
-    ).replace(": vec4(color, 1.0);", ": vec4(color * gain, 1.0);"))
+    frag.write_text(
+        frag.read_text()
+        .replace("uniform sampler2D rays;", "uniform sampler2D rays;\nuniform float gain;")
+        .replace(": vec4(color, 1.0);", ": vec4(color * gain, 1.0);")
+    )
     with pytest.raises(HarnessError, match="uniform 'gain'"):
         GLPasses(gl_ctx, tmp_path / "shaders").program("composite", "main", MANIFEST.defaults("composite"))

@@ -2,6 +2,7 @@
 one panel per group of the JSON, the same Pareto front (paired time ratio against FLIP's
 99th percentile) as the harness computes, and the targets table with its intervals; and
 every benchmark figure the article's text quotes is one the committed results hold."""
+
 from __future__ import annotations
 
 import json
@@ -9,12 +10,12 @@ import re
 from html.parser import HTMLParser
 
 import pytest
+from image_checks import assert_informative
+from site_page import OpenedPage
 
 from py_reference.bench.figures import MISSING, article_figures
 from py_reference.bench.report import front_of, groups, targets
 from py_reference.paths import BENCHMARK_DIR, REPO_ROOT
-from image_checks import assert_informative
-from site_page import OpenedPage
 
 RESULTS = json.loads((BENCHMARK_DIR / "results.json").read_text())
 
@@ -23,8 +24,9 @@ RESULTS = json.loads((BENCHMARK_DIR / "results.json").read_text())
 def section(chromium, site_origin):
     opened = OpenedPage(chromium, f"{site_origin}/index.html#performance")
     opened.page.locator("#benchmark-figure").scroll_into_view_if_needed()
-    opened.page.wait_for_function("document.querySelector('#benchmark-figure .live').textContent.length > 0",
-                                  timeout=10000)
+    opened.page.wait_for_function(
+        "document.querySelector('#benchmark-figure .live').textContent.length > 0", timeout=10000
+    )
     assert opened.own_messages() == []
     yield opened
     opened.close()

@@ -4,6 +4,7 @@ parameter checks and parsing with their messages (py_reference/manifest.py), the
 random parameter sets on every stage with the sun in front of the camera, behind it and
 far aside. The browser runs the same modules (test_site_plan_parity.py holds its light
 projection and a plan per scene)."""
+
 from __future__ import annotations
 
 import json
@@ -13,8 +14,8 @@ import shutil
 import subprocess
 
 import pytest
-
 from conftest import SCENE_FILES
+
 from py_reference import pass_graph
 from py_reference.errors import HarnessError
 from py_reference.manifest import VECTOR_SIZES, load_manifest
@@ -28,8 +29,9 @@ pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed for the sit
 
 
 def run_js(cases: list[dict]) -> list[dict]:
-    result = subprocess.run([NODE, "site/tools/core_cases.mjs"], cwd=REPO_ROOT, input=json.dumps(cases),
-                            capture_output=True, text=True)
+    result = subprocess.run(
+        [NODE, "site/tools/core_cases.mjs"], cwd=REPO_ROOT, input=json.dumps(cases), capture_output=True, text=True
+    )
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)
     assert len(out) == len(cases)
@@ -52,17 +54,53 @@ def check_values(param) -> list:
     scalars = [param.default, lo, hi, lo - step, hi + step, (lo + hi) / 2, 1e300, -1e-7, 1.5, 2.0]
     if param.type in VECTOR_SIZES:
         n = VECTOR_SIZES[param.type]
-        return [param.default, [lo] * n, [hi] * n, [hi + step] * n, [lo - step] + [lo] * (n - 1), [lo] * (n + 1),
-                [lo] * (n - 1), ["a"] * n, [True] * n, lo, *wrong]
+        return [
+            param.default,
+            [lo] * n,
+            [hi] * n,
+            [hi + step] * n,
+            [lo - step] + [lo] * (n - 1),
+            [lo] * (n + 1),
+            [lo] * (n - 1),
+            ["a"] * n,
+            [True] * n,
+            lo,
+            *wrong,
+        ]
     return scalars + [[lo], *wrong]
 
 
 def parse_texts(param) -> list[str]:
     if param.type == "enum":
         return [*param.options, "", " " + param.options[0], "nope"]
-    common = ["", " ", "abc", "nan", "inf", "Infinity", "1e400", "-1e400", "0x10", "1_0", " 2 ", "2.0", "1.5",
-              "1e-7", ".5", "5.", "+3", "-0", "1,2", "1,,2", "1,2,3", "a,b", "0.5, 0.5", str(param.min),
-              str(param.max), repr(param.max + param.step)]
+    common = [
+        "",
+        " ",
+        "abc",
+        "nan",
+        "inf",
+        "Infinity",
+        "1e400",
+        "-1e400",
+        "0x10",
+        "1_0",
+        " 2 ",
+        "2.0",
+        "1.5",
+        "1e-7",
+        ".5",
+        "5.",
+        "+3",
+        "-0",
+        "1,2",
+        "1,,2",
+        "1,2,3",
+        "a,b",
+        "0.5, 0.5",
+        str(param.min),
+        str(param.max),
+        repr(param.max + param.step),
+    ]
     return common
 
 
@@ -113,8 +151,9 @@ def test_option_defines_match():
             cases.append({"call": "optionDefines", "pass": name, "values": values})
             python.append(run_python(pass_.option_defines, values))
     js = run_js(cases)
-    assert sum("error" in p for p in python) >= 2 * sum(1 for p in MANIFEST.passes.values()
-                                                        if any(q.type == "enum" for q in p.all_params.values()))
+    assert sum("error" in p for p in python) >= 2 * sum(
+        1 for p in MANIFEST.passes.values() if any(q.type == "enum" for q in p.all_params.values())
+    )
     for case, p, j in zip(cases, python, js):
         if "value" in p:
             p = {"value": dict(p["value"])}
@@ -150,7 +189,9 @@ def test_plans_match(tmp_path, label, scene):
             params = pass_graph.resolve_params(MANIFEST, passes, values, from_scene_allowed=False)
             order, constants = pass_graph.plan(MANIFEST, scene, SIZE, stage, params)
             cases.append({"call": "plan", "stage": stage, "values": values, "light": light})
-            python.append({"order": [p.name for p in order], "constants": {s: list(v) for s, (v, _) in constants.items()}})
+            python.append(
+                {"order": [p.name for p in order], "constants": {s: list(v) for s, (v, _) in constants.items()}}
+            )
     js = run_js(cases)
     constant_plans = sum(bool(p["constants"]) for p in python)
     assert 0.1 * len(cases) < constant_plans < len(cases)  # shortcuts taken and not taken

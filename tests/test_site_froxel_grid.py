@@ -1,6 +1,7 @@
 """The site's froxel grid layout and size check (site/src/core/froxel_grid.js) give the
 harness's (py_reference/froxel_grid.py) tiles, atlas sizes and messages, over grids from
 the smallest to past the largest texture of a WebGL2 device."""
+
 from __future__ import annotations
 
 import itertools
@@ -23,11 +24,14 @@ MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 def test_js_and_python_agree_on_the_grid():
     grid = MANIFEST.get_pass("froxel_scatter").grid
     defaults = MANIFEST.defaults("volumetric")
-    cases = [{"values": dict(defaults, froxel_width=w, froxel_height=h, froxel_slices=s), "maxSize": m}
-             for w, h, s, m in itertools.product((2, 97, 256), (2, 54, 256), (2, 5, 64, 65, 255, 256), (2048, 16384))]
+    cases = [
+        {"values": dict(defaults, froxel_width=w, froxel_height=h, froxel_slices=s), "maxSize": m}
+        for w, h, s, m in itertools.product((2, 97, 256), (2, 54, 256), (2, 5, 64, 65, 255, 256), (2048, 16384))
+    ]
     cases.append({"values": dict(defaults, froxel_near=70.0), "maxSize": 16384})  # beyond max_distance
-    result = subprocess.run([NODE, "site/tools/froxel_grid_cases.mjs", json.dumps(cases)], cwd=REPO_ROOT,
-                            capture_output=True, text=True)
+    result = subprocess.run(
+        [NODE, "site/tools/froxel_grid_cases.mjs", json.dumps(cases)], cwd=REPO_ROOT, capture_output=True, text=True
+    )
     assert result.returncode == 0, result.stderr
     refused = 0
     for case, js in zip(cases, json.loads(result.stdout)):

@@ -1,4 +1,5 @@
 """The JS include resolver refuses what the Python one refuses, with the same words."""
+
 from __future__ import annotations
 
 import json
@@ -13,7 +14,11 @@ from py_reference.paths import REPO_ROOT
 
 NODE = shutil.which("node")
 CASES = {
-    "cycle": ({"a.glsl": '#include "b.glsl"\n', "b.glsl": '#include "a.glsl"\n'}, "a.glsl", "cycle: a.glsl -> b.glsl -> a.glsl"),
+    "cycle": (
+        {"a.glsl": '#include "b.glsl"\n', "b.glsl": '#include "a.glsl"\n'},
+        "a.glsl",
+        "cycle: a.glsl -> b.glsl -> a.glsl",
+    ),
     "missing": ({"a.glsl": '#include "nope.glsl"\n'}, "a.glsl", "cannot read shader nope.glsl"),
     "outside": ({"a.glsl": '#include "../x.glsl"\n'}, "a.glsl", "a.glsl:1: include"),
     "angle": ({"a.glsl": "#include <x.glsl>\n"}, "a.glsl", 'a.glsl:1: only #include "relative/path"'),
@@ -32,8 +37,9 @@ console.log(JSON.stringify(out));
 
 @pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_resolver_errors_match_python(tmp_path):
-    result = subprocess.run([NODE, "--input-type=module", "-e", SCRIPT, json.dumps(CASES)], cwd=REPO_ROOT,
-                            capture_output=True, text=True)
+    result = subprocess.run(
+        [NODE, "--input-type=module", "-e", SCRIPT, json.dumps(CASES)], cwd=REPO_ROOT, capture_output=True, text=True
+    )
     assert result.returncode == 0, result.stderr
     js = json.loads(result.stdout)
     for name, (files, entry, phrase) in CASES.items():

@@ -1,6 +1,7 @@
 """The site's JavaScript include resolver gives exactly the Python resolver's text and
 line map for every shader file, in both dialects, and the same option #defines (which
 pick a pass's program) for every pass."""
+
 from __future__ import annotations
 
 import json
@@ -21,7 +22,9 @@ def test_js_and_python_resolvers_agree_on_every_file():
     result = subprocess.run([NODE, "site/tools/flatten_shaders.mjs"], cwd=REPO_ROOT, capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     from_js = json.loads(result.stdout)["files"]
-    files = sorted(str(p.relative_to(SHADERS_DIR)) for p in SHADERS_DIR.rglob("*") if p.suffix in {".glsl", ".vert", ".frag"})
+    files = sorted(
+        str(p.relative_to(SHADERS_DIR)) for p in SHADERS_DIR.rglob("*") if p.suffix in {".glsl", ".vert", ".frag"}
+    )
     assert sorted(from_js) == files
     defines = load_manifest(SHADERS_DIR / "manifest.json").glsl_defines()
     for file in files:

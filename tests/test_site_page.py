@@ -1,19 +1,19 @@
 """The article in headless Chromium: it loads cleanly, every demo draws, the controls
 act, state survives in the URL, a lost context comes back, and people who ask for less
 motion or have no WebGL2 are served."""
+
 from __future__ import annotations
 
-import json
 import math
 from urllib.parse import parse_qs, urlparse
 
 import numpy as np
 import pytest
+from image_checks import assert_informative
+from site_page import OpenedPage
 
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
-from image_checks import assert_informative
-from site_page import OpenedPage
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SANDBOX = "#sandbox .demo-view"
@@ -89,8 +89,9 @@ def test_sliders_change_the_picture_and_work_from_the_keyboard(article):
     after = article.canvas(SANDBOX_CANVAS)
     assert float(slider.input_value()) < MANIFEST.params["decay"].default
     assert np.abs(after - before).max() > 0.05, "moving decay left the picture as it was"
-    labels = article.page.eval_on_selector_all("#sandbox .controls input, #sandbox .controls select",
-                                              "els => els.map(e => e.labels && e.labels.length)")
+    labels = article.page.eval_on_selector_all(
+        "#sandbox .controls input, #sandbox .controls select", "els => els.map(e => e.labels && e.labels.length)"
+    )
     assert all(labels), "a control without a label"
 
 
@@ -105,10 +106,13 @@ def test_every_shader_parameter_has_a_control(article):
     # accumulate is the "Refine a held view" button's; frame is the pipeline's counter.
     assert {"rays_upsample", "denoise_taps", "near_light_radius", "accumulate_frames"} <= names
     assert not {"method", "accumulate", "frame"} & names
-    assert article.page.locator("#sandbox button", has_text="Refine a held view").get_attribute("aria-pressed") == "true"
+    assert (
+        article.page.locator("#sandbox button", has_text="Refine a held view").get_attribute("aria-pressed") == "true"
+    )
     # samples spans 1 to 4096: its slider moves on a log scale and holds the value itself.
-    value, text = article.page.eval_on_selector("#sandbox input[name=samples]",
-                                                "e => [e.dataset.value, e.getAttribute('aria-valuetext')]")
+    value, text = article.page.eval_on_selector(
+        "#sandbox input[name=samples]", "e => [e.dataset.value, e.getAttribute('aria-valuetext')]"
+    )
     assert int(value) == MANIFEST.params["samples"].default and text.startswith(value)
 
 
@@ -168,7 +172,7 @@ def test_split_view_compares_two_settings(article):
     after = article.canvas(SANDBOX_CANVAS)
     half = after.shape[1] // 2
     # Right: the pinned settings, as before. Left: the live ones, at maximum exposure.
-    assert np.abs(after[:, half + 1:] - before[:, half + 1:]).max() <= 1 / 255
+    assert np.abs(after[:, half + 1 :] - before[:, half + 1 :]).max() <= 1 / 255
     assert after[:, :half].mean() > before[:, :half].mean() + 0.02
     article.screenshot("#sandbox .demo-view", "sandbox-split")
 
@@ -190,7 +194,9 @@ def test_url_keeps_the_state(chromium, site_origin, article):
 
 
 def test_invalid_url_values_fall_back_to_defaults_with_a_notice(chromium, site_origin):
-    opened = OpenedPage(chromium, f"{site_origin}/index.html?decay=7&samples=abc&density=NaN&mode=fast&scene=moon&bogus=1#sandbox")
+    opened = OpenedPage(
+        chromium, f"{site_origin}/index.html?decay=7&samples=abc&density=NaN&mode=fast&scene=moon&bogus=1#sandbox"
+    )
     opened.wait_frames(SANDBOX)
     notice = opened.page.locator("#sandbox .notice")
     assert notice.is_visible()
@@ -198,8 +204,10 @@ def test_invalid_url_values_fall_back_to_defaults_with_a_notice(chromium, site_o
     for word in ("decay", "samples", "density", "mode", "moon", "bogus"):
         assert word in text
     assert float(opened.page.locator("#sandbox input[name=decay]").input_value()) == MANIFEST.params["decay"].default
-    assert int(opened.page.eval_on_selector("#sandbox input[name=samples]", "e => e.dataset.value")) == \
-        MANIFEST.params["samples"].default
+    assert (
+        int(opened.page.eval_on_selector("#sandbox input[name=samples]", "e => e.dataset.value"))
+        == MANIFEST.params["samples"].default
+    )
     assert_informative(opened.canvas(SANDBOX_CANVAS), "sandbox after a bad URL")
     opened.close()
 
@@ -213,7 +221,9 @@ def test_orbit_by_dragging_moves_the_camera(article):
     page.mouse.move(box["x"] + box["width"] / 2 + 120, box["y"] + box["height"] / 2 + 30, steps=6)
     page.mouse.up()
     page.mouse.wheel(0, 300)
-    page.wait_for_function("([b]) => new URLSearchParams(location.search).get('camera') !== b", arg=[before and before[0]])
+    page.wait_for_function(
+        "([b]) => new URLSearchParams(location.search).get('camera') !== b", arg=[before and before[0]]
+    )
     after = parse_qs(urlparse(page.url).query)["camera"]
     assert after != before
 
@@ -260,7 +270,9 @@ def test_refining_a_held_view_brings_it_closer_to_converged(chromium, site_origi
     opened.wait_frames(SANDBOX)
     first = opened.canvas(SANDBOX_CANVAS)
     frames = MANIFEST.defaults("composite")["accumulate_frames"]
-    opened.page.wait_for_function(f"() => document.querySelector('#sandbox').dataset.refined === '{frames}'", timeout=60000)
+    opened.page.wait_for_function(
+        f"() => document.querySelector('#sandbox').dataset.refined === '{frames}'", timeout=60000
+    )
     refined = opened.canvas(SANDBOX_CANVAS)
     # Its first frame, before any refinement joins it (which would change it little).
     opened.page.goto(f"{site_origin}/index.html?scene=colonnade&samples=128&rays_resolution=full&tap_cutoff=0#sandbox")
@@ -297,14 +309,21 @@ def test_taps_figure_answers_a_click(article):
     caption = page.locator("#taps .live").inner_text()
     assert "Pixel at (0.10, 0.10)" in caption and "closer together toward the sun" in caption, caption
     assert page.eval_on_selector("#taps", "e => e.dataset.taps") == str(16)
-    graded = page.eval_on_selector_all("#taps .overlay .tap", "ts => ts.map(t => [+t.getAttribute('cx'), +t.getAttribute('cy')])")
+    graded = page.eval_on_selector_all(
+        "#taps .overlay .tap", "ts => ts.map(t => [+t.getAttribute('cx'), +t.getAttribute('cy')])"
+    )
     assert len(graded) == 16
     # Graded taps crowd toward the sun; evenly spaced ones do not (the sun is up and right
     # of this pixel, so the taps' spacing along the line shrinks, then stays equal).
     page.locator("#taps select[name=tap_spacing]").select_option("uniform")
     page.wait_for_function("() => document.querySelector('#taps .live').textContent.includes('evenly spaced')")
-    even = page.eval_on_selector_all("#taps .overlay .tap", "ts => ts.map(t => [+t.getAttribute('cx'), +t.getAttribute('cy')])")
-    gaps = lambda taps: np.hypot(*np.diff(np.array(taps), axis=0).T)
+    even = page.eval_on_selector_all(
+        "#taps .overlay .tap", "ts => ts.map(t => [+t.getAttribute('cx'), +t.getAttribute('cy')])"
+    )
+
+    def gaps(taps):
+        return np.hypot(*np.diff(np.array(taps), axis=0).T)
+
     assert gaps(graded)[-1] < 0.5 * gaps(graded)[0], gaps(graded)
     np.testing.assert_allclose(gaps(even), gaps(even)[0], rtol=1e-3)
 
@@ -323,8 +342,9 @@ def test_taps_figure_accumulates_a_held_view(article):
     single = article.canvas("#taps canvas")
     page.locator("#taps button", has_text="Accumulate").click()
     mean = MANIFEST.defaults("composite")["accumulate_frames"]
-    page.wait_for_function(f"() => document.querySelector('#taps .live').textContent.includes('the mean of {mean} frames')",
-                           timeout=120000)
+    page.wait_for_function(
+        f"() => document.querySelector('#taps .live').textContent.includes('the mean of {mean} frames')", timeout=120000
+    )
     settled = article.frames(TAPS)
     page.wait_for_timeout(500)
     assert article.frames(TAPS) == settled, "drawing went on after the mean was full"
@@ -347,7 +367,9 @@ def test_without_webgl2_each_demo_shows_a_still_and_a_reason(launch, site_origin
 
 
 def test_pixel_ratio_is_capped_and_resizing_redraws(chromium, site_origin):
-    context = chromium.new_context(viewport={"width": 900, "height": 1400}, device_scale_factor=3, reduced_motion="reduce")
+    context = chromium.new_context(
+        viewport={"width": 900, "height": 1400}, device_scale_factor=3, reduced_motion="reduce"
+    )
     page = context.new_page()
     page.goto(f"{site_origin}/index.html#sandbox")
     page.wait_for_function("Number(document.querySelector('#sandbox .demo-view').dataset.frames || 0) >= 1")
@@ -355,8 +377,9 @@ def test_pixel_ratio_is_capped_and_resizing_redraws(chromium, site_origin):
     assert width == round(css * 2), f"drawing buffer {width} for {css} CSS px at ratio 3: not capped at 2"
     frames = int(page.eval_on_selector(SANDBOX, "e => e.dataset.frames"))
     page.set_viewport_size({"width": 600, "height": 1400})
-    page.wait_for_function("([n]) => Number(document.querySelector('#sandbox .demo-view').dataset.frames) > n", arg=[frames])
+    page.wait_for_function(
+        "([n]) => Number(document.querySelector('#sandbox .demo-view').dataset.frames) > n", arg=[frames]
+    )
     new_width, new_css = page.eval_on_selector(SANDBOX_CANVAS, "c => [c.width, c.clientWidth]")
     assert new_css < css and new_width == round(new_css * 2)
     context.close()
-

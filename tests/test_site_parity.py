@@ -5,6 +5,7 @@ within SWIFTSHADER_RELATIVE of the peak), and every other stage from the site's 
 pipeline on a scene (the rays at reduced resolution, the froxel grid, the scene's
 passes, both shadow maps, the per-pixel fog, its upsample, its temporal pass and the
 display step), each within a bound measured in tests/thresholds.py."""
+
 from __future__ import annotations
 
 import base64
@@ -12,13 +13,13 @@ import json
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
-from py_reference import pass_graph
-from py_reference.scene import load_scene
 from site_page import goto_pass_lab
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE, SITE_STAGE_RELATIVE
+
+from py_reference import pass_graph
+from py_reference.scene import load_scene
 
 # The issue's bound for SwiftShader, whose sampler and arithmetic are its own. Measured
 # here: worst 4.7e-6 of peak (invariant, evenly spaced, 200 taps, light outside the
@@ -36,11 +37,22 @@ SWIFTSHADER_GRADED_RELATIVE = 1e-4
 CASES = [
     ("radial_blur", {"mode": "classic", "samples": 64}),
     ("radial_blur", {"mode": "invariant", "samples": 200, "light_uv": [-0.4, 1.3], "density": 1.2}),
-    ("radial_blur", {"mode": "invariant", "samples": 200, "light_uv": [-0.4, 1.3], "density": 1.2,
-                     "tap_spacing": "uniform"}),
+    (
+        "radial_blur",
+        {"mode": "invariant", "samples": 200, "light_uv": [-0.4, 1.3], "density": 1.2, "tap_spacing": "uniform"},
+    ),
     ("radial_blur", {"mode": "invariant", "samples": 16, "light_uv": [0.7, 0.2], "decay": 0.9}),
-    ("radial_blur", {"mode": "invariant", "samples": 32, "light_uv": [0.45, 0.6], "light_radius": 0.03,
-                     "tap_placement": "jittered", "frame": 5}),
+    (
+        "radial_blur",
+        {
+            "mode": "invariant",
+            "samples": 32,
+            "light_uv": [0.45, 0.6],
+            "light_radius": 0.03,
+            "tap_placement": "jittered",
+            "frame": 5,
+        },
+    ),
     ("composite", {"rays_resolution": "full"}),
     # Half-resolution rays, upsampled, and the near-light box made again at full resolution
     # around light_uv from the occlusion map (the composite's near_light program).
@@ -64,8 +76,14 @@ def inputs(gl):
     slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", {"rays_resolution": "full"})
     half = pass_graph.render_slots(gl, scene, ODD_SIZE, "rays", {"rays_resolution": "half"})["rays"]
     half_size = half.shape[1::-1]
-    return {"occlusion": slots["occlusion"], "scene": slots["scene"], "rays": slots["rays"], "noise": hdr_noise(5, peak=30.0),
-            "rays_half": half, "noise_half": hdr_noise(6, size=half_size, peak=30.0)}
+    return {
+        "occlusion": slots["occlusion"],
+        "scene": slots["scene"],
+        "rays": slots["rays"],
+        "noise": hdr_noise(5, peak=30.0),
+        "rays_half": half,
+        "noise_half": hdr_noise(6, size=half_size, peak=30.0),
+    }
 
 
 @pytest.mark.parametrize("backend", ["mesa", "swiftshader"])
@@ -83,25 +101,37 @@ def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, bac
         for pass_name, overrides in CASES:
             if pass_name == "composite":
                 half = overrides["rays_resolution"] == "half"
-                rays = {("occlusion", False): "rays", ("noise", False): "noise", ("occlusion", True): "rays_half",
-                        ("noise", True): "noise_half"}[occlusion_name, half]
+                rays = {
+                    ("occlusion", False): "rays",
+                    ("noise", False): "noise",
+                    ("occlusion", True): "rays_half",
+                    ("noise", True): "noise_half",
+                }[occlusion_name, half]
                 images = {"scene": inputs["scene"], "rays": inputs[rays], "occlusion": inputs[occlusion_name]}
             else:
                 images = {"occlusion": inputs[occlusion_name]}
             params = dict(gl.manifest.defaults(pass_name), **overrides)
-            browser_out = decode(page.evaluate(
-                "([p, i, v]) => passLab.run(p, i, v)", [pass_name, {k: encode(v) for k, v in images.items()}, params]))
+            browser_out = decode(
+                page.evaluate(
+                    "([p, i, v]) => passLab.run(p, i, v)",
+                    [pass_name, {k: encode(v) for k, v in images.items()}, params],
+                )
+            )
             harness_out = pass_graph.run_image_pass(gl, pass_name, images, params)
             name = f"{backend}/{pass_name}/{occlusion_name}/{overrides}"
             peak = float(np.abs(harness_out[..., :3]).max())
             assert peak > 0 and harness_out[..., :3].max() > harness_out[..., :3].min(), f"{name}: trivial output"
             if backend == "mesa":
                 assert np.array_equal(browser_out, harness_out), (
-                    f"{name}: not bit-identical, max difference {np.abs(browser_out - harness_out).max() / peak:.3g} of peak")
+                    f"{name}: not bit-identical, max difference "
+                    f"{np.abs(browser_out - harness_out).max() / peak:.3g} of peak"
+                )
             else:
                 error = float(np.abs(browser_out - harness_out)[..., :3].max()) / peak
                 print(f"{name}: {error:.3g} of peak")
-                graded = pass_name == "radial_blur" and params["mode"] == "invariant" and params["tap_spacing"] == "graded"
+                graded = (
+                    pass_name == "radial_blur" and params["mode"] == "invariant" and params["tap_spacing"] == "graded"
+                )
                 bound = SWIFTSHADER_GRADED_RELATIVE if graded else SWIFTSHADER_RELATIVE
                 assert error <= bound, f"{name}: {error:.3g} of peak apart"
     assert messages == []
@@ -115,10 +145,21 @@ def test_half_float_targets_hold_the_demos_hdr_values(chromium, site_origin, gl,
     precision: 2^-11 relative per stored value, in and out, so 2e-3 of peak."""
     page = goto_pass_lab(chromium.new_page(), site_origin)
     image = inputs["occlusion"]
-    params = dict(gl.manifest.defaults("radial_blur"), mode="classic", samples=64, decay=1.0, weight=4.0, exposure=4.0,
-                  density=1.0, light_uv=[0.5, 0.55])
-    browser_out = decode(page.evaluate("([p, i, v]) => passLab.run(p, i, v, {half: true})",
-                                       ["radial_blur", {"occlusion": encode(image)}, params]))
+    params = dict(
+        gl.manifest.defaults("radial_blur"),
+        mode="classic",
+        samples=64,
+        decay=1.0,
+        weight=4.0,
+        exposure=4.0,
+        density=1.0,
+        light_uv=[0.5, 0.55],
+    )
+    browser_out = decode(
+        page.evaluate(
+            "([p, i, v]) => passLab.run(p, i, v, {half: true})", ["radial_blur", {"occlusion": encode(image)}, params]
+        )
+    )
     harness_out = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": image}, params)
     assert np.isfinite(browser_out).all(), "half float overflowed"
     peak = float(np.abs(harness_out[..., :3]).max())
@@ -132,8 +173,12 @@ REDUCED = [(resolution, upsample) for resolution in ("half", "quarter") for upsa
 
 
 def run_in_browser(page, pass_name, images, params) -> np.ndarray:
-    return decode(page.evaluate("([p, i, v]) => passLab.run(p, i, v)",
-                                [pass_name, {k: encode(np.asarray(v)) for k, v in images.items()}, params]))
+    return decode(
+        page.evaluate(
+            "([p, i, v]) => passLab.run(p, i, v)",
+            [pass_name, {k: encode(np.asarray(v)) for k, v in images.items()}, params],
+        )
+    )
 
 
 def reduced_settings(resolution, upsample) -> dict:
@@ -160,16 +205,25 @@ def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, back
             name = f"{backend}/{scene_file.stem}/{resolution}/{upsample}"
             rays_peak = float(slots["rays"][..., :3].max())
             assert rays_peak > 0, f"{name}: no rays"
-            blur_params = dict(gl.manifest.defaults("radial_blur"), rays_resolution=resolution,
-                               light_uv=[float(uv[0]), float(uv[1])],
-                               light_radius=scene.from_scene("light_radius", *ODD_SIZE, gl.manifest.constants))
+            blur_params = dict(
+                gl.manifest.defaults("radial_blur"),
+                rays_resolution=resolution,
+                light_uv=[float(uv[0]), float(uv[1])],
+                light_radius=scene.from_scene("light_radius", *ODD_SIZE, gl.manifest.constants),
+            )
             rays = run_in_browser(page, "radial_blur", {"occlusion": slots["occlusion"]}, blur_params)
-            assert rays.shape == slots["rays"].shape, f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
+            assert rays.shape == slots["rays"].shape, (
+                f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
+            )
             images = {k: slots[k] for k in ("scene", "rays", "depth", "occlusion") if k in slots}
             assert ("depth" in images) == (upsample == "depth_aware"), f"{name}: depth drawn for the bilinear upsample"
-            composite_params = dict(gl.manifest.defaults("composite"), rays_upsample=upsample,
-                                    rays_resolution=resolution, light_uv=blur_params["light_uv"],
-                                    light_radius=blur_params["light_radius"])
+            composite_params = dict(
+                gl.manifest.defaults("composite"),
+                rays_upsample=upsample,
+                rays_resolution=resolution,
+                light_uv=blur_params["light_uv"],
+                light_radius=blur_params["light_radius"],
+            )
             composite = run_in_browser(page, "composite", images, composite_params)
             assert composite.shape == slots["composite"].shape, f"{name}: composite not at full size"
             if backend == "mesa":
@@ -186,8 +240,10 @@ def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, back
 
 
 def site_frame(page, raw, stage, settings):
-    result = page.evaluate("([s, stage, v, o]) => passLab.frame(s, stage, v, o)",
-                           [raw, stage, settings, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
+    result = page.evaluate(
+        "([s, stage, v, o]) => passLab.frame(s, stage, v, o)",
+        [raw, stage, settings, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}],
+    )
     return result["ran"], decode(result["image"])
 
 
@@ -211,7 +267,9 @@ def test_the_pipeline_makes_reduced_resolution_rays_as_the_harness(launch, site_
         recording = Recording(gl)
         slots = pass_graph.render_slots(recording, scene, ODD_SIZE, "composite", settings)
         _, rays = site_frame(page, raw, "rays", settings)
-        assert rays.shape == slots["rays"].shape, f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
+        assert rays.shape == slots["rays"].shape, (
+            f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
+        )
         ran, composite = site_frame(page, raw, "composite", settings)
         assert ran == recording.ran, f"{name}: the site ran {ran}, the harness {recording.ran}"
         error = float(np.abs(composite - slots["composite"])[..., :3].max()) / float(slots["rays"][..., :3].max())
@@ -253,15 +311,24 @@ def test_a_grid_larger_than_the_device_allows_is_refused_with_what_fits(chromium
     raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
     big = dict(FROXEL, froxel_width=256, froxel_height=144, froxel_slices=256)
     with pytest.raises(Exception) as error:
-        page.evaluate("([s, v]) => passLab.frame(s, 'volumetric', v, {width: 64, height: 36, maxTextureSize: 2048})",
-                      [raw, big])
+        page.evaluate(
+            "([s, v]) => passLab.frame(s, 'volumetric', v, {width: 64, height: 36, maxTextureSize: 2048})", [raw, big]
+        )
     assert "256x144x256 needs a 4096x2304 texture atlas" in str(error.value)
     assert "froxel_slices 64 at 256x144 or 128x72 columns at 256 slices" in str(error.value)
     page.close()
 
 
-STAGES = ["scene", "occlusion", "depth", "sun_shadow", "spot_shadow", "volumetric_raw", "volumetric_frame",
-          "volumetric"]
+STAGES = [
+    "scene",
+    "occlusion",
+    "depth",
+    "sun_shadow",
+    "spot_shadow",
+    "volumetric_raw",
+    "volumetric_frame",
+    "volumetric",
+]
 
 
 def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
@@ -316,10 +383,13 @@ def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site
     scene = load_scene(scene_file)
     values = {"resolution": "full"}
     first = pass_graph.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
-    second = pass_graph.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="on", frame=1),
-                                     previous=(scene, first))
-    page.evaluate("([s, o]) => passLab.open(s, o)", [json.loads(scene_file.read_text()),
-                                                     {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
+    second = pass_graph.render_slots(
+        gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="on", frame=1), previous=(scene, first)
+    )
+    page.evaluate(
+        "([s, o]) => passLab.open(s, o)",
+        [json.loads(scene_file.read_text()), {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}],
+    )
     page.evaluate("(v) => passLab.step('volumetric', v)", dict(values, temporal="off"))
     site = decode(page.evaluate("(v) => passLab.step('volumetric', v)", dict(values, temporal="on"))["image"])
     page.evaluate("passLab.close()")

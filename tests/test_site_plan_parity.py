@@ -3,20 +3,20 @@ harness's (py_reference/pass_graph.py plan()) agree: for every stage of the grap
 every scene and one whose sun is behind the camera, at the defaults, with each enum
 option alone and with the skip rules' values, the same passes in the same order and the
 same slots known to be constant, with the same values."""
+
 from __future__ import annotations
 
 import json
 
 import numpy as np
-
 import pytest
-
 from conftest import SCENE_FILES
+from site_page import goto_pass_lab
+
 from py_reference import pass_graph
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
 from py_reference.scene import load_scene
-from site_page import goto_pass_lab
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SIZE = (160, 90)
@@ -53,13 +53,16 @@ def test_site_and_harness_plan_alike(chromium, site_origin, tmp_path, name, raw)
         read = {n for p in passes for n in p.all_params}
         cases += [(stage, v) for v in variants() if set(v) <= read]  # values of passes the stage runs
     page = goto_pass_lab(chromium.new_page(), site_origin)
-    site = page.evaluate("([s, cases, o]) => cases.map(([stage, v]) => passLab.plan(s, stage, v, o))",
-                         [raw, cases, {"width": SIZE[0], "height": SIZE[1]}])
+    site = page.evaluate(
+        "([s, cases, o]) => cases.map(([stage, v]) => passLab.plan(s, stage, v, o))",
+        [raw, cases, {"width": SIZE[0], "height": SIZE[1]}],
+    )
     page.close()
     assert len(site) == len(cases) > 80  # every stage, each with the variants of the passes it runs
     for (stage, values), js in zip(cases, site):
-        params = pass_graph.resolve_params(MANIFEST, pass_graph.passes_for(MANIFEST, stage), values,
-                                           from_scene_allowed=False)
+        params = pass_graph.resolve_params(
+            MANIFEST, pass_graph.passes_for(MANIFEST, stage), values, from_scene_allowed=False
+        )
         order, constants = pass_graph.plan(MANIFEST, scene, SIZE, stage, params)
         where = f"{name}, {stage}, {values}"
         assert js["order"] == [p.name for p in order], where
@@ -75,14 +78,16 @@ def test_site_and_harness_bind_the_same_scene_uniforms(chromium, site_origin):
     page = goto_pass_lab(chromium.new_page(), site_origin)
     for file in SCENE_FILES:
         scene = load_scene(file)
-        site = page.evaluate("([s, o]) => passLab.bindings(s, o)",
-                             [json.loads(file.read_text()), {"width": SIZE[0], "height": SIZE[1]}])
+        site = page.evaluate(
+            "([s, o]) => passLab.bindings(s, o)", [json.loads(file.read_text()), {"width": SIZE[0], "height": SIZE[1]}]
+        )
         harness = scene.bindings(*SIZE)
         assert sorted(site) == sorted(harness), file.stem
         for name, value in harness.items():
             expected = np.asarray(value, dtype=np.float64)
             got = np.asarray(site[name], dtype=np.float64)
             scale = max(float(np.abs(expected).max()), 1e-300)
-            assert got.shape == expected.shape and np.abs(got - expected).max() <= 1e-12 * scale, \
+            assert got.shape == expected.shape and np.abs(got - expected).max() <= 1e-12 * scale, (
                 f"{file.stem}: {name} is {got.tolist()} in the site, {expected.tolist()} in the harness"
+            )
     page.close()

@@ -1,11 +1,11 @@
 """The ray-marching demo in headless Chromium: it draws, shows its frame time, each
 optimisation's control changes what it draws, and it compares with screen space. A
 narrow page keeps SwiftShader's software march quick."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from image_checks import assert_informative
 from site_page import OpenedPage
 
@@ -65,7 +65,9 @@ def test_the_froxel_grid_is_a_method_of_its_own(demo):
     the grid's shown; back to per_pixel, the other way round."""
     before = change(demo, "integration", "per_pixel")
     steps = demo.page.locator("#raymarch input[name=steps]").locator("xpath=ancestor::*[contains(@class,'control')][1]")
-    slices = demo.page.locator("#raymarch input[name=froxel_slices]").locator("xpath=ancestor::*[contains(@class,'control')][1]")
+    slices = demo.page.locator("#raymarch input[name=froxel_slices]").locator(
+        "xpath=ancestor::*[contains(@class,'control')][1]"
+    )
     assert steps.is_visible() and not slices.is_visible()
     after = change(demo, "integration", "froxel")
     assert_informative(after, "froxel fog")

@@ -4,6 +4,7 @@ scrolls the page over a demo until zoom is engaged, the camera keeps out of the 
 and the geometry, a demo's picture stays in view while its controls are used, the frame
 time shown is the real one, live regions speak only of settled states, the sun's sway
 keeps the sun in sight, and every "try this look" link opens its preset."""
+
 from __future__ import annotations
 
 import math
@@ -11,7 +12,6 @@ from urllib.parse import parse_qs, urlparse
 
 import numpy as np
 import pytest
-
 from image_checks import assert_informative
 from site_page import OpenedPage
 
@@ -37,7 +37,9 @@ def test_no_page_overflows_sideways(chromium, site_origin, name, viewport):
     for y in range(0, height, VIEWPORTS[viewport][1]):
         opened.page.evaluate(f"window.scrollTo(0, {y})")
         opened.page.wait_for_timeout(150)
-    scroll, client = opened.page.evaluate("[document.documentElement.scrollWidth, document.documentElement.clientWidth]")
+    scroll, client = opened.page.evaluate(
+        "[document.documentElement.scrollWidth, document.documentElement.clientWidth]"
+    )
     assert scroll <= client, f"{name} at {viewport}: {scroll} px of content in {client} px"
     wide = opened.page.evaluate("""() => [...document.querySelectorAll('body *')]
         .filter(e => e.getBoundingClientRect().right > document.documentElement.clientWidth + 1
@@ -94,8 +96,11 @@ def test_wheel_scrolls_the_page_until_zoom_is_engaged(sandbox):
     page.mouse.click(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
     scrolled = page.evaluate("window.scrollY")
     page.mouse.wheel(0, -400)
-    page.wait_for_function("([c]) => new URLSearchParams(location.search).get('camera') !== c",
-                           arg=[parse_qs(urlparse(page.url).query)["camera"][0]], timeout=5000)
+    page.wait_for_function(
+        "([c]) => new URLSearchParams(location.search).get('camera') !== c",
+        arg=[parse_qs(urlparse(page.url).query)["camera"][0]],
+        timeout=5000,
+    )
     assert page.evaluate("window.scrollY") == scrolled
     distance = lambda c: float(np.linalg.norm(c[:3] - c[3:]))  # noqa: E731
     assert distance(camera_of(page)) < distance(camera)
@@ -131,15 +136,19 @@ def test_the_picture_stays_in_view_while_a_control_has_focus(chromium, site_orig
     opened.wait_frames(SANDBOX)
     opened.unfold("#sandbox")
     page = opened.page
-    names = page.eval_on_selector_all("#sandbox .controls input[type=range], #sandbox .controls select",
-                                      "els => els.map(e => e.id)")
+    names = page.eval_on_selector_all(
+        "#sandbox .controls input[type=range], #sandbox .controls select", "els => els.map(e => e.id)"
+    )
     assert len(names) > 10
     for control in (names[0], names[len(names) // 2], names[-1]):
         page.locator(f"#{control}").focus()
         page.wait_for_timeout(100)
-        top, bottom = page.eval_on_selector(SANDBOX_CANVAS, "c => [c.getBoundingClientRect().top, c.getBoundingClientRect().bottom]")
-        assert top >= -1 and bottom <= page.viewport_size["height"] + 1, \
+        top, bottom = page.eval_on_selector(
+            SANDBOX_CANVAS, "c => [c.getBoundingClientRect().top, c.getBoundingClientRect().bottom]"
+        )
+        assert top >= -1 and bottom <= page.viewport_size["height"] + 1, (
             f"at {viewport}, with {control} focused the picture is at {top:.0f}..{bottom:.0f}"
+        )
     opened.close()
 
 
@@ -170,8 +179,9 @@ def test_frame_time_shown_is_the_interval_between_presented_frames(chromium, sit
 def test_live_regions_announce_only_settled_states(chromium, site_origin):
     """Over 3 s of the sun's sway, every aria-live region together changes at most about
     once a second (it changed 50 times in 3 s when each frame's status was announced)."""
-    opened = OpenedPage(chromium, f"{site_origin}/index.html#sandbox", reduced_motion="no-preference",
-                        viewport=VIEWPORTS["desktop"])
+    opened = OpenedPage(
+        chromium, f"{site_origin}/index.html#sandbox", reduced_motion="no-preference", viewport=VIEWPORTS["desktop"]
+    )
     opened.wait_frames(SANDBOX)
     page = opened.page
     changes = page.evaluate("""() => new Promise((done) => {
@@ -187,9 +197,12 @@ def test_live_regions_announce_only_settled_states(chromium, site_origin):
     # sun stops (at most one SETTLE_MS, 1 s, later).
     assert page.locator("#sandbox [aria-live]").count() >= 1
     page.locator("#sandbox button", has_text="Pause the sun").click()
-    page.wait_for_function("() => document.querySelector('#sandbox [aria-live]').textContent.includes('Showing the')",
-                           timeout=5000)
-    for canvas in page.eval_on_selector_all("canvas", "cs => cs.map(c => [c.getAttribute('role'), c.getAttribute('aria-label')])"):
+    page.wait_for_function(
+        "() => document.querySelector('#sandbox [aria-live]').textContent.includes('Showing the')", timeout=5000
+    )
+    for canvas in page.eval_on_selector_all(
+        "canvas", "cs => cs.map(c => [c.getAttribute('role'), c.getAttribute('aria-label')])"
+    ):
         assert canvas[0] == "img" and len(canvas[1] or "") > 20, f"canvas without a role and label: {canvas}"
     opened.close()
 
@@ -197,8 +210,9 @@ def test_live_regions_announce_only_settled_states(chromium, site_origin):
 def test_the_sun_sway_keeps_the_sun_in_sight(chromium, site_origin):
     """The default scene's sun sways where it stays on screen and unblocked: at every
     moment sampled over 3 s, the picture is near white at the sun's screen position."""
-    opened = OpenedPage(chromium, f"{site_origin}/index.html#sandbox", reduced_motion="no-preference",
-                        viewport=VIEWPORTS["desktop"])
+    opened = OpenedPage(
+        chromium, f"{site_origin}/index.html#sandbox", reduced_motion="no-preference", viewport=VIEWPORTS["desktop"]
+    )
     opened.wait_frames(SANDBOX)
     page = opened.page
     azimuths = set()
@@ -208,7 +222,7 @@ def test_the_sun_sway_keeps_the_sun_in_sight(chromium, site_origin):
         u, v = (float(x) for x in page.eval_on_selector("#sandbox", "e => e.dataset.lightUv").split(","))
         height, width = image.shape[:2]
         x, y = int(u * width), int((1 - v) * height)
-        around = image[max(y - 6, 0):y + 7, max(x - 6, 0):x + 7]
+        around = image[max(y - 6, 0) : y + 7, max(x - 6, 0) : x + 7]
         assert around.size and around.min(axis=-1).max() > 0.95, f"no sun at ({u:.2f}, {v:.2f})"
         azimuths.add(page.locator("#sandbox input[name=sun-azimuth]").input_value())
     assert len(azimuths) > 2, "the sun did not sway"
@@ -217,9 +231,12 @@ def test_the_sun_sway_keeps_the_sun_in_sight(chromium, site_origin):
 
 def test_every_try_this_look_link_opens_its_preset(chromium, site_origin):
     opened = OpenedPage(chromium, f"{site_origin}/games.html", viewport=VIEWPORTS["desktop"])
-    links = opened.page.eval_on_selector_all("article.game", """arts => arts.map(a => [
+    links = opened.page.eval_on_selector_all(
+        "article.game",
+        """arts => arts.map(a => [
         a.id, a.querySelector('a.try')?.getAttribute('href'), a.querySelector('.source a')?.href,
-        a.querySelector('.family').textContent])""")
+        a.querySelector('.family').textContent])""",
+    )
     assert len(links) >= 10
     for game, href, source, family in links:
         assert source, f"{game}: needs a linked source"

@@ -5,6 +5,7 @@ line map is the Python resolver's); a lost context comes back to the last progra
 drew; a shared link carries the edits and a damaged one is refused with a notice; the
 downloaded folder passes `goldens check --shaders DIR` unedited and fails it edited; the
 article's page does not load the editor."""
+
 from __future__ import annotations
 
 import subprocess
@@ -13,17 +14,19 @@ import zipfile
 
 import numpy as np
 import pytest
+from image_checks import assert_informative
+from site_page import OpenedPage
 
 from py_reference.glsl_include import build_source
 from py_reference.paths import REPO_ROOT, SHADERS_DIR
-from image_checks import assert_informative
-from site_page import OpenedPage
 
 PAGE = "#shader-sandbox"
 VIEW = "#shader-sandbox .demo-view"
 CANVAS = "#shader-sandbox .demo-view canvas"
 BLUR = (SHADERS_DIR / "radial_blur.frag").read_text()
-BRIGHTER = BLUR.replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "2.0 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)")
+BRIGHTER = BLUR.replace(
+    "radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "2.0 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)"
+)
 LIB = "lib/radial_blur_sum.glsl"
 
 
@@ -39,7 +42,9 @@ def sandbox(chromium, site_origin):
 def edit(opened, file: str, text: str) -> None:
     """The edit a reader types, through the editor, then the check without the debounce."""
     frames = opened.frames(VIEW)
-    opened.page.evaluate("([f, t]) => { window.shaderSandbox.edit(f, t); window.shaderSandbox.checkNow(); }", [file, text])
+    opened.page.evaluate(
+        "([f, t]) => { window.shaderSandbox.edit(f, t); window.shaderSandbox.checkNow(); }", [file, text]
+    )
     opened.wait_frames(VIEW, frames + 1)
     opened.page.wait_for_timeout(200)
 
@@ -100,13 +105,20 @@ def test_a_lost_context_comes_back_to_the_last_program_that_drew(sandbox):
     sandbox.page.wait_for_function("document.querySelector('#shader-sandbox').dataset.drawn === '1'")
     drew = sandbox.canvas(CANVAS)
     # A second edit, and the context lost before it draws a frame (as an endless loop would).
-    sandbox.page.evaluate("""([t]) => {
+    sandbox.page.evaluate(
+        """([t]) => {
         window.shaderSandbox.edit('radial_blur.frag', t);
         window.shaderSandbox.checkNow();
         const gl = document.querySelector('#shader-sandbox canvas').getContext('webgl2');
         window.__lose = gl.getExtension('WEBGL_lose_context');
         window.__lose.loseContext();
-    }""", [BLUR.replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "0.5 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)")])
+    }""",
+        [
+            BLUR.replace(
+                "radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "0.5 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)"
+            )
+        ],
+    )
     sandbox.page.wait_for_function("document.querySelector('#shader-sandbox .demo-view').dataset.context === 'lost'")
     frames = sandbox.frames(VIEW)
     sandbox.page.evaluate("window.__lose.restoreContext()")
@@ -139,8 +151,12 @@ def test_a_shared_link_carries_the_edits_and_a_damaged_one_is_refused(chromium, 
 
 
 def harness_check(folder) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "py_reference", "goldens", "check", "--shaders", str(folder),
-                           "--scene", "window_wall"], capture_output=True, text=True, cwd=REPO_ROOT)
+    return subprocess.run(
+        [sys.executable, "-m", "py_reference", "goldens", "check", "--shaders", str(folder), "--scene", "window_wall"],
+        capture_output=True,
+        text=True,
+        cwd=REPO_ROOT,
+    )
 
 
 def test_the_downloaded_folder_goes_to_the_harness(sandbox, tmp_path):
@@ -180,12 +196,15 @@ def test_a_uniform_of_the_wrong_type_is_reported_at_its_line(sandbox):
     lines[at - 1] = "uniform int density;"
     edit(sandbox, "lib/radial_blur_values.glsl", "\n".join(lines))
     reported = problems(sandbox)
-    assert reported and reported[0].startswith(f"lib/radial_blur_values.glsl:{at}:") and "is a float" in reported[0], reported
+    assert reported and reported[0].startswith(f"lib/radial_blur_values.glsl:{at}:") and "is a float" in reported[0], (
+        reported
+    )
 
 
 def test_a_commented_uniform_gets_a_slider_that_moves_the_picture(sandbox):
-    text = BLUR.replace("uniform sampler2D occlusion;", "uniform sampler2D occlusion;\nuniform float haze; // slider 0 4 1") \
-        .replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "haze * radialBlurRays(occlusion, uv, gl_FragCoord.xy)")
+    text = BLUR.replace(
+        "uniform sampler2D occlusion;", "uniform sampler2D occlusion;\nuniform float haze; // slider 0 4 1"
+    ).replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "haze * radialBlurRays(occlusion, uv, gl_FragCoord.xy)")
     edit(sandbox, "radial_blur.frag", text)
     assert problems(sandbox) == []
     slider = sandbox.page.locator(f"{PAGE} input[name=edit-haze]")
@@ -221,7 +240,9 @@ def test_a_link_too_long_for_an_address_is_refused_with_a_message(sandbox):
     assert "#edits=" not in sandbox.page.url
 
 
-DIMMER = BLUR.replace("radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "0.5 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)")
+DIMMER = BLUR.replace(
+    "radialBlurRays(occlusion, uv, gl_FragCoord.xy)", "0.5 * radialBlurRays(occlusion, uv, gl_FragCoord.xy)"
+)
 SAVED = "localStorage.getItem('god-rays-shader-edits') ?? ''"
 
 
@@ -287,8 +308,9 @@ def _raw_deflate_link(payload: str) -> str:
     return base64.urlsafe_b64encode(packed).decode().rstrip("=")
 
 
-@pytest.mark.parametrize("size, message", [(4_000_000, "unpack to more than 256 KB"),
-                                           (20_000_000, "characters long, more than the 8000")])
+@pytest.mark.parametrize(
+    "size, message", [(4_000_000, "unpack to more than 256 KB"), (20_000_000, "characters long, more than the 8000")]
+)
 def test_a_crafted_link_is_refused_before_it_is_unpacked(chromium, site_origin, size, message):
     """Issue 23, item 24: a link under 8000 characters carrying a 4 MB file, and a longer
     one carrying 20 MB, each refused with its notice within seconds, nothing saved."""
@@ -297,8 +319,9 @@ def test_a_crafted_link_is_refused_before_it_is_unpacked(chromium, site_origin, 
     encoded = _raw_deflate_link(json.dumps({"version": "x", "changed": {"radial_blur.frag": "/" * size}}))
     assert (len(encoded) < 8000) == (size < 10_000_000)
     opened = OpenedPage(chromium, f"{site_origin}/shader_sandbox.html#edits={encoded}", viewport=(1440, 900))
-    opened.page.wait_for_function(f"document.querySelector('{PAGE} .notice').textContent.includes('{message}')",
-                                  timeout=5000)  # the crafted 4 MB link took 18.5 s before the bound
+    opened.page.wait_for_function(
+        f"document.querySelector('{PAGE} .notice').textContent.includes('{message}')", timeout=5000
+    )  # the crafted 4 MB link took 18.5 s before the bound
     opened.wait_frames(VIEW)
     assert opened.page.evaluate(SAVED) == ""
     assert "*" not in opened.page.locator(f"{PAGE} .tabs").inner_text()

@@ -4,6 +4,7 @@ passed on, a composite with nothing to add), the browser runs exactly the passes
 py_reference.pass_graph runs, and its picture is the one it draws with no shortcut. Where
 it learns what the harness sees on the CPU (an occlusion query finding the occlusion map
 black), it skips that blur a frame or more later, with the same picture."""
+
 from __future__ import annotations
 
 import base64
@@ -11,14 +12,14 @@ import json
 
 import numpy as np
 import pytest
-
-from py_reference import pass_graph
-from py_reference.paths import REPO_ROOT
-from py_reference.scene import load_scene
 from image_checks import assert_informative
 from site_page import OpenedPage
 from test_skipping import Recording
 from thresholds import SITE_SKIP_RELATIVE
+
+from py_reference import pass_graph
+from py_reference.paths import REPO_ROOT
+from py_reference.scene import load_scene
 
 SIZE = (64, 36)  # small: SwiftShader marches the fog in software
 WINDOW_WALL = json.loads((REPO_ROOT / "scenes" / "window_wall.json").read_text())

@@ -1,19 +1,19 @@
 """Work a frame does not need is not done, and skipping never changes the picture: each
 skip is checked against the unskipped result."""
+
 from __future__ import annotations
 
 import dataclasses
-import json
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
+from image_checks import assert_informative
+from thresholds import FOG_CLIP_CONVERGED_STEPS, FOG_CLIP_GAIN, FOG_CLIP_TRANSMITTANCE
+
 from py_reference import pass_graph
 from py_reference.reference.radial_blur import tap_weight_and_decay
 from py_reference.scene import load_scene
-from image_checks import assert_informative
-from thresholds import FOG_CLIP_CONVERGED_STEPS, FOG_CLIP_GAIN, FOG_CLIP_TRANSMITTANCE
 
 SIZE = (64, 36)
 
@@ -41,11 +41,14 @@ def window_wall():
     return load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
 
 
-@pytest.mark.parametrize("stage, expected", [
-    ("occlusion", ["occlusion"]),
-    ("rays", ["occlusion", "radial_blur"]),
-    ("scene", ["scene"]),
-])
+@pytest.mark.parametrize(
+    "stage, expected",
+    [
+        ("occlusion", ["occlusion"]),
+        ("rays", ["occlusion", "radial_blur"]),
+        ("scene", ["scene"]),
+    ],
+)
 def test_a_stage_runs_only_what_it_needs(gl, window_wall, stage, expected):
     recording = Recording(gl)
     pass_graph.render(recording, window_wall, SIZE, stage, {})
@@ -66,9 +69,12 @@ def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
     assert not slots["rays"][..., :3].any()
     # The near-light box's occlusion is not made either: the composite reads black there.
     black = pass_graph.black(*SIZE)
-    unskipped = pass_graph.run_image_pass(gl, "composite", {"scene": slots["scene"], "rays": slots["rays"],
-                                                            "occlusion": black},
-                                          dict(gl.manifest.defaults("composite"), method="screen"))
+    unskipped = pass_graph.run_image_pass(
+        gl,
+        "composite",
+        {"scene": slots["scene"], "rays": slots["rays"], "occlusion": black},
+        dict(gl.manifest.defaults("composite"), method="screen"),
+    )
     np.testing.assert_array_equal(slots["composite"], unskipped)
 
 
@@ -93,8 +99,11 @@ def test_no_blur_when_it_adds_nothing(gl, window_wall, setting):
     slots = pass_graph.render_slots(recording, window_wall, SIZE, "rays", setting)
     assert recording.ran == [], "neither the blur nor the occlusion map it would read should run"
     occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
-    unskipped = gl.run_image("radial_blur", {"occlusion": occlusion},
-                             {**gl.manifest.defaults("radial_blur"), "light_uv": [0.5, 0.5], **setting})
+    unskipped = gl.run_image(
+        "radial_blur",
+        {"occlusion": occlusion},
+        {**gl.manifest.defaults("radial_blur"), "light_uv": [0.5, 0.5], **setting},
+    )
     np.testing.assert_array_equal(slots["rays"], unskipped)
 
 
@@ -106,9 +115,12 @@ def test_no_blur_for_a_black_occlusion_map(gl, window_wall, resolution):
     slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0, "rays_resolution": resolution})
     assert not slots["occlusion"][..., :3].any(), "the sun should be behind the wall"
     assert "radial_blur" not in recording.ran
-    unskipped = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]},
-                                          dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6],
-                                               rays_resolution=resolution))
+    unskipped = pass_graph.run_image_pass(
+        gl,
+        "radial_blur",
+        {"occlusion": slots["occlusion"]},
+        dict(gl.manifest.defaults("radial_blur"), light_uv=[0.5, 0.6], rays_resolution=resolution),
+    )
     np.testing.assert_array_equal(slots["rays"], unskipped)  # the same size, and black
 
 
@@ -117,8 +129,14 @@ def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):
     pixel by at most tap_cutoff * exposure * (total weight) * (brightest texel)."""
     occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
     for mode, decay, samples in (("classic", 0.9, 256), ("invariant", 0.8, 128)):
-        params = dict(gl.manifest.defaults("radial_blur"), mode=mode, decay=decay, samples=samples, light_uv=[0.5, 0.6],
-                      rays_resolution="full")
+        params = dict(
+            gl.manifest.defaults("radial_blur"),
+            mode=mode,
+            decay=decay,
+            samples=samples,
+            light_uv=[0.5, 0.6],
+            rays_resolution="full",
+        )
         cut = gl.run_image("radial_blur", {"occlusion": occlusion}, params)
         full = gl.run_image("radial_blur", {"occlusion": occlusion}, dict(params, tap_cutoff=0.0))
         assert_informative(full, "rays")
@@ -152,10 +170,16 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     assert recording.ran == ["depth", "sun_shadow", "spot_shadow", "volumetric"]
     params = pass_graph.resolve_params(gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False)
     raw = slots["volumetric_raw"]
-    upsampled = pass_graph.run_image_pass(gl, "volumetric_upsample", {"depth": slots["depth"], "volumetric_raw": raw},
-                                          params["volumetric_upsample"])
-    blended = pass_graph.run_image_pass(gl, "temporal", {"volumetric_frame": upsampled, "history": raw,
-                                                         "depth": slots["depth"]}, params["temporal"], window_wall)
+    upsampled = pass_graph.run_image_pass(
+        gl, "volumetric_upsample", {"depth": slots["depth"], "volumetric_raw": raw}, params["volumetric_upsample"]
+    )
+    blended = pass_graph.run_image_pass(
+        gl,
+        "temporal",
+        {"volumetric_frame": upsampled, "history": raw, "depth": slots["depth"]},
+        params["temporal"],
+        window_wall,
+    )
     assert raw[..., :3].max() > 0
     np.testing.assert_array_equal(upsampled, raw)
     np.testing.assert_array_equal(blended, raw)
@@ -184,14 +208,18 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     maps = {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")}
     maps["blue_noise"] = gl.load_data("blue_noise")
     bindings, constants = window_wall.bindings(*SIZE), gl.manifest.constants
-    converged = volumetric(maps, dict(params, steps=FOG_CLIP_CONVERGED_STEPS), bindings, constants, 1, clip_to_fog=False)
+    converged = volumetric(
+        maps, dict(params, steps=FOG_CLIP_CONVERGED_STEPS), bindings, constants, 1, clip_to_fog=False
+    )
     unclipped = volumetric(maps, params, bindings, constants, 1, clip_to_fog=False)
     peak = converged[..., :3].max()
 
     def rmse(image):
         return float(np.sqrt(np.mean((image - converged)[..., :3] ** 2)) / peak)
 
-    assert rmse(clipped) <= FOG_CLIP_GAIN * rmse(unclipped), f"clipped {rmse(clipped):.3g}, unclipped {rmse(unclipped):.3g}"
+    assert rmse(clipped) <= FOG_CLIP_GAIN * rmse(unclipped), (
+        f"clipped {rmse(clipped):.3g}, unclipped {rmse(unclipped):.3g}"
+    )
     assert np.abs(clipped[..., 3] - converged[..., 3]).max() <= FOG_CLIP_TRANSMITTANCE
 
 
@@ -200,14 +228,21 @@ def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, 
     slots = pass_graph.render_slots(gl, window_wall, SIZE, "volumetric", absorbing)
     raw = slots["volumetric_raw"]
     assert (raw[..., :3] == 0).all() and raw[..., 3].min() < 0.5
-    expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")},
-                                         dict(gl.manifest.defaults("volumetric"), **absorbing), window_wall)
+    expected = pass_graph.run_image_pass(
+        ref,
+        "volumetric",
+        {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")},
+        dict(gl.manifest.defaults("volumetric"), **absorbing),
+        window_wall,
+    )
     assert np.abs(raw[..., 3] - expected[..., 3]).max() <= 1e-6
 
 
 def test_shadow_maps_are_drawn_again_only_when_a_light_moves(gl, window_wall):
     still = [window_wall] * 3
-    turned = dataclasses.replace(window_wall, sun_direction=np.array([0.2, 0.3, -1.0]) / np.linalg.norm([0.2, 0.3, -1.0]))
+    turned = dataclasses.replace(
+        window_wall, sun_direction=np.array([0.2, 0.3, -1.0]) / np.linalg.norm([0.2, 0.3, -1.0])
+    )
     for shots, sun_maps in ((still, 1), (still[:2] + [turned], 2)):
         recording = Recording(gl)
         frames = pass_graph.render_sequence(recording, shots, SIZE, "volumetric", {"steps": 8})

@@ -1,6 +1,7 @@
 """Stress: every pass at the corners of its parameter ranges and a little beyond, at odd
 and extreme sizes, with HDR inputs up to 1e4. Each output must be finite, non-negative,
 within what its inputs allow, and still agree with the NumPy reference."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -8,14 +9,14 @@ import json
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
+from image_checks import assert_close_to_peak
+from synthetic import hdr_noise
+from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
+
 from py_reference import pass_graph
 from py_reference.reference.radial_blur import tap_weight_and_decay
 from py_reference.scene import load_scene
-from synthetic import hdr_noise
-from image_checks import assert_close_to_peak
-from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
 
 HDR_PEAK = 1e4
 
@@ -27,9 +28,21 @@ def blur_bound(params, reference_samples, peak_in):
 
 
 BLUR_CORNERS = [
-    {"decay": 0.0}, {"decay": 1.0}, {"density": 0.0}, {"density": 2.0}, {"density": 2.5},
-    {"samples": 1}, {"samples": 4096}, {"weight": 0.0}, {"weight": 4.0}, {"exposure": 0.0}, {"exposure": 4.0},
-    {"light_uv": [-8.0, 8.0]}, {"light_uv": [0.0, 0.0]}, {"light_uv": [1.0, 1.0]}, {"light_uv": [0.5, 0.5], "density": 1.0},
+    {"decay": 0.0},
+    {"decay": 1.0},
+    {"density": 0.0},
+    {"density": 2.0},
+    {"density": 2.5},
+    {"samples": 1},
+    {"samples": 4096},
+    {"weight": 0.0},
+    {"weight": 4.0},
+    {"exposure": 0.0},
+    {"exposure": 4.0},
+    {"light_uv": [-8.0, 8.0]},
+    {"light_uv": [0.0, 0.0]},
+    {"light_uv": [1.0, 1.0]},
+    {"light_uv": [0.5, 0.5], "density": 1.0},
 ]
 
 
@@ -51,8 +64,14 @@ def test_radial_blur_at_the_corners(gl, ref, mode, corner):
 
 def test_rays_fall_as_decay_falls(gl):
     image = hdr_noise(22, size=(40, 23), peak=100.0)
-    totals = [gl.run_image("radial_blur", {"occlusion": image}, dict(gl.manifest.defaults("radial_blur"), decay=d, rays_resolution="full"))[..., :3].sum()
-              for d in (0.0, 0.5, 0.9, 0.99, 1.0)]
+    totals = [
+        gl.run_image(
+            "radial_blur",
+            {"occlusion": image},
+            dict(gl.manifest.defaults("radial_blur"), decay=d, rays_resolution="full"),
+        )[..., :3].sum()
+        for d in (0.0, 0.5, 0.9, 0.99, 1.0)
+    ]
     assert all(a < b for a, b in zip(totals, totals[1:])), totals
 
 
@@ -72,8 +91,14 @@ def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
     """sigma_t from none to opaque (1e3 /m is past the manifest's range) and 1 to 1024
     steps: light finite, non-negative, never above sigma_s / sigma_t * E * p_max;
     transmittance in [0, 1]; the reference agrees."""
-    overrides = {"sigma_s": [sigma] * 3, "sigma_a": [sigma / 2] * 3, "steps": steps, "height_falloff": 0.0,
-                 "resolution": "full", "jitter": "none"}
+    overrides = {
+        "sigma_s": [sigma] * 3,
+        "sigma_a": [sigma / 2] * 3,
+        "steps": steps,
+        "height_falloff": 0.0,
+        "resolution": "full",
+        "jitter": "none",
+    }
     params = dict(gl.manifest.defaults("volumetric"), **overrides)
     size = (24, 14)
     depth = pass_graph.render(gl, open_sky, size, "depth", {})

@@ -1,17 +1,18 @@
 """Temporal accumulation: against its reference, toward the ground truth on a held
 camera, and a camera cut that leaves no trace of the old view."""
+
 from __future__ import annotations
 
 import dataclasses
 
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
+from image_checks import assert_informative, peak
+
 from py_reference import pass_graph
 from py_reference.reference.ground_truth import ground_truth
 from py_reference.scene import load_scene
-from image_checks import assert_informative, peak
 
 SIZE = (64, 36)
 FEW_STEPS = {"steps": 8, "resolution": "full"}
@@ -30,8 +31,11 @@ def test_shader_matches_reference(gl, ref, colonnade):
     shots = [moved(colonnade, 0.0), moved(colonnade, 0.1)]
     frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
     last, before = frames[-1], frames[0]
-    bindings = {"previousViewMatrix": shots[0].view(), "previousProjectionMatrix": shots[0].projection(*SIZE),
-                "historyValid": 1}
+    bindings = {
+        "previousViewMatrix": shots[0].view(),
+        "previousProjectionMatrix": shots[0].projection(*SIZE),
+        "historyValid": 1,
+    }
     inputs = {"volumetric_frame": last["volumetric_frame"], "history": before["volumetric"], "depth": last["depth"]}
     expected = pass_graph.run_image_pass(ref, "temporal", inputs, gl.manifest.defaults("temporal"), shots[1], bindings)
     assert_informative(expected, "temporal reference")
@@ -49,7 +53,9 @@ def test_accumulated_jitter_approaches_the_ground_truth(gl, colonnade):
     error = lambda image: float(np.sqrt(((image - truth)[..., :3] ** 2).mean())) / peak(truth)  # noqa: E731
     frames = pass_graph.render_sequence(gl, [colonnade] * 32, SIZE, "volumetric", FEW_STEPS)
     single = error(frames[-1]["volumetric_frame"])
-    dense = error(pass_graph.render(gl, colonnade, SIZE, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"}))
+    dense = error(
+        pass_graph.render(gl, colonnade, SIZE, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
+    )
     accumulated = error(frames[-1]["volumetric"])
     assert accumulated < 0.25 * single and accumulated < dense, (single, dense, accumulated)
 

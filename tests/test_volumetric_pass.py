@@ -1,21 +1,14 @@
 """Volumetric pass (ray-marched single scattering): against its same-inputs reference on
 every scene, against the closed form of homogeneous fog, against the ground truth with
 the sun behind the camera, and the phase function's normalisation in GLSL."""
+
 from __future__ import annotations
 
 import json
 
-import moderngl
 import numpy as np
 import pytest
-
 from conftest import SCENE_FILES
-from py_reference import pass_graph
-from py_reference.glsl_include import flatten, prelude_lines
-from py_reference.paths import SHADERS_DIR
-from py_reference.reference.ground_truth import ground_truth
-from py_reference.reference.participating_media import henyey_greenstein, step_integral
-from py_reference.scene import load_scene
 from glsl_eval import evaluate_glsl
 from image_checks import assert_informative, peak
 from thresholds import (
@@ -28,11 +21,21 @@ from thresholds import (
     VOLUMETRIC_RELATIVE,
 )
 
+from py_reference import pass_graph
+from py_reference.reference.ground_truth import ground_truth
+from py_reference.reference.participating_media import henyey_greenstein, step_integral
+from py_reference.scene import load_scene
+
 SIZE = (96, 54)
 SLOTS = ("depth", "sun_shadow", "spot_shadow")
 CONFIGS = {
     "sun+spot, half resolution": {},
-    "sun only, noisy, no jitter, full resolution": {"spot_light": "off", "noise_amount": 0.8, "jitter": "none", "resolution": "full"},
+    "sun only, noisy, no jitter, full resolution": {
+        "spot_light": "off",
+        "noise_amount": 0.8,
+        "jitter": "none",
+        "resolution": "full",
+    },
     "7 steps, frame 3": {"steps": 7, "frame": 3},
     "7 steps, naive step integration": {"steps": 7, "step_integration": "naive", "resolution": "full"},
     "ground fog below the eye": {"fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
@@ -75,17 +78,27 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     it early, so the closed form's path length is each ray's own (the layer clip)."""
     sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
     fog_top = open_sky.camera_position[1] + 3.0
-    overrides = {**FULL, "steps": steps, "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(), "height_falloff": 0.0,
-                 "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance,
-                 "fog_top": fog_top}
+    overrides = {
+        **FULL,
+        "steps": steps,
+        "sigma_s": sigma_s.tolist(),
+        "sigma_a": sigma_a.tolist(),
+        "height_falloff": 0.0,
+        "noise_amount": 0.0,
+        "jitter": "none",
+        "transmittance_cutoff": 0.0,
+        "max_distance": distance,
+        "fog_top": fog_top,
+    }
     width, height = 48, 27
     shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
 
     directions = view_directions(open_sky, width, height)
     params = volumetric_params(gl, overrides)
-    phase = henyey_greenstein(params["g"], open_sky.sun_direction, directions,
-                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    phase = henyey_greenstein(
+        params["g"], open_sky.sun_direction, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"]
+    )[..., None]
     climb = directions[..., 1]
     with np.errstate(divide="ignore"):
         length = np.where(climb > 0, np.minimum(distance, 3.0 / climb), distance)[..., None]
@@ -103,9 +116,18 @@ def test_naive_step_integration_overestimates_as_predicted(gl, open_sky):
     In uniform fog every step is off by the same factor x / (1 - e^-x) - 1 ~ x / 2, so
     the whole ray is too bright by about tau / (2n) (BRIEF section 3)."""
     sigma, distance, steps = 0.1, 40.0, 8
-    overrides = {**FULL, "steps": steps, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
-                 "noise_amount": 0.0, "jitter": "none", "transmittance_cutoff": 0.0, "max_distance": distance,
-                 "fog_top": 500.0}
+    overrides = {
+        **FULL,
+        "steps": steps,
+        "sigma_s": [sigma] * 3,
+        "sigma_a": [0.0] * 3,
+        "height_falloff": 0.0,
+        "noise_amount": 0.0,
+        "jitter": "none",
+        "transmittance_cutoff": 0.0,
+        "max_distance": distance,
+        "fog_top": 500.0,
+    }
     analytic = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     naive = pass_graph.render(gl, open_sky, (16, 9), "volumetric", dict(overrides, step_integration="naive"))
     x = sigma * distance / steps
@@ -118,13 +140,25 @@ def test_naive_step_integration_overestimates_as_predicted(gl, open_sky):
 @pytest.mark.parametrize("sigma", [1e-9, 1e-6])
 def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
     """sigma_t * step -> 0: the series takes over where (1 - exp(-x)) / sigma loses all."""
-    overrides = {**FULL, "steps": 64, "sigma_s": [sigma] * 3, "sigma_a": [0.0] * 3, "height_falloff": 0.0,
-                 "jitter": "none", "max_distance": 50.0, "fog_top": 500.0}  # no ray leaves the layer
+    overrides = {
+        **FULL,
+        "steps": 64,
+        "sigma_s": [sigma] * 3,
+        "sigma_a": [0.0] * 3,
+        "height_falloff": 0.0,
+        "jitter": "none",
+        "max_distance": 50.0,
+        "fog_top": 500.0,
+    }  # no ray leaves the layer
     shader = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
 
-    phase = henyey_greenstein(volumetric_params(gl, {})["g"], open_sky.sun_direction, view_directions(open_sky, 16, 9),
-                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    phase = henyey_greenstein(
+        volumetric_params(gl, {})["g"],
+        open_sky.sun_direction,
+        view_directions(open_sky, 16, 9),
+        gl.manifest.constants["HG_MAX_ANISOTROPY"],
+    )[..., None]
     first_order = open_sky.sun_color * phase * sigma * 50.0
     np.testing.assert_allclose(shader[..., :3], first_order, rtol=CLOSED_FORM_RELATIVE)
 
@@ -135,8 +169,9 @@ def phase_in_glsl(gl, g_values, theta) -> np.ndarray:
     g_grid, t_grid = np.meshgrid(np.asarray(g_values, np.float64), np.asarray(theta, np.float64), indexing="ij")
     data = np.zeros(g_grid.shape + (4,), np.float32)
     data[..., 0], data[..., 1], data[..., 2] = g_grid, np.sin(t_grid), np.cos(t_grid)
-    return evaluate_glsl(gl, "lib/henyey_greenstein.glsl",
-                         "henyeyGreenstein(q.x, vec3(0.0, 0.0, 1.0), vec3(q.y, 0.0, q.z))", data)
+    return evaluate_glsl(
+        gl, "lib/henyey_greenstein.glsl", "henyeyGreenstein(q.x, vec3(0.0, 0.0, 1.0), vec3(q.y, 0.0, q.z))", data
+    )
 
 
 def test_step_integral_keeps_its_digits_for_any_optical_depth(gl):
@@ -189,6 +224,7 @@ def turned(tmp_path, edit) -> object:
 def test_off_screen_sun_still_lights_the_fog(gl, tmp_path, where):
     """Ray marching lights the fog where the ground truth says it is lit, with the sun
     behind the camera or beside the frame; the screen-space method adds nothing there."""
+
     def edit(raw):
         cam = raw["camera"]
         if where == "behind the camera":
@@ -196,13 +232,16 @@ def test_off_screen_sun_still_lights_the_fog(gl, tmp_path, where):
         else:
             cam["position"], cam["target"] = [0.0, 2.0, 3.0], [6.0, 2.0, -1.0]  # the sun left of the frame
         raw.pop("spot_lights", None)
+
     scene = turned(tmp_path, edit)
     size = (48, 27)
     uv, w = scene.light_uv(*size)
     assert (w <= 0) if where == "behind the camera" else (w > 0 and not ((0 <= uv) & (uv <= 1)).all())
     # Enough steps that what remains is the shadow map's and the tessellation's error.
     params = volumetric_params(gl, {**FULL, "jitter": "none", "steps": 256})
-    slots = pass_graph.render_slots(gl, scene, size, "composite", {**FULL, "method": "both", "jitter": "none", "steps": 256})
+    slots = pass_graph.render_slots(
+        gl, scene, size, "composite", {**FULL, "method": "both", "jitter": "none", "steps": 256}
+    )
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
     assert_informative(truth, "ground truth")
     rmse = float(np.sqrt(((slots["volumetric"] - truth)[..., :3] ** 2).mean())) / peak(truth)
@@ -227,12 +266,23 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
     T_c * sigma_s / sigma_t * E_sun * p(theta): the bound, per pixel, on what stopping costs."""
     from py_reference.reference.raycast import view_directions
 
-    thick = {**FULL, "sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "spot_light": "off", "jitter": "none"}
+    thick = {
+        **FULL,
+        "sigma_s": [0.3] * 3,
+        "sigma_a": [0.1] * 3,
+        "height_falloff": 0.0,
+        "spot_light": "off",
+        "jitter": "none",
+    }
     size = (48, 27)
     full = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.0))
     cut = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.01))
-    phase = henyey_greenstein(volumetric_params(gl, {})["g"], scene.sun_direction, view_directions(scene, *size),
-                              gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    phase = henyey_greenstein(
+        volumetric_params(gl, {})["g"],
+        scene.sun_direction,
+        view_directions(scene, *size),
+        gl.manifest.constants["HG_MAX_ANISOTROPY"],
+    )[..., None]
     bound = 0.01 * 0.3 / 0.4 * scene.sun_color * phase
     assert_informative(full, "thick fog")
     assert (np.abs(full - cut)[..., :3] <= bound * (1 + 1e-5) + 1e-7).all()
@@ -262,7 +312,9 @@ def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):
     ratio = np.ones_like(depth)
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
-            ratio = np.maximum(ratio, padded[1 + dy:1 + dy + depth.shape[0], 1 + dx:1 + dx + depth.shape[1]] / padded[1:-1, 1:-1])
+            ratio = np.maximum(
+                ratio, padded[1 + dy : 1 + dy + depth.shape[0], 1 + dx : 1 + dx + depth.shape[1]] / padded[1:-1, 1:-1]
+            )
     edges = ratio > 1.3
     assert edges.mean() > 0.01
     errors = {}
@@ -276,8 +328,9 @@ def test_steps_view_shows_early_termination(gl, ref, scene):
     thick = {**FULL, "sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "march_view": "steps"}
     slots = pass_graph.render_slots(gl, scene, (48, 27), "volumetric", thick)
     shader = slots["volumetric_raw"]
-    expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots},
-                                         volumetric_params(gl, thick), scene)
+    expected = pass_graph.run_image_pass(
+        ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots}, volumetric_params(gl, thick), scene
+    )
     assert_informative(shader, "steps taken")
     assert shader[..., :3].min() < 0.5 and shader[..., :3].max() == 1.0  # some rays stop early, some do not
     # Counts of whole steps agree except where a step's transmittance sits at the cutoff.

@@ -2,6 +2,7 @@
 measurement or the float32 argument behind it. Figures are from Mesa llvmpipe 22.3.6
 (LLVM 15) on the 2-core CI machine; golden-image thresholds live in py_reference/goldens.py.
 """
+
 from __future__ import annotations
 
 import math
@@ -85,6 +86,7 @@ def scene_shading_tolerance(scene) -> float:
     albedo = max(max(p.color) for p in scene.primitives)
     light = float(scene.sun_color.max()) + 0.5 * float(scene.sky_color.max())
     return albedo * light * segment_angle / 2
+
 
 # Volumetric against its same-inputs reference, as fractions of the peak. Nearly every
 # pixel agrees to float32 rounding: measured 99.9th percentile 1.6e-6 over the scenes,
@@ -171,7 +173,8 @@ SITE_FRAME_RAYS_RELATIVE = 2e-5
 # Polar integral (shaders/polar_integral/ against reference/polar_integral.py): float32
 # prefix sums along radii of up to ~400 cells, each addition rounding by F32_EPS of the
 # running sum, blended between two rows. Bound: 2 x 400 x F32_EPS of peak. Measured:
-# 6.8e-6 of peak on the scenes' maps at 320x180, full and half resolution. Before the gather fetched its prefixes rather than filtering them, llvmpipe's
+# 6.8e-6 of peak on the scenes' maps at 320x180, full and half resolution. Before the
+# gather fetched its prefixes rather than filtering them, llvmpipe's
 # 8-bit texel fractions let a tile's first column take a share of the last tile's and
 # next to the light that came out at 3500 x peak: the bound catches it.
 POLAR_INTEGRAL_RELATIVE = 2 * 400 * F32_EPS
@@ -241,6 +244,13 @@ SITE_FROXEL_RELATIVE = 1e-5
 # - display 0 for every tone map (passLab.run on the harness's HDR composite); bound
 #   F32_EPS.
 SITE_STAGE_RELATIVE = {
-    "scene": F32_EPS, "occlusion": F32_EPS, "spot_shadow": F32_EPS, "depth": 2e-6, "sun_shadow": 4e-6,
-    "volumetric_raw": 1e-5, "volumetric_frame": 1e-5, "volumetric": 1e-4, "display": F32_EPS,
+    "scene": F32_EPS,
+    "occlusion": F32_EPS,
+    "spot_shadow": F32_EPS,
+    "depth": 2e-6,
+    "sun_shadow": 4e-6,
+    "volumetric_raw": 1e-5,
+    "volumetric_frame": 1e-5,
+    "volumetric": 1e-4,
+    "display": F32_EPS,
 }

@@ -5,6 +5,7 @@ Chromium, on both GL back ends, as a table: `make site-metrics`.
 Time to first frame is performance.now() when the sandbox finished drawing its first
 frame, median of five page loads in one browser; the machines are shared, so compare
 rows measured in the same run."""
+
 from __future__ import annotations
 
 import gzip
@@ -28,7 +29,12 @@ def bundle_sizes(dist: Path) -> dict[str, tuple[int, int]]:
     """The article's html, js and css, every chunk it may load (the demos load theirs as the
     reader comes near them), and its fonts."""
     sizes = {}
-    for kind, pattern in (("html", "index.html"), ("js", "assets/*.js"), ("css", "assets/*.css"), ("fonts", "assets/*.woff2")):
+    for kind, pattern in (
+        ("html", "index.html"),
+        ("js", "assets/*.js"),
+        ("css", "assets/*.css"),
+        ("fonts", "assets/*.woff2"),
+    ):
         files = [f for f in dist.glob(pattern) if not f.name.startswith(OTHER_PAGES)]
         raw = sum(f.stat().st_size for f in files)
         packed = sum(len(gzip.compress(f.read_bytes(), 9)) for f in files)
@@ -48,7 +54,9 @@ def first_frames(origin: str) -> dict[str, list[float]]:
                 page = browser.new_page(viewport={"width": 1280, "height": 900}, reduced_motion="reduce")
                 page.goto(f"{origin}/index.html#sandbox")  # the sandbox draws once in view
                 page.wait_for_function("document.querySelector('#sandbox .demo-view').dataset.firstFrameMs")
-                times[backend].append(float(page.eval_on_selector("#sandbox .demo-view", "e => e.dataset.firstFrameMs")))
+                times[backend].append(
+                    float(page.eval_on_selector("#sandbox .demo-view", "e => e.dataset.firstFrameMs"))
+                )
                 page.close()
             browser.close()
     return times

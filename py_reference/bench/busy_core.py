@@ -2,6 +2,7 @@
 --busy-core` times everything beside it, to check that paired ratios hold on a loaded
 machine (issue 20) where unpaired times would not. It spins in pure Python (no GL, no
 NumPy threads) and ends with the run, whatever way the run ends."""
+
 from __future__ import annotations
 
 import contextlib

@@ -3,6 +3,7 @@ taps per pixel; the difference over 128 taps removes the fixed cost of a pass. E
 blur's achieved fraction of that rate is its taps per pixel divided by its time. On a busy
 machine or a tiny image the two passes' times can come out in the wrong order; then the
 cost is not known (None), never negative."""
+
 from __future__ import annotations
 
 import statistics
@@ -21,16 +22,27 @@ def tap_cost(chain: GpuChain, clock: Clock, size, repeats: int) -> dict:
     program = chain.peer_program("peers/tap_rate.frag")
     medians = {}
     for taps in (FEW, MANY):
-        step = Step(program, {"source": "calibration_source"}, "calibration", size,
-                    {"output_size": (float(size[0]), float(size[1])), "taps": taps})
+        step = Step(
+            program,
+            {"source": "calibration_source"},
+            "calibration",
+            size,
+            {"output_size": (float(size[0]), float(size[1])), "taps": taps},
+        )
         medians[taps] = statistics.median(clock.repeat(lambda: chain.draw([step]), repeats))
     per_tap_ns = 1e6 * (medians[MANY] - medians[FEW]) / ((MANY - FEW) * size[0] * size[1])
     known = per_tap_ns > 0
-    return {"ns_per_tap": per_tap_ns if known else None, "taps_per_second": 1e9 / per_tap_ns if known else None,
-            "pass_ms": {str(k): v for k, v in medians.items()}}
+    return {
+        "ns_per_tap": per_tap_ns if known else None,
+        "taps_per_second": 1e9 / per_tap_ns if known else None,
+        "pass_ms": {str(k): v for k, v in medians.items()},
+    }
 
 
 def tap_cost_text(ns_per_tap: float | None) -> str:
     if ns_per_tap is None:
-        return "The cost of one bilinear tap could not be measured in this run (the calibration's times were out of order)."
+        return (
+            "The cost of one bilinear tap could not be measured in this run (the calibration's times were out of "
+            "order)."
+        )
     return f"One bilinear tap costs {ns_per_tap:.3g} ns on this driver."

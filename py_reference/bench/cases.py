@@ -1,5 +1,6 @@
 """What one benchmark case is: a method at one quality setting, the GPU steps of a frame,
 and the look its error is measured against."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

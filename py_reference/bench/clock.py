@@ -4,6 +4,7 @@ has ended, so a draw that takes 650 ms by the wall clock reads as 17-30 ms, and 
 first query returns 2^32 - 1 ns. So the clock is chosen per driver by a calibration draw:
 timer queries when they agree with glFinish-bracketed wall time, else the latter (which
 is exact on a CPU rasteriser, where the GPU is the CPU)."""
+
 from __future__ import annotations
 
 import statistics
@@ -61,6 +62,10 @@ def choose_clock(ctx: moderngl.Context, one_draw: Callable[[], None]) -> tuple[C
     query = statistics.median(query_clock.time_ms(draw) for _ in range(3))
     wall = statistics.median(wall_clock.time_ms(draw) for _ in range(3))
     agree = abs(query - wall) <= AGREEMENT * wall
-    evidence = {"timer_query_ms": round(query, 3), "wall_after_finish_ms": round(wall, 3), "agree": agree,
-                "draws": count}
+    evidence = {
+        "timer_query_ms": round(query, 3),
+        "wall_after_finish_ms": round(wall, 3),
+        "agree": agree,
+        "draws": count,
+    }
     return (query_clock if agree else wall_clock), evidence

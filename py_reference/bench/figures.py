@@ -3,6 +3,7 @@
 the site's build puts each into the text where it writes {{bench.NAME}}, so that a new
 run cannot leave a sentence behind. A figure that a run cannot give (no case of that
 kind in it) is the word "not measured", never a stale number."""
+
 from __future__ import annotations
 
 import statistics
@@ -44,9 +45,15 @@ def _speedup(row: dict) -> str:
 def article_figures(results: dict) -> dict[str, str]:
     records, targets = results["records"], results.get("targets") or []
     machine = results["machine"]
-    out = {"run_date": results["generated"][:10], "cpus": str(machine["cpus"]), "cpu": machine["cpu"],
-           "renderer": machine["gl_renderer"].split(" (")[0], "pairs": str(results.get("pairs", results["repeats"])),
-           "bound_flip": _n(LOOKS_CONVERGED["flip"]), "bound_flip_p99": _n(LOOKS_CONVERGED["flip_p99"])}
+    out = {
+        "run_date": results["generated"][:10],
+        "cpus": str(machine["cpus"]),
+        "cpu": machine["cpu"],
+        "renderer": machine["gl_renderer"].split(" (")[0],
+        "pairs": str(results.get("pairs", results["repeats"])),
+        "bound_flip": _n(LOOKS_CONVERGED["flip"]),
+        "bound_flip_p99": _n(LOOKS_CONVERGED["flip_p99"]),
+    }
     confidence = {r["interval_confidence"] for r in records if r.get("interval_confidence") is not None}
     out["interval_confidence"] = _percent(min(confidence)) if confidence else MISSING
     for family, base in results["baselines"].items():
@@ -58,8 +65,14 @@ def article_figures(results: dict) -> dict[str, str]:
     for r in even:  # the most taps tried at each resolution
         most[r["resolution"]] = max(most.get(r["resolution"], 0), int(r["setting"].split()[0]))
     out["even_most_taps"] = " or ".join(str(t) for t in sorted(set(most.values()))) if most else MISSING
-    out["even_most_taps_p99"] = _range([r["flip_p99"] for r in even if int(r["setting"].split()[0]) == most[r["resolution"]]
-                                        and r["flip_p99"] is not None], 2)
+    out["even_most_taps_p99"] = _range(
+        [
+            r["flip_p99"]
+            for r in even
+            if int(r["setting"].split()[0]) == most[r["resolution"]] and r["flip_p99"] is not None
+        ],
+        2,
+    )
     for width, height in ARTICLE_SIZES:  # always both, "not measured" in a run without one
         mine = [t for t in screen if (t["width"], t["height"]) == (width, height) and t["speedup"]]
         out[f"screen_speedups_{width}"] = (_range([t["speedup"] for t in mine], 3) + " times") if mine else MISSING
@@ -87,38 +100,67 @@ def _default_case(results: dict) -> dict:
     the project's blur with the default spacing, placement, resolution, upsample and taps."""
     manifest = load_manifest(SHADERS_DIR / "manifest.json")
     blur, composite = manifest.defaults("radial_blur"), manifest.defaults("composite")
-    wanted = {"tap_spacing": blur["tap_spacing"], "tap_placement": blur["tap_placement"],
-              "resolution": blur["rays_resolution"], "upsample": composite["rays_upsample"], "frames": 1}
-    mine = [r for r in results["records"] if r["family"] == "screen" and r["method"].startswith("project:")
-            and all(r.get(k) == v for k, v in wanted.items()) and r["setting"].startswith(f"{blur['samples']} taps,")]
+    wanted = {
+        "tap_spacing": blur["tap_spacing"],
+        "tap_placement": blur["tap_placement"],
+        "resolution": blur["rays_resolution"],
+        "upsample": composite["rays_upsample"],
+        "frames": 1,
+    }
+    mine = [
+        r
+        for r in results["records"]
+        if r["family"] == "screen"
+        and r["method"].startswith("project:")
+        and all(r.get(k) == v for k, v in wanted.items())
+        and r["setting"].startswith(f"{blur['samples']} taps,")
+    ]
     groups = {(r["scene"], r["width"]) for r in results["records"] if r["family"] == "screen"}
     converged = sum(r["looks_converged"] for r in mine)
-    return {"default_setting": f"{blur['samples']} {blur['tap_spacing']} taps at {blur['rays_resolution']} resolution",
-            "default_converged": (MISSING if not mine else "on every scene at every size" if converged == len(groups)
-                                  else f"in {converged} of the {len(groups)} scenes and sizes"),
-            "default_ratio": _range([r["time_ratio"] for r in mine], 2) if mine else MISSING}
+    return {
+        "default_setting": f"{blur['samples']} {blur['tap_spacing']} taps at {blur['rays_resolution']} resolution",
+        "default_converged": (
+            MISSING
+            if not mine
+            else "on every scene at every size"
+            if converged == len(groups)
+            else f"in {converged} of the {len(groups)} scenes and sizes"
+        ),
+        "default_ratio": _range([r["time_ratio"] for r in mine], 2) if mine else MISSING,
+    }
 
 
 def _denoise(records: list[dict]) -> dict:
     """How much the radial denoise changes a jittered frame's mean FLIP, setting for setting."""
-    plain = {(r["scene"], r["width"], r["setting"]): r["flip"] for r in records
-             if r["method"] == "project: graded jittered taps" and r["flip"]}
-    changes = [r["flip"] / plain[(r["scene"], r["width"], r["setting"])] - 1 for r in records
-               if r["method"] == "project: graded jittered taps, radial denoise" and r["flip"]
-               and (r["scene"], r["width"], r["setting"]) in plain]
+    plain = {
+        (r["scene"], r["width"], r["setting"]): r["flip"]
+        for r in records
+        if r["method"] == "project: graded jittered taps" and r["flip"]
+    }
+    changes = [
+        r["flip"] / plain[(r["scene"], r["width"], r["setting"])] - 1
+        for r in records
+        if r["method"] == "project: graded jittered taps, radial denoise"
+        and r["flip"]
+        and (r["scene"], r["width"], r["setting"]) in plain
+    ]
     if not changes:
         return {"denoise_flip_change": MISSING}
     change = statistics.median(changes)
-    return {"denoise_flip_change": f"{'lowers' if change < 0 else 'raises'} a jittered frame's mean FLIP by "
-                                   f"{_percent(abs(change))} (the median over its settings)"}
+    return {
+        "denoise_flip_change": f"{'lowers' if change < 0 else 'raises'} a jittered frame's mean FLIP by "
+        f"{_percent(abs(change))} (the median over its settings)"
+    }
 
 
 def _floors(floors: list[dict]) -> dict:
     if not floors:
         return {"floor_near_share": MISSING, "near_light_radius": MISSING, "near_light_pixels": MISSING}
-    return {"floor_near_share": _percent(min(f["near_light_share"] for f in floors)),
-            "near_light_radius": _percent(floors[0]["near_light_radius"]),
-            "near_light_pixels": _range([f["near_light_pixels"] * 100 for f in floors], 2, " %")}
+    return {
+        "floor_near_share": _percent(min(f["near_light_share"] for f in floors)),
+        "near_light_radius": _percent(floors[0]["near_light_radius"]),
+        "near_light_pixels": _range([f["near_light_pixels"] * 100 for f in floors], 2, " %"),
+    }
 
 
 def _polar(records: list[dict]) -> dict:
@@ -126,19 +168,34 @@ def _polar(records: list[dict]) -> dict:
     full = [r for r in polar if r["resolution"] == "full"]
     if not full:
         return {k: MISSING for k in ("polar_rmse", "polar_ratio", "polar_p99", "polar_grid_per_pixel")}
-    per_pixel = [statistics.prod(int(n) for n in r["polar_grid"].split(" x ")) / (r["width"] * r["height"]) for r in full]
-    return {"polar_rmse": _range([r["rmse"] for r in full], 2), "polar_ratio": _range([r["time_ratio"] for r in full], 2),
-            "polar_p99": _range([r["flip_p99"] for r in full if r["flip_p99"] is not None], 2),
-            "polar_grid_per_pixel": _range(per_pixel, 2)}
+    per_pixel = [
+        statistics.prod(int(n) for n in r["polar_grid"].split(" x ")) / (r["width"] * r["height"]) for r in full
+    ]
+    return {
+        "polar_rmse": _range([r["rmse"] for r in full], 2),
+        "polar_ratio": _range([r["time_ratio"] for r in full], 2),
+        "polar_p99": _range([r["flip_p99"] for r in full if r["flip_p99"] is not None], 2),
+        "polar_grid_per_pixel": _range(per_pixel, 2),
+    }
 
 
 def _froxel(results: dict) -> dict:
     from .report import froxel_targets
 
     study, met = results.get("froxel"), froxel_targets(results)
-    keys = ("froxel_small_size", "froxel_large_size", "froxel_mid_size", "moving_steps", "froxel_history_wins",
-            "froxel_flatness", "per_pixel_growth", "froxel_default_speedup", "froxel_converged",
-            "froxel_not_converged", "per_pixel_history_worse")
+    keys = (
+        "froxel_small_size",
+        "froxel_large_size",
+        "froxel_mid_size",
+        "moving_steps",
+        "froxel_history_wins",
+        "froxel_flatness",
+        "per_pixel_growth",
+        "froxel_default_speedup",
+        "froxel_converged",
+        "froxel_not_converged",
+        "per_pixel_history_worse",
+    )
     if not study:
         return {k: MISSING for k in keys}
     scaling = {(r["width"], r["height"]): r for r in study["scaling"]}
@@ -149,22 +206,31 @@ def _froxel(results: dict) -> dict:
     moving: dict[float, dict] = {}
     for r in study["moving_camera"]:
         moving.setdefault(r["step_m"], {})[r["method"]] = r["rmse"]
-    worse = [rows["per-pixel march + its history (surface reprojection)"] / rows["per-pixel march, no history"]
-             for rows in moving.values()]
+    worse = [
+        rows["per-pixel march + its history (surface reprojection)"] / rows["per-pixel march, no history"]
+        for rows in moving.values()
+    ]
     steps = sorted(moving)
     wins = sum(met["history_wins"].values())
     return {
         "froxel_small_size": f"{small['width']}x{small['height']}" if small else MISSING,
         "froxel_large_size": f"{large['width']}x{large['height']}" if large else MISSING,
         "froxel_mid_size": f"{at_720['width']}x{at_720['height']}" if at_720 else MISSING,
-        "moving_steps": ", ".join(_distance(m) for m in steps[:-1]) + f" or {_distance(steps[-1])}" if steps else MISSING,
-        "froxel_history_wins": ("at every speed tried" if wins == len(met["history_wins"]) else
-                                f"at {wins} of the {len(met['history_wins'])} speeds tried"),
+        "moving_steps": ", ".join(_distance(m) for m in steps[:-1]) + f" or {_distance(steps[-1])}"
+        if steps
+        else MISSING,
+        "froxel_history_wins": (
+            "at every speed tried"
+            if wins == len(met["history_wins"])
+            else f"at {wins} of the {len(met['history_wins'])} speeds tried"
+        ),
         "froxel_flatness": _n(large["froxel_ms"] / small["froxel_ms"], 2) if small and large else MISSING,
         "per_pixel_growth": _n(large["per_pixel_ms"] / small["per_pixel_ms"], 2) if small and large else MISSING,
         "froxel_default_speedup": _speedup(at_720) if at_720 else MISSING,
-        "froxel_converged": "; ".join(f"on the {s['scene'].replace('_', ' ')}, {s['best']}, {_speedup(s)} faster"
-                                      for s in won) or "on no scene",
+        "froxel_converged": "; ".join(
+            f"on the {s['scene'].replace('_', ' ')}, {s['best']}, {_speedup(s)} faster" for s in won
+        )
+        or "on no scene",
         "froxel_not_converged": ", ".join(lost) or "none",
         "per_pixel_history_worse": _range(worse, 2),
     }

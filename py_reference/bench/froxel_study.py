@@ -4,6 +4,7 @@ fog against its closed form at the default grid; the cost of the default grid's 
 at half resolution in the same run; and a camera moving at 5 mm, 5 cm and 30 cm per
 frame on the colonnade, each frame against the ground truth of that frame, for the grid
 with and without its history and the per-pixel march with and without its own."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -52,28 +53,47 @@ def closed_form(gl: GLPasses, scene_file: Path) -> list[dict]:
     directions = view_directions(sky, width, height)
     out = []
     for label, top in (("fog everywhere", 500.0), ("layer top 3 m over the eye", sky.camera_position[1] + 3.0)):
-        values = {"integration": "froxel", "sigma_s": sigma_s.tolist(), "sigma_a": sigma_a.tolist(),
-                  "height_falloff": 0.0, "noise_amount": 0.0, "jitter": "none", "max_distance": distance,
-                  "fog_top": top}
+        values = {
+            "integration": "froxel",
+            "sigma_s": sigma_s.tolist(),
+            "sigma_a": sigma_a.tolist(),
+            "height_falloff": 0.0,
+            "noise_amount": 0.0,
+            "jitter": "none",
+            "max_distance": distance,
+            "fog_top": top,
+        }
         shader = pass_graph.render(gl, sky, CLOSED_FORM_SIZE, "volumetric", values).astype(np.float64)
         params = dict(gl.manifest.defaults("volumetric"), **values)
-        phase = henyey_greenstein(params["g"], sky.sun_direction, directions,
-                                  gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+        phase = henyey_greenstein(
+            params["g"], sky.sun_direction, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"]
+        )[..., None]
         climb = directions[..., 1]
         with np.errstate(divide="ignore"):
-            length = np.where(climb > 0, np.minimum(distance, (top - sky.camera_position[1]) / climb), distance)[..., None]
+            length = np.where(climb > 0, np.minimum(distance, (top - sky.camera_position[1]) / climb), distance)[
+                ..., None
+            ]
         sigma_t = sigma_s + sigma_a
         light = sky.sun_color * phase * sigma_s / sigma_t * -np.expm1(-sigma_t * length)
         error = np.abs(shader[..., :3] - light) / light.max()
         transmitted = np.abs(shader[..., 3] - np.exp(-sigma_t * length).mean(axis=-1))
-        out.append({"case": label, "grid": _grid_text(params), "width": width, "height": height,
-                    "p99": float(np.percentile(error, 99)), "max": float(error.max()),
-                    "transmittance_p99": float(np.percentile(transmitted, 99))})
+        out.append(
+            {
+                "case": label,
+                "grid": _grid_text(params),
+                "width": width,
+                "height": height,
+                "p99": float(np.percentile(error, 99)),
+                "max": float(error.max()),
+                "transmittance_p99": float(np.percentile(transmitted, 99)),
+            }
+        )
     return out
 
 
-def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, upload,
-            sizes=SCALING_SIZES) -> list[dict]:
+def scaling(
+    gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, upload, sizes=SCALING_SIZES
+) -> list[dict]:
     """Steady-state frame time of the default grid with its history (the frame after one
     with a valid history), at each size, timed in `repeats` ABBA pairs (pairing.py) with
     the per-pixel march (64 steps, half, the bilateral upsample) at the same size: the
@@ -85,20 +105,35 @@ def scaling(gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, up
         grid = dict(defaults, integration="froxel")
         chain.draw(march_steps(gl, chain, scene, size, grid, frame=0))  # a history for the timed frame
         froxel = march_steps(gl, chain, scene, size, grid, frame=1)
-        march = renamed(march_steps(gl, chain, scene, size, dict(defaults, **PER_PIXEL, jitter="none", temporal="off"),
-                                    frame=1), "per-pixel ")
+        march = renamed(
+            march_steps(gl, chain, scene, size, dict(defaults, **PER_PIXEL, jitter="none", temporal="off"), frame=1),
+            "per-pixel ",
+        )
         clock.time_ms(lambda: chain.draw(march))  # warm, as the sweep's baselines
         paired = time_pairs(clock.time_ms, lambda: chain.draw(march), lambda: chain.draw(froxel), repeats)
-        row = {"width": size[0], "height": size[1], "grid": _grid_text(grid),
-               "froxel_ms": statistics.median(paired.case_ms), "per_pixel_ms": statistics.median(paired.baseline_ms),
-               "speedup": 1 / paired.ratio, "speedup_low": 1 / paired.high, "speedup_high": 1 / paired.low,
-               "pairs": len(paired.ratios)}
+        row = {
+            "width": size[0],
+            "height": size[1],
+            "grid": _grid_text(grid),
+            "froxel_ms": statistics.median(paired.case_ms),
+            "per_pixel_ms": statistics.median(paired.baseline_ms),
+            "speedup": 1 / paired.ratio,
+            "speedup_low": 1 / paired.high,
+            "speedup_high": 1 / paired.low,
+            "pairs": len(paired.ratios),
+        }
         out.append(row)
     return out
 
 
-def moving_camera(gl: GLPasses, scene: Scene, progress=None, size=MOVING_SIZE, frames: int = MOVING_FRAMES,
-                  scored: range = MOVING_SCORED) -> list[dict]:
+def moving_camera(
+    gl: GLPasses,
+    scene: Scene,
+    progress=None,
+    size=MOVING_SIZE,
+    frames: int = MOVING_FRAMES,
+    scored: range = MOVING_SCORED,
+) -> list[dict]:
     """Per camera speed: mean over the scored frames of each method's RMSE (of the peak)
     and mean HDR-FLIP (the frame a viewer sees: scene x transmittance + light) against
     that frame's ground truth."""
@@ -109,12 +144,20 @@ def moving_camera(gl: GLPasses, scene: Scene, progress=None, size=MOVING_SIZE, f
         "per-pixel march, no history": {**PER_PIXEL, "temporal": "off", "jitter": "none"},
         "per-pixel march + its history (surface reprojection)": {**PER_PIXEL},
     }
-    truth_values = {"steps": TRUTH_STEPS, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0,
-                    "temporal": "off", "method": "volumetric"}
+    truth_values = {
+        "steps": TRUTH_STEPS,
+        "resolution": "full",
+        "jitter": "none",
+        "transmittance_cutoff": 0.0,
+        "temporal": "off",
+        "method": "volumetric",
+    }
     out = []
     for step in MOVING_STEPS_M:
-        shots = [dataclasses.replace(scene, camera_position=scene.camera_position + np.array([step * i, 0.0, 0.0]))
-                 for i in range(frames)]
+        shots = [
+            dataclasses.replace(scene, camera_position=scene.camera_position + np.array([step * i, 0.0, 0.0]))
+            for i in range(frames)
+        ]
         truths = {i: pass_graph.render_slots(gl, shots[i], size, "composite", truth_values) for i in scored}
         for name, values in methods.items():
             drawn = pass_graph.render_sequence(gl, shots, size, "composite", dict(values, method="volumetric"))
@@ -124,12 +167,25 @@ def moving_camera(gl: GLPasses, scene: Scene, progress=None, size=MOVING_SIZE, f
                 peak = float(truth[..., :3].max())
                 rmse.append(float(np.sqrt(np.mean((drawn[i]["volumetric"][..., :3] - truth[..., :3]) ** 2))) / peak)
                 flips.append(flip(truths[i]["composite"], drawn[i]["composite"]))
-            out.append({"step_m": step, "method": name, "rmse": statistics.mean(rmse), "flip": statistics.mean(flips),
-                        "frames": frames, "scored": f"{scored.start}-{scored.stop - 1}", "width": size[0],
-                        "height": size[1]})
+            out.append(
+                {
+                    "step_m": step,
+                    "method": name,
+                    "rmse": statistics.mean(rmse),
+                    "flip": statistics.mean(flips),
+                    "frames": frames,
+                    "scored": f"{scored.start}-{scored.stop - 1}",
+                    "width": size[0],
+                    "height": size[1],
+                }
+            )
             if progress:
-                print(f"[froxel moving camera] {step * 100:g} cm/frame, {name}: rmse {out[-1]['rmse']:.3g}, "
-                      f"flip {out[-1]['flip']:.3g}", file=progress, flush=True)
+                print(
+                    f"[froxel moving camera] {step * 100:g} cm/frame, {name}: rmse {out[-1]['rmse']:.3g}, "
+                    f"flip {out[-1]['flip']:.3g}",
+                    file=progress,
+                    flush=True,
+                )
     return out
 
 

@@ -7,6 +7,7 @@ as pass_graph.render_slots, each pass drawn by GLPasses.draw_image (the same pro
 uniforms and slice sweep as the harness's run_image). The peer methods of shaders/peers/
 and shaders/polar_integral/ are not passes of the manifest; they are Steps of a program
 of their own (GLPasses.fullscreen_program, the same include resolver and prelude)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -25,6 +26,7 @@ from ..sizes import reduced
 @dataclass
 class Step:
     """A draw of a peer program (not a manifest pass) over the whole of its output."""
+
     program: moderngl.Program
     inputs: dict[str, str]  # sampler uniform -> name of a resident texture
     output: str  # name of the texture this step writes
@@ -35,6 +37,7 @@ class Step:
 @dataclass
 class PassStep:
     """A manifest pass drawn by GLPasses.draw_image."""
+
     pass_name: str
     params: dict[str, Any]
     inputs: dict[str, str]  # input slot -> name of a resident texture
@@ -104,8 +107,17 @@ class GpuChain:
         self._targets, self.textures = {}, {}
 
 
-def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, int], stage: str, overrides: dict,
-                given: dict[str, str], frame: int = 0, out: str | None = None) -> list[PassStep]:
+def graph_steps(
+    gl: GLPasses,
+    chain: GpuChain,
+    scene: Scene,
+    size: tuple[int, int],
+    stage: str,
+    overrides: dict,
+    given: dict[str, str],
+    frame: int = 0,
+    out: str | None = None,
+) -> list[PassStep]:
     """The steps of one frame of `stage`, as pass_graph.render_slots runs it: the plan's
     passes in order with the values resolve_params gives (the sun's from the scene), an
     identity pass handing on its input, a constant input filled with its colour. `given`
@@ -116,8 +128,9 @@ def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, in
     frame; frame 0 has no history. `out`: the name the stage's texture gets, unless a
     history carries it (then it is drawn by parity as above)."""
     manifest = gl.manifest
-    params = pass_graph.resolve_params(manifest, pass_graph.passes_for(manifest, stage), dict(overrides, frame=frame),
-                                       from_scene_allowed=False)
+    params = pass_graph.resolve_params(
+        manifest, pass_graph.passes_for(manifest, stage), dict(overrides, frame=frame), from_scene_allowed=False
+    )
     order, constants = pass_graph.plan(manifest, scene, size, stage, params)
     every_value = {name: value for values in params.values() for name, value in values.items()}
     histories = manifest.history_slots
@@ -125,8 +138,11 @@ def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, in
     previous = {slot: f"{source}@{(frame - 1) % 2}" for slot, source in histories.items()} if frame else {}
     bindings = scene.bindings(*size)
     if frame:  # a held view: the history is of the same camera
-        bindings.update(previousViewMatrix=bindings["viewMatrix"], previousProjectionMatrix=bindings["projectionMatrix"],
-                        historyValid=1)
+        bindings.update(
+            previousViewMatrix=bindings["viewMatrix"],
+            previousProjectionMatrix=bindings["projectionMatrix"],
+            historyValid=1,
+        )
     made = dict(given)
     steps: list[PassStep] = []
     for pass_ in order:
@@ -153,15 +169,26 @@ def graph_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size: tuple[int, in
             elif input_slot in previous:
                 inputs[input_slot] = previous[input_slot]
             else:  # not read with these values, or a history with no frames yet
-                inputs[input_slot] = chain.constant(pass_graph.EMPTY if input_slot in histories else
-                                                    (0.0, 0.0, 0.0, 1.0), size)
+                inputs[input_slot] = chain.constant(
+                    pass_graph.EMPTY if input_slot in histories else (0.0, 0.0, 0.0, 1.0), size
+                )
         name = this_frame.get(slot) or (out if slot == stage and out else slot)
-        steps.append(PassStep(pass_.name, p, inputs, name, pass_.output_size(p, size),
-                              bindings if pass_.needs_scene or pass_.grid else None))
+        steps.append(
+            PassStep(
+                pass_.name,
+                p,
+                inputs,
+                name,
+                pass_.output_size(p, size),
+                bindings if pass_.needs_scene or pass_.grid else None,
+            )
+        )
         made[slot] = name
     if not steps or steps[-1].output != made.get(stage):
-        raise HarnessError(f"graph_steps: the plan of {stage} draws nothing here; it is "
-                           f"{'a constant' if stage in constants else 'given'}")
+        raise HarnessError(
+            f"graph_steps: the plan of {stage} draws nothing here; it is "
+            f"{'a constant' if stage in constants else 'given'}"
+        )
     return steps
 
 
@@ -173,5 +200,7 @@ def renamed(steps: list[Step | PassStep], prefix: str) -> list[Step | PassStep]:
 
     written = {step.output for step in steps}
     name = lambda n: prefix + n if n in written else n  # noqa: E731
-    return [dataclasses.replace(step, output=name(step.output), inputs={k: name(v) for k, v in step.inputs.items()})
-            for step in steps]
+    return [
+        dataclasses.replace(step, output=name(step.output), inputs={k: name(v) for k, v in step.inputs.items()})
+        for step in steps
+    ]

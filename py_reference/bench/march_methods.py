@@ -6,6 +6,7 @@ counted. Every variant converges to the same look: the march of the same shadow 
 with CONVERGED_STEPS midpoint steps at full resolution, analytic step integrals and no
 early exit.
 """
+
 from __future__ import annotations
 
 from ..gl_passes import GLPasses
@@ -48,9 +49,17 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
         def build(chain, frame=0):
             return march_steps(gl, chain, scene, size, params, frame)
 
-        return Case("march", method, setting, steps_per_pixel, build, "march look", frames=frames,
-                    extra={"steps_per_ray": params["steps"], "resolution": params["resolution"], "look": "march look"},
-                    values=params)
+        return Case(
+            "march",
+            method,
+            setting,
+            steps_per_pixel,
+            build,
+            "march look",
+            frames=frames,
+            extra={"steps_per_ray": params["steps"], "resolution": params["resolution"], "look": "march look"},
+            values=params,
+        )
 
     for steps in UNIFORM_STEPS:
         cases.append(case("uniform steps", f"{steps} steps, full", {"steps": steps}))
@@ -58,15 +67,27 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
         cases.append(case("blue-noise jitter", f"{steps} steps, full", {"steps": steps, "jitter": "blue_noise"}))
     for steps in (16, 64):
         cases.append(case("naive step integral", f"{steps} steps, full", {"steps": steps, "step_integration": "naive"}))
-    cases.append(case("no early termination", f"{BASELINE_STEPS} steps, full",
-                      {"steps": BASELINE_STEPS, "transmittance_cutoff": 0.0}))
+    cases.append(
+        case(
+            "no early termination",
+            f"{BASELINE_STEPS} steps, full",
+            {"steps": BASELINE_STEPS, "transmittance_cutoff": 0.0},
+        )
+    )
     for steps in HALF_STEPS:
-        cases.append(case("half resolution + bilateral upsample", f"{steps} steps, half",
-                          {"steps": steps, "resolution": "half"}))
+        cases.append(
+            case("half resolution + bilateral upsample", f"{steps} steps, half", {"steps": steps, "resolution": "half"})
+        )
     for steps, frames in TEMPORAL:
         for resolution in ("full", "half"):
-            cases.append(case("jitter + temporal accumulation", f"{steps} steps x {frames} frames, {resolution}",
-                              {"steps": steps, "jitter": "blue_noise", "resolution": resolution}, frames=frames))
+            cases.append(
+                case(
+                    "jitter + temporal accumulation",
+                    f"{steps} steps x {frames} frames, {resolution}",
+                    {"steps": steps, "jitter": "blue_noise", "resolution": resolution},
+                    frames=frames,
+                )
+            )
     for grid in FROXEL_GRIDS:
         cases.append(froxel_case(gl, scene, size, base, grid, frames=1))
     for grid, frames in FROXEL_HISTORY:
@@ -79,8 +100,15 @@ def froxel_values(base: dict, grid, history: bool) -> dict:
     """The fog's values for a froxel grid (columns across, up, slices): a single frame
     without jitter, or jittered frames blended by the grid's history."""
     width, height, slices = grid
-    return dict(base, integration="froxel", froxel_width=width, froxel_height=height, froxel_slices=slices,
-                jitter="blue_noise" if history else "none", froxel_history="on" if history else "off")
+    return dict(
+        base,
+        integration="froxel",
+        froxel_width=width,
+        froxel_height=height,
+        froxel_slices=slices,
+        jitter="blue_noise" if history else "none",
+        froxel_history="on" if history else "off",
+    )
 
 
 def froxel_case(gl, scene, size, base, grid, frames: int) -> Case:
@@ -96,5 +124,14 @@ def froxel_case(gl, scene, size, base, grid, frames: int) -> Case:
     def build(chain, frame=0):
         return march_steps(gl, chain, scene, size, values, frame)
 
-    return Case("march", method, setting, per_pixel, build, "march look", frames=frames,
-                extra={"grid": f"{width}x{height}x{slices}", "passes": 3, "look": "march look"}, values=values)
+    return Case(
+        "march",
+        method,
+        setting,
+        per_pixel,
+        build,
+        "march look",
+        frames=frames,
+        extra={"grid": f"{width}x{height}x{slices}", "passes": 3, "look": "march look"},
+        values=values,
+    )

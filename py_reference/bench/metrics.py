@@ -4,6 +4,7 @@ reference), PSNR against that peak, and NVIDIA's HDR-FLIP (OpenImageIO's FLIP_di
 over the whole frame as a viewer sees it: its mean and its 99th percentile, since rings
 and blocks are structured error that a mean over the frame hides. A case "looks
 converged" when both are within LOOKS_CONVERGED."""
+
 from __future__ import annotations
 
 import math
@@ -41,8 +42,8 @@ def looks_converged(record: dict) -> bool:
 
 
 def errors(frame: np.ndarray, reference: np.ndarray, effect_peak: float, with_flip: bool = True) -> dict:
-    diff = (frame[..., :3].astype(np.float64) - reference[..., :3].astype(np.float64))
-    rmse = float(np.sqrt(np.mean(diff ** 2))) / effect_peak
+    diff = frame[..., :3].astype(np.float64) - reference[..., :3].astype(np.float64)
+    rmse = float(np.sqrt(np.mean(diff**2))) / effect_peak
     out = {
         "rmse": rmse,
         "psnr": None if rmse == 0 else -20 * math.log10(rmse),  # identical: no finite PSNR

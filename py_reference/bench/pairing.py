@@ -6,6 +6,7 @@ first in odd ones, so that a steady trend slows each side alike), and its ratio 
 median of the pairs' ratios. The interval is distribution-free: order statistics of the
 pair ratios that hold the median with at least INTERVAL_CONFIDENCE (for 5 pairs, their
 least and greatest: 1 - 2/2^5 = 93.75 %)."""
+
 from __future__ import annotations
 
 import math
@@ -28,9 +29,14 @@ class Paired:
 
     def record(self) -> dict:
         """The fields a benchmark record keeps."""
-        return {"time_ratio": self.ratio, "time_ratio_low": self.low, "time_ratio_high": self.high,
-                "baseline_ms_median": statistics.median(self.baseline_ms), "pairs": len(self.ratios),
-                "interval_confidence": self.confidence}
+        return {
+            "time_ratio": self.ratio,
+            "time_ratio_low": self.low,
+            "time_ratio_high": self.high,
+            "baseline_ms_median": statistics.median(self.baseline_ms),
+            "pairs": len(self.ratios),
+            "interval_confidence": self.confidence,
+        }
 
 
 def median_interval(values: list[float], confidence: float = INTERVAL_CONFIDENCE) -> tuple[float, float, float]:
@@ -43,7 +49,7 @@ def median_interval(values: list[float], confidence: float = INTERVAL_CONFIDENCE
         raise ValueError("no values")
 
     def coverage(k: int) -> float:  # k is 1-based: [x_(k), x_(n-k+1)]
-        return 1.0 - 2.0 * sum(math.comb(n, i) for i in range(k)) / 2 ** n
+        return 1.0 - 2.0 * sum(math.comb(n, i) for i in range(k)) / 2**n
 
     k = 1
     while k + 1 <= (n + 1) // 2 and coverage(k + 1) >= confidence:
@@ -57,8 +63,13 @@ def summarise(baseline_ms: list[float], case_ms: list[float]) -> Paired:
     return Paired(list(baseline_ms), list(case_ms), ratios, statistics.median(ratios), low, high, cover)
 
 
-def time_pairs(time_ms: Callable[[Callable[[], None]], float], baseline: Callable[[], None],
-               case: Callable[[], None], pairs: int, warm_case: bool = True) -> Paired:
+def time_pairs(
+    time_ms: Callable[[Callable[[], None]], float],
+    baseline: Callable[[], None],
+    case: Callable[[], None],
+    pairs: int,
+    warm_case: bool = True,
+) -> Paired:
     """`pairs` pairs of the baseline's and the case's draws in ABBA order, after one
     warm-up draw of the case (its first draw compiles; the baseline is kept warm by the
     group). time_ms is a Clock's time_ms: the draw's milliseconds of GPU work."""

@@ -1,5 +1,6 @@
 """The Pareto front of (time, error): a point is on it when no other point is at least as
 fast and at least as accurate, and strictly better in one of the two."""
+
 from __future__ import annotations
 
 

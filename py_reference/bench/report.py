@@ -4,6 +4,7 @@ Pareto front marked. A target names, per family, scene and size, the fastest cas
 looks converged (metrics.LOOKS_CONVERGED: HDR-FLIP mean and 99th percentile) in one
 frame, and its speed-up over the family's baseline in the same run. Files are written
 whole to a temporary name and renamed."""
+
 from __future__ import annotations
 
 import csv
@@ -14,13 +15,36 @@ import tempfile
 from pathlib import Path
 
 from ..sizes import ceil_div
+from .calibration import tap_cost_text
 from .metrics import LOOKS_CONVERGED
 from .pareto import pareto_front
-from .calibration import tap_cost_text
 
-COLUMNS = ("family", "scene", "width", "height", "method", "setting", "time_ms_median", "time_ms_min", "time_ms_max",
-           "time_ratio", "time_ratio_low", "time_ratio_high", "baseline_ms_median", "pairs", "taps_per_pixel", "passes", "frames", "rmse", "psnr", "max_error", "flip", "flip_p99",
-           "looks_converged", "tap_rate_fraction")
+COLUMNS = (
+    "family",
+    "scene",
+    "width",
+    "height",
+    "method",
+    "setting",
+    "time_ms_median",
+    "time_ms_min",
+    "time_ms_max",
+    "time_ratio",
+    "time_ratio_low",
+    "time_ratio_high",
+    "baseline_ms_median",
+    "pairs",
+    "taps_per_pixel",
+    "passes",
+    "frames",
+    "rmse",
+    "psnr",
+    "max_error",
+    "flip",
+    "flip_p99",
+    "looks_converged",
+    "tap_rate_fraction",
+)
 # Speed-up a family's fastest converged-looking case should reach over its baseline: screen
 # space 10x from 1280 pixels wide, 5x below (issue 11); ray marching 4x.
 TARGETS = {"screen": ((1280, 10.0), (0, 5.0)), "march": ((0, 4.0),)}
@@ -89,16 +113,31 @@ def targets(results: dict) -> list[dict]:
         held = [r for r in records if r["frames"] > 1 and r["look"] == baseline["look"] and r["flip"] is not None]
         settled = min(held, key=lambda r: r["flip"], default=None)
         target = target_for(family, width)
-        out.append({"family": family, "scene": scene, "width": width, "height": height,
-                    "baseline": f"{base['method']}, {base['setting']}", "baseline_ms": baseline["baseline_ms_median"],
-                    "baseline_flip": baseline["flip"], "baseline_flip_p99": baseline["flip_p99"],
-                    "best": f"{best['method']}, {best['setting']}" if best else None,
-                    "best_method": best["method"] if best else None, "best_setting": best["setting"] if best else None,
-                    "best_flip": best["flip"] if best else None, "best_flip_p99": best["flip_p99"] if best else None,
-                    "speedup": speedup, "speedup_low": low, "speedup_high": high, "drifted": key in drifted,
-                    "target": target, "met": bool(speedup and speedup >= target and key not in drifted),
-                    "held_view": f"{settled['method']}, {settled['setting']}" if settled else None,
-                    "held_view_flip": settled["flip"] if settled else None})
+        out.append(
+            {
+                "family": family,
+                "scene": scene,
+                "width": width,
+                "height": height,
+                "baseline": f"{base['method']}, {base['setting']}",
+                "baseline_ms": baseline["baseline_ms_median"],
+                "baseline_flip": baseline["flip"],
+                "baseline_flip_p99": baseline["flip_p99"],
+                "best": f"{best['method']}, {best['setting']}" if best else None,
+                "best_method": best["method"] if best else None,
+                "best_setting": best["setting"] if best else None,
+                "best_flip": best["flip"] if best else None,
+                "best_flip_p99": best["flip_p99"] if best else None,
+                "speedup": speedup,
+                "speedup_low": low,
+                "speedup_high": high,
+                "drifted": key in drifted,
+                "target": target,
+                "met": bool(speedup and speedup >= target and key not in drifted),
+                "held_view": f"{settled['method']}, {settled['setting']}" if settled else None,
+                "held_view_flip": settled["flip"] if settled else None,
+            }
+        )
     return out
 
 
@@ -125,28 +164,41 @@ def froxel_targets(results: dict) -> dict | None:
         # Both are paired with the group's baseline: the speed-up is the ratio of their
         # ratios, its interval the widest the two intervals allow.
         both = best is not None and base is not None
-        speedups.append({"scene": scene, "per_pixel_ms": base["time_ms_median"] if base else None,
-                         "per_pixel_flip": base["flip"] if base else None,
-                         "per_pixel_flip_p99": base["flip_p99"] if base else None,
-                         "best": f"{best['method']}, {best['setting']}" if best else None,
-                         "best_ms": best["time_ms_median"] if best else None,
-                         "speedup": base["time_ratio"] / best["time_ratio"] if both else None,
-                         "speedup_low": base["time_ratio_low"] / best["time_ratio_high"] if both else None,
-                         "speedup_high": base["time_ratio_high"] / best["time_ratio_low"] if both else None})
+        speedups.append(
+            {
+                "scene": scene,
+                "per_pixel_ms": base["time_ms_median"] if base else None,
+                "per_pixel_flip": base["flip"] if base else None,
+                "per_pixel_flip_p99": base["flip_p99"] if base else None,
+                "best": f"{best['method']}, {best['setting']}" if best else None,
+                "best_ms": best["time_ms_median"] if best else None,
+                "speedup": base["time_ratio"] / best["time_ratio"] if both else None,
+                "speedup_low": base["time_ratio_low"] / best["time_ratio_high"] if both else None,
+                "speedup_high": base["time_ratio_high"] / best["time_ratio_low"] if both else None,
+            }
+        )
     scaling = {(r["width"], r["height"]): r["froxel_ms"] for r in study["scaling"]}
     moving = {}
     for r in study["moving_camera"]:
         moving.setdefault(r["step_m"], {})[r["method"]] = r
     # Against the better of the grid's two frames without history: at the froxels' centres or jittered.
-    history_wins = {step: rows["froxel grid + its history"]["rmse"] < min(
-        rows[name]["rmse"] for name in ("froxel grid, no history", "froxel grid, jittered, no history") if name in rows)
-        for step, rows in moving.items()}
+    history_wins = {
+        step: rows["froxel grid + its history"]["rmse"]
+        < min(
+            rows[name]["rmse"]
+            for name in ("froxel grid, no history", "froxel grid, jittered, no history")
+            if name in rows
+        )
+        for step, rows in moving.items()
+    }
     return {
         "closed_form_p99": max(r["p99"] for r in study["closed_form"]),
         "closed_form_met": all(r["p99"] <= FROXEL_CLOSED_FORM_P99 for r in study["closed_form"]),
         "speedups": speedups,
         "speedup_met": [s["scene"] for s in speedups if s["speedup"] and s["speedup"] >= FROXEL_SPEEDUP],
-        "flatness": scaling[(1920, 1080)] / scaling[(640, 360)] if (1920, 1080) in scaling and (640, 360) in scaling else None,
+        "flatness": scaling[(1920, 1080)] / scaling[(640, 360)]
+        if (1920, 1080) in scaling and (640, 360) in scaling
+        else None,
         "history_wins": {str(k): v for k, v in history_wins.items()},
     }
 
@@ -155,40 +207,55 @@ def _froxel_markdown(results: dict) -> list[str]:
     study, met = results.get("froxel"), froxel_targets(results)
     if not study:
         return []
-    lines = ["\n## Froxel grid\n",
-             f"Homogeneous fog against its closed form (open sky, {study['closed_form'][0]['width']}x"
-             f"{study['closed_form'][0]['height']}), error as a fraction of the peak in-scattered light; target: 99th "
-             f"percentile <= {FROXEL_CLOSED_FORM_P99:g}.\n",
-             "| case | grid | p99 | max | transmittance p99 |\n|---|---|---:|---:|---:|"]
+    lines = [
+        "\n## Froxel grid\n",
+        f"Homogeneous fog against its closed form (open sky, {study['closed_form'][0]['width']}x"
+        f"{study['closed_form'][0]['height']}), error as a fraction of the peak in-scattered light; target: 99th "
+        f"percentile <= {FROXEL_CLOSED_FORM_P99:g}.\n",
+        "| case | grid | p99 | max | transmittance p99 |\n|---|---|---:|---:|---:|",
+    ]
     for r in study["closed_form"]:
-        lines.append(f"| {r['case']} | {r['grid']} | {_number(r['p99'])} | {_number(r['max'])} | "
-                     f"{_number(r['transmittance_p99'])} |")
-    lines += [f"\nAt 1280x720: the fastest froxel case that looks converged against the per-pixel march of "
-              f"{PER_PIXEL_HALF[1]} (its FLIP mean / p99 beside it); target {FROXEL_SPEEDUP:g}x.\n",
-              "| scene | per-pixel 64 half (ms, FLIP) | fastest froxel that looks converged | ms | speed-up |\n"
-              "|---|---|---|---:|---:|"]
+        lines.append(
+            f"| {r['case']} | {r['grid']} | {_number(r['p99'])} | {_number(r['max'])} | "
+            f"{_number(r['transmittance_p99'])} |"
+        )
+    lines += [
+        f"\nAt 1280x720: the fastest froxel case that looks converged against the per-pixel march of "
+        f"{PER_PIXEL_HALF[1]} (its FLIP mean / p99 beside it); target {FROXEL_SPEEDUP:g}x.\n",
+        "| scene | per-pixel 64 half (ms, FLIP) | fastest froxel that looks converged | ms | speed-up |\n"
+        "|---|---|---|---:|---:|",
+    ]
     for r in met["speedups"]:
-        lines.append(f"| {r['scene']} | {_number(r['per_pixel_ms'], 4)} ({_number(r['per_pixel_flip'])} / "
-                     f"{_number(r['per_pixel_flip_p99'])}) | {r['best'] or 'none'} | {_number(r['best_ms'], 4)} | "
-                     f"{_speedup_text(r)} |")
-    lines += [f"\nCost of a frame of the default grid with its history, by screen size ({study['scene']}), beside the "
-              f"per-pixel march of {PER_PIXEL_HALF[1]}; 1920x1080 over 640x360: "
-              f"{_number(met['flatness'])}x for the grid.\n",
-              "| size | grid | grid ms | per-pixel ms | speed-up (pairs, interval) |\n|---|---|---:|---:|---:|"]
+        lines.append(
+            f"| {r['scene']} | {_number(r['per_pixel_ms'], 4)} ({_number(r['per_pixel_flip'])} / "
+            f"{_number(r['per_pixel_flip_p99'])}) | {r['best'] or 'none'} | {_number(r['best_ms'], 4)} | "
+            f"{_speedup_text(r)} |"
+        )
+    lines += [
+        f"\nCost of a frame of the default grid with its history, by screen size ({study['scene']}), beside the "
+        f"per-pixel march of {PER_PIXEL_HALF[1]}; 1920x1080 over 640x360: "
+        f"{_number(met['flatness'])}x for the grid.\n",
+        "| size | grid | grid ms | per-pixel ms | speed-up (pairs, interval) |\n|---|---|---:|---:|---:|",
+    ]
     for r in study["scaling"]:
-        lines.append(f"| {r['width']}x{r['height']} | {r['grid']} | {r['froxel_ms']:.1f} | {r['per_pixel_ms']:.1f} | "
-                     f"{_speedup_text(r)} |")
+        lines.append(
+            f"| {r['width']}x{r['height']} | {r['grid']} | {r['froxel_ms']:.1f} | {r['per_pixel_ms']:.1f} | "
+            f"{_speedup_text(r)} |"
+        )
     first = study["moving_camera"][0]
-    lines += [f"\nA moving camera ({study['scene']}, sideways, {first['frames']} frames, scored on frames "
-              f"{first['scored']}): each frame against the ground truth of that frame (the march of the same shadow "
-              f"maps, full resolution, many steps). RMSE of the in-scattered light (of its peak), mean HDR-FLIP of "
-              f"the frame.\n",
-              "| step per frame | method | RMSE | FLIP |\n|---|---|---:|---:|"]
+    lines += [
+        f"\nA moving camera ({study['scene']}, sideways, {first['frames']} frames, scored on frames "
+        f"{first['scored']}): each frame against the ground truth of that frame (the march of the same shadow "
+        f"maps, full resolution, many steps). RMSE of the in-scattered light (of its peak), mean HDR-FLIP of "
+        f"the frame.\n",
+        "| step per frame | method | RMSE | FLIP |\n|---|---|---:|---:|",
+    ]
     for r in study["moving_camera"]:
         lines.append(f"| {r['step_m'] * 100:g} cm | {r['method']} | {_number(r['rmse'])} | {_number(r['flip'])} |")
     wins = ", ".join(f"{float(k) * 100:g} cm: {'yes' if v else 'no'}" for k, v in met["history_wins"].items())
-    lines.append(f"\nThe grid's history closer to the truth (RMSE) than the better of its frames without "
-                 f"history: {wins}.")
+    lines.append(
+        f"\nThe grid's history closer to the truth (RMSE) than the better of its frames without history: {wins}."
+    )
     return lines
 
 
@@ -243,63 +310,82 @@ def _drift_markdown(results: dict) -> list[str]:
     """The drift checks: each group's baseline spread over its cases and against the other scenes."""
     if not results.get("groups"):
         return []
-    lines = [f"## Drift\n\nThe baseline is timed beside every case of its group. Its medians over the group's cases "
-             f"may spread (greatest over least) at most {results['drift_bound']:g}x, and a group's baseline median may "
-             "lie at most as far from the other scenes' at the same size; a group past either is timed again, and "
-             "marked drifted if it stays past (its speed-ups are then not findings).\n",
-             "| family | scene | size | baseline ms | spread over the cases | against the other scenes | timed | "
-             "load before / after | drifted |\n|---|---|---|---:|---:|---:|---:|---|---|"]
+    lines = [
+        f"## Drift\n\nThe baseline is timed beside every case of its group. Its medians over the group's cases "
+        f"may spread (greatest over least) at most {results['drift_bound']:g}x, and a group's baseline median may "
+        "lie at most as far from the other scenes' at the same size; a group past either is timed again, and "
+        "marked drifted if it stays past (its speed-ups are then not findings).\n",
+        "| family | scene | size | baseline ms | spread over the cases | against the other scenes | timed | "
+        "load before / after | drifted |\n|---|---|---|---:|---:|---:|---:|---|---|",
+    ]
     for g in results["groups"]:
-        lines.append(f"| {g['family']} | {g['scene']} | {g['width']}x{g['height']} | {g['baseline_ms_median']:.1f} | "
-                     f"{g['baseline_spread']:.3f}x | {_number(g.get('across_scenes'))}x | {len(g['attempts'])} | "
-                     f"{_load(g['load_before'][:1])} / {_load(g['load_after'][:1])} | "
-                     f"{'yes' if g['drifted'] else 'no'} |")
+        lines.append(
+            f"| {g['family']} | {g['scene']} | {g['width']}x{g['height']} | {g['baseline_ms_median']:.1f} | "
+            f"{g['baseline_spread']:.3f}x | {_number(g.get('across_scenes'))}x | {len(g['attempts'])} | "
+            f"{_load(g['load_before'][:1])} / {_load(g['load_after'][:1])} | "
+            f"{'yes' if g['drifted'] else 'no'} |"
+        )
     return lines + [""]
 
 
 def markdown(results: dict) -> str:
     m = results["machine"]
-    lines = [f"# Run time against error\n",
-             f"Measured {results['generated']} on {m['cpu']} ({m['cpus']} cores), {m['gl_renderer']}; "
-             f"clock: {m['clock']}; each case timed in {results.get('pairs', results['repeats'])} ABBA pairs with its group's baseline after "
-             f"a warm-up: ms is the case's median (min-max in brackets), the ratio the median of the pairs' ratios "
-             f"with its interval ({_confidence(results)} distribution-free interval of that median). Load average "
-             f"{_load(m.get('load_average_start'))} at the start, {_load(m.get('load_average_end'))} at the end. "
-             f"Errors against a converged reference of the same look: RMSE and max as fractions of the effect's "
-             f"peak, PSNR in dB, mean HDR-FLIP. {tap_cost_text(results['calibration']['ns_per_tap'])}\n"]
+    lines = [
+        "# Run time against error\n",
+        f"Measured {results['generated']} on {m['cpu']} ({m['cpus']} cores), {m['gl_renderer']}; "
+        f"clock: {m['clock']}; each case timed in {results.get('pairs', results['repeats'])} ABBA pairs with its "
+        f"group's baseline after "
+        f"a warm-up: ms is the case's median (min-max in brackets), the ratio the median of the pairs' ratios "
+        f"with its interval ({_confidence(results)} distribution-free interval of that median). Load average "
+        f"{_load(m.get('load_average_start'))} at the start, {_load(m.get('load_average_end'))} at the end. "
+        f"Errors against a converged reference of the same look: RMSE and max as fractions of the effect's "
+        f"peak, PSNR in dB, mean HDR-FLIP. {tap_cost_text(results['calibration']['ns_per_tap'])}\n",
+    ]
     lines += _drift_markdown(results)
     bounds = ", ".join(f"{k.replace('_', ' ')} <= {v:g}" for k, v in LOOKS_CONVERGED.items())
-    lines.append(f"## Targets\n\nA case looks converged when its HDR-FLIP against the converged look has {bounds}. "
-                 "The fastest single-frame case that does, per group, and its speed-up over the baseline; the held "
-                 "view is the accumulated case with the lowest mean FLIP.\n\n"
-                 "| family | scene | size | baseline (ms, FLIP mean / p99) | fastest that looks converged | FLIP mean / p99 | "
-                 "speed-up (interval) | target | met | held view: mean FLIP |\n|---|---|---|---|---|---|---:|---:|---|---|")
+    lines.append(
+        f"## Targets\n\nA case looks converged when its HDR-FLIP against the converged look has {bounds}. "
+        "The fastest single-frame case that does, per group, and its speed-up over the baseline; the held "
+        "view is the accumulated case with the lowest mean FLIP.\n\n"
+        "| family | scene | size | baseline (ms, FLIP mean / p99) | fastest that looks converged | FLIP mean / p99 | "
+        "speed-up (interval) | target | met | held view: mean FLIP |\n|---|---|---|---|---|---|---:|---:|---|---|"
+    )
     for t in targets(results):
         held = f"{t['held_view']}: {_number(t['held_view_flip'])}" if t["held_view"] else "-"
-        lines.append(f"| {t['family']} | {t['scene']} | {t['width']}x{t['height']} | {t['baseline']} "
-                     f"({t['baseline_ms']:.1f}, {_number(t['baseline_flip'])} / {_number(t['baseline_flip_p99'])}) | "
-                     f"{t['best'] or '-'} | {_number(t['best_flip'])} / {_number(t['best_flip_p99'])} | "
-                     f"{_speedup_text(t)} | {t['target']:g}x | {'yes' if t['met'] else 'no'} | {held} |")
+        lines.append(
+            f"| {t['family']} | {t['scene']} | {t['width']}x{t['height']} | {t['baseline']} "
+            f"({t['baseline_ms']:.1f}, {_number(t['baseline_flip'])} / {_number(t['baseline_flip_p99'])}) | "
+            f"{t['best'] or '-'} | {_number(t['best_flip'])} / {_number(t['best_flip_p99'])} | "
+            f"{_speedup_text(t)} | {t['target']:g}x | {'yes' if t['met'] else 'no'} | {held} |"
+        )
     if results.get("upsample_floors"):
-        lines.append("\n## Upsample floors\n\nThe error reduced-resolution rays keep however many taps they take: the "
-                     "converged blur (4096 taps) at half or quarter resolution, upsampled, against the converged blur "
-                     "at full resolution; and the share of its square in the composite's near-light box (its default "
-                     "radius, a fraction of the image height, around the light).\n\n| scene | size | rays | floor RMSE | near-light share | "
-                     "RMSE without it | radius | pixels in the box |\n|---|---|---|---:|---:|---:|---:|---:|")
+        lines.append(
+            "\n## Upsample floors\n\nThe error reduced-resolution rays keep however many taps they take: the "
+            "converged blur (4096 taps) at half or quarter resolution, upsampled, against the converged blur "
+            "at full resolution; and the share of its square in the composite's near-light box (its default "
+            "radius, a fraction of the image height, around the light).\n\n| scene | size | rays | floor RMSE | "
+            "near-light share | RMSE without it | radius | pixels in the box |\n|---|---|---|---:|---:|---:|---:|---:|"
+        )
         for f in results["upsample_floors"]:
-            lines.append(f"| {f['scene']} | {f['width']}x{f['height']} | {f['resolution']} | {_number(f['rmse'])} | "
-                         f"{f['near_light_share']:.1%} | {_number(f['rmse_without_near_light'])} | "
-                         f"{f['near_light_radius']:g} | {f['near_light_pixels']:.2%} |")
+            lines.append(
+                f"| {f['scene']} | {f['width']}x{f['height']} | {f['resolution']} | {_number(f['rmse'])} | "
+                f"{f['near_light_share']:.1%} | {_number(f['rmse_without_near_light'])} | "
+                f"{f['near_light_radius']:g} | {f['near_light_pixels']:.2%} |"
+            )
     lines += _froxel_markdown(results)
     for (family, scene, width, height), records in groups(results["records"]).items():
         front = {id(r) for r in front_of(records)}
         lines.append(f"\n## {family}: {scene}, {width}x{height}\n")
         if records[0].get("composite_ms"):
             floor = records[0]["composite_ms"]
-            lines.append(f"Every case ends in the composite that adds its rays to the scene; with full-resolution "
-                         f"rays it took {floor:.2f} ms alone (one median, as noisy as the rest).\n")
-        lines.append("| method | setting | ms | ratio (interval) | taps/px | passes | RMSE | PSNR | max | FLIP | FLIP p99 | "
-                     "converged | tap rate | front |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|")
+            lines.append(
+                f"Every case ends in the composite that adds its rays to the scene; with full-resolution "
+                f"rays it took {floor:.2f} ms alone (one median, as noisy as the rest).\n"
+            )
+        lines.append(
+            "| method | setting | ms | ratio (interval) | taps/px | passes | RMSE | PSNR | max | FLIP | FLIP p99 | "
+            "converged | tap rate | front |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---|"
+        )
         for r in records:
             lines.append(
                 f"| {r['method']} | {r['setting']} | {r['time_ms_median']:.2f} ({r['time_ms_min']:.2f}-"
@@ -307,7 +393,8 @@ def markdown(results: dict) -> str:
                 f"{_number(r['time_ratio_high'])}) | {_number(r['taps_per_pixel'])} | "
                 f"{r.get('passes') or '-'} | {_number(r['rmse'])} | {_number(r['psnr'])} | {_number(r['max_error'])} | "
                 f"{_number(r['flip'])} | {_number(r['flip_p99'])} | {'yes' if r['looks_converged'] else ''} | "
-                f"{_number(r['tap_rate_fraction'], 2)} | {'*' if id(r) in front else ''} |")
+                f"{_number(r['tap_rate_fraction'], 2)} | {'*' if id(r) in front else ''} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -330,7 +417,7 @@ def write_plot(results: dict, path: Path) -> None:
     columns = len({(w, h) for (_, _, w, h) in grouped})
     rows = ceil_div(len(grouped), columns)
     fig, axes = plt.subplots(rows, columns, figsize=(6.8 * columns, 5.2 * rows), squeeze=False)
-    for ax in axes.flat[len(grouped):]:
+    for ax in axes.flat[len(grouped) :]:
         ax.set_visible(False)
     for ax, ((family, scene, width, height), records) in zip(axes.flat, grouped.items()):
         plotted = [r for r in records if r[metric] is not None and r[metric] > 0]  # a log axis
@@ -338,12 +425,23 @@ def write_plot(results: dict, path: Path) -> None:
         for k, method in enumerate(methods):
             mine = [r for r in plotted if r["method"] == method]
             colour = f"C{k % 10}"
-            ax.scatter([r["time_ms_median"] for r in mine], [r[metric] for r in mine], s=24, label=method,
-                       marker="os^vD<>p"[k % 8], edgecolors=colour,
-                       facecolors=[colour if r["looks_converged"] else "none" for r in mine])
+            ax.scatter(
+                [r["time_ms_median"] for r in mine],
+                [r[metric] for r in mine],
+                s=24,
+                label=method,
+                marker="os^vD<>p"[k % 8],
+                edgecolors=colour,
+                facecolors=[colour if r["looks_converged"] else "none" for r in mine],
+            )
         front = front_of(plotted, metric)
-        ax.plot([r["time_ms_median"] for r in front], [r[metric] for r in front], color="black", lw=0.8,
-                label="Pareto front")
+        ax.plot(
+            [r["time_ms_median"] for r in front],
+            [r[metric] for r in front],
+            color="black",
+            lw=0.8,
+            label="Pareto front",
+        )
         if metric == "flip_p99":
             ax.axhline(LOOKS_CONVERGED["flip_p99"], color="grey", ls="--", lw=1, label="looks converged (p99 bound)")
         ax.set_xscale("log")
@@ -371,8 +469,12 @@ def write_all(results: dict, out_dir: Path) -> list[Path]:
     staged = tempfile.mkdtemp(dir=out_dir if out_dir.is_dir() else None, prefix=".bench.")
     try:
         staging = Path(staged)
-        for name, write in (("results.json", write_json), ("results.csv", write_csv),
-                            ("results.md", write_markdown), ("error_vs_time.png", write_plot)):
+        for name, write in (
+            ("results.json", write_json),
+            ("results.csv", write_csv),
+            ("results.md", write_markdown),
+            ("error_vs_time.png", write_plot),
+        ):
             write(results, staging / name)
         out_dir.mkdir(parents=True, exist_ok=True)
         written = []

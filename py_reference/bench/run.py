@@ -1,5 +1,6 @@
 """The sweep: every case of every family on each scene and size, timed with the driver's
 trustworthy clock, compared with its converged reference; progress on stderr."""
+
 from __future__ import annotations
 
 import datetime
@@ -26,7 +27,10 @@ from .pairing import spread, time_pairs
 from .screen_methods import screen_cases
 from .upsample_floor import upsample_floors
 
-BASELINES = {"screen": ("classic (GPU Gems)", "64 taps, full"), "march": ("uniform steps", f"{BASELINE_STEPS} steps, full")}
+BASELINES = {
+    "screen": ("classic (GPU Gems)", "64 taps, full"),
+    "march": ("uniform steps", f"{BASELINE_STEPS} steps, full"),
+}
 FAMILIES = ("screen", "march")
 CLOCK_CHECK_SIZE = (512, 512)
 # A group's baseline times the same draw for every case: its medians over the cases may
@@ -44,13 +48,20 @@ RETIMES = 2
 def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
     """Render the inputs every case shares and keep them on the GPU."""
     slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both"})
-    inputs = {"occlusion": pass_graph.render(gl, scene, size, "occlusion", {}), "depth": slots["depth"],
-              "sun_shadow": slots["sun_shadow"], "spot_shadow": slots["spot_shadow"],
-              "blue_noise": gl.load_data("blue_noise"), "scene": slots["scene"]}
+    inputs = {
+        "occlusion": pass_graph.render(gl, scene, size, "occlusion", {}),
+        "depth": slots["depth"],
+        "sun_shadow": slots["sun_shadow"],
+        "spot_shadow": slots["spot_shadow"],
+        "blue_noise": gl.load_data("blue_noise"),
+        "scene": slots["scene"],
+    }
     for name in ("occlusion", "depth", "sun_shadow", "spot_shadow", "blue_noise"):
         chain.upload(name, np.ascontiguousarray(inputs[name]))
     chain.upload("black_full", np.broadcast_to(np.float32([0, 0, 0, 1]), (size[1], size[0], 4)).copy())
-    chain.upload("empty_full", np.broadcast_to(np.float32(pass_graph.EMPTY), (size[1], size[0], 4)).copy())  # no history
+    chain.upload(
+        "empty_full", np.broadcast_to(np.float32(pass_graph.EMPTY), (size[1], size[0], 4)).copy()
+    )  # no history
     return inputs
 
 
@@ -68,8 +79,15 @@ def _render(chain: GpuChain, case: Case) -> np.ndarray:
     return chain.read(steps[-1].output)
 
 
-def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, families=FAMILIES,
-        with_flip: bool = True, progress=sys.stderr, methods: tuple[str, ...] = ()) -> dict:
+def run(
+    scene_files: list[Path],
+    sizes: list[tuple[int, int]],
+    repeats: int,
+    families=FAMILIES,
+    with_flip: bool = True,
+    progress=sys.stderr,
+    methods: tuple[str, ...] = (),
+) -> dict:
     from ..gl_context import create_context, renderer
 
     gl = GLPasses(create_context())
@@ -89,8 +107,22 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
             for size in sizes:
                 inputs = _upload_scene(gl, chain, scene, size)
                 for family in families:
-                    found, time_group = _sweep(gl, chain, clock, scene, file.stem, size, family, inputs, repeats,
-                                               with_flip, calibration, progress, floors, methods)
+                    found, time_group = _sweep(
+                        gl,
+                        chain,
+                        clock,
+                        scene,
+                        file.stem,
+                        size,
+                        family,
+                        inputs,
+                        repeats,
+                        with_flip,
+                        calibration,
+                        progress,
+                        floors,
+                        methods,
+                    )
                     if not found:
                         continue
                     key = (family, file.stem, size)
@@ -103,15 +135,30 @@ def run(scene_files: list[Path], sizes: list[tuple[int, int]], repeats: int, fam
         # run that includes 1280x720 (a small exploratory run skips them).
         if "march" in families and not methods and (1280, 720) in sizes:
             froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress)
-        machine = {"machine": platform.node(), "cpu": _cpu_name(), "cpus": os.cpu_count(),
-                   "system": f"{platform.system()} {platform.release()}", "gl_renderer": renderer(gl.ctx),
-                   "clock": clock.kind, "clock_check": evidence,
-                   "load_average_start": list(load_start), "load_average_end": list(os.getloadavg())}
-        return {"generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                "machine": machine, "repeats": repeats, "pairs": repeats, "calibration": calibration,
-                "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
-                "drift_bound": DRIFT_BOUND, "groups": groups,
-                "records": records, "upsample_floors": floors, **({"froxel": froxel} if froxel else {})}
+        machine = {
+            "machine": platform.node(),
+            "cpu": _cpu_name(),
+            "cpus": os.cpu_count(),
+            "system": f"{platform.system()} {platform.release()}",
+            "gl_renderer": renderer(gl.ctx),
+            "clock": clock.kind,
+            "clock_check": evidence,
+            "load_average_start": list(load_start),
+            "load_average_end": list(os.getloadavg()),
+        }
+        return {
+            "generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+            "machine": machine,
+            "repeats": repeats,
+            "pairs": repeats,
+            "calibration": calibration,
+            "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
+            "drift_bound": DRIFT_BOUND,
+            "groups": groups,
+            "records": records,
+            "upsample_floors": floors,
+            **({"froxel": froxel} if froxel else {}),
+        }
     finally:
         chain.release()
         gl.ctx.release()
@@ -128,11 +175,22 @@ def _timed_within_bound(key, time_group, progress) -> dict:
         attempts.append(drift["baseline_spread"])
         if drift["baseline_spread"] <= DRIFT_BOUND:
             break
-        print(f"[drift] {family} {scene} {size[0]}x{size[1]}: the baseline's medians spread "
-              f"{drift['baseline_spread']:.2f}x over the group (bound {DRIFT_BOUND:g}x)"
-              + ("; timing it again" if attempt < RETIMES else "; marked drifted"), file=progress, flush=True)
-    return {"family": family, "scene": scene, "width": size[0], "height": size[1], **drift,
-            "attempts": attempts, "drifted": drift["baseline_spread"] > DRIFT_BOUND}
+        print(
+            f"[drift] {family} {scene} {size[0]}x{size[1]}: the baseline's medians spread "
+            f"{drift['baseline_spread']:.2f}x over the group (bound {DRIFT_BOUND:g}x)"
+            + ("; timing it again" if attempt < RETIMES else "; marked drifted"),
+            file=progress,
+            flush=True,
+        )
+    return {
+        "family": family,
+        "scene": scene,
+        "width": size[0],
+        "height": size[1],
+        **drift,
+        "attempts": attempts,
+        "drifted": drift["baseline_spread"] > DRIFT_BOUND,
+    }
 
 
 def _check_across_scenes(gl, chain, groups: list[dict], retimers: dict, progress) -> None:
@@ -151,8 +209,12 @@ def _check_across_scenes(gl, chain, groups: list[dict], retimers: dict, progress
             g["across_scenes"] = g["baseline_ms_median"] / others
             if spread([g["baseline_ms_median"], others]) <= DRIFT_BOUND:
                 continue
-            print(f"[drift] {family} {g['scene']} {width}x{height}: its baseline took {g['across_scenes']:.2f}x the "
-                  f"other scenes'; timing it again", file=progress, flush=True)
+            print(
+                f"[drift] {family} {g['scene']} {width}x{height}: its baseline took {g['across_scenes']:.2f}x the "
+                f"other scenes'; timing it again",
+                file=progress,
+                flush=True,
+            )
             scene, time_group = retimers[(family, g["scene"], (width, height))]
             _upload_scene(gl, chain, scene, (width, height))
             again = _timed_within_bound((family, g["scene"], (width, height)), time_group, progress)
@@ -165,8 +227,11 @@ def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
     """The froxel grid's own tables (froxel_study.py), on the colonnade (the issue's scene)."""
     from . import froxel_study
 
-    colonnade = next(f for f in scene_files if f.stem == "colonnade") if any(f.stem == "colonnade" for f in scene_files) \
+    colonnade = (
+        next(f for f in scene_files if f.stem == "colonnade")
+        if any(f.stem == "colonnade" for f in scene_files)
         else scene_files[0]
+    )
     scene = load_scene(colonnade)
     print("[froxel] closed form", file=progress, flush=True)
     closed = froxel_study.closed_form(gl, scene_files[0])
@@ -181,13 +246,32 @@ def _calibration_draw(chain: GpuChain, size):
     from .gpu_chain import Step
 
     chain.upload("clock_source", np.zeros((size[1], size[0], 4), np.float32))
-    step = Step(chain.peer_program("peers/tap_rate.frag"), {"source": "clock_source"}, "clock", size,
-                {"output_size": (float(size[0]), float(size[1])), "taps": MANY})
+    step = Step(
+        chain.peer_program("peers/tap_rate.frag"),
+        {"source": "clock_source"},
+        "clock",
+        size,
+        {"output_size": (float(size[0]), float(size[1])), "taps": MANY},
+    )
     return lambda: chain.draw([step])
 
 
-def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, with_flip, calibration, progress,
-           floors: list, methods: tuple[str, ...] = ()) -> tuple[list[dict], Callable[[], dict]]:
+def _sweep(
+    gl,
+    chain,
+    clock,
+    scene,
+    scene_name,
+    size,
+    family,
+    inputs,
+    repeats,
+    with_flip,
+    calibration,
+    progress,
+    floors: list,
+    methods: tuple[str, ...] = (),
+) -> tuple[list[dict], Callable[[], dict]]:
     """The group's records (errors measured, then every case timed in pairs with the
     baseline) and a function that times the group again (pairs only), for the drift checks."""
     if family == "screen":
@@ -195,15 +279,16 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
         limit = gl.manifest.params["light_uv"]
         if w <= 0 or not all(limit.min <= c <= limit.max for c in uv):
             # As pass_graph.plan: screen space draws no rays here, so there is nothing to time.
-            print(f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
-                  file=progress)
+            print(
+                f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
+                file=progress,
+            )
             return [], lambda: {}
         cases, looks = screen_cases(gl, scene, size)
     else:
         cases, looks = march_cases(gl, scene, size)
     if methods:  # a partial run: the named methods and the baseline the ratios need
-        cases = [c for c in cases if (c.method, c.setting) == BASELINES[family]
-                 or any(m in c.method for m in methods)]
+        cases = [c for c in cases if (c.method, c.setting) == BASELINES[family] or any(m in c.method for m in methods)]
     floor_ms = None
     if family == "screen":
         # The composite with full-resolution rays: the part of every screen-space frame that
@@ -216,29 +301,49 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     for key in sorted({c.look for c in cases}):
         frame, effect = _frame(family, inputs["scene"], _render(chain, looks[key]))
         if not effect.max() > 0:
-            raise HarnessError(f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be "
-                               "measured against it")
+            raise HarnessError(
+                f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be measured against it"
+            )
         references[key] = (frame, float(effect.max()))
         if family == "screen" and key == "project look":
-            floors += [dict(scene=scene_name, width=size[0], height=size[1], **f) for f in
-                       _floors(gl, chain, scene, size, effect, float(effect.max()))]
+            floors += [
+                dict(scene=scene_name, width=size[0], height=size[1], **f)
+                for f in _floors(gl, chain, scene, size, effect, float(effect.max()))
+            ]
     out = []
     for n, case in enumerate(cases, 1):
         frame, _ = _frame(family, inputs["scene"], _render(chain, case))
         reference, peak = references[case.look]
         measured = errors(frame, reference, peak, with_flip)
-        out.append({"family": family, "scene": scene_name, "method": case.method, "setting": case.setting,
-                    "width": size[0], "height": size[1], "taps_per_pixel": case.taps_per_pixel,
-                    "frames": case.frames, "composite_ms": floor_ms, **measured, **case.extra})
-        print(f"[{family} {n}/{len(cases)}] {scene_name} {size[0]}x{size[1]} {case.method}, {case.setting}: "
-              f"rmse {measured['rmse']:.3g}", file=progress, flush=True)
+        out.append(
+            {
+                "family": family,
+                "scene": scene_name,
+                "method": case.method,
+                "setting": case.setting,
+                "width": size[0],
+                "height": size[1],
+                "taps_per_pixel": case.taps_per_pixel,
+                "frames": case.frames,
+                "composite_ms": floor_ms,
+                **measured,
+                **case.extra,
+            }
+        )
+        print(
+            f"[{family} {n}/{len(cases)}] {scene_name} {size[0]}x{size[1]} {case.method}, {case.setting}: "
+            f"rmse {measured['rmse']:.3g}",
+            file=progress,
+            flush=True,
+        )
     baseline = next((c for c in cases if (c.method, c.setting) == BASELINES[family]), None)
     if baseline is None:
         raise HarnessError(f"{family}: no baseline case ({', '.join(BASELINES[family])}) to pair the cases with")
 
     def time_group() -> dict:
-        group = time_cases(chain, clock, cases, baseline, repeats, f"{family} {scene_name} {size[0]}x{size[1]}",
-                           progress)
+        group = time_cases(
+            chain, clock, cases, baseline, repeats, f"{family} {scene_name} {size[0]}x{size[1]}", progress
+        )
         for record, timed in zip(out, group["cases"]):
             record.update(timed)
             tap_rate = record["taps_per_pixel"] * size[0] * size[1] / (record["time_ms_median"] * 1e6)
@@ -249,8 +354,9 @@ def _sweep(gl, chain, clock, scene, scene_name, size, family, inputs, repeats, w
     return out, time_group
 
 
-def time_cases(chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs: int, label: str,
-               progress=None) -> dict:
+def time_cases(
+    chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs: int, label: str, progress=None
+) -> dict:
     """Every case timed in `pairs` ABBA pairs with the baseline (pairing.py), the
     baseline's steps drawn into textures of their own. Returns each case's timing fields
     and the group's drift: the spread of the baseline's medians over the group's cases,
@@ -263,14 +369,28 @@ def time_cases(chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs:
     for case in cases:
         steps = case.build(chain, case.frames - 1)  # the steady-state frame
         paired = time_pairs(clock.time_ms, draw_baseline, lambda: chain.draw(steps), pairs)
-        timed.append({"time_ms_median": statistics.median(paired.case_ms), "time_ms_min": min(paired.case_ms),
-                      "time_ms_max": max(paired.case_ms), **paired.record()})
+        timed.append(
+            {
+                "time_ms_median": statistics.median(paired.case_ms),
+                "time_ms_min": min(paired.case_ms),
+                "time_ms_max": max(paired.case_ms),
+                **paired.record(),
+            }
+        )
         if progress:
-            print(f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
-                  f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})", file=progress, flush=True)
+            print(
+                f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
+                f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})",
+                file=progress,
+                flush=True,
+            )
     medians = [t["baseline_ms_median"] for t in timed]
-    drift = {"baseline_ms_median": statistics.median(medians), "baseline_spread": spread(medians),
-             "load_before": list(load_before), "load_after": list(os.getloadavg())}
+    drift = {
+        "baseline_ms_median": statistics.median(medians),
+        "baseline_spread": spread(medians),
+        "load_before": list(load_before),
+        "load_after": list(os.getloadavg()),
+    }
     return {"cases": timed, "drift": drift}
 
 

@@ -11,7 +11,8 @@ occlusion renders are the same for every method and are not counted.
 - project, graded taps: the same integral with graded taps (closer together toward the
   light, disc_tap_density times denser on the sun's disc, light_radius from the scene),
   midpoint or jittered; jittered also denoised along the rays by the composite's radial
-  upsample, and accumulated over the frames of a held view (the composite's accumulate). At reduced resolution with the composite's near-light box
+  upsample, and accumulated over the frames of a held view (the composite's accumulate).
+  At reduced resolution with the composite's near-light box
   (near_light_radius, the default), which makes the rays around the light again at full
   resolution. (The tap cutoff is on but takes every tap at the default decay.)
 - three.js legacy: three generate passes of 6 taps at quarter resolution (steps 1/6,
@@ -28,16 +29,18 @@ occlusion renders are the same for every method and are not counted.
   reaching 4.8 times further than the last (from 0.1 of the way to the light); its look
   is the limit of the same three passes with many taps.
 """
+
 from __future__ import annotations
 
 from ..gl_passes import GLPasses
+from ..reference.composite import near_light_box
+from ..reference.polar_integral import plan as polar_plan
 from ..scene import Scene
 from ..sizes import reduced
-from ..reference.composite import near_light_box
 from .cases import Case
-from ..reference.polar_integral import plan as polar_plan
 from .gpu_chain import GpuChain, PassStep, Step, graph_steps
-from .polar_steps import PASSES as POLAR_PASSES, polar_steps
+from .polar_steps import PASSES as POLAR_PASSES
+from .polar_steps import polar_steps
 
 CLASSIC_TAPS = (16, 32, 64, 128, 256)
 EVEN_TAPS = {"full": (32, 64), "half": (32, 64), "quarter": (48, 96)}
@@ -62,8 +65,9 @@ NO_NEAR_LIGHT = {"near_light_radius": 0.0}  # the composite makes no rays again 
 PLAIN_COMPOSITE = dict(NO_NEAR_LIGHT, rays_upsample="bilinear", accumulate="off")
 
 
-def screen_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict, frame: int = 0,
-                 rays: str | None = None) -> list[PassStep]:
+def screen_steps(
+    gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict, frame: int = 0, rays: str | None = None
+) -> list[PassStep]:
     """One frame of the screen-space rays through the pass graph, from the occlusion map
     to the composite (graph_steps), with `values` of the blur and the composite (the
     sun's come from the scene). `rays`: a resident texture of rays that a peer method
@@ -75,15 +79,26 @@ def screen_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict
 def own_defaults(gl: GLPasses, pass_name: str) -> dict:
     """A pass's own defaults without the values that come from the scene (light_uv,
     light_radius): graph_steps takes those from the scene."""
-    return {name: value for name, value in gl.manifest.defaults(pass_name).items()
-            if not gl.manifest.params[name].from_scene}
+    return {
+        name: value
+        for name, value in gl.manifest.defaults(pass_name).items()
+        if not gl.manifest.params[name].from_scene
+    }
 
 
 def invariant_look(gl: GLPasses, **values) -> dict:
     """Blur parameters of a converged look: invariant, full resolution, every tap, evenly
     spaced midpoint taps (which converge from their side as graded taps do from theirs)."""
-    return dict(own_defaults(gl, "radial_blur"), mode="invariant", samples=CONVERGED_TAPS, tap_cutoff=0.0,
-                tap_spacing="uniform", tap_placement="middle", rays_resolution="full", **values)
+    return dict(
+        own_defaults(gl, "radial_blur"),
+        mode="invariant",
+        samples=CONVERGED_TAPS,
+        tap_cutoff=0.0,
+        tap_spacing="uniform",
+        tap_placement="middle",
+        rays_resolution="full",
+        **values,
+    )
 
 
 def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
@@ -109,20 +124,46 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
         if near_light and box is not None:  # None: the light is off the image, no box is drawn
             (x0, y0), (x1, y1) = box
             near_taps = taps * (x1 - x0) * (y1 - y0) / (size[0] * size[1])
-        values = dict(params, rays_upsample=upsample, accumulate="on" if frames > 1 else "off",
-                      **({} if near_light else NO_NEAR_LIGHT))
+        values = dict(
+            params,
+            rays_upsample=upsample,
+            accumulate="on" if frames > 1 else "off",
+            **({} if near_light else NO_NEAR_LIGHT),
+        )
 
         def build(chain, frame=0):
             return screen_steps(gl, chain, scene, size, values, frame)
 
-        return Case("screen", method, setting, taps / divisor ** 2 + upsample_taps + near_taps, build, look, frames=frames,
-                    extra={"taps_per_ray": taps, "resolution": resolution, "upsample": upsample, "look": look,
-                           "near_light": near_light, "passes": 2, "tap_spacing": params["tap_spacing"],
-                           "tap_placement": params["tap_placement"]}, values=dict(values, method="screen"))
+        return Case(
+            "screen",
+            method,
+            setting,
+            taps / divisor**2 + upsample_taps + near_taps,
+            build,
+            look,
+            frames=frames,
+            extra={
+                "taps_per_ray": taps,
+                "resolution": resolution,
+                "upsample": upsample,
+                "look": look,
+                "near_light": near_light,
+                "passes": 2,
+                "tap_spacing": params["tap_spacing"],
+                "tap_placement": params["tap_placement"],
+            },
+            values=dict(values, method="screen"),
+        )
 
     def look_case(key, params):
-        looks[key] = Case("screen", "reference", key, CONVERGED_TAPS, lambda chain, frame=0, p=params: screen_steps(
-            gl, chain, scene, size, dict(p, **PLAIN_COMPOSITE)), key)
+        looks[key] = Case(
+            "screen",
+            "reference",
+            key,
+            CONVERGED_TAPS,
+            lambda chain, frame=0, p=params: screen_steps(gl, chain, scene, size, dict(p, **PLAIN_COMPOSITE)),
+            key,
+        )
 
     # GPU Gems classic: its look at N taps is an invariant blur with rescaled values.
     look_case("project look", invariant_look(gl))
@@ -134,7 +175,7 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
             look_case(key, invariant_look(gl, weight=defaults["weight"] * ratio, decay=defaults["decay"] ** ratio))
         classic = dict(defaults, mode="classic", samples=taps, tap_cutoff=0.0)
         for resolution in divisors:
-            for upsample in (("bilinear",) if resolution == "full" else ("bilinear", "depth_aware")):
+            for upsample in ("bilinear",) if resolution == "full" else ("bilinear", "depth_aware"):
                 setting = f"{taps} taps, {resolution}" + ("" if resolution == "full" else f", {upsample}")
                 cases.append(blur_case("classic (GPU Gems)", setting, classic, resolution, upsample, key))
 
@@ -146,33 +187,92 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
                 taps, frames = item if isinstance(item, tuple) else (item, 1)
                 params = dict(defaults, mode="invariant", samples=taps, **values)
                 setting = f"{taps} taps" + (f" x {frames} frames" if frames > 1 else "") + f", {resolution}"
-                cases.append(blur_case(method, setting, params, resolution, upsample, "project look",
-                                       near_light=divisors[resolution] > 1, frames=frames))
+                cases.append(
+                    blur_case(
+                        method,
+                        setting,
+                        params,
+                        resolution,
+                        upsample,
+                        "project look",
+                        near_light=divisors[resolution] > 1,
+                        frames=frames,
+                    )
+                )
 
     project("project: even midpoint taps", EVEN_TAPS, tap_spacing="uniform", tap_placement="middle")
     project("project: graded taps", GRADED_TAPS, tap_spacing="graded", tap_placement="middle")
     project("project: graded jittered taps", JITTERED_TAPS, tap_spacing="graded", tap_placement="jittered")
-    project("project: graded jittered taps, radial denoise", JITTERED_TAPS, upsample="radial", tap_spacing="graded",
-            tap_placement="jittered")
+    project(
+        "project: graded jittered taps, radial denoise",
+        JITTERED_TAPS,
+        upsample="radial",
+        tap_spacing="graded",
+        tap_placement="jittered",
+    )
     project("project: graded jittered taps, accumulated", ACCUMULATED, tap_spacing="graded", tap_placement="jittered")
 
     for resolution, settings in POLAR.items():
         for moments, cells in settings:
-            cases.append(_polar_case(gl, scene, size, dict(defaults, mode="invariant"), sun, resolution,
-                                     divisors[resolution], moments, cells, reference_samples))
+            cases.append(
+                _polar_case(
+                    gl,
+                    scene,
+                    size,
+                    dict(defaults, mode="invariant"),
+                    sun,
+                    resolution,
+                    divisors[resolution],
+                    moments,
+                    cells,
+                    reference_samples,
+                )
+            )
 
-    cases.append(_threejs_case(gl, scene, size, light_uv, THREEJS_TAPS, (4, 4, 4), "three.js legacy (3 x 6 taps)",
-                               "3 x 6 taps, quarter", "three.js look"))
-    looks["three.js look"] = _threejs_case(gl, scene, size, light_uv, PEER_CONVERGED_TAPS, (1, 1, 1), "reference",
-                                           "three.js look", "three.js look")
-    cases.append(_unreal_case(gl, scene, size, light_uv, UNREAL_TAPS, 2, "Unreal light shafts (3 x 12 taps)",
-                              "3 x 12 taps, half", "Unreal look"))
-    looks["Unreal look"] = _unreal_case(gl, scene, size, light_uv, PEER_CONVERGED_TAPS, 1, "reference", "Unreal look",
-                                        "Unreal look")
+    cases.append(
+        _threejs_case(
+            gl,
+            scene,
+            size,
+            light_uv,
+            THREEJS_TAPS,
+            (4, 4, 4),
+            "three.js legacy (3 x 6 taps)",
+            "3 x 6 taps, quarter",
+            "three.js look",
+        )
+    )
+    looks["three.js look"] = _threejs_case(
+        gl, scene, size, light_uv, PEER_CONVERGED_TAPS, (1, 1, 1), "reference", "three.js look", "three.js look"
+    )
+    cases.append(
+        _unreal_case(
+            gl,
+            scene,
+            size,
+            light_uv,
+            UNREAL_TAPS,
+            2,
+            "Unreal light shafts (3 x 12 taps)",
+            "3 x 12 taps, half",
+            "Unreal look",
+        )
+    )
+    looks["Unreal look"] = _unreal_case(
+        gl, scene, size, light_uv, PEER_CONVERGED_TAPS, 1, "reference", "Unreal look", "Unreal look"
+    )
 
     ratio = PMNDRS["samples"] / reference_samples
-    look_case("pmndrs look", invariant_look(gl, density=PMNDRS["density"], exposure=PMNDRS["exposure"],
-                                            weight=PMNDRS["weight"] * ratio, decay=PMNDRS["decay"] ** ratio))
+    look_case(
+        "pmndrs look",
+        invariant_look(
+            gl,
+            density=PMNDRS["density"],
+            exposure=PMNDRS["exposure"],
+            weight=PMNDRS["weight"] * ratio,
+            decay=PMNDRS["decay"] ** ratio,
+        ),
+    )
     cases.append(_pmndrs_case(gl, scene, size, defaults, sun))
     return cases, looks
 
@@ -180,8 +280,9 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
 def peer_composite(gl, chain, scene, size, rays: str, divisor: int) -> list[PassStep]:
     """The composite of a peer method's rays, made at 1/divisor resolution: bilinear,
     without the near-light box (which is the project's, not the peer's)."""
-    return screen_steps(gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution=_resolution(gl, divisor)),
-                        rays=rays)
+    return screen_steps(
+        gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution=_resolution(gl, divisor)), rays=rays
+    )
 
 
 def _resolution(gl: GLPasses, divisor: int) -> str:
@@ -202,15 +303,33 @@ def _threejs_case(gl, scene, size, light_uv, taps, divisors, method, setting, lo
         for k, (step_size, divisor) in enumerate(zip(THREEJS_STEPS, divisors)):
             out = reduced(size, divisor)
             program = chain.peer_program("peers/threejs_godrays_generate.frag")
-            steps.append(Step(program, {"source": source}, f"threejs_{k}", out, {
-                "light_uv": tuple(light_uv), "output_size": (float(out[0]), float(out[1])),
-                "step_size": step_size * THREEJS_TAPS / taps, "taps": taps}))
+            steps.append(
+                Step(
+                    program,
+                    {"source": source},
+                    f"threejs_{k}",
+                    out,
+                    {
+                        "light_uv": tuple(light_uv),
+                        "output_size": (float(out[0]), float(out[1])),
+                        "step_size": step_size * THREEJS_TAPS / taps,
+                        "taps": taps,
+                    },
+                )
+            )
             source = f"threejs_{k}"
         return steps + peer_composite(gl, chain, scene, size, source, divisors[-1])
 
-    per_pixel = sum(taps / d ** 2 for d in divisors) + 1
-    return Case("screen", method, setting, per_pixel, build, look,
-                extra={"taps_per_ray": taps, "look": look, "passes": len(divisors) + 1})
+    per_pixel = sum(taps / d**2 for d in divisors) + 1
+    return Case(
+        "screen",
+        method,
+        setting,
+        per_pixel,
+        build,
+        look,
+        extra={"taps_per_ray": taps, "look": look, "passes": len(divisors) + 1},
+    )
 
 
 def _unreal_case(gl, scene, size, light_uv, taps, divisor, method, setting, look) -> Case:
@@ -219,14 +338,33 @@ def _unreal_case(gl, scene, size, light_uv, taps, divisor, method, setting, look
         out = reduced(size, divisor)
         for k, reach in enumerate(UNREAL_REACH):
             program = chain.peer_program("peers/unreal_light_shaft_blur.frag")
-            steps.append(Step(program, {"source": source}, f"unreal_{k % 2}", out, {
-                "light_uv": tuple(light_uv), "output_size": (float(out[0]), float(out[1])), "reach": reach, "taps": taps}))
+            steps.append(
+                Step(
+                    program,
+                    {"source": source},
+                    f"unreal_{k % 2}",
+                    out,
+                    {
+                        "light_uv": tuple(light_uv),
+                        "output_size": (float(out[0]), float(out[1])),
+                        "reach": reach,
+                        "taps": taps,
+                    },
+                )
+            )
             source = f"unreal_{k % 2}"
         return steps + peer_composite(gl, chain, scene, size, source, divisor)
 
-    per_pixel = len(UNREAL_REACH) * taps / divisor ** 2 + 1
-    return Case("screen", method, setting, per_pixel, build, look,
-                extra={"taps_per_ray": taps, "look": look, "passes": len(UNREAL_REACH) + 1})
+    per_pixel = len(UNREAL_REACH) * taps / divisor**2 + 1
+    return Case(
+        "screen",
+        method,
+        setting,
+        per_pixel,
+        build,
+        look,
+        extra={"taps_per_ray": taps, "look": look, "passes": len(UNREAL_REACH) + 1},
+    )
 
 
 def _pmndrs_case(gl, scene, size, defaults, sun) -> Case:
@@ -235,8 +373,15 @@ def _pmndrs_case(gl, scene, size, defaults, sun) -> Case:
     def build(chain, frame=0):
         steps, source = [], "occlusion"
         for k, offset in enumerate(KAWASE_OFFSETS):
-            steps.append(Step(chain.peer_program("peers/kawase_blur.frag"), {"source": source}, f"kawase_{k % 2}", half,
-                              {"output_size": (float(half[0]), float(half[1])), "offset": float(offset)}))
+            steps.append(
+                Step(
+                    chain.peer_program("peers/kawase_blur.frag"),
+                    {"source": source},
+                    f"kawase_{k % 2}",
+                    half,
+                    {"output_size": (float(half[0]), float(half[1])), "offset": float(offset)},
+                )
+            )
             source = f"kawase_{k % 2}"
         # The project's blur, but on the pre-blurred half-size map with every output
         # texel its own (rays_resolution full over a half-size input): the peer's wiring,
@@ -246,32 +391,71 @@ def _pmndrs_case(gl, scene, size, defaults, sun) -> Case:
         return steps + peer_composite(gl, chain, scene, size, "pmndrs_rays", 2)
 
     per_pixel = (len(KAWASE_OFFSETS) * 4 + PMNDRS["samples"]) / 4 + 1
-    return Case("screen", "pmndrs/postprocessing", "Kawase x 5 + 60 taps, half", per_pixel, build, "pmndrs look",
-                extra={"taps_per_ray": PMNDRS["samples"], "look": "pmndrs look", "passes": len(KAWASE_OFFSETS) + 2})
+    return Case(
+        "screen",
+        "pmndrs/postprocessing",
+        "Kawase x 5 + 60 taps, half",
+        per_pixel,
+        build,
+        "pmndrs look",
+        extra={"taps_per_ray": PMNDRS["samples"], "look": "pmndrs look", "passes": len(KAWASE_OFFSETS) + 2},
+    )
 
 
-def _polar_case(gl: GLPasses, scene: Scene, size, blur: dict, sun: dict, resolution: str, divisor: int,
-                moments: int, cells_per_pixel: float, reference_samples: int) -> Case:
+def _polar_case(
+    gl: GLPasses,
+    scene: Scene,
+    size,
+    blur: dict,
+    sun: dict,
+    resolution: str,
+    divisor: int,
+    moments: int,
+    cells_per_pixel: float,
+    reference_samples: int,
+) -> Case:
     plan = polar_plan(size, divisor, dict(blur, **sun), reference_samples, moments, cells_per_pixel)
     near_light = divisor > 1
-    box = near_light_box(dict(gl.manifest.defaults("composite"), **blur, **sun, method="screen"), *size, divisor) \
-        if near_light else None
+    box = (
+        near_light_box(dict(gl.manifest.defaults("composite"), **blur, **sun, method="screen"), *size, divisor)
+        if near_light
+        else None
+    )
     near_taps = 0.0
     if box is not None:
         (x0, y0), (x1, y1) = box
         near_taps = blur["samples"] * (x1 - x0) * (y1 - y0) / (size[0] * size[1])
     # The composite of the polar rays, with the near-light box made by the blur's values
     # at reduced resolution, as the project's other methods there.
-    values = dict(blur, rays_resolution=resolution, rays_upsample="bilinear", accumulate="off",
-                  **({} if near_light else NO_NEAR_LIGHT))
+    values = dict(
+        blur,
+        rays_resolution=resolution,
+        rays_upsample="bilinear",
+        accumulate="off",
+        **({} if near_light else NO_NEAR_LIGHT),
+    )
 
     def build(chain, frame=0):
-        return polar_steps(chain, plan, out="polar_rays") + screen_steps(gl, chain, scene, size, values, frame,
-                                                                         rays="polar_rays")
+        return polar_steps(chain, plan, out="polar_rays") + screen_steps(
+            gl, chain, scene, size, values, frame, rays="polar_rays"
+        )
 
     per_pixel = plan.fetches() / (size[0] * size[1]) + 1 + near_taps
     cells = "" if cells_per_pixel == 1 else f", {cells_per_pixel:g} cells per pixel"
-    return Case("screen", "project: polar integral", f"{moments} moments{cells}, {resolution}", per_pixel, build,
-                "project look", extra={"resolution": resolution, "upsample": "bilinear", "look": "project look",
-                                       "near_light": near_light, "passes": len(POLAR_PASSES) + 1,
-                                       "moments": moments, "polar_grid": f"{plan.cells} x {plan.rows}"})
+    return Case(
+        "screen",
+        "project: polar integral",
+        f"{moments} moments{cells}, {resolution}",
+        per_pixel,
+        build,
+        "project look",
+        extra={
+            "resolution": resolution,
+            "upsample": "bilinear",
+            "look": "project look",
+            "near_light": near_light,
+            "passes": len(POLAR_PASSES) + 1,
+            "moments": moments,
+            "polar_grid": f"{plan.cells} x {plan.rows}",
+        },
+    )

@@ -3,6 +3,7 @@ composite in each case where a pass is skipped, and prints the median wall time 
 frame (the whole graph in the harness, read-backs included) as a ratio to the frame that
 draws the scene alone, each ratio the median of ABBA pairs with that frame (pairing.py),
 with its interval: the machines are shared and noisy."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -29,11 +30,24 @@ def cases(scene):
         ("screen space, exposure 0", scene, "composite", {"method": "screen", "exposure": 0.0}),
         ("screen space, sun hidden, no sky", hidden, "composite", {"method": "screen", "sky": 0.0}),
         ("ray marching, nothing skipped", scene, "composite", {"method": "volumetric"}),
-        ("ray marching at full resolution, no blend (no upsample, no temporal copy)", scene, "composite",
-         {"method": "volumetric", "resolution": "full", "temporal": "off"}),
-        ("ray marching, ground fog below the eye (rays that climb skip)", scene, "composite",
-         {"method": "volumetric", "fog_top": 1.0}),
-        ("ray marching, no medium", scene, "composite", {"method": "volumetric", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}),
+        (
+            "ray marching at full resolution, no blend (no upsample, no temporal copy)",
+            scene,
+            "composite",
+            {"method": "volumetric", "resolution": "full", "temporal": "off"},
+        ),
+        (
+            "ray marching, ground fog below the eye (rays that climb skip)",
+            scene,
+            "composite",
+            {"method": "volumetric", "fog_top": 1.0},
+        ),
+        (
+            "ray marching, no medium",
+            scene,
+            "composite",
+            {"method": "volumetric", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3},
+        ),
     ]
 
 
@@ -47,7 +61,10 @@ def main(size=(640, 360), repeats=5) -> None:
 
 def _table(gl, size, repeats) -> None:
     scene = load_scene(next(f for f in scene_files() if f.stem == "window_wall"))
-    print(f"window_wall at {size[0]}x{size[1]}, {repeats} ABBA pairs with the scene-only frame after a warm-up, on {renderer(gl.ctx)}\n")
+    print(
+        f"window_wall at {size[0]}x{size[1]}, {repeats} ABBA pairs with the scene-only frame after a warm-up, "
+        f"on {renderer(gl.ctx)}\n"
+    )
     print("| case | passes run | median ms | ratio to scene only | interval |\n|---|---|---:|---:|---|")
     baseline = cases(scene)[0]
     draw_baseline = _timed_render(gl, baseline, size)

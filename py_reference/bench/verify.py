@@ -3,6 +3,7 @@ baseline as the run paired them, and fail, naming them, where a replayed ratio f
 outside the committed interval widened by TOLERANCE. The cases replayed are the targets'
 (the ratios the article quotes) and then others drawn at random (seeded), so that a
 committed run whose ratios this machine cannot reproduce is found before it is quoted."""
+
 from __future__ import annotations
 
 import json
@@ -36,14 +37,16 @@ def load_results(path: Path, option: str = "--against") -> dict:
     if not records or not all(isinstance(r, dict) for r in records):
         raise HarnessError(f"{option} {path}: no benchmark records in it")
     if any("time_ratio_low" not in r for r in records):
-        raise HarnessError(f"{option} {path}: its ratios have no intervals: it predates paired timing; run `bench` "
-                           "again")
+        raise HarnessError(
+            f"{option} {path}: its ratios have no intervals: it predates paired timing; run `bench` again"
+        )
     incomplete = next((r for r in records if any(r.get(k) is None for k in NEEDED)), None)
     if incomplete is not None:
         missing = next(k for k in NEEDED if incomplete.get(k) is None)
         raise HarnessError(f"{option} {path}: a record has no {missing}")
-    if not isinstance(results.get("baselines"), dict) or set(results["baselines"]) != {r["family"] for r in records} \
-            | set(results["baselines"]):
+    if not isinstance(results.get("baselines"), dict) or set(results["baselines"]) != {
+        r["family"] for r in records
+    } | set(results["baselines"]):
         raise HarnessError(f"{option} {path}: it names no baseline for some of its families")
     return results
 
@@ -53,17 +56,23 @@ def chosen(results: dict, count: int, seed: int) -> list[dict]:
     records = results["records"]
     baseline = {f: (b["method"], b["setting"]) for f, b in results["baselines"].items()}
     is_baseline = lambda r: (r["method"], r["setting"]) == baseline[r["family"]]  # noqa: E731
-    best = {(t["family"], t["scene"], t["width"], t["height"], t["best_method"], t["best_setting"])
-            for t in targets(results)}
-    quoted = [r for r in records if (r["family"], r["scene"], r["width"], r["height"], r["method"], r["setting"])
-              in best and not is_baseline(r)]
+    best = {
+        (t["family"], t["scene"], t["width"], t["height"], t["best_method"], t["best_setting"])
+        for t in targets(results)
+    }
+    quoted = [
+        r
+        for r in records
+        if (r["family"], r["scene"], r["width"], r["height"], r["method"], r["setting"]) in best and not is_baseline(r)
+    ]
     rest = [r for r in records if r not in quoted and not is_baseline(r)]
     random.Random(seed).shuffle(rest)
     return (quoted + rest)[:count]
 
 
-def verify(path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE, seed: int = 0,
-           progress=sys.stderr) -> list[dict]:
+def verify(
+    path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE, seed: int = 0, progress=sys.stderr
+) -> list[dict]:
     """Each replayed case: committed ratio and interval, replayed ratio and interval, and
     whether it holds. Raises HarnessError for results this machine cannot replay."""
     from ..gl_context import create_context, renderer
@@ -91,12 +100,15 @@ def verify(path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE,
     try:
         committed_on = results.get("machine", {}).get("gl_renderer")
         if committed_on and committed_on != renderer(gl.ctx):
-            raise HarnessError(f"--against {path}: measured on {committed_on}, and this is {renderer(gl.ctx)}: "
-                               "ratios of another driver are not comparable")
+            raise HarnessError(
+                f"--against {path}: measured on {committed_on}, and this is {renderer(gl.ctx)}: "
+                "ratios of another driver are not comparable"
+            )
         clock, _ = choose_clock(gl.ctx, _calibration_draw(chain, CLOCK_CHECK_SIZE))
         if clock.kind != results.get("machine", {}).get("clock", clock.kind):
-            raise HarnessError(f"--against {path}: timed with {results['machine']['clock']}, this driver's is "
-                               f"{clock.kind}")
+            raise HarnessError(
+                f"--against {path}: timed with {results['machine']['clock']}, this driver's is {clock.kind}"
+            )
         pairs = int(results.get("pairs", results.get("repeats", 5)))
         by_group: dict[tuple, list[dict]] = {}
         for r in picked:
@@ -110,18 +122,32 @@ def verify(path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE,
             for r in wanted:
                 case = by_name.get((r["method"], r["setting"]))
                 if case is None:
-                    raise HarnessError(f"--against {path}: {family} case {r['method']}, {r['setting']} is not in "
-                                       "this benchmark any more")
+                    raise HarnessError(
+                        f"--against {path}: {family} case {r['method']}, {r['setting']} is not in "
+                        "this benchmark any more"
+                    )
                 label = f"{family} {scene_name} {width}x{height} {r['method']}, {r['setting']}"
                 (timed,) = time_cases(chain, clock, [case], baseline, pairs, label)["cases"]
                 low, high = r["time_ratio_low"] / (1 + tolerance), r["time_ratio_high"] * (1 + tolerance)
-                rows.append({"case": label, "committed": r["time_ratio"], "committed_low": r["time_ratio_low"],
-                             "committed_high": r["time_ratio_high"], "replayed": timed["time_ratio"],
-                             "replayed_low": timed["time_ratio_low"], "replayed_high": timed["time_ratio_high"],
-                             "holds": low <= timed["time_ratio"] <= high})
-                print(f"[verify] {label}: committed {r['time_ratio']:.3g} ({r['time_ratio_low']:.3g}-"
-                      f"{r['time_ratio_high']:.3g}), replayed {timed['time_ratio']:.3g}"
-                      f"{'' if rows[-1]['holds'] else '  OUTSIDE'}", file=progress, flush=True)
+                rows.append(
+                    {
+                        "case": label,
+                        "committed": r["time_ratio"],
+                        "committed_low": r["time_ratio_low"],
+                        "committed_high": r["time_ratio_high"],
+                        "replayed": timed["time_ratio"],
+                        "replayed_low": timed["time_ratio_low"],
+                        "replayed_high": timed["time_ratio_high"],
+                        "holds": low <= timed["time_ratio"] <= high,
+                    }
+                )
+                print(
+                    f"[verify] {label}: committed {r['time_ratio']:.3g} ({r['time_ratio_low']:.3g}-"
+                    f"{r['time_ratio_high']:.3g}), replayed {timed['time_ratio']:.3g}"
+                    f"{'' if rows[-1]['holds'] else '  OUTSIDE'}",
+                    file=progress,
+                    flush=True,
+                )
     finally:
         chain.release()
         gl.ctx.release()
@@ -129,10 +155,15 @@ def verify(path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE,
 
 
 def table(rows: list[dict], tolerance: float) -> str:
-    lines = [f"| case | committed ratio (interval) | replayed ratio (interval) | within the interval "
-             f"widened by {tolerance:.0%} |", "|---|---:|---:|---|"]
+    lines = [
+        f"| case | committed ratio (interval) | replayed ratio (interval) | within the interval "
+        f"widened by {tolerance:.0%} |",
+        "|---|---:|---:|---|",
+    ]
     for r in rows:
-        lines.append(f"| {r['case']} | {r['committed']:.3g} ({r['committed_low']:.3g}-{r['committed_high']:.3g}) | "
-                     f"{r['replayed']:.3g} ({r['replayed_low']:.3g}-{r['replayed_high']:.3g}) | "
-                     f"{'yes' if r['holds'] else 'NO'} |")
+        lines.append(
+            f"| {r['case']} | {r['committed']:.3g} ({r['committed_low']:.3g}-{r['committed_high']:.3g}) | "
+            f"{r['replayed']:.3g} ({r['replayed_low']:.3g}-{r['replayed_high']:.3g}) | "
+            f"{'yes' if r['holds'] else 'NO'} |"
+        )
     return "\n".join(lines)

@@ -1,6 +1,7 @@
 """NumPy reference of every pass, float64 and vectorised. Each image pass's reference
 takes the same input images as its shader, so a comparison tests the pass's own
 arithmetic; the geometry passes ray-cast the analytic primitives."""
+
 from __future__ import annotations
 
 import importlib
@@ -10,11 +11,11 @@ from typing import Callable
 
 import numpy as np
 
+from ..blue_noise import load_noise
 from ..errors import HarnessError
 from ..manifest import Manifest, Pass, load_manifest
 from ..paths import SHADERS_DIR
 from ..scene import Scene
-from ..blue_noise import load_noise
 
 
 def reference_of(manifest: Manifest, pass_: Pass) -> Callable | None:
@@ -28,8 +29,9 @@ def reference_of(manifest: Manifest, pass_: Pass) -> Callable | None:
     found = importlib.util.find_spec(f"{__package__}.{module}")
     function = getattr(importlib.import_module(f"{__package__}.{module}"), name, None) if found else None
     if not callable(function):
-        raise HarnessError(f"pass {pass_.name}: its reference {pass_.reference} is not a function of "
-                           "py_reference/reference/")
+        raise HarnessError(
+            f"pass {pass_.name}: its reference {pass_.reference} is not a function of py_reference/reference/"
+        )
     return function
 
 
@@ -51,7 +53,13 @@ class ReferencePasses:
     def load_data(self, slot: str) -> np.ndarray:
         return load_noise(self.manifest.path.parent / self.manifest.data[slot])
 
-    def run_image(self, pass_name: str, inputs: dict[str, np.ndarray], params: dict, bindings: dict | None = None,
-                  size: tuple[int, int] | None = None) -> np.ndarray:
+    def run_image(
+        self,
+        pass_name: str,
+        inputs: dict[str, np.ndarray],
+        params: dict,
+        bindings: dict | None = None,
+        size: tuple[int, int] | None = None,
+    ) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
         return reference_of(self.manifest, pass_)(self.manifest, pass_, inputs, params, bindings)

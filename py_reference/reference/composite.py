@@ -2,6 +2,7 @@
 near-light program near_light.vert + composite_near_light.frag): scene through the fog
 plus rays, the rays upsampled when they were made at a lower resolution, except in a box
 around the light, where they are made again at full resolution."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -11,9 +12,17 @@ from .radial_blur import first_offset, rays_at
 from .sampling import bilinear, rgba
 
 
-def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth: np.ndarray | None,
-              occlusion: np.ndarray | None, history: np.ndarray | None, params: dict, constants: dict,
-              divisor: int) -> np.ndarray:
+def composite(
+    scene: np.ndarray,
+    rays: np.ndarray,
+    volumetric: np.ndarray,
+    depth: np.ndarray | None,
+    occlusion: np.ndarray | None,
+    history: np.ndarray | None,
+    params: dict,
+    constants: dict,
+    divisor: int,
+) -> np.ndarray:
     """`divisor`: the rays' (the manifest's for the blur's rays_resolution); `history`:
     the held view's earlier mean, its frame count in alpha (lib/accumulate.glsl)."""
     method = params["method"]
@@ -24,8 +33,14 @@ def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth
         if params["rays_upsample"] == "radial" and divisor > 1:
             added = radial_denoise_rays(rays, scene.shape[:2], params["light_uv"], divisor, params["denoise_taps"])
         else:
-            added = upsample_rays(rays, depth, scene.shape[:2], params["rays_upsample"] == "depth_aware",
-                                  constants["BILATERAL_DEPTH_SIGMA"], divisor)
+            added = upsample_rays(
+                rays,
+                depth,
+                scene.shape[:2],
+                params["rays_upsample"] == "depth_aware",
+                constants["BILATERAL_DEPTH_SIGMA"],
+                divisor,
+            )
         height, width = scene.shape[:2]
         near = near_light_mask(params, (width, height), divisor)
         if near.any():
@@ -33,8 +48,14 @@ def composite(scene: np.ndarray, rays: np.ndarray, volumetric: np.ndarray, depth
             rows, cols = np.nonzero(near)
             x, y = cols + 0.5, height - 1 - rows + 0.5  # GL pixel centres
             added = added.copy()
-            added[near] = rays_at(occlusion, x / width, y / height, params, constants["REFERENCE_SAMPLES"],
-                                  first_offset(params, x, y, constants["GOLDEN_RATIO_FRACTION"]))
+            added[near] = rays_at(
+                occlusion,
+                x / width,
+                y / height,
+                params,
+                constants["REFERENCE_SAMPLES"],
+                first_offset(params, x, y, constants["GOLDEN_RATIO_FRACTION"]),
+            )
         color = color + added
     if params["accumulate"] == "on":
         return accumulate(color, history, params["accumulate_frames"])
@@ -56,7 +77,7 @@ def near_light_mask(params: dict, size, divisor: int) -> np.ndarray:
     box = near_light_box(params, width, height, divisor)
     if box is not None:
         (x0, y0), (x1, y1) = box
-        mask[height - y1:height - y0, x0:x1] = True  # GL rows y0..y1
+        mask[height - y1 : height - y0, x0:x1] = True  # GL rows y0..y1
     return mask
 
 
@@ -97,8 +118,9 @@ def radial_denoise_rays(rays: np.ndarray, full_shape, light_uv, divisor: int, ta
     return total / taps
 
 
-def upsample_rays(rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_aware: bool, sigma: float,
-                  divisor: int) -> np.ndarray:
+def upsample_rays(
+    rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_aware: bool, sigma: float, divisor: int
+) -> np.ndarray:
     """As lib/upsample_rays.glsl; rows top-down. Low texel i holds the ray of full
     position (i + 0.5) divisor."""
     full_h, full_w = full_shape
@@ -120,5 +142,14 @@ def upsample_rays(rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_
 
 def composite_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
     """The pass's reference, in the one signature of every image pass (the manifest's `reference`)."""
-    return composite(inputs["scene"], inputs["rays"], inputs["volumetric"], inputs.get("depth"), inputs.get("occlusion"),
-                     inputs.get("composite_history"), values, manifest.constants, pass_.input_divisor("rays", values))
+    return composite(
+        inputs["scene"],
+        inputs["rays"],
+        inputs["volumetric"],
+        inputs.get("depth"),
+        inputs.get("occlusion"),
+        inputs.get("composite_history"),
+        values,
+        manifest.constants,
+        pass_.input_divisor("rays", values),
+    )

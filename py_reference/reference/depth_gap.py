@@ -1,4 +1,5 @@
 """As lib/depth_gap.glsl: how unlike two view depths are, for depth-aware upsampling."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -4,6 +4,7 @@ full-resolution pixel reads its four nearest low texels, each with its bilinear 
 times exp(-(gap - best gap) / sigma), the gap being how far the texel's depth is from the
 pixel's (depth_gap.py); the texels' depths are the caller's (each shader has its own
 rule for them). Arrays in GL row order, bottom first."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -11,8 +12,9 @@ import numpy as np
 from .depth_gap import depth_gap
 
 
-def depth_weighted(values: np.ndarray, low_depth: np.ndarray, full_depth: np.ndarray, divisor: int,
-                   sigma: float | None) -> np.ndarray:
+def depth_weighted(
+    values: np.ndarray, low_depth: np.ndarray, full_depth: np.ndarray, divisor: int, sigma: float | None
+) -> np.ndarray:
     """values (low_h, low_w, c), low_depth (low_h, low_w), full_depth (full_h, full_w);
     sigma None: bilinear weights alone."""
     full_h, full_w = full_depth.shape

@@ -1,4 +1,5 @@
 """Reference of the display pass (display.frag): exposure, tone curve, sRGB encoding."""
+
 from __future__ import annotations
 
 import numpy as np

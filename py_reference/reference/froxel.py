@@ -2,6 +2,7 @@
 lookup of volumetric.frag under integration froxel): the same grid, the same samples,
 the same front-to-back sum, float64. Atlases are handled with their rows in GL order
 (bottom first), as the shaders count texels, and returned top-down like any image."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -53,15 +54,19 @@ def _to_atlas(grid: np.ndarray, width: int, height: int, slices: int) -> np.ndar
     out = np.zeros((atlas_h, atlas_w, 4))
     for k in range(slices):
         x0, y0 = (k % tiles) * width, (k // tiles) * height
-        out[y0:y0 + height, x0:x0 + width] = grid[k]
+        out[y0 : y0 + height, x0 : x0 + width] = grid[k]
     return np.flipud(out)
 
 
 def _from_atlas(atlas: np.ndarray, width: int, height: int, slices: int) -> np.ndarray:
     gl = np.flipud(np.asarray(atlas, float))
     tiles = atlas_tiles(slices)
-    return np.stack([gl[(k // tiles) * height:(k // tiles + 1) * height, (k % tiles) * width:(k % tiles + 1) * width]
-                     for k in range(slices)])
+    return np.stack(
+        [
+            gl[(k // tiles) * height : (k // tiles + 1) * height, (k % tiles) * width : (k % tiles + 1) * width]
+            for k in range(slices)
+        ]
+    )
 
 
 def _bilinear(grid: np.ndarray, uv: np.ndarray, slice_: np.ndarray) -> np.ndarray:
@@ -92,8 +97,9 @@ def arriving(inputs: dict, params: dict, bindings: dict, constants: dict, points
     intensity over distance squared where it reaches (0 outside its cone, in its shadow,
     or with no spot), and the unit vectors to the spot."""
     bias = constants["SHADOW_BIAS"]
-    sun = shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"],
-                            points, bias)
+    sun = shadow_visibility(
+        inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"], points, bias
+    )
     offset = np.asarray(bindings["spotPosition"], float) - points
     distance2 = np.einsum("ij,ij->i", offset, offset)
     to_spot = offset / np.sqrt(distance2)[:, None]
@@ -102,8 +108,13 @@ def arriving(inputs: dict, params: dict, bindings: dict, constants: dict, points
         axis = np.asarray(bindings["spotDirection"], float) / np.linalg.norm(bindings["spotDirection"])
         inside = (-to_spot @ axis) >= np.cos(np.radians(bindings["spotConeAngle"]))
         if inside.any():
-            visible = shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"],
-                                        bindings["spotShadowProjectionMatrix"], points[inside], bias)
+            visible = shadow_visibility(
+                inputs["spot_shadow"],
+                bindings["spotShadowViewMatrix"],
+                bindings["spotShadowProjectionMatrix"],
+                points[inside],
+                bias,
+            )
             spot[inside] = bindings["spotIntensity"] / distance2[inside] * visible
     return sun, spot, to_spot
 
@@ -128,11 +139,17 @@ def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constan
     sun, spot, _ = arriving(inputs, params, bindings, constants, points)
     current = np.stack([density * sun, density * spot, np.zeros_like(density), density], axis=1)
     history = inputs.get("froxel_scattering_history")
-    if (params["froxel_history"] == "on" and bindings.get("historyValid") == 1 and history is not None
-            and history.shape[1::-1] == atlas_size(width, height, slices)):
+    if (
+        params["froxel_history"] == "on"
+        and bindings.get("historyValid") == 1
+        and history is not None
+        and history.shape[1::-1] == atlas_size(width, height, slices)
+    ):
         centres = camera + (boundary_depth(k + 0.5, slices, near, far) * per_depth)[:, None] * directions
-        view = centres @ np.asarray(bindings["previousViewMatrix"], float)[:3, :3].T + \
-            np.asarray(bindings["previousViewMatrix"], float)[:3, 3]
+        view = (
+            centres @ np.asarray(bindings["previousViewMatrix"], float)[:3, :3].T
+            + np.asarray(bindings["previousViewMatrix"], float)[:3, 3]
+        )
         projection = np.asarray(bindings["previousProjectionMatrix"], float)
         clip = np.concatenate([view, np.ones((len(view), 1))], axis=1) @ projection.T
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -140,13 +157,17 @@ def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constan
         b = boundary_coordinate(np.maximum(-view[:, 2], 0), slices, near, far)
         inside = (clip[:, 3] > 0) & np.all((previous_uv >= 0) & (previous_uv <= 1), axis=1) & (b <= slices)
         if inside.any():
-            old = _trilinear(_from_atlas(history, width, height, slices), np.nan_to_num(previous_uv[inside]),
-                             b[inside] - 0.5)
+            old = _trilinear(
+                _from_atlas(history, width, height, slices), np.nan_to_num(previous_uv[inside]), b[inside] - 0.5
+            )
             column = (k + 0.5)[inside]
-            moved = np.concatenate([(previous_uv[inside] - uv[inside]) * [width, height], (b[inside] - column)[:, None]],
-                                   axis=1)
-            weight = np.maximum(params["froxel_blend"],
-                                np.minimum(1.0, np.linalg.norm(moved, axis=1) / constants["FROXEL_HISTORY_MOTION"]))
+            moved = np.concatenate(
+                [(previous_uv[inside] - uv[inside]) * [width, height], (b[inside] - column)[:, None]], axis=1
+            )
+            weight = np.maximum(
+                params["froxel_blend"],
+                np.minimum(1.0, np.linalg.norm(moved, axis=1) / constants["FROXEL_HISTORY_MOTION"]),
+            )
             current[inside] = old + (current[inside] - old) * weight[:, None]
     return _to_atlas(current.reshape(slices, height, width, 4), width, height, slices)
 
@@ -159,8 +180,11 @@ def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict, const
     sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
     anisotropy = constants["HG_MAX_ANISOTROPY"]
     to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
-    sun = sigma_s * np.asarray(bindings["sunColor"], float) * \
-        henyey_greenstein(params["g"], to_sun, directions, anisotropy)[..., None]
+    sun = (
+        sigma_s
+        * np.asarray(bindings["sunColor"], float)
+        * henyey_greenstein(params["g"], to_sun, directions, anisotropy)[..., None]
+    )
     spot = sigma_s * np.asarray(bindings["spotColor"], float)
     camera = np.asarray(bindings["cameraPosition"], float)
     depths = boundary_depth(np.arange(slices + 1), slices, near, far)
@@ -175,7 +199,9 @@ def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict, const
         to_spot = np.asarray(bindings["spotPosition"], float) - centres
         to_spot /= np.linalg.norm(to_spot, axis=-1, keepdims=True)
         spot_phase = henyey_greenstein(params["g"], to_spot, directions, anisotropy)[..., None]
-        scattered = sun * medium[k, ..., 0:1] + np.where(medium[k, ..., 1:2] > 0, spot * medium[k, ..., 1:2] * spot_phase, 0)
+        scattered = sun * medium[k, ..., 0:1] + np.where(
+            medium[k, ..., 1:2] > 0, spot * medium[k, ..., 1:2] * spot_phase, 0
+        )
         inscattered = total[..., :3] + np.exp(-sigma_t * total[..., 3:4]) * scattered * weight
         total = np.concatenate([inscattered, total[..., 3:4] + medium[k, ..., 3:4] * dt], axis=-1)
         out[k] = total
@@ -197,8 +223,9 @@ def lookup(pass_grid: dict, inputs: dict, params: dict, bindings: dict, divisor:
     ray_end = np.where(surface > 0, np.minimum(surface, params["max_distance"]), params["max_distance"])
     b = boundary_coordinate(ray_end / per_depth, slices, near, far)
     first = b <= 1
-    integrated = np.where(first[:, None], b[:, None] * _bilinear(grid, uv, np.zeros(len(b), int)),
-                          _trilinear(grid, uv, b - 1))
+    integrated = np.where(
+        first[:, None], b[:, None] * _bilinear(grid, uv, np.zeros(len(b), int)), _trilinear(grid, uv, b - 1)
+    )
     sigma_t = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
     transmitted = np.exp(-sigma_t * integrated[:, 3:4]).mean(axis=1, keepdims=True)
     if params["march_view"] == "steps":

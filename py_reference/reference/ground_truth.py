@@ -2,6 +2,7 @@
 integral with exact visibility (shadow rays cast against the analytic primitives, no
 shadow map), the exact scene depth (analytic ray cast, no tessellation), many steps at
 their midpoints, no jitter and no early termination."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -13,8 +14,9 @@ from .volumetric import lights, march
 GROUND_TRUTH_STEPS = 2048
 
 
-def ground_truth(scene: Scene, size: tuple[int, int], params: dict, constants: dict,
-                 steps: int = GROUND_TRUTH_STEPS) -> np.ndarray:
+def ground_truth(
+    scene: Scene, size: tuple[int, int], params: dict, constants: dict, steps: int = GROUND_TRUTH_STEPS
+) -> np.ndarray:
     width, height = size
     bindings = scene.bindings(width, height)
     directions = view_directions(scene, width, height).reshape(-1, 3)
@@ -22,12 +24,16 @@ def ground_truth(scene: Scene, size: tuple[int, int], params: dict, constants: d
     ray_end = np.minimum(surface, params["max_distance"])
     to_sun = scene.sun_direction
     light_at = lights(
-        bindings, params, directions, constants["HG_MAX_ANISOTROPY"],
+        bindings,
+        params,
+        directions,
+        constants["HG_MAX_ANISOTROPY"],
         lambda p: (~occluded(scene, p, to_sun, np.inf)).astype(float),
         lambda p, to_spot, d2: (~occluded(scene, p, to_spot / np.sqrt(d2)[:, None], np.sqrt(d2))).astype(float),
     )
     offsets = np.full(len(directions), 0.5)
-    inscattered, transmittance = march(scene.camera_position, directions, ray_end, offsets, params, light_at,
-                                       steps=steps, cutoff=0.0)
+    inscattered, transmittance = march(
+        scene.camera_position, directions, ray_end, offsets, params, light_at, steps=steps, cutoff=0.0
+    )
     out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
     return out.reshape(height, width, 4)

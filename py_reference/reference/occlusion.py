@@ -1,4 +1,5 @@
 """Reference of the occlusion pass (occluder_black.frag + occlusion_sky.frag)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,5 +1,6 @@
 """The medium's pieces in float64: phase function, step integral, density, noise.
 Written from the formulas, not from the GLSL; the tests hold the two together."""
+
 from __future__ import annotations
 
 import numpy as np

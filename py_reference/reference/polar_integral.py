@@ -9,6 +9,7 @@ prefix per power of r (a moment).
 
 `plan` lays the grid out (the GL passes and this reference read the same plan);
 `polar_rays` is the NumPy reference of the four passes, float64."""
+
 from __future__ import annotations
 
 import math
@@ -59,8 +60,12 @@ class PolarPlan:
         """Texels each pass draws: the three scan passes' grids and the gather's image."""
         k = self.moments
         width, height = self.out_size
-        return {"local_sums": k * self.cells * self.rows, "block_sums": k * self.blocks * self.rows,
-                "prefix": k * (self.cells + 1) * self.rows, "gather": width * height}
+        return {
+            "local_sums": k * self.cells * self.rows,
+            "block_sums": k * self.blocks * self.rows,
+            "prefix": k * (self.cells + 1) * self.rows,
+            "gather": width * height,
+        }
 
     def fetches(self) -> int:
         """Texture fetches of the four passes together (local_sums: the cells of a block up
@@ -82,8 +87,15 @@ def fit_kernel(decay: float, density: float, reference_samples: int, moments: in
     return tuple(float(c) for c in np.pad(coefficients, (0, moments - len(coefficients))))
 
 
-def plan(occlusion_size: tuple[int, int], divisor: int, params: dict, reference_samples: int, moments: int,
-         cells_per_pixel: float = 1.0, rows_per_pixel: float = 1.0) -> PolarPlan:
+def plan(
+    occlusion_size: tuple[int, int],
+    divisor: int,
+    params: dict,
+    reference_samples: int,
+    moments: int,
+    cells_per_pixel: float = 1.0,
+    rows_per_pixel: float = 1.0,
+) -> PolarPlan:
     """The grid for rays at 1/divisor of occlusion_size: radii from the nearest tap any
     pixel's ray takes to the farthest pixel, a cell every 1/cells_per_pixel output pixels;
     angles over the arc the image spans seen from the light (the whole circle when the
@@ -116,12 +128,23 @@ def plan(occlusion_size: tuple[int, int], divisor: int, params: dict, reference_
     angle_step = pixel / (rows_per_pixel * far)
     rows = math.ceil(2 * half / angle_step) + 3
     return PolarPlan(
-        light_uv=(lu, lv), aspect=aspect, radius_start=radius_start, radius_step=radius_step, cells=cells,
-        block=max(1, math.ceil(math.sqrt(cells))), angle_start=mid - half - angle_step, angle_step=angle_step,
-        rows=rows, angle_mid=mid, radius_scale=radius_start + cells * radius_step,
-        coefficients=fit_kernel(decay, density, reference_samples, moments), density=density,
-        ray_scale=params["exposure"] * params["weight"] * reference_samples, divisor=divisor,
-        occlusion_size=(width, height))
+        light_uv=(lu, lv),
+        aspect=aspect,
+        radius_start=radius_start,
+        radius_step=radius_step,
+        cells=cells,
+        block=max(1, math.ceil(math.sqrt(cells))),
+        angle_start=mid - half - angle_step,
+        angle_step=angle_step,
+        rows=rows,
+        angle_mid=mid,
+        radius_scale=radius_start + cells * radius_step,
+        coefficients=fit_kernel(decay, density, reference_samples, moments),
+        density=density,
+        ray_scale=params["exposure"] * params["weight"] * reference_samples,
+        divisor=divisor,
+        occlusion_size=(width, height),
+    )
 
 
 def moment_weight(p: PolarPlan, column, r, n: int):
@@ -176,8 +199,11 @@ def polar_rays(occlusion: np.ndarray, p: PolarPlan) -> np.ndarray:
     occlusion_in = {key: (boundary(0, c + 1) - boundary(0, c)) / p.radius_step for key, c in columns.items()}
     total = np.zeros(rho.shape + (3,))
     for n, c in enumerate(p.coefficients):
-        far_prefix = boundary(n, columns["far"]) + occlusion_in["far"] * moment_weight(p, columns["far"], rho, n)[..., None]
-        near_prefix = boundary(n, columns["near"]) + \
-            occlusion_in["near"] * moment_weight(p, columns["near"], near, n)[..., None]
+        far_prefix = (
+            boundary(n, columns["far"]) + occlusion_in["far"] * moment_weight(p, columns["far"], rho, n)[..., None]
+        )
+        near_prefix = (
+            boundary(n, columns["near"]) + occlusion_in["near"] * moment_weight(p, columns["near"], near, n)[..., None]
+        )
         total += c * (p.radius_scale / rho)[..., None] ** n * (far_prefix - near_prefix)
     return rgba(total * (p.ray_scale / (p.density * rho))[..., None])

@@ -9,6 +9,7 @@ the shader forms them (uv - s density (uv - light), from the tap's index: no ste
 so no drift); weights, sampling and sums are float64. With float32 positions the shader
 agrees to about 1e-5 of peak; what is left is the sampler's own float32 texel
 coordinate on taps that straddle the sun disc's edge (tests/thresholds.py)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -88,10 +89,12 @@ def _zones(rho, reach, c, zone, density_in_zone):
     beyond = reach - before
     disc_beyond = np.minimum(beyond, zone)
     low = rho - before
-    return [(rho, 0.0, np.log1p(outside / (rho - outside + c)), 1.0, 1.0),
-            (rho - outside, outside / reach, np.log1p(inside / (low + c)), density_in_zone, 1.0),
-            (np.zeros_like(rho), before / reach, np.log1p(disc_beyond / c), density_in_zone, -1.0),
-            (disc_beyond, (before + disc_beyond) / reach, np.log1p((beyond - disc_beyond) / (disc_beyond + c)), 1.0, -1.0)]
+    return [
+        (rho, 0.0, np.log1p(outside / (rho - outside + c)), 1.0, 1.0),
+        (rho - outside, outside / reach, np.log1p(inside / (low + c)), density_in_zone, 1.0),
+        (np.zeros_like(rho), before / reach, np.log1p(disc_beyond / c), density_in_zone, -1.0),
+        (disc_beyond, (before + disc_beyond) / reach, np.log1p((beyond - disc_beyond) / (disc_beyond + c)), 1.0, -1.0),
+    ]
 
 
 def _graded_taps(k, offset, step, rho, reach, c, zones):
@@ -123,9 +126,13 @@ def _graded_tau(r, rho, c, zones):
     safe = np.abs(r)
     return np.select(
         [r >= outside_end, r >= 0, safe <= disc_beyond],
-        [np.log1p((rho - r) / (np.maximum(r, 0) + c)), t1 + w1 * np.log1p((outside_end - r) / (np.maximum(r, 0) + c)),
-         t2 + w2 * np.log1p(safe / c)],
-        t3 + np.log1p((safe - disc_beyond) / (disc_beyond + c)))
+        [
+            np.log1p((rho - r) / (np.maximum(r, 0) + c)),
+            t1 + w1 * np.log1p((outside_end - r) / (np.maximum(r, 0) + c)),
+            t2 + w2 * np.log1p(safe / c),
+        ],
+        t3 + np.log1p((safe - disc_beyond) / (disc_beyond + c)),
+    )
 
 
 def tap_layout(params: dict, rho: np.ndarray, offset: np.ndarray, reference_samples: int, c: float, zone: float):
@@ -137,7 +144,9 @@ def tap_layout(params: dict, rho: np.ndarray, offset: np.ndarray, reference_samp
     if graded(params):
         rho = np.maximum(rho, 1e-4 * c)  # radialBlurGradedSum's floor
         reach = np.maximum(density * rho, 1e-4 * c)
-        zones = _zones(rho, reach, c, zone, params["disc_tap_density"])[:4 if density > 1 else 2]  # 2, 3: past the light
+        zones = _zones(rho, reach, c, zone, params["disc_tap_density"])[
+            : 4 if density > 1 else 2
+        ]  # 2, 3: past the light
         total = sum(length * w for _, _, length, w, _ in zones)
         step = total / samples
         s, ds = _graded_taps(k, offset, step, rho, reach, c, zones)
@@ -171,7 +180,7 @@ def ambiguous_taps(params: dict, rho: np.ndarray, offset: np.ndarray, c: float, 
     density, samples = params["density"], params["samples"]
     rho = np.maximum(rho, 1e-4 * c)
     reach = np.maximum(density * rho, 1e-4 * c)
-    zones = _zones(rho, reach, c, zone, params["disc_tap_density"])[:4 if density > 1 else 2]
+    zones = _zones(rho, reach, c, zone, params["disc_tap_density"])[: 4 if density > 1 else 2]
     total = sum(length * w for _, _, length, w, _ in zones)
     step = total / samples
     ambiguous = np.zeros(np.shape(rho), bool)
@@ -199,8 +208,13 @@ def ambiguous_pixels(occlusion_shape, params: dict, divisor: int, golden: float)
     """ambiguous_taps for every pixel of the blur's output (rows top-down)."""
     x, y, rho = output_rho(occlusion_shape, params, divisor)
     full_h, full_w = occlusion_shape[:2]
-    return ambiguous_taps(params, rho, first_offset(params, x, y, golden), grading_radius(params, full_w / full_h),
-                          zone_radius(params, full_h))
+    return ambiguous_taps(
+        params,
+        rho,
+        first_offset(params, x, y, golden),
+        grading_radius(params, full_w / full_h),
+        zone_radius(params, full_h),
+    )
 
 
 def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int, divisor: int, golden: float) -> np.ndarray:
@@ -212,12 +226,21 @@ def radial_blur(occlusion: np.ndarray, params: dict, reference_samples: int, div
     x = np.arange(width) + 0.5
     y = np.arange(height)[::-1] + 0.5  # GL pixel centres, rows top-down
     x, y = np.broadcast_arrays(x[None, :], y[:, None])
-    return rgba(rays_at(occlusion, x * divisor / full_w, y * divisor / full_h, params, reference_samples,
-                        first_offset(params, x, y, golden)))
+    return rgba(
+        rays_at(
+            occlusion,
+            x * divisor / full_w,
+            y * divisor / full_h,
+            params,
+            reference_samples,
+            first_offset(params, x, y, golden),
+        )
+    )
 
 
-def rays_at(occlusion: np.ndarray, u: np.ndarray, v: np.ndarray, params: dict, reference_samples: int,
-            offset: np.ndarray) -> np.ndarray:
+def rays_at(
+    occlusion: np.ndarray, u: np.ndarray, v: np.ndarray, params: dict, reference_samples: int, offset: np.ndarray
+) -> np.ndarray:
     """The rays (RGB, float64) of rays starting at occlusion-map positions (u, v), any
     shape; `offset`: first_offset of their output pixels. lib/radial_blur_rays.glsl."""
     image = occlusion[..., :3].astype(np.float64)
@@ -227,8 +250,14 @@ def rays_at(occlusion: np.ndarray, u: np.ndarray, v: np.ndarray, params: dict, r
     u, v = np.asarray(u).astype(f32), np.asarray(v).astype(f32)
     du, dv = u - light_u, v - light_v
     rho = np.hypot(du.astype(np.float64) * (width / height), dv.astype(np.float64))
-    s, weights = tap_layout(params, rho, np.asarray(offset, np.float64), reference_samples,
-                            grading_radius(params, width / height), zone_radius(params, height))
+    s, weights = tap_layout(
+        params,
+        rho,
+        np.asarray(offset, np.float64),
+        reference_samples,
+        grading_radius(params, width / height),
+        zone_radius(params, height),
+    )
     total = np.zeros(u.shape + (3,))
     for s_k, w_k in zip(s, weights):
         if not np.any(w_k):
@@ -240,5 +269,10 @@ def rays_at(occlusion: np.ndarray, u: np.ndarray, v: np.ndarray, params: dict, r
 
 def radial_blur_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
     """The pass's reference, in the one signature of every image pass (the manifest's `reference`)."""
-    return radial_blur(inputs["occlusion"], values, manifest.constants["REFERENCE_SAMPLES"], pass_.divisor(values),
-                       manifest.constants["GOLDEN_RATIO_FRACTION"])
+    return radial_blur(
+        inputs["occlusion"],
+        values,
+        manifest.constants["REFERENCE_SAMPLES"],
+        pass_.divisor(values),
+        manifest.constants["GOLDEN_RATIO_FRACTION"],
+    )

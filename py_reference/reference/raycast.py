@@ -2,6 +2,7 @@
 float64, vectorised over pixels. GL rasterises triangles clipped to the near and far
 planes with no culling, so a surface crossing counts when its view depth lies in
 [near, far], entering or leaving a shape."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -27,8 +28,14 @@ def view_directions(scene: Scene, width: int, height: int) -> np.ndarray:
     return view_directions_from(np.linalg.inv(scene.projection(width, height)), scene.camera_to_world(), width, height)
 
 
-def view_directions_from(projection_inverse, camera_to_world, width: int, height: int,
-                         scale: int = 1, full_size: tuple[int, int] | None = None) -> np.ndarray:
+def view_directions_from(
+    projection_inverse,
+    camera_to_world,
+    width: int,
+    height: int,
+    scale: int = 1,
+    full_size: tuple[int, int] | None = None,
+) -> np.ndarray:
     """Rays through pixel centres; at reduced resolution (scale > 1) through the centres
     of scale x scale blocks of a full_size image, as volumetric.frag computes them."""
     u, v = pixel_centres(width, height)
@@ -152,4 +159,3 @@ def sun_disc(directions: np.ndarray, scene: Scene) -> np.ndarray:
 
 def primitive_colors(scene: Scene) -> np.ndarray:
     return np.array([p.color for p in scene.primitives] or [[0.0, 0.0, 0.0]])
-

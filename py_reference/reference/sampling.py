@@ -1,5 +1,6 @@
 """GL texture sampling in NumPy: texel centres at (i + 0.5) / size, bilinear, clamp to
 edge. Images are (height, width, channels) with rows top-down; uv follows GL, v up."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -1,5 +1,6 @@
 """Reference of the scene pass (scene_lit.frag on geometry, scene_sky.frag behind it).
 Normals are the analytic ones; the shader interpolates the tessellation's."""
+
 from __future__ import annotations
 
 import numpy as np

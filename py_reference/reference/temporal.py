@@ -1,4 +1,5 @@
 """Reference of the temporal pass (temporal.frag): reproject, clamp, blend."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -25,7 +26,7 @@ def temporal(frame: np.ndarray, history: np.ndarray, depth: np.ndarray, params: 
         uv = clip[..., :2] / clip[..., 3:4] * 0.5 + 0.5
     valid = (clip[..., 3] > 0) & np.all((uv >= 0) & (uv <= 1), axis=-1)
     padded = np.pad(current, ((1, 1), (1, 1), (0, 0)), mode="edge")
-    windows = [padded[1 + dy:1 + dy + height, 1 + dx:1 + dx + width] for dy in (-1, 0, 1) for dx in (-1, 0, 1)]
+    windows = [padded[1 + dy : 1 + dy + height, 1 + dx : 1 + dx + width] for dy in (-1, 0, 1) for dx in (-1, 0, 1)]
     low, high = np.minimum.reduce(windows), np.maximum.reduce(windows)
     previous = bilinear(history.astype(np.float64), np.nan_to_num(uv[..., 0]), np.nan_to_num(uv[..., 1]))
     previous = np.clip(previous, low, high)

@@ -2,6 +2,7 @@
 inputs (scene depth, shadow maps, blue noise, frame), float64, vectorised over pixels.
 `march` is shared with the ground truth (ground_truth.py), which swaps the shadow-map
 visibility for exact shadow rays and the depth image for the analytic ray cast."""
+
 from __future__ import annotations
 
 from typing import Callable
@@ -12,11 +13,19 @@ from ..sizes import ceil_div, reduced
 from .depth_weighted import depth_weighted
 from .participating_media import fog_density, fog_segment, henyey_greenstein, step_integral
 from .raycast import view_directions_from
-from .sampling import rgba
 
 
-def march(origin, directions, ray_end, offsets, params, light_at: Callable, steps: int | None = None,
-          cutoff: float | None = None, clip_to_fog: bool = True):
+def march(
+    origin,
+    directions,
+    ray_end,
+    offsets,
+    params,
+    light_at: Callable,
+    steps: int | None = None,
+    cutoff: float | None = None,
+    clip_to_fog: bool = True,
+):
     """In-scattered radiance and transmittance (n, 3) of rays origin + t directions,
     t in [enter, exit], sampled at enter + (i + offset) dt. [enter, exit] is the part of
     [0, ray_end] inside the fog layer (as the shader marches), or all of it when
@@ -79,8 +88,14 @@ def jitter_offsets(params: dict, noise: np.ndarray, width: int, height: int, gol
     return np.mod(rows + params["frame"] * golden, 1.0).reshape(-1)
 
 
-def lights(bindings: dict, params: dict, directions: np.ndarray, max_anisotropy: float,
-           sun_visible: Callable, spot_visible: Callable) -> Callable:
+def lights(
+    bindings: dict,
+    params: dict,
+    directions: np.ndarray,
+    max_anisotropy: float,
+    sun_visible: Callable,
+    spot_visible: Callable,
+) -> Callable:
     """light_at(points, active): sun and spot radiance arriving at points, phase applied."""
     to_sun = bindings["sunDirection"] / np.linalg.norm(bindings["sunDirection"])
     sun_phase = henyey_greenstein(params["g"], to_sun, directions, max_anisotropy)[:, None]
@@ -139,29 +154,46 @@ def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) 
     return np.flipud(depth_weighted(np.flipud(raw.astype(np.float64)), low_depth, full, divisor, sigma))
 
 
-def volumetric(inputs: dict, params: dict, bindings: dict, constants: dict, divisor: int,
-               clip_to_fog: bool = True) -> np.ndarray:
+def volumetric(
+    inputs: dict, params: dict, bindings: dict, constants: dict, divisor: int, clip_to_fog: bool = True
+) -> np.ndarray:
     """divisor: the manifest's output_divisor for these params (1 full, 2 half)."""
     full_depth = inputs["depth"][..., 0].astype(np.float64)
     depth = march_depth(full_depth, divisor)
     height, width = depth.shape
-    directions = view_directions_from(bindings["projectionMatrixInverse"], bindings["cameraMatrixWorld"], width, height,
-                                      scale=divisor, full_size=full_depth.shape[::-1])
+    directions = view_directions_from(
+        bindings["projectionMatrixInverse"],
+        bindings["cameraMatrixWorld"],
+        width,
+        height,
+        scale=divisor,
+        full_size=full_depth.shape[::-1],
+    )
     directions = directions.reshape(-1, 3)
     surface = depth.reshape(-1)
     ray_end = np.where(surface > 0, np.minimum(surface, params["max_distance"]), params["max_distance"])
     offsets = jitter_offsets(params, inputs["blue_noise"], width, height, constants["GOLDEN_RATIO_FRACTION"])
     bias = constants["SHADOW_BIAS"]
     light_at = lights(
-        bindings, params, directions, constants["HG_MAX_ANISOTROPY"],
-        lambda p: shadow_visibility(inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"], p, bias),
-        lambda p, _to, _d2: shadow_visibility(inputs["spot_shadow"], bindings["spotShadowViewMatrix"], bindings["spotShadowProjectionMatrix"], p, bias),
+        bindings,
+        params,
+        directions,
+        constants["HG_MAX_ANISOTROPY"],
+        lambda p: shadow_visibility(
+            inputs["sun_shadow"], bindings["sunShadowViewMatrix"], bindings["sunShadowProjectionMatrix"], p, bias
+        ),
+        lambda p, _to, _d2: shadow_visibility(
+            inputs["spot_shadow"], bindings["spotShadowViewMatrix"], bindings["spotShadowProjectionMatrix"], p, bias
+        ),
     )
-    inscattered, transmittance = march(bindings["cameraPosition"], directions, ray_end, offsets, params, light_at,
-                                       clip_to_fog=clip_to_fog)
+    inscattered, transmittance = march(
+        bindings["cameraPosition"], directions, ray_end, offsets, params, light_at, clip_to_fog=clip_to_fog
+    )
     if params["march_view"] == "steps":
         fraction = (march.taken / params["steps"])[:, None]
-        return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(height, width, 4)
+        return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(
+            height, width, 4
+        )
     out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
     return out.reshape(height, width, 4)
 

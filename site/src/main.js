@@ -16,11 +16,14 @@ const stills = {
 const NEAR = "100% 0px"; // a screen's height ahead
 
 function whenNear(root, load) {
-  const watch = new IntersectionObserver((entries) => {
-    if (!entries.some((e) => e.isIntersecting)) return;
-    watch.disconnect();
-    load();
-  }, { rootMargin: NEAR });
+  const watch = new IntersectionObserver(
+    (entries) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      watch.disconnect();
+      load();
+    },
+    { rootMargin: NEAR },
+  );
   watch.observe(root);
 }
 
@@ -35,12 +38,21 @@ function mountGl(id, load, alt) {
   whenNear(root, () => load().then((mount) => mount(root)));
 }
 
-mountGl("sandbox", () => import("./demos/sandbox.js").then((m) => m.mountSandbox),
-  "The window wall scene with light shafts from the sun in its windows.");
-mountGl("taps", () => import("./demos/taps_figure.js").then((m) => m.mountTaps),
-  "The occlusion map of the window wall: black walls, a bright sun in the upper middle window.");
-mountGl("raymarch", () => import("./demos/raymarch.js").then((m) => m.mountRaymarch),
-  "The window wall scene filled with fog: shafts of sunlight through the windows and a spot light's cone.");
+mountGl(
+  "sandbox",
+  () => import("./demos/sandbox.js").then((m) => m.mountSandbox),
+  "The window wall scene with light shafts from the sun in its windows.",
+);
+mountGl(
+  "taps",
+  () => import("./demos/taps_figure.js").then((m) => m.mountTaps),
+  "The occlusion map of the window wall: black walls, a bright sun in the upper middle window.",
+);
+mountGl(
+  "raymarch",
+  () => import("./demos/raymarch.js").then((m) => m.mountRaymarch),
+  "The window wall scene filled with fog: shafts of sunlight through the windows and a spot light's cone.",
+);
 mountTransmittance(document.getElementById("transmittance-figure"));
 mountPhase(document.getElementById("phase-figure"));
 mountFroxels(document.getElementById("froxel-figure"));

@@ -57,7 +57,13 @@ window.passLab = {
     for (const [slot, image] of Object.entries(inputs)) {
       const floats = decode(image.data);
       const texture = half
-        ? new DataTexture(Uint16Array.from(floats, (x) => DataUtils.toHalfFloat(x)), image.width, image.height, RGBAFormat, HalfFloatType)
+        ? new DataTexture(
+            Uint16Array.from(floats, (x) => DataUtils.toHalfFloat(x)),
+            image.width,
+            image.height,
+            RGBAFormat,
+            HalfFloatType,
+          )
         : new DataTexture(floats, image.width, image.height, RGBAFormat, FloatType);
       texture.minFilter = texture.magFilter = LinearFilter;
       texture.wrapS = texture.wrapT = ClampToEdgeWrapping;
@@ -68,7 +74,8 @@ window.passLab = {
     // The output is the full-resolution inputs' size over the pass's own divisor, as
     // run_image_pass in pass_graph.py has it: not any input's size, since the composite
     // reads rays at a reduced resolution and the blur may write them at one.
-    if (full.size !== 1) throw new Error(`${passName}: full-resolution inputs must be one size, not ${[...full].join(", ") || "none"}`);
+    if (full.size !== 1)
+      throw new Error(`${passName}: full-resolution inputs must be one size, not ${[...full].join(", ") || "none"}`);
     const [width, height] = [...full][0].split("x").map(Number);
     const size = outputSize(manifest, manifest.passes[passName], { ...defaults(passName), ...values }, [width, height]);
     const target = half
@@ -94,7 +101,11 @@ window.passLab = {
     pipeline.shortcuts = shortcuts;
     if (maxTextureSize) pipeline.maxTextureSize = maxTextureSize; // plan as for a smaller device
     pipeline.compute(scenePasses, camera, { ...allDefaults, ...values }, stage);
-    const result = { ran: pipeline.lastRun, notRun: pipeline.lastSkipped, image: read(pipeline.producedTargets[stage]) };
+    const result = {
+      ran: pipeline.lastRun,
+      notRun: pipeline.lastSkipped,
+      image: read(pipeline.producedTargets[stage]),
+    };
     pipeline.dispose();
     scenePasses.dispose();
     return result;
@@ -106,7 +117,12 @@ window.passLab = {
     const scenePasses = new ScenePasses(sceneJson);
     const camera = makeCamera(sceneJson, width / height);
     camera.updateMatrixWorld();
-    const { order, constants } = plan(manifest, stage, { ...allDefaults, ...values }, { light: () => scenePasses.lightUv(camera) });
+    const { order, constants } = plan(
+      manifest,
+      stage,
+      { ...allDefaults, ...values },
+      { light: () => scenePasses.lightUv(camera) },
+    );
     scenePasses.dispose();
     return { order, constants };
   },
@@ -117,9 +133,18 @@ window.passLab = {
     const scenePasses = new ScenePasses(sceneJson);
     const camera = makeCamera(sceneJson, width / height);
     camera.updateMatrixWorld();
-    const bound = { ...scenePasses.bindings(camera), viewMatrix: camera.matrixWorldInverse, projectionMatrix: camera.projectionMatrix };
+    const bound = {
+      ...scenePasses.bindings(camera),
+      viewMatrix: camera.matrixWorldInverse,
+      projectionMatrix: camera.projectionMatrix,
+    };
     scenePasses.dispose();
-    const plain = (v) => (v?.isMatrix4 ? [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => v.elements[c * 4 + r])) : v?.isVector3 ? v.toArray() : v);
+    const plain = (v) =>
+      v?.isMatrix4
+        ? [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => v.elements[c * 4 + r]))
+        : v?.isVector3
+          ? v.toArray()
+          : v;
     return Object.fromEntries(Object.entries(bound).map(([name, value]) => [name, plain(value)]));
   },
   /** Frames that learn from earlier ones (the occlusion queries): open() a pipeline on a

@@ -14,7 +14,8 @@ const files = {};
   for (const name of readdirSync(dir)) {
     const path = join(dir, name);
     if (statSync(path).isDirectory()) walk(path);
-    else if (/\.(glsl|vert|frag)$/.test(name)) files[relative(shaders, path).split("\\").join("/")] = readFileSync(path, "utf8");
+    else if (/\.(glsl|vert|frag)$/.test(name))
+      files[relative(shaders, path).split("\\").join("/")] = readFileSync(path, "utf8");
   }
 })(shaders);
 

@@ -9,6 +9,10 @@ const grid = Object.values(manifest.passes).find((p) => p.grid).grid;
 const cases = JSON.parse(process.argv[2]);
 const out = cases.map(({ values, maxSize }) => {
   const [width, height, slices] = gridOf(grid, values);
-  return { tiles: atlasTiles(slices), atlas: atlasSize(width, height, slices), problem: gridProblem(grid, values, maxSize) };
+  return {
+    tiles: atlasTiles(slices),
+    atlas: atlasSize(width, height, slices),
+    problem: gridProblem(grid, values, maxSize),
+  };
 });
 process.stdout.write(JSON.stringify(out));

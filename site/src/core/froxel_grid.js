@@ -45,6 +45,8 @@ export function gridProblem(grid, values, maxSize) {
   const options = [];
   if (fewer !== null) options.push(`${grid.slices} ${fewer} at ${width}x${height}`);
   if (fits(...smaller, slices)) options.push(`${smaller[0]}x${smaller[1]} columns at ${slices} slices`);
-  return `froxel grid ${width}x${height}x${slices} needs a ${atlas[0]}x${atlas[1]} texture atlas, larger than this ` +
-    `browser's largest texture (${maxSize}); the largest that fit: ${options.join(" or ") || "none"}`;
+  return (
+    `froxel grid ${width}x${height}x${slices} needs a ${atlas[0]}x${atlas[1]} texture atlas, larger than this ` +
+    `browser's largest texture (${maxSize}); the largest that fit: ${options.join(" or ") || "none"}`
+  );
 }

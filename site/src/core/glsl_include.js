@@ -10,12 +10,7 @@ const VERSION_LINE = /^\s*#\s*version\b/;
 export const PRELUDE_FILE = "<prelude>";
 
 export const DIALECT_HEADERS = {
-  webgl2: [
-    "#version 300 es",
-    "precision highp float;",
-    "precision highp int;",
-    "precision highp sampler2D;",
-  ],
+  webgl2: ["#version 300 es", "precision highp float;", "precision highp int;", "precision highp sampler2D;"],
   gl330: ["#version 330 core"],
 };
 

@@ -19,11 +19,15 @@ const byName = new WeakMap();
  * ("sequence" for sequence_params) attached: Manifest.params. */
 export function paramsByName(manifest) {
   if (!byName.has(manifest)) {
-    byName.set(manifest, Object.fromEntries([
-      ...withoutAbout(manifest.sequence_params).map(([name, spec]) => [name, { ...spec, name, pass: SEQUENCE }]),
-      ...Object.entries(manifest.passes).flatMap(([passName, pass]) =>
-        Object.entries(pass.params).map(([name, spec]) => [name, { ...spec, name, pass: passName }])),
-    ]));
+    byName.set(
+      manifest,
+      Object.fromEntries([
+        ...withoutAbout(manifest.sequence_params).map(([name, spec]) => [name, { ...spec, name, pass: SEQUENCE }]),
+        ...Object.entries(manifest.passes).flatMap(([passName, pass]) =>
+          Object.entries(pass.params).map(([name, spec]) => [name, { ...spec, name, pass: passName }]),
+        ),
+      ]),
+    );
   }
   return byName.get(manifest);
 }
@@ -31,7 +35,8 @@ export function paramsByName(manifest) {
 /** A parameter by name, or an Error naming every one there is: Manifest.param. */
 export function param(manifest, name) {
   const all = paramsByName(manifest);
-  if (!Object.hasOwn(all, name)) throw new Error(`unknown parameter ${shown(name)}; known: ${Object.keys(all).sort().join(", ")}`);
+  if (!Object.hasOwn(all, name))
+    throw new Error(`unknown parameter ${shown(name)}; known: ${Object.keys(all).sort().join(", ")}`);
   return all[name];
 }
 
@@ -45,7 +50,9 @@ export function passParams(manifest, passName) {
 
 /** The defaults of every parameter a pass's programs read: Manifest.defaults. */
 export function defaults(manifest, passName) {
-  return Object.fromEntries(Object.entries(passParams(manifest, passName)).map(([k, p]) => [k, structuredClone(p.default)]));
+  return Object.fromEntries(
+    Object.entries(passParams(manifest, passName)).map(([k, p]) => [k, structuredClone(p.default)]),
+  );
 }
 
 /** Slots that carry a slot of the previous frame (e.g. history -> volumetric). */
@@ -68,7 +75,10 @@ export function shown(value) {
   if (value === null || value === undefined) return "null";
   if (typeof value === "string") return JSON.stringify(value);
   if (Array.isArray(value)) return `[${value.map(shown).join(", ")}]`;
-  if (typeof value === "object") return `{${Object.entries(value).map(([k, v]) => `${JSON.stringify(k)}: ${shown(v)}`).join(", ")}}`;
+  if (typeof value === "object")
+    return `{${Object.entries(value)
+      .map(([k, v]) => `${JSON.stringify(k)}: ${shown(v)}`)
+      .join(", ")}}`;
   return String(value);
 }
 
@@ -77,7 +87,8 @@ export function shown(value) {
 export function check(p, value) {
   const where = `parameter ${p.name}`;
   if (p.type === "enum") {
-    if (typeof value !== "string" || !p.options.includes(value)) throw new Error(`${where}: ${shown(value)} is not one of ${p.options.join(", ")}`);
+    if (typeof value !== "string" || !p.options.includes(value))
+      throw new Error(`${where}: ${shown(value)} is not one of ${p.options.join(", ")}`);
     return value;
   }
   let parts;
@@ -96,7 +107,8 @@ export function check(p, value) {
   }
   for (const x of parts) {
     if (!Number.isFinite(x)) throw new Error(`${where}: ${shown(value)} is not finite`);
-    if (!(x >= p.min && x <= p.max)) throw new Error(`${where}: ${shown(value)} is outside its range [${shown(p.min)}, ${shown(p.max)}]`);
+    if (!(x >= p.min && x <= p.max))
+      throw new Error(`${where}: ${shown(value)} is outside its range [${shown(p.min)}, ${shown(p.max)}]`);
   }
   return value;
 }
@@ -135,7 +147,10 @@ export function glslDefines(manifest) {
   for (const [name, spec] of Object.entries(manifest.constants ?? {})) {
     defines[name] = spec.type === "float" && Number.isInteger(spec.value) ? spec.value.toFixed(1) : spec.value;
   }
-  for (const pass of [{ params: Object.fromEntries(withoutAbout(manifest.sequence_params)) }, ...Object.values(manifest.passes)]) {
+  for (const pass of [
+    { params: Object.fromEntries(withoutAbout(manifest.sequence_params)) },
+    ...Object.values(manifest.passes),
+  ]) {
     for (const [name, p] of Object.entries(pass.params)) {
       if (p.type !== "enum") continue;
       p.options.forEach((option, i) => {
@@ -156,13 +171,15 @@ export function optionDefines(manifest, passName, values) {
   const defines = {};
   for (const [name, p] of Object.entries(passParams(manifest, passName))) {
     if (p.type !== "enum") continue;
-    if (!Object.hasOwn(values ?? {}, name)) throw new Error(`pass ${passName}: no value for its option ${shown(name)}, which picks its program`);
+    if (!Object.hasOwn(values ?? {}, name))
+      throw new Error(`pass ${passName}: no value for its option ${shown(name)}, which picks its program`);
     defines[name.toUpperCase()] = p.options.indexOf(check({ ...p, name }, values[name]));
   }
   if (pass.output_divisor) defines.OUTPUT_DIVISOR = outputDivisor(pass, values);
   const other = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass] : null;
   if (other?.output_divisor) {
-    for (const slot of other.outputs) if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = outputDivisor(other, values);
+    for (const slot of other.outputs)
+      if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = outputDivisor(other, values);
   }
   return defines;
 }

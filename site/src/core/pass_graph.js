@@ -7,7 +7,9 @@ import { atlasSize, gridOf } from "./froxel_grid.js";
 
 /** Slots a viewer can look at: every pass output but the display step's (display_pass). */
 export function stages(manifest) {
-  return Object.entries(manifest.passes).filter(([name]) => name !== manifest.display_pass).flatMap(([, p]) => p.outputs);
+  return Object.entries(manifest.passes)
+    .filter(([name]) => name !== manifest.display_pass)
+    .flatMap(([, p]) => p.outputs);
 }
 
 /** Whether a pass reads `slot` with these parameter values (the manifest's input_when). */
@@ -27,7 +29,8 @@ export function outputSize(manifest, pass, values, [width, height]) {
   }
   if (pass.grid) return atlasSize(...gridOf(pass.grid, values));
   const divisor = outputDivisor(pass, values);
-  if (!divisor) throw new Error(`no output divisor for ${pass.output_divisor.param} = ${values[pass.output_divisor.param]}`);
+  if (!divisor)
+    throw new Error(`no output divisor for ${pass.output_divisor.param} = ${values[pass.output_divisor.param]}`);
   return [Math.ceil(width / divisor), Math.ceil(height / divisor)];
 }
 
@@ -139,6 +142,7 @@ export function identityInput(manifest, passName, values, constants) {
     const holds = (condition) => Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
     return identity.values.some(holds) ? identity.input : null;
   }
-  const addsNothing = ([slot, value]) => !needs(manifest, passName, slot, values) || (slot in constants && same(constants[slot], value));
+  const addsNothing = ([slot, value]) =>
+    !needs(manifest, passName, slot, values) || (slot in constants && same(constants[slot], value));
   return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
 }

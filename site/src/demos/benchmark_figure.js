@@ -53,9 +53,11 @@ export function mountBenchmark(root) {
   }
   select.value = keys.find((k) => k.startsWith("screen|window_wall|1280")) ?? keys[0];
   const m = results.machine;
-  machine.textContent = `Measured ${results.generated.slice(0, 10)} on ${m.cpu} (${m.cpus} cores) with ${m.gl_renderer}, `
-    + `clock: ${m.clock.replaceAll("_", " ")}; each ratio the median of ${results.pairs} pairs with the baseline. `
-    + (results.calibration.ns_per_tap === null ? "The cost of one bilinear tap was not measured in this run."
+  machine.textContent =
+    `Measured ${results.generated.slice(0, 10)} on ${m.cpu} (${m.cpus} cores) with ${m.gl_renderer}, ` +
+    `clock: ${m.clock.replaceAll("_", " ")}; each ratio the median of ${results.pairs} pairs with the baseline. ` +
+    (results.calibration.ns_per_tap === null
+      ? "The cost of one bilinear tap was not measured in this run."
       : `One bilinear tap cost ${results.calibration.ns_per_tap.toPrecision(3)} ns.`);
   fillTargets(root.querySelector("tbody"));
   select.addEventListener("change", () => {
@@ -69,10 +71,12 @@ export function mountBenchmark(root) {
     const point = drawn[index];
     if (!point) return;
     const r = point.record;
-    tipSay(`${r.method}, ${r.setting}: ${r.time_ratio.toPrecision(3)} times the baseline's time `
-      + `(${r.time_ratio_low.toPrecision(3)} to ${r.time_ratio_high.toPrecision(3)}; ${r.time_ms_median.toPrecision(3)} ms); `
-      + `HDR-FLIP mean ${r.flip.toPrecision(2)}, 99th percentile ${r.flip_p99.toPrecision(2)}`
-      + `${r.looks_converged ? ": looks converged" : ""}${r.frames > 1 ? ` (after ${r.frames} frames of a held view)` : ""}.`);
+    tipSay(
+      `${r.method}, ${r.setting}: ${r.time_ratio.toPrecision(3)} times the baseline's time ` +
+        `(${r.time_ratio_low.toPrecision(3)} to ${r.time_ratio_high.toPrecision(3)}; ${r.time_ms_median.toPrecision(3)} ms); ` +
+        `HDR-FLIP mean ${r.flip.toPrecision(2)}, 99th percentile ${r.flip_p99.toPrecision(2)}` +
+        `${r.looks_converged ? ": looks converged" : ""}${r.frames > 1 ? ` (after ${r.frames} frames of a held view)` : ""}.`,
+    );
     tip.hidden = false;
     const left = Math.min(point.x + canvas.offsetLeft + 10, canvas.offsetLeft + canvas.clientWidth - tip.offsetWidth);
     tip.style.left = `${Math.max(canvas.offsetLeft, left)}px`;
@@ -124,19 +128,32 @@ export function mountBenchmark(root) {
       for (const m of [1, 2, 5]) {
         const t = m * 10 ** p;
         if (Math.log10(t) < tx0 || Math.log10(t) > tx1) continue;
-        g.beginPath(); g.moveTo(x(t), pad.top); g.lineTo(x(t), h - pad.bottom); g.stroke();
+        g.beginPath();
+        g.moveTo(x(t), pad.top);
+        g.lineTo(x(t), h - pad.bottom);
+        g.stroke();
         g.fillText(`${Number(t.toPrecision(1))}x`, x(t) - 10, h - pad.bottom + 16);
       }
     }
     for (let p = Math.ceil(ey0); p <= ey1; p += 1) {
-      g.beginPath(); g.moveTo(pad.left, y(10 ** p)); g.lineTo(w - pad.right, y(10 ** p)); g.stroke();
+      g.beginPath();
+      g.moveTo(pad.left, y(10 ** p));
+      g.lineTo(w - pad.right, y(10 ** p));
+      g.stroke();
       g.fillText(`1e${p}`, 26, y(10 ** p) + 4); // right of the rotated axis title
     }
     g.fillText("time, as a ratio to the baseline (log)", w / 2 - 100, h - 8);
-    g.save(); g.translate(14, h / 2 + 60); g.rotate(-Math.PI / 2); g.fillText("HDR-FLIP, 99th percentile (log)", 0, 0); g.restore();
+    g.save();
+    g.translate(14, h / 2 + 60);
+    g.rotate(-Math.PI / 2);
+    g.fillText("HDR-FLIP, 99th percentile (log)", 0, 0);
+    g.restore();
     g.strokeStyle = "#98a2ae";
     g.setLineDash([5, 4]);
-    g.beginPath(); g.moveTo(pad.left, y(bound.flip_p99)); g.lineTo(w - pad.right, y(bound.flip_p99)); g.stroke();
+    g.beginPath();
+    g.moveTo(pad.left, y(bound.flip_p99));
+    g.lineTo(w - pad.right, y(bound.flip_p99));
+    g.stroke();
     g.setLineDash([]);
     const front = paretoFront(records.map((r) => [r.time_ratio, r.flip_p99])).map((i) => records[i]);
     g.strokeStyle = "#e8edf2";
@@ -144,10 +161,13 @@ export function mountBenchmark(root) {
     front.forEach((r, i) => (i ? g.lineTo(x(r.time_ratio), y(r.flip_p99)) : g.moveTo(x(r.time_ratio), y(r.flip_p99))));
     g.stroke();
     const methods = [...new Set(records.map((r) => r.method))];
-    drawn = [...records].sort((a, b) => a.time_ratio - b.time_ratio).map((r) => ({ x: x(r.time_ratio), y: y(r.flip_p99), record: r }));
+    drawn = [...records]
+      .sort((a, b) => a.time_ratio - b.time_ratio)
+      .map((r) => ({ x: x(r.time_ratio), y: y(r.flip_p99), record: r }));
     records.forEach((r) => {
       const colour = COLOURS[methods.indexOf(r.method) % COLOURS.length];
-      g.beginPath(); g.arc(x(r.time_ratio), y(r.flip_p99), 3.5, 0, 2 * Math.PI);
+      g.beginPath();
+      g.arc(x(r.time_ratio), y(r.flip_p99), 3.5, 0, 2 * Math.PI);
       if (r.looks_converged) {
         g.fillStyle = colour;
         g.fill();
@@ -156,21 +176,32 @@ export function mountBenchmark(root) {
         g.stroke();
       }
     });
-    legend.replaceChildren(...methods.map((method, k) => {
-      const item = document.createElement("li");
-      const swatch = Object.assign(document.createElement("span"), { className: "swatch" });
-      swatch.style.background = COLOURS[k % COLOURS.length];
-      item.append(swatch, method);
-      return item;
-    }));
-    const listed = front.map((r) => `${r.method}, ${r.setting} (${r.time_ratio.toPrecision(2)}x, FLIP p99 ${r.flip_p99.toPrecision(2)})`);
-    const converged = records.filter((r) => r.looks_converged && r.frames === 1).sort((a, b) => a.time_ratio - b.time_ratio)[0];
-    const fastest = converged ? `The fastest that looks converged in one frame: ${converged.method}, ${converged.setting} (${converged.time_ratio.toPrecision(2)}x). ` : "";
+    legend.replaceChildren(
+      ...methods.map((method, k) => {
+        const item = document.createElement("li");
+        const swatch = Object.assign(document.createElement("span"), { className: "swatch" });
+        swatch.style.background = COLOURS[k % COLOURS.length];
+        item.append(swatch, method);
+        return item;
+      }),
+    );
+    const listed = front.map(
+      (r) => `${r.method}, ${r.setting} (${r.time_ratio.toPrecision(2)}x, FLIP p99 ${r.flip_p99.toPrecision(2)})`,
+    );
+    const converged = records
+      .filter((r) => r.looks_converged && r.frames === 1)
+      .sort((a, b) => a.time_ratio - b.time_ratio)[0];
+    const fastest = converged
+      ? `The fastest that looks converged in one frame: ${converged.method}, ${converged.setting} (${converged.time_ratio.toPrecision(2)}x). `
+      : "";
     const text = `${records.length} settings; filled points look converged (mean FLIP at most ${bound.flip}, 99th percentile at most ${bound.flip_p99}). ${fastest}On the Pareto front, fastest first: ${listed.join("; ")}.`;
     canvas.setAttribute("role", "img");
     say(text);
-    canvas.setAttribute("aria-label", `Error against time for ${select.selectedOptions[0].text}; focus and use the arrow keys `
-      + `to read each point. ${text}`);
+    canvas.setAttribute(
+      "aria-label",
+      `Error against time for ${select.selectedOptions[0].text}; focus and use the arrow keys ` +
+        `to read each point. ${text}`,
+    );
   }
 }
 
@@ -180,10 +211,15 @@ function fillTargets(body) {
     // best: the fastest single-frame case that looks converged (none for most ray-marching groups).
     // The speed-up is the median of the pairs' ratios with its interval; a drifted group's is no finding.
     const speedup = t.speedup
-      ? `${t.speedup.toPrecision(3)} times (${t.speedup_low.toPrecision(3)} to ${t.speedup_high.toPrecision(3)})`
-        + (t.drifted ? ", drifted: not a finding" : "")
+      ? `${t.speedup.toPrecision(3)} times (${t.speedup_low.toPrecision(3)} to ${t.speedup_high.toPrecision(3)})` +
+        (t.drifted ? ", drifted: not a finding" : "")
       : "-";
-    const cells = [`${FAMILY_NAMES[t.family]}`, `${t.scene}, ${t.width}x${t.height}`, t.best ?? "none in one frame", speedup];
+    const cells = [
+      `${FAMILY_NAMES[t.family]}`,
+      `${t.scene}, ${t.width}x${t.height}`,
+      t.best ?? "none in one frame",
+      speedup,
+    ];
     for (const text of cells) {
       const cell = document.createElement("td");
       cell.textContent = text;

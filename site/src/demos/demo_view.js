@@ -44,14 +44,24 @@ export class DemoView {
   }
 
   createRenderer() {
-    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: false, alpha: false, preserveDrawingBuffer: true });
+    this.renderer = new WebGLRenderer({
+      canvas: this.canvas,
+      antialias: false,
+      alpha: false,
+      preserveDrawingBuffer: true,
+    });
     this.renderer.outputColorSpace = LinearSRGBColorSpace; // the display pass encodes sRGB itself
     this.renderer.autoClear = false;
     this.renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
-      for (const [stage, shader] of [["vertex", vertexShader], ["fragment", fragmentShader]]) {
+      for (const [stage, shader] of [
+        ["vertex", vertexShader],
+        ["fragment", fragmentShader],
+      ]) {
         const log = gl.getShaderInfoLog(shader);
         if (!log) continue;
-        console.error(`${stage} shader does not compile: ${explainShaderError(stage, log, gl.getShaderSource(shader))}`);
+        console.error(
+          `${stage} shader does not compile: ${explainShaderError(stage, log, gl.getShaderSource(shader))}`,
+        );
       }
     };
     this.pipeline = new Pipeline(this.renderer);

@@ -22,16 +22,31 @@ export function mountFroxels(root) {
   let columns = 12;
   const form = root.querySelector(".controls");
   for (const name of ["froxel_slices", "froxel_near"]) {
-    form.append(paramControl(name, values[name], (n, v) => {
-      values[n] = v;
-      draw();
-    }).element);
+    form.append(
+      paramControl(name, values[name], (n, v) => {
+        values[n] = v;
+        draw();
+      }).element,
+    );
   }
-  form.append(rangeControl({ name: "froxel-columns", label: "columns drawn", min: 2, max: 40, step: 1, value: columns, unit: "",
-    meaning: "columns across this top view (the default grid has 160 across the screen)" }, (v) => {
-    columns = v;
-    draw();
-  }).element);
+  form.append(
+    rangeControl(
+      {
+        name: "froxel-columns",
+        label: "columns drawn",
+        min: 2,
+        max: 40,
+        step: 1,
+        value: columns,
+        unit: "",
+        meaning: "columns across this top view (the default grid has 160 across the screen)",
+      },
+      (v) => {
+        columns = v;
+        draw();
+      },
+    ).element,
+  );
 
   // Whether a point (depth x, across y, metres) lies in the shaft.
   const inShaft = (x, y) => Math.abs(x - SHAFT.at - SHAFT.slope * y) < SHAFT.width / 2;
@@ -46,7 +61,7 @@ export function mountFroxels(root) {
     const eye = [pad, h / 2];
     const across = Math.min(Math.tan(HALF_ANGLE), (h / 2 - pad) / (far * scale)); // fit the frustum's height
     const at = (depth, lateral) => [eye[0] + depth * scale, eye[1] - lateral * scale];
-    const edge = (depth, c) => (2 * c / columns - 1) * depth * across; // lateral offset of column boundary c
+    const edge = (depth, c) => ((2 * c) / columns - 1) * depth * across; // lateral offset of column boundary c
     let lit = 0;
     for (let k = 0; k < slices; k += 1) {
       const z0 = boundaryDepth(k, slices, near, far);
@@ -72,8 +87,8 @@ export function mountFroxels(root) {
     for (const side of [-1, 1]) {
       g.beginPath();
       const lateral = far * across;
-      g.moveTo(...at(SHAFT.at + side * SHAFT.width / 2 - SHAFT.slope * lateral, -lateral));
-      g.lineTo(...at(SHAFT.at + side * SHAFT.width / 2 + SHAFT.slope * lateral, lateral));
+      g.moveTo(...at(SHAFT.at + (side * SHAFT.width) / 2 - SHAFT.slope * lateral, -lateral));
+      g.lineTo(...at(SHAFT.at + (side * SHAFT.width) / 2 + SHAFT.slope * lateral, lateral));
       g.stroke();
     }
     g.setLineDash([]);
@@ -100,8 +115,11 @@ export function mountFroxels(root) {
     g.fillStyle = "#ffc870";
     g.fillText("sunlight between two occluders", w - pad - 200, 14);
     const last = far - boundaryDepth(slices - 1, slices, near, far);
-    const mid = boundaryDepth(Math.round(slices / 2) + 1, slices, near, far) - boundaryDepth(Math.round(slices / 2), slices, near, far);
-    const text = `${slices} slices from the eye to ${far} m: the first ends at ${near} m, a middle one is ${mid.toFixed(2)} m deep, ` +
+    const mid =
+      boundaryDepth(Math.round(slices / 2) + 1, slices, near, far) -
+      boundaryDepth(Math.round(slices / 2), slices, near, far);
+    const text =
+      `${slices} slices from the eye to ${far} m: the first ends at ${near} m, a middle one is ${mid.toFixed(2)} m deep, ` +
       `the last ${last.toFixed(1)} m. ${lit} of the ${slices * columns} cells drawn have their sample in the shaft; ` +
       "the grid knows the shaft only through them, so its edges are as sharp as a cell.";
     canvas.setAttribute("aria-label", `Top view of a froxel grid over the view frustum. ${text}`);

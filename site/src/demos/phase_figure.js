@@ -14,11 +14,22 @@ export function mountPhase(root) {
   const canvas = root.querySelector("canvas");
   const say = announcer(root.querySelector(".live"));
   let g = 0.6;
-  const control = rangeControl({ name: "hg-g", label: "anisotropy g", min: -0.95, max: 0.95, step: 0.01, value: g, unit: "",
-    meaning: "mean cosine of the scattering angle: 0 scatters evenly, positive forward, negative back" }, (v) => {
-    g = v;
-    draw();
-  });
+  const control = rangeControl(
+    {
+      name: "hg-g",
+      label: "anisotropy g",
+      min: -0.95,
+      max: 0.95,
+      step: 0.01,
+      value: g,
+      unit: "",
+      meaning: "mean cosine of the scattering angle: 0 scatters evenly, positive forward, negative back",
+    },
+    (v) => {
+      g = v;
+      draw();
+    },
+  );
   root.querySelector(".controls").append(control.element);
 
   function draw() {
@@ -29,7 +40,7 @@ export function mountPhase(root) {
     const values = Array.from({ length: 361 }, (_, i) => henyeyGreenstein(g, Math.cos((i * Math.PI) / 180)));
     const top = Math.log10(Math.max(...values));
     const bottom = top - 3.5;
-    const radius = (v) => (Math.max(Math.log10(v), bottom) - bottom) / (top - bottom) * (Math.min(w / 2, h / 2) - 12);
+    const radius = (v) => ((Math.max(Math.log10(v), bottom) - bottom) / (top - bottom)) * (Math.min(w / 2, h / 2) - 12);
     c.strokeStyle = "#556677";
     for (const r of [0.25, 0.5, 0.75, 1]) {
       c.beginPath();

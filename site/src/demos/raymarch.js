@@ -17,15 +17,46 @@ import { readUrl } from "../ui/url_state.js";
 
 // Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
 const CONTROLLED = {
-  volumetric: ["integration", "sigma_s", "sigma_a", "g", "steps", "fog_top", "height_falloff", "noise_amount", "noise_scale", "max_distance",
-    "transmittance_cutoff", "step_integration", "jitter", "resolution", "spot_light", "march_view",
-    "froxel_width", "froxel_height", "froxel_slices", "froxel_near", "froxel_history", "froxel_blend"],
+  volumetric: [
+    "integration",
+    "sigma_s",
+    "sigma_a",
+    "g",
+    "steps",
+    "fog_top",
+    "height_falloff",
+    "noise_amount",
+    "noise_scale",
+    "max_distance",
+    "transmittance_cutoff",
+    "step_integration",
+    "jitter",
+    "resolution",
+    "spot_light",
+    "march_view",
+    "froxel_width",
+    "froxel_height",
+    "froxel_slices",
+    "froxel_near",
+    "froxel_history",
+    "froxel_blend",
+  ],
   volumetric_upsample: ["upsample"],
   temporal: ["temporal", "temporal_blend"],
   composite: ["method"],
 };
 // The few controls shown first; the rest are folded under "More settings".
-const ESSENTIAL = new Set(["integration", "sigma_s", "g", "steps", "resolution", "temporal", "froxel_slices", "froxel_history", "method"]);
+const ESSENTIAL = new Set([
+  "integration",
+  "sigma_s",
+  "g",
+  "steps",
+  "resolution",
+  "temporal",
+  "froxel_slices",
+  "froxel_history",
+  "method",
+]);
 // Controls that mean something under one integration only: the march's, and the grid's
 // (its own history replaces the per-pixel one). The others are hidden meanwhile.
 const ONLY_UNDER = {
@@ -40,9 +71,15 @@ const PRESETS = [
   { label: "Defaults", values: {} },
   { label: "Thin haze, long shafts", values: { sigma_s: [0.02, 0.02, 0.02], sigma_a: [0.002, 0.002, 0.002], g: 0.8 } },
   { label: "Thick fog", values: { sigma_s: [0.25, 0.25, 0.25], sigma_a: [0.02, 0.02, 0.02], g: 0.4 } },
-  { label: "Cheap: 16 steps at half resolution, averaged over frames", values: { steps: 16, resolution: "half", temporal: "on" } },
+  {
+    label: "Cheap: 16 steps at half resolution, averaged over frames",
+    values: { steps: 16, resolution: "half", temporal: "on" },
+  },
   { label: "Froxel grid: 160x90 columns, 64 slices, history in the grid", values: { integration: "froxel" } },
-  { label: "Coarse froxel grid: 80x45x32 (16 px columns at 1280x720)", values: { integration: "froxel", froxel_width: 80, froxel_height: 45, froxel_slices: 32 } },
+  {
+    label: "Coarse froxel grid: 80x45x32 (16 px columns at 1280x720)",
+    values: { integration: "froxel", froxel_width: 80, froxel_height: 45, froxel_slices: 32 },
+  },
 ];
 
 export function mountRaymarch(root, sceneName = "window_wall") {
@@ -69,7 +106,12 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       // The steps view shows the march's own output: the fraction of steps taken.
       const stage = values.march_view === "steps" ? "volumetric" : "composite";
       v.pipeline.compute(v.scenePasses, v.camera, values, stage, v.scenePasses);
-      v.pipeline.display(stage, { ...values, tonemap: values.march_view === "steps" ? "clamp" : values.tonemap }, [0, 0, width, height]);
+      v.pipeline.display(stage, { ...values, tonemap: values.march_view === "steps" ? "clamp" : values.tonemap }, [
+        0,
+        0,
+        width,
+        height,
+      ]);
     }
   }
 
@@ -93,11 +135,19 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       root.dataset.frameMs = ms === null ? "" : ms.toFixed(1);
       root.dataset.frameClock = timer.kind;
       const light = v.scenePasses.lightUv(v.camera);
-      const where = light.w <= 0 ? "behind the camera" : light.uv.some((x) => x < 0 || x > 1) ? "off screen" : "on screen";
-      v.canvas.setAttribute("aria-label", `${compare ? "Left, screen-space rays; right, ray-marched fog" : "Ray-marched fog"
-      } in the window wall scene, the sun ${where}. Drag to orbit, click then scroll or pinch to zoom.`);
-      say(`Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}); the sun is ${where}.${
-        compare ? " Left: screen-space rays. Right: ray-marched fog." : ""}`);
+      const where =
+        light.w <= 0 ? "behind the camera" : light.uv.some((x) => x < 0 || x > 1) ? "off screen" : "on screen";
+      v.canvas.setAttribute(
+        "aria-label",
+        `${
+          compare ? "Left, screen-space rays; right, ray-marched fog" : "Ray-marched fog"
+        } in the window wall scene, the sun ${where}. Drag to orbit, click then scroll or pinch to zoom.`,
+      );
+      say(
+        `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}); the sun is ${where}.${
+          compare ? " Left: screen-space rays. Right: ray-marched fog." : ""
+        }`,
+      );
       if (accumulates(values) && settle > 0) {
         settle -= 1;
         v.requestRender(); // let the jittered frames accumulate, then stop
@@ -135,25 +185,40 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   }
 
   const [baseAzimuth, elevation] = sunAngles(json.sun.direction);
-  const azimuth = rangeControl({ name: "fog-sun-azimuth", label: "sun azimuth", min: -180, max: 180, step: 0.5, value: baseAzimuth, unit: "°",
-    meaning: "turn the sun; past about 35° it leaves the screen, and screen space loses it" }, (a) => setSun(a));
+  const azimuth = rangeControl(
+    {
+      name: "fog-sun-azimuth",
+      label: "sun azimuth",
+      min: -180,
+      max: 180,
+      step: 0.5,
+      value: baseAzimuth,
+      unit: "°",
+      meaning: "turn the sun; past about 35° it leaves the screen, and screen space loses it",
+    },
+    (a) => setSun(a),
+  );
   function setSun(a) {
     demo.scenePasses.sun.direction.copy(sunDirection(a, elevation));
     demo.pipeline.cut(); // shadows moved: old history is of another light
     changed();
   }
   const defaultValues = { ...values };
-  form.prepend(presetControl("raymarch-preset", PRESETS, (preset) => {
-    Object.assign(values, defaultValues, preset.values);
-    for (const [name, set] of Object.entries(setters)) set(values[name]);
-    showRelevant();
-    changed({ cut: true });
-  }));
+  form.prepend(
+    presetControl("raymarch-preset", PRESETS, (preset) => {
+      Object.assign(values, defaultValues, preset.values);
+      for (const [name, set] of Object.entries(setters)) set(values[name]);
+      showRelevant();
+      changed({ cut: true });
+    }),
+  );
   form.append(azimuth.element, more.element);
   // A look given in the address (the Games page's froxel engines link here): its values
   // for this demo's controls; the sandbox above reads the same address and says what
   // was not valid.
-  for (const [name, value] of Object.entries(readUrl(location.search, { scenes: Object.keys(scenes), stages: [] }).values)) {
+  for (const [name, value] of Object.entries(
+    readUrl(location.search, { scenes: Object.keys(scenes), stages: [] }).values,
+  )) {
     if (!(name in setters)) continue;
     values[name] = value;
     setters[name](value);
@@ -167,11 +232,19 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     root.dataset.compare = compare ? "on" : "off";
     changed({ cut: true });
   });
-  const sweep = Object.assign(document.createElement("button"), { type: "button", textContent: "Sweep the sun off screen" });
-  const sway = createSway({ amplitude: 70, speed: 0.5, isVisible: () => demo.visible, onAzimuth: (a) => {
-    azimuth.set(a.toFixed(1));
-    setSun(a);
-  } });
+  const sweep = Object.assign(document.createElement("button"), {
+    type: "button",
+    textContent: "Sweep the sun off screen",
+  });
+  const sway = createSway({
+    amplitude: 70,
+    speed: 0.5,
+    isVisible: () => demo.visible,
+    onAzimuth: (a) => {
+      azimuth.set(a.toFixed(1));
+      setSun(a);
+    },
+  });
   sweep.addEventListener("click", () => {
     if (sway.running) sway.stop();
     else sway.start(baseAzimuth);

@@ -40,7 +40,11 @@ export const PRESETS = [
   { label: "Long soft rays", query: "decay=0.99&density=1&exposure=0.05" },
   { label: "Short punchy rays", query: "decay=0.94&weight=0.4&exposure=0.1" },
 ];
-const DERIVED = new Set(Object.values(params).filter((p) => p.from_scene || p.pass === "sequence").map((p) => p.name));
+const DERIVED = new Set(
+  Object.values(params)
+    .filter((p) => p.from_scene || p.pass === "sequence")
+    .map((p) => p.name),
+);
 const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
 // The screen-space stages; the ray-marching stages join with their own demo.
 const SANDBOX_STAGES = stages(manifest).filter((s) => s in STAGE_LABELS);
@@ -69,8 +73,8 @@ export function mountSandbox(root) {
   const budget = new FrameBudget();
   const divisors = manifest.passes.radial_blur.output_divisor.values;
   // What a frame's cost scales with: the blur's taps, samples per ray times rays.
-  const work = (v, [w, h] = demo.pipeline.size) => v.samples * Math.ceil(w / divisors[v.rays_resolution])
-    * Math.ceil(h / divisors[v.rays_resolution]);
+  const work = (v, [w, h] = demo.pipeline.size) =>
+    v.samples * Math.ceil(w / divisors[v.rays_resolution]) * Math.ceil(h / divisors[v.rays_resolution]);
   let timer = null;
   let drawn = null; // the values of the last frame drawn, to go back to
   const ask = root.querySelector(".ask");
@@ -102,17 +106,25 @@ export function mountSandbox(root) {
       if (more) v.requestRender();
       const light = v.pipeline.lastLight;
       root.dataset.lightUv = light ? light.uv.join(",") : "";
-      v.canvas.setAttribute("aria-label", `${scenes[sceneName].name} scene, showing the ${STAGE_LABELS[stage]}${
-        pinned ? " (left: the live settings, right: the pinned ones)" : ""}. Drag to orbit, click then scroll or pinch to `
-        + "zoom, arrow keys to pan.");
-      say(!light
-        ? `Showing the ${STAGE_LABELS[stage]}.`
-        : light.w <= 0
-          ? "The sun is behind the camera: screen-space rays have nothing to blur toward, so none are added."
-          : `Showing the ${STAGE_LABELS[stage]}; the sun is at screen position (${light.uv.map((x) => x.toFixed(2)).join(", ")})${
-              light.uv.some((x) => x < 0 || x > 1) ? ", off screen: its rays fade as only the sky near the frame's edge is blurred" : ""
-            }. Passes run: ${ran.join(", ") || "none"}${
-              notRun.length ? `; not run: ${notRun.join("; ")}` : ""}${refining ? `; ${refining}` : ""}.`);
+      v.canvas.setAttribute(
+        "aria-label",
+        `${scenes[sceneName].name} scene, showing the ${STAGE_LABELS[stage]}${
+          pinned ? " (left: the live settings, right: the pinned ones)" : ""
+        }. Drag to orbit, click then scroll or pinch to ` + "zoom, arrow keys to pan.",
+      );
+      say(
+        !light
+          ? `Showing the ${STAGE_LABELS[stage]}.`
+          : light.w <= 0
+            ? "The sun is behind the camera: screen-space rays have nothing to blur toward, so none are added."
+            : `Showing the ${STAGE_LABELS[stage]}; the sun is at screen position (${light.uv.map((x) => x.toFixed(2)).join(", ")})${
+                light.uv.some((x) => x < 0 || x > 1)
+                  ? ", off screen: its rays fade as only the sky near the frame's edge is blurred"
+                  : ""
+              }. Passes run: ${ran.join(", ") || "none"}${
+                notRun.length ? `; not run: ${notRun.join("; ")}` : ""
+              }${refining ? `; ${refining}` : ""}.`,
+      );
       root.dataset.passes = ran.join(",");
       end();
     },
@@ -121,15 +133,22 @@ export function mountSandbox(root) {
   function saveUrl() {
     const c = demo.camera;
     const t = controls.target;
-    writeUrl({ scene: sceneName, stage, values, defaults: allDefaults, sun: [azimuth.input.value, elevation.input.value].map(Number),
-      camera: [c.position.x, c.position.y, c.position.z, t.x, t.y, t.z] });
+    writeUrl({
+      scene: sceneName,
+      stage,
+      values,
+      defaults: allDefaults,
+      sun: [azimuth.input.value, elevation.input.value].map(Number),
+      camera: [c.position.x, c.position.y, c.position.z, t.x, t.y, t.z],
+    });
   }
   let saveTimer = 0;
   const changed = () => {
     if (budget.needsConsent(work(values))) {
       const seconds = budget.predict(work(values)) / 1000;
-      ask.querySelector("span").textContent = `These settings could take up to ${seconds.toPrecision(2)} s a frame in this `
-        + "browser, and the page would not respond while one draws.";
+      ask.querySelector("span").textContent =
+        `These settings could take up to ${seconds.toPrecision(2)} s a frame in this ` +
+        "browser, and the page would not respond while one draws.";
       ask.hidden = false;
       root.dataset.asking = "true";
       return;
@@ -150,13 +169,21 @@ export function mountSandbox(root) {
   picker.value = sceneName;
   const pickerRow = document.createElement("div");
   pickerRow.className = "control";
-  pickerRow.append(Object.assign(document.createElement("label"), { htmlFor: picker.id, textContent: "scene" }), picker);
+  pickerRow.append(
+    Object.assign(document.createElement("label"), { htmlFor: picker.id, textContent: "scene" }),
+    picker,
+  );
   const inspector = document.createElement("fieldset");
   inspector.className = "inspector";
   inspector.append(Object.assign(document.createElement("legend"), { textContent: "Show" }));
   for (const s of SANDBOX_STAGES) {
     const label = document.createElement("label");
-    const radio = Object.assign(document.createElement("input"), { type: "radio", name: "stage", value: s, checked: s === stage });
+    const radio = Object.assign(document.createElement("input"), {
+      type: "radio",
+      name: "stage",
+      value: s,
+      checked: s === stage,
+    });
     radio.addEventListener("change", () => {
       stage = s;
       changed();
@@ -168,14 +195,39 @@ export function mountSandbox(root) {
 
   // Sun direction and colour (scene properties, not shader parameters).
   const [az0, el0] = state.sun ?? sunAngles(scenes[sceneName].sun.direction);
-  const azimuth = rangeControl({ name: "sun-azimuth", label: "sun azimuth", min: -180, max: 180, step: 0.5, value: az0, unit: "°",
-    meaning: "compass direction of the sun, 0 straight ahead of the scene's camera" }, () => applySun());
-  const elevation = rangeControl({ name: "sun-elevation", label: "sun elevation", min: -30, max: 90, step: 0.5, value: el0, unit: "°",
-    meaning: "height of the sun above the horizon" }, () => applySun());
+  const azimuth = rangeControl(
+    {
+      name: "sun-azimuth",
+      label: "sun azimuth",
+      min: -180,
+      max: 180,
+      step: 0.5,
+      value: az0,
+      unit: "°",
+      meaning: "compass direction of the sun, 0 straight ahead of the scene's camera",
+    },
+    () => applySun(),
+  );
+  const elevation = rangeControl(
+    {
+      name: "sun-elevation",
+      label: "sun elevation",
+      min: -30,
+      max: 90,
+      step: 0.5,
+      value: el0,
+      unit: "°",
+      meaning: "height of the sun above the horizon",
+    },
+    () => applySun(),
+  );
   const colour = Object.assign(document.createElement("input"), { type: "color", id: "sun-colour" });
   const colourRow = document.createElement("div");
   colourRow.className = "control";
-  colourRow.append(Object.assign(document.createElement("label"), { htmlFor: colour.id, textContent: "sun colour" }), colour);
+  colourRow.append(
+    Object.assign(document.createElement("label"), { htmlFor: colour.id, textContent: "sun colour" }),
+    colour,
+  );
   colour.addEventListener("input", () => applySun());
   function applySun() {
     const passes = demo.scenePasses;
@@ -205,12 +257,14 @@ export function mountSandbox(root) {
   form.append(more.element);
 
   // Presets: each a query as the address holds it, applied over the defaults.
-  pickerRow.after(presetControl("sandbox-preset", PRESETS, (preset) => {
-    const chosen = readUrl(preset.query, { scenes: sceneNames, stages: SANDBOX_STAGES });
-    Object.assign(values, allDefaults, chosen.values);
-    for (const [name, set] of Object.entries(setters)) set(values[name]);
-    changed();
-  }));
+  pickerRow.after(
+    presetControl("sandbox-preset", PRESETS, (preset) => {
+      const chosen = readUrl(preset.query, { scenes: sceneNames, stages: SANDBOX_STAGES });
+      Object.assign(values, allDefaults, chosen.values);
+      for (const [name, set] of Object.entries(setters)) set(values[name]);
+      changed();
+    }),
+  );
 
   // Split view, sun animation, reset.
   const buttons = document.createElement("div");
@@ -225,17 +279,31 @@ export function mountSandbox(root) {
   // The sun sways around where it was when the motion started, so it stays in view.
   // Within the arc where the sun stays on screen and unblocked (the window wall's sun would
   // spend nearly half a wider sway behind the wall, and its rays with it).
-  const sway = createSway({ amplitude: SWAY_DEGREES, speed: 0.4, isVisible: () => demo.visible, onAzimuth: (a) => {
-    azimuth.set(a.toFixed(1));
-    applySun();
-  } });
+  const sway = createSway({
+    amplitude: SWAY_DEGREES,
+    speed: 0.4,
+    isVisible: () => demo.visible,
+    onAzimuth: (a) => {
+      azimuth.set(a.toFixed(1));
+      applySun();
+    },
+  });
   const setPlaying = (on) => {
     if (on) {
       const elevationNow = +elevation.input.value;
-      const boxes = demo.scenePasses.primitiveBoxes().filter((b) => b.type !== "plane").map((b) => b.box);
+      const boxes = demo.scenePasses
+        .primitiveBoxes()
+        .filter((b) => b.type !== "plane")
+        .map((b) => b.box);
       demo.camera.updateMatrixWorld();
-      const arc = visibleSway(+azimuth.input.value, SWAY_DEGREES,
-        (a) => sunInView(demo.camera, boxes, sunDirection(a, elevationNow), demo.scenePasses.json.sun.angular_diameter_deg / 2));
+      const arc = visibleSway(+azimuth.input.value, SWAY_DEGREES, (a) =>
+        sunInView(
+          demo.camera,
+          boxes,
+          sunDirection(a, elevationNow),
+          demo.scenePasses.json.sun.angular_diameter_deg / 2,
+        ),
+      );
       sway.start(+azimuth.input.value, arc);
       root.dataset.sway = arc ? `${arc.centre.toFixed(1)} ± ${arc.amplitude.toFixed(1)}` : `any, ± ${SWAY_DEGREES}`;
     } else sway.stop();

@@ -46,7 +46,7 @@ export function mountTaps(root, sceneName = "window_wall") {
     const shown = { ...frameValues, ...sun, frame: v.pipeline.frame - 1 };
     // The pixel centre the blur's jitter sees: at the rays' resolution.
     const divisor = manifest.passes.radial_blur.output_divisor.values[values.rays_resolution];
-    const centre = pixel.map((x, i) => (Math.floor((x * size[i]) / divisor) + 0.5));
+    const centre = pixel.map((x, i) => Math.floor((x * size[i]) / divisor) + 0.5);
     const taps = tapsAt(manifest, shown, pixel, size, centre).filter((t) => t.weight > 0);
     const first = Math.max(...taps.map((t) => t.weight), 1e-30);
     // Drawn in pixels of the view so that a circle is round whatever its shape.
@@ -62,16 +62,23 @@ export function mountTaps(root, sceneName = "window_wall") {
     for (const tap of taps) {
       const [cx, cy] = at(tap.uv);
       const dot = document.createElementNS(SVG, "circle");
-      Object.entries({ cx, cy, r: 1.5 + 4 * Math.sqrt(tap.weight / first), class: "tap" }).forEach(([k, x]) => dot.setAttribute(k, x));
+      Object.entries({ cx, cy, r: 1.5 + 4 * Math.sqrt(tap.weight / first), class: "tap" }).forEach(([k, x]) =>
+        dot.setAttribute(k, x),
+      );
       overlay.append(dot);
     }
     const target = document.createElementNS(SVG, "circle");
     const [px, py] = at(pixel);
     Object.entries({ cx: px, cy: py, r: 7, class: "pixel" }).forEach(([k, x]) => target.setAttribute(k, x));
     overlay.append(target);
-    const spacing = values.mode === "invariant" && values.tap_spacing === "graded" ? "closer together toward the sun" : "evenly spaced";
+    const spacing =
+      values.mode === "invariant" && values.tap_spacing === "graded"
+        ? "closer together toward the sun"
+        : "evenly spaced";
     const refined = refine.describe(v.pipeline, values);
-    say(`Pixel at (${pixel.map((x) => x.toFixed(2)).join(", ")}): ${taps.length} taps, ${spacing}, walk ${(values.density * 100).toFixed(0)} % of the way to the sun at (${shown.light_uv.map((x) => x.toFixed(2)).join(", ")}); showing ${VIEWS[stage]}${refined ? `, ${refined}` : ""}.`);
+    say(
+      `Pixel at (${pixel.map((x) => x.toFixed(2)).join(", ")}): ${taps.length} taps, ${spacing}, walk ${(values.density * 100).toFixed(0)} % of the way to the sun at (${shown.light_uv.map((x) => x.toFixed(2)).join(", ")}); showing ${VIEWS[stage]}${refined ? `, ${refined}` : ""}.`,
+    );
     root.dataset.taps = String(taps.length);
   }
 
@@ -101,13 +108,18 @@ export function mountTaps(root, sceneName = "window_wall") {
     stage = viewSelect.value;
     changed();
   });
-  viewRow.append(Object.assign(document.createElement("label"), { htmlFor: viewSelect.id, textContent: "show" }), viewSelect);
+  viewRow.append(
+    Object.assign(document.createElement("label"), { htmlFor: viewSelect.id, textContent: "show" }),
+    viewSelect,
+  );
   form.append(viewRow);
   for (const name of CONTROLS) {
-    form.append(paramControl(name, values[name], (n, v) => {
-      values[n] = v;
-      changed();
-    }).element);
+    form.append(
+      paramControl(name, values[name], (n, v) => {
+        values[n] = v;
+        changed();
+      }).element,
+    );
   }
   const accumulate = toggleButton("Accumulate while the view holds", (pressed) => {
     accumulating = pressed;

@@ -15,16 +15,38 @@ export function mountTransmittance(root) {
   const say = announcer(root.querySelector(".live"));
   let sigma = 0.5;
   let glow = 0.6;
-  const control = rangeControl({ name: "sigma-t", label: "extinction σt", min: 0, max: 2, step: 0.01, value: sigma, unit: " /m",
-    meaning: "how much light the medium removes per metre, by absorption and out-scattering" }, (v) => {
-    sigma = v;
-    draw();
-  });
-  const glowControl = rangeControl({ name: "fog-glow", label: "glow of the lit fog G", min: 0, max: 2, step: 0.01, value: glow,
-    unit: "", meaning: "how bright a deep bank of this fog looks where the sun lights it, against a background of 1" }, (v) => {
-    glow = v;
-    draw();
-  });
+  const control = rangeControl(
+    {
+      name: "sigma-t",
+      label: "extinction σt",
+      min: 0,
+      max: 2,
+      step: 0.01,
+      value: sigma,
+      unit: " /m",
+      meaning: "how much light the medium removes per metre, by absorption and out-scattering",
+    },
+    (v) => {
+      sigma = v;
+      draw();
+    },
+  );
+  const glowControl = rangeControl(
+    {
+      name: "fog-glow",
+      label: "glow of the lit fog G",
+      min: 0,
+      max: 2,
+      step: 0.01,
+      value: glow,
+      unit: "",
+      meaning: "how bright a deep bank of this fog looks where the sun lights it, against a background of 1",
+    },
+    (v) => {
+      glow = v;
+      draw();
+    },
+  );
   root.querySelector(".controls").append(control.element, glowControl.element);
 
   function draw() {
@@ -65,9 +87,10 @@ export function mountTransmittance(root) {
     });
     g.lineWidth = 1;
     const half = sigma > 0 ? Math.log(2) / sigma : Infinity;
-    const text = sigma > 0
-      ? `With σt = ${sigma.toFixed(2)} per metre, half the background's light is gone after ${half.toFixed(2)} m and ${(100 * Math.exp(-sigma * MAX_DISTANCE)).toFixed(1)} % is left after ${MAX_DISTANCE} m, while the fog's own glow rises toward ${glow.toFixed(2)}: what the eye receives tends from 1 to ${glow.toFixed(2)}.`
-      : "With σt = 0 nothing is absorbed or scattered: the background's light all gets through, and the fog adds no glow.";
+    const text =
+      sigma > 0
+        ? `With σt = ${sigma.toFixed(2)} per metre, half the background's light is gone after ${half.toFixed(2)} m and ${(100 * Math.exp(-sigma * MAX_DISTANCE)).toFixed(1)} % is left after ${MAX_DISTANCE} m, while the fog's own glow rises toward ${glow.toFixed(2)}: what the eye receives tends from 1 to ${glow.toFixed(2)}.`
+        : "With σt = 0 nothing is absorbed or scattered: the background's light all gets through, and the fog adds no glow.";
     canvas.setAttribute("aria-label", `Plot of light along one ray through fog against distance. ${text}`);
     say(text);
   }

@@ -9,11 +9,13 @@ export function blueNoiseTexture() {
   if (texture) return texture;
   const n = noise.size;
   const data = new Float32Array(n * n * 4);
-  noise.values.forEach((row, y) => row.forEach((v, x) => {
-    const i = (y * n + x) * 4;
-    data[i] = data[i + 1] = data[i + 2] = v;
-    data[i + 3] = 1;
-  }));
+  noise.values.forEach((row, y) =>
+    row.forEach((v, x) => {
+      const i = (y * n + x) * 4;
+      data[i] = data[i + 1] = data[i + 2] = v;
+      data[i + 3] = 1;
+    }),
+  );
   texture = new DataTexture(data, n, n, RGBAFormat, FloatType);
   texture.minFilter = texture.magFilter = NearestFilter;
   texture.wrapS = texture.wrapT = RepeatWrapping;

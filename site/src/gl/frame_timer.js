@@ -19,7 +19,8 @@ export class FrameTimer {
     const start = performance.now();
     // A frame that follows the last within ~1.5 of its interval is drawn continuously.
     const interval = start - this.lastStart;
-    if (!this.ext && this.lastStart && this.lastMs !== null && interval < 1.5 * this.lastMs + 50) this.lastMs = interval;
+    if (!this.ext && this.lastStart && this.lastMs !== null && interval < 1.5 * this.lastMs + 50)
+      this.lastMs = interval;
     this.lastStart = start;
     let query = null;
     if (this.ext) {

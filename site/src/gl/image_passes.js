@@ -98,11 +98,13 @@ export class ImagePasses {
 
   setUniforms(passName, material, inputs, values, bindings) {
     const pass = manifest.passes[passName];
-    for (const slot of pass.inputs) if (slot in material.uniforms) material.uniforms[slot].value = inputs[slot] ?? this.black;
+    for (const slot of pass.inputs)
+      if (slot in material.uniforms) material.uniforms[slot].value = inputs[slot] ?? this.black;
     for (const [name, param] of Object.entries(passParams(manifest, passName))) {
       if (isUniform(param)) material.uniforms[name].value = uniformValue(name, values[name]);
     }
-    for (const [name, value] of Object.entries(bindings ?? {})) if (name in material.uniforms) material.uniforms[name].value = value;
+    for (const [name, value] of Object.entries(bindings ?? {}))
+      if (name in material.uniforms) material.uniforms[name].value = value;
   }
 
   dispose() {

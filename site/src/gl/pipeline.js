@@ -21,8 +21,11 @@ const HISTORY_SOURCES = new Set(Object.values(historySlots));
 // answered "black" for this frame's key, the pass is planned as a constant and the map,
 // which nothing else then reads, is not drawn either. pass_graph.py skips the pass in
 // render_slots, seeing the map on the CPU.
-const BLACK_WHEN_BLACK = Object.fromEntries(Object.entries(manifest.passes)
-  .filter(([, pass]) => pass.black_when_black).map(([name, pass]) => [name, pass.black_when_black.input]));
+const BLACK_WHEN_BLACK = Object.fromEntries(
+  Object.entries(manifest.passes)
+    .filter(([, pass]) => pass.black_when_black)
+    .map(([name, pass]) => [name, pass.black_when_black.input]),
+);
 const QUERIED = new Set(Object.values(BLACK_WHEN_BLACK).map(producerOf));
 
 /** What a frame sees, as a string: camera matrices and the sun's direction. */
@@ -107,7 +110,15 @@ export class Pipeline {
     const view = viewKey(scenePasses, camera);
     const held = history !== null && history.view === view;
     this.heldFrames = held ? this.heldFrames + 1 : 1;
-    const frame = { scenePasses, camera, bindings, history, held, values: { ...values, frame: this.frame }, parity: this.frame % 2 };
+    const frame = {
+      scenePasses,
+      camera,
+      bindings,
+      history,
+      held,
+      values: { ...values, frame: this.frame },
+      parity: this.frame % 2,
+    };
     const light = () => (this.lastLight = scenePasses.lightUv(camera));
     const keys = {};
     frame.drawKey = (passName) => (keys[passName] ??= this.drawKey(passName, frame));
@@ -118,7 +129,11 @@ export class Pipeline {
         ? `its ${slot} map is black: an occlusion query of an earlier frame with the same view found nothing bright`
         : null;
     };
-    const { order, constants, why } = plan(manifest, stage, frame.values, { light, shortcuts: this.shortcuts, knownBlack });
+    const { order, constants, why } = plan(manifest, stage, frame.values, {
+      light,
+      shortcuts: this.shortcuts,
+      knownBlack,
+    });
     frame.constants = constants;
     this.produced = {};
     this.producedTargets = {};
@@ -130,14 +145,18 @@ export class Pipeline {
     }
     // A constant is filled in only where something reads it: the display step, or the
     // next frame's history (the temporal pass of a constant is that constant).
-    for (const slot of [stage, ...HISTORY_SOURCES]) if (slot in constants && !this.produced[slot]) this.fill(slot, frame);
+    for (const slot of [stage, ...HISTORY_SOURCES])
+      if (slot in constants && !this.produced[slot]) this.fill(slot, frame);
     const textures = {};
     for (const slot of HISTORY_SOURCES) if (this.produced[slot]) textures[slot] = this.produced[slot];
     this.previous = {
       shot,
       view,
       textures,
-      bindings: { previousViewMatrix: new Matrix4().copy(camera.matrixWorldInverse), previousProjectionMatrix: new Matrix4().copy(camera.projectionMatrix) },
+      bindings: {
+        previousViewMatrix: new Matrix4().copy(camera.matrixWorldInverse),
+        previousProjectionMatrix: new Matrix4().copy(camera.projectionMatrix),
+      },
     };
     this.frame += 1;
     return this.lastRun;
@@ -222,8 +241,7 @@ export class Pipeline {
         // An absent history is empty (alpha 0: no frames); the temporal pass reads historyValid.
         const kept = pass.held_view_history && !frame.held ? null : history?.textures[historySlots[input]];
         inputs[input] = kept ?? this.images.empty;
-      }
-      else inputs[input] = this.produced[input];
+      } else inputs[input] = this.produced[input];
     }
     // Parameters the manifest marks from_scene (light_uv, light_radius) are the scene's
     // sun as this camera sees it. A pass in the plan with a light_uv has a usable light
@@ -231,7 +249,10 @@ export class Pipeline {
     // them, for its near-light box.)
     const derived = Object.entries(passParams(manifest, passName)).filter(([, p]) => p.from_scene);
     const passValues = derived.length
-      ? { ...values, ...Object.fromEntries(derived.map(([name]) => [name, frame.scenePasses.fromScene(name, frame.camera)])) }
+      ? {
+          ...values,
+          ...Object.fromEntries(derived.map(([name]) => [name, frame.scenePasses.fromScene(name, frame.camera)])),
+        }
       : values;
     if (pass.grid && this.keepGrid(passName, frame, inputs)) return;
     const out = this.slotTarget(passName, frame, false);
@@ -257,13 +278,29 @@ export class Pipeline {
     const slot = pass.outputs[0];
     const { values, scenePasses, camera } = frame;
     const when = pass.reads_frame_when;
-    const readsFrame = when === undefined || (when !== false &&
-      Object.entries(when).filter(([k]) => k !== "about").every(([k, allowed]) => allowed.includes(values[k])));
-    const own = Object.keys(passParams(manifest, passName)).filter((n) => n !== "frame" || readsFrame).map((n) => values[n]);
-    const key = JSON.stringify([viewKey(scenePasses, camera), scenePasses.lightKey("sun"), scenePasses.lightKey("spot"), own]);
-    const blends = Object.keys(inputs).some((s) => s in historySlots && inputs[s] !== this.images.empty) && frame.history !== null;
+    const readsFrame =
+      when === undefined ||
+      (when !== false &&
+        Object.entries(when)
+          .filter(([k]) => k !== "about")
+          .every(([k, allowed]) => allowed.includes(values[k])));
+    const own = Object.keys(passParams(manifest, passName))
+      .filter((n) => n !== "frame" || readsFrame)
+      .map((n) => values[n]);
+    const key = JSON.stringify([
+      viewKey(scenePasses, camera),
+      scenePasses.lightKey("sun"),
+      scenePasses.lightKey("spot"),
+      own,
+    ]);
+    const blends =
+      Object.keys(inputs).some((s) => s in historySlots && inputs[s] !== this.images.empty) && frame.history !== null;
     const held = this.gridKeys[slot];
-    const same = held && !blends && held.key === key && Object.keys(inputs).length === Object.keys(held.inputs).length &&
+    const same =
+      held &&
+      !blends &&
+      held.key === key &&
+      Object.keys(inputs).length === Object.keys(held.inputs).length &&
       Object.entries(inputs).every(([s, t]) => held.inputs[s] === t);
     if (same) {
       this.setProduced(slot, held.target);
@@ -310,7 +347,18 @@ export class Pipeline {
     this.renderer.setRenderTarget(full); // three.js makes its framebuffer on first use
     state.bindFramebuffer(gl.READ_FRAMEBUFFER, properties.get(low).__webglFramebuffer);
     state.bindFramebuffer(gl.DRAW_FRAMEBUFFER, properties.get(full).__webglFramebuffer);
-    gl.blitFramebuffer(0, 0, low.width, low.height, 0, 0, low.width * divisor, low.height * divisor, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+    gl.blitFramebuffer(
+      0,
+      0,
+      low.width,
+      low.height,
+      0,
+      0,
+      low.width * divisor,
+      low.height * divisor,
+      gl.COLOR_BUFFER_BIT,
+      gl.LINEAR,
+    );
     // Unbound through three.js's state, as its own copyTextureToTexture leaves them, so
     // that its cache of the bindings stays true.
     state.bindFramebuffer(gl.READ_FRAMEBUFFER, null);

@@ -60,13 +60,15 @@ function screenPosition(d, camera) {
   const v = [d.x, d.y, d.z, 0];
   const m = camera.projectionMatrix.clone().multiply(camera.matrixWorldInverse).elements;
   const row = (i) => m[i] * v[0] + m[4 + i] * v[1] + m[8 + i] * v[2] + m[12 + i] * v[3];
-  const x = row(0), y = row(1), w = row(3);
+  const x = row(0),
+    y = row(1),
+    w = row(3);
   return { uv: [(x / w) * 0.5 + 0.5, (y / w) * 0.5 + 0.5], w };
 }
 
 export class ScenePasses {
   constructor(sceneJson) {
-    this.id = (ScenePasses.count = (ScenePasses.count ?? 0) + 1); // tells shadow maps of two loads apart
+    this.id = ScenePasses.count = (ScenePasses.count ?? 0) + 1; // tells shadow maps of two loads apart
     this.json = sceneJson;
     this.geometries = {};
     this.scenes = {}; // built on first use, per geometry pass
@@ -99,7 +101,8 @@ export class ScenePasses {
         new Vector3().fromArray(SCALE[p.type](p)),
       );
       const box = new Box3();
-      for (const x of [-e, e]) for (const y of [-e, e]) for (const z of [-e, e]) box.expandByPoint(new Vector3(x, y, z).applyMatrix4(m));
+      for (const x of [-e, e])
+        for (const y of [-e, e]) for (const z of [-e, e]) box.expandByPoint(new Vector3(x, y, z).applyMatrix4(m));
       return { type: p.type, box };
     });
   }
@@ -133,11 +136,15 @@ export class ScenePasses {
     camera.lookAt(centre);
     camera.updateMatrixWorld();
     const seen = [];
-    for (const x of [low.x, high.x]) for (const y of [low.y, high.y]) for (const z of [low.z, high.z]) {
-      seen.push(new Vector3(x, y, z).applyMatrix4(camera.matrixWorldInverse));
-    }
+    for (const x of [low.x, high.x])
+      for (const y of [low.y, high.y])
+        for (const z of [low.z, high.z]) {
+          seen.push(new Vector3(x, y, z).applyMatrix4(camera.matrixWorldInverse));
+        }
     const pad = 1e-3 * radius;
-    const xs = seen.map((v) => v.x), ys = seen.map((v) => v.y), zs = seen.map((v) => v.z);
+    const xs = seen.map((v) => v.x),
+      ys = seen.map((v) => v.y),
+      zs = seen.map((v) => v.z);
     camera.left = Math.min(...xs) - pad;
     camera.right = Math.max(...xs) + pad;
     camera.bottom = Math.min(...ys) - pad;
@@ -194,7 +201,9 @@ export class ScenePasses {
   lightKey(which) {
     if (which === "sun") return `${this.id}:sun:${this.sun.direction.toArray().join(",")}`;
     const s = this.spot;
-    return s ? `${this.id}:spot:${s.position.toArray()}:${s.direction.toArray()}:${s.coneAngle}:${s.range}` : `${this.id}:spot:none`;
+    return s
+      ? `${this.id}:spot:${s.position.toArray()}:${s.direction.toArray()}:${s.coneAngle}:${s.range}`
+      : `${this.id}:spot:none`;
   }
 
   hasCamera(which) {
@@ -246,7 +255,13 @@ export class ScenePasses {
   drawKey(passName, camera) {
     const pass = manifest.passes[passName];
     const view = pass.camera === "sun" || pass.camera === "spot" ? this.lightCamera(pass.camera) : camera;
-    return JSON.stringify([this.id, passName, view?.matrixWorldInverse.elements, view?.projectionMatrix.elements, this.bindings(camera)]);
+    return JSON.stringify([
+      this.id,
+      passName,
+      view?.matrixWorldInverse.elements,
+      view?.projectionMatrix.elements,
+      this.bindings(camera),
+    ]);
   }
 
   /** Draw a geometry pass into `target` with the scene's sun and the given values.
@@ -301,14 +316,18 @@ export class ScenePasses {
     const centre = this.lightUv(camera);
     if (centre.w <= 0) return 0;
     const d = this.sun.direction.clone().normalize();
-    const across = new Vector3().crossVectors(d, Math.abs(d.y) > 0.99 ? new Vector3(1, 0, 0) : new Vector3(0, 1, 0)).normalize();
+    const across = new Vector3()
+      .crossVectors(d, Math.abs(d.y) > 0.99 ? new Vector3(1, 0, 0) : new Vector3(0, 1, 0))
+      .normalize();
     const other = new Vector3().crossVectors(across, d);
     const half = ((this.sun.angularDiameter / 2) * Math.PI) / 180;
     let radius = 0;
     const points = manifest.constants.SUN_RIM_POINTS.value;
     for (let k = 0; k < points; k += 1) {
       const phi = (2 * Math.PI * k) / points;
-      const rim = d.clone().multiplyScalar(Math.cos(half))
+      const rim = d
+        .clone()
+        .multiplyScalar(Math.cos(half))
         .addScaledVector(across, Math.sin(half) * Math.cos(phi))
         .addScaledVector(other, Math.sin(half) * Math.sin(phi));
       const point = screenPosition(rim, camera);

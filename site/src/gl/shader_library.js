@@ -85,4 +85,3 @@ export function explainShaderError(stage, log, compiledText) {
   // Our text lacks the prelude's version line, so its line k is the source's line k + 1.
   return remapLog(source, log, compiledText.split("\n").length - text.split("\n").length - 1);
 }
-

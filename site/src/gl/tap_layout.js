@@ -54,7 +54,13 @@ function zones(rho, reach, c, zone, densityInZone, count) {
     { start: rho, s0: 0, length: Math.log1p(outside / (rho - outside + c)), w: 1, side: 1 },
     { start: rho - outside, s0: outside / reach, length: Math.log1p(inside / (low + c)), w: densityInZone, side: 1 },
     { start: 0, s0: before / reach, length: Math.log1p(discBeyond / c), w: densityInZone, side: -1 },
-    { start: discBeyond, s0: (before + discBeyond) / reach, length: Math.log1p((beyond - discBeyond) / (discBeyond + c)), w: 1, side: -1 },
+    {
+      start: discBeyond,
+      s0: (before + discBeyond) / reach,
+      length: Math.log1p((beyond - discBeyond) / (discBeyond + c)),
+      w: 1,
+      side: -1,
+    },
   ].slice(0, count);
 }
 
@@ -81,7 +87,8 @@ export function tapLayout(manifest, values, rho, offset, c, zone) {
     const total = zs.reduce((sum, z) => sum + z.length * z.w, 0);
     const step = total / samples;
     const cut = cutoffS(manifest, values);
-    const taken = cut < 1 ? Math.min(Math.max(Math.ceil(gradedTau(rho - cut * reach, rho, c, zs) / step), 1), samples) : samples;
+    const taken =
+      cut < 1 ? Math.min(Math.max(Math.ceil(gradedTau(rho - cut * reach, rho, c, zs) / step), 1), samples) : samples;
     let begin = 0;
     let first = 0;
     zs.forEach((z, index) => {
@@ -93,7 +100,7 @@ export function tapLayout(manifest, values, rho, offset, c, zone) {
         const s = z.s0 + (a * p) / reach;
         const ds = (a * (1 - z.side * p)) / (z.w * reach);
         const decayed = decay > 0 ? decay ** (R * s) : s === 0 ? 1 : 0;
-        taps.push({ s, weight: k < taken ? values.weight * R * decayed * ds * total / samples * exposure : 0 });
+        taps.push({ s, weight: k < taken ? ((values.weight * R * decayed * ds * total) / samples) * exposure : 0 });
       }
       first = last;
       begin = end;
@@ -108,7 +115,8 @@ export function tapLayout(manifest, values, rho, offset, c, zone) {
   }
   let count = samples;
   if (values.tap_cutoff > 0 && tapDecay < 1) {
-    count = tapDecay > 0 ? Math.min(Math.max(Math.ceil(Math.log(values.tap_cutoff) / Math.log(tapDecay)), 1), samples) : 1;
+    count =
+      tapDecay > 0 ? Math.min(Math.max(Math.ceil(Math.log(values.tap_cutoff) / Math.log(tapDecay)), 1), samples) : 1;
   }
   const firstDecay = offset === 1 ? 0 : offset;
   for (let k = 0; k < samples; k += 1) {
@@ -123,7 +131,14 @@ export function tapsAt(manifest, values, uv, size, pixel) {
   const [width, height] = size;
   const rho = Math.hypot((uv[0] - values.light_uv[0]) * (width / height), uv[1] - values.light_uv[1]);
   const offset = firstOffset(manifest, values, pixel[0], pixel[1]);
-  const layout = tapLayout(manifest, values, rho, offset, gradingRadius(values, width / height), zoneRadius(values, height));
+  const layout = tapLayout(
+    manifest,
+    values,
+    rho,
+    offset,
+    gradingRadius(values, width / height),
+    zoneRadius(values, height),
+  );
   const to = [values.density * (values.light_uv[0] - uv[0]), values.density * (values.light_uv[1] - uv[1])];
   return layout.map((t) => ({ ...t, uv: [uv[0] + t.s * to[0], uv[1] + t.s * to[1]] }));
 }

@@ -40,9 +40,17 @@ function uniformProblems(source, manifestParams) {
     if (!param) return;
     const [file, line] = source.lineMap[i];
     if (param.type === "enum") {
-      found.push({ file, line, message: `${match[2]} is an option of the manifest, compiled in as #define ${match[2].toUpperCase()}; it cannot be a uniform` });
+      found.push({
+        file,
+        line,
+        message: `${match[2]} is an option of the manifest, compiled in as #define ${match[2].toUpperCase()}; it cannot be a uniform`,
+      });
     } else if (match[1] !== param.type) {
-      found.push({ file, line, message: `uniform ${match[2]} is declared ${match[1]}, but the manifest's ${match[2]} is a ${param.type}` });
+      found.push({
+        file,
+        line,
+        message: `uniform ${match[2]} is declared ${match[1]}, but the manifest's ${match[2]} is a ${param.type}`,
+      });
     }
   });
   return found;
@@ -53,7 +61,10 @@ function uniformProblems(source, manifestParams) {
 export function checkProgram(gl, files, program, defines, manifestParams = {}) {
   const problems = [];
   const shaders = [];
-  for (const [stage, type] of [["vertex", gl.VERTEX_SHADER], ["fragment", gl.FRAGMENT_SHADER]]) {
+  for (const [stage, type] of [
+    ["vertex", gl.VERTEX_SHADER],
+    ["fragment", gl.FRAGMENT_SHADER],
+  ]) {
     let source;
     try {
       source = buildSource(files, program[stage], "webgl2", defines);
@@ -77,7 +88,8 @@ export function checkProgram(gl, files, program, defines, manifestParams = {}) {
         const [file, line] = originOf(source, Number(match[1])) ?? [program[stage], 1];
         problems.push({ file, line, message: match[2] });
       }
-      if (!problems.length) problems.push({ file: program[stage], line: 1, message: gl.getShaderInfoLog(shader) || "does not compile" });
+      if (!problems.length)
+        problems.push({ file: program[stage], line: 1, message: gl.getShaderInfoLog(shader) || "does not compile" });
     }
     shaders.push(shader);
   }
@@ -93,4 +105,3 @@ export function checkProgram(gl, files, program, defines, manifestParams = {}) {
   for (const s of shaders) gl.deleteShader(s);
   return problems;
 }
-

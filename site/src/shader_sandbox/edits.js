@@ -87,13 +87,17 @@ export class Edits {
     if (!saved || typeof saved.changed !== "object" || saved.changed === null) {
       return `The edits ${where} are not in a form this page reads; showing the unedited shaders.`;
     }
-    const unknown = Object.keys(saved.changed).filter((f) => !(f in this.original) || typeof saved.changed[f] !== "string");
-    if (unknown.length) return `The edits ${where} name files this site does not have (${unknown.join(", ")}); showing the unedited shaders.`;
+    const unknown = Object.keys(saved.changed).filter(
+      (f) => !(f in this.original) || typeof saved.changed[f] !== "string",
+    );
+    if (unknown.length)
+      return `The edits ${where} name files this site does not have (${unknown.join(", ")}); showing the unedited shaders.`;
     if (saved.version !== this.version) {
       return `The edits ${where} were made against another version of the shaders; showing the unedited shaders.`;
     }
     const large = Object.keys(saved.changed).find((f) => saved.changed[f].length > MAX_FILE);
-    if (large) return `The edits ${where} hold ${tooLong(large, saved.changed[large].length)}; showing the unedited shaders.`;
+    if (large)
+      return `The edits ${where} hold ${tooLong(large, saved.changed[large].length)}; showing the unedited shaders.`;
     this.changed = { ...saved.changed };
     return null;
   }
@@ -127,8 +131,10 @@ export class Edits {
     for (const byte of packed) binary += String.fromCharCode(byte);
     const encoded = btoa(binary).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
     if (encoded.length > MAX_LINK) {
-      throw new Error(`these edits make a link of ${encoded.length} characters, more than the ${MAX_LINK} an address `
-        + "reliably keeps; download the shader folder instead");
+      throw new Error(
+        `these edits make a link of ${encoded.length} characters, more than the ${MAX_LINK} an address ` +
+          "reliably keeps; download the shader folder instead",
+      );
     }
     return encoded;
   }
@@ -137,17 +143,24 @@ export class Edits {
    *  returns a notice, or null. */
   fromLink(encoded) {
     if (encoded.length > MAX_LINK) {
-      return `The shared link's edits are ${encoded.length} characters long, more than the ${MAX_LINK} a link `
-        + "of this page holds; showing the unedited shaders.";
+      return (
+        `The shared link's edits are ${encoded.length} characters long, more than the ${MAX_LINK} a link ` +
+        "of this page holds; showing the unedited shaders."
+      );
     }
     let saved;
     try {
       const binary = atob(encoded.replace(/-/g, "+").replace(/_/g, "/"));
       // One byte more than allowed: a result that fills the buffer was cut, so it is too large.
-      const out = inflateSync(Uint8Array.from(binary, (c) => c.charCodeAt(0)), { out: new Uint8Array(MAX_INFLATED + 1) });
+      const out = inflateSync(
+        Uint8Array.from(binary, (c) => c.charCodeAt(0)),
+        { out: new Uint8Array(MAX_INFLATED + 1) },
+      );
       if (out.length > MAX_INFLATED) {
-        return `The shared link's edits unpack to more than ${MAX_INFLATED / 1024} KB, far more than the whole shader `
-          + "folder; showing the unedited shaders.";
+        return (
+          `The shared link's edits unpack to more than ${MAX_INFLATED / 1024} KB, far more than the whole shader ` +
+          "folder; showing the unedited shaders."
+        );
       }
       saved = JSON.parse(strFromU8(out));
     } catch {

@@ -66,10 +66,16 @@ export function mountShaderSandbox(root) {
   // A shared link is shown over the reader's own edits, which stay saved; one click takes either.
   function sayViewingLink() {
     const own = edits.ownCount();
-    const keep = Object.assign(document.createElement("button"), { type: "button", className: "keep-link",
-      textContent: own ? "Keep the link's edits (they replace my own)" : "Keep the link's edits" });
-    const back = Object.assign(document.createElement("button"), { type: "button", className: "back-to-own",
-      textContent: own ? "Back to my own edits" : "Back to the unedited shaders" });
+    const keep = Object.assign(document.createElement("button"), {
+      type: "button",
+      className: "keep-link",
+      textContent: own ? "Keep the link's edits (they replace my own)" : "Keep the link's edits",
+    });
+    const back = Object.assign(document.createElement("button"), {
+      type: "button",
+      className: "back-to-own",
+      textContent: own ? "Back to my own edits" : "Back to the unedited shaders",
+    });
     keep.addEventListener("click", () => {
       edits.keepLink();
       say("The link's edits are now your own, saved in this browser.");
@@ -82,9 +88,14 @@ export function mountShaderSandbox(root) {
       check();
       say(problem ?? (own ? "Back to your own edits." : "Back to the unedited shaders."));
     });
-    say(`You are looking at the edits of a shared link (${edits.count} file${edits.count === 1 ? "" : "s"}). `
-      + (own ? `Your own saved edits (${own} file${own === 1 ? "" : "s"}) are kept: ` : "")
-      + "nothing is saved in this browser while you look, and what you change here stays in this page. ", keep, " ", back);
+    say(
+      `You are looking at the edits of a shared link (${edits.count} file${edits.count === 1 ? "" : "s"}). ` +
+        (own ? `Your own saved edits (${own} file${own === 1 ? "" : "s"}) are kept: ` : "") +
+        "nothing is saved in this browser while you look, and what you change here stays in this page. ",
+      keep,
+      " ",
+      back,
+    );
   }
   let goodFiles = edits.files(); // the last set that compiled: what the preview draws
   let drawnFiles = null; // the last set that drew a frame
@@ -125,14 +136,17 @@ export function mountShaderSandbox(root) {
       showDifference(before, after, width, height);
       const drawing = goodFiles;
       // A set that survives two animation frames without losing the context has drawn.
-      requestAnimationFrame(() => requestAnimationFrame(() => {
-        if (!v.contextLost && goodFiles === drawing) {
-          drawnFiles = drawing;
-          root.dataset.drawn = String(Object.keys(drawing).filter((f) => drawing[f] !== shaderFiles[f]).length);
-        }
-      }));
-      status.textContent = `Showing the ${stage} of the ${scenes[sceneName].name} scene with ${edits.count} edited `
-        + `file${edits.count === 1 ? "" : "s"}${problems.length ? " (the last version that compiled)" : ""}; passes run: ${ran.join(", ")}.`;
+      requestAnimationFrame(() =>
+        requestAnimationFrame(() => {
+          if (!v.contextLost && goodFiles === drawing) {
+            drawnFiles = drawing;
+            root.dataset.drawn = String(Object.keys(drawing).filter((f) => drawing[f] !== shaderFiles[f]).length);
+          }
+        }),
+      );
+      status.textContent =
+        `Showing the ${stage} of the ${scenes[sceneName].name} scene with ${edits.count} edited ` +
+        `file${edits.count === 1 ? "" : "s"}${problems.length ? " (the last version that compiled)" : ""}; passes run: ${ran.join(", ")}.`;
       v.canvas.setAttribute("aria-label", status.textContent);
     },
   });
@@ -173,8 +187,10 @@ export function mountShaderSandbox(root) {
   demo.canvas.addEventListener("webglcontextlost", () => {
     if (drawnFiles && goodFiles !== drawnFiles) {
       goodFiles = drawnFiles;
-      say("The GPU stopped while drawing your latest edit (an endless loop, or too much work for one frame), "
-        + "so the page restarted it and went back to the last version that drew a frame.");
+      say(
+        "The GPU stopped while drawing your latest edit (an endless loop, or too much work for one frame), " +
+          "so the page restarted it and went back to the last version that drew a frame.",
+      );
     }
   });
   demo.canvas.addEventListener("webglcontextrestored", () => {
@@ -184,31 +200,43 @@ export function mountShaderSandbox(root) {
   });
 
   // -- the editor
-  const darkTheme = EditorView.theme({
-    "&": { backgroundColor: "#0b0e13", color: "#d9dee5", height: "32rem" },
-    ".cm-content": { caretColor: "#ffc870" },
-    ".cm-gutters": { backgroundColor: "#171c24", color: "#98a2ae", border: "none" },
-    ".cm-activeLine": { backgroundColor: "#171c2480" },
-    ".cm-scroller": { fontFamily: "ui-monospace, 'DejaVu Sans Mono', monospace", fontSize: "0.85rem" },
-  }, { dark: true });
+  const darkTheme = EditorView.theme(
+    {
+      "&": { backgroundColor: "#0b0e13", color: "#d9dee5", height: "32rem" },
+      ".cm-content": { caretColor: "#ffc870" },
+      ".cm-gutters": { backgroundColor: "#171c24", color: "#98a2ae", border: "none" },
+      ".cm-activeLine": { backgroundColor: "#171c2480" },
+      ".cm-scroller": { fontFamily: "ui-monospace, 'DejaVu Sans Mono', monospace", fontSize: "0.85rem" },
+    },
+    { dark: true },
+  );
   let checkTimer = 0;
   const editor = new EditorView({ parent: $(".editor") });
-  const stateFor = (f) => EditorState.create({
-    doc: edits.text(f),
-    extensions: [basicSetup, cpp(), darkTheme, EditorState.transactionFilter.of((tr) => {
-      // A file past the editor's bound is refused before it is checked or compiled.
-      if (!tr.docChanged || tr.newDoc.length <= MAX_FILE) return tr;
-      say(`That change would make ${file} ${tr.newDoc.length} characters long, more than the ${MAX_FILE} the editor `
-        + "takes for one file; it was not made.");
-      return [];
-    }), EditorView.updateListener.of((update) => {
-      if (!update.docChanged) return;
-      edits.set(file, update.state.doc.toString());
-      tabs();
-      clearTimeout(checkTimer);
-      checkTimer = setTimeout(check, DEBOUNCE_MS);
-    })],
-  });
+  const stateFor = (f) =>
+    EditorState.create({
+      doc: edits.text(f),
+      extensions: [
+        basicSetup,
+        cpp(),
+        darkTheme,
+        EditorState.transactionFilter.of((tr) => {
+          // A file past the editor's bound is refused before it is checked or compiled.
+          if (!tr.docChanged || tr.newDoc.length <= MAX_FILE) return tr;
+          say(
+            `That change would make ${file} ${tr.newDoc.length} characters long, more than the ${MAX_FILE} the editor ` +
+              "takes for one file; it was not made.",
+          );
+          return [];
+        }),
+        EditorView.updateListener.of((update) => {
+          if (!update.docChanged) return;
+          edits.set(file, update.state.doc.toString());
+          tabs();
+          clearTimeout(checkTimer);
+          checkTimer = setTimeout(check, DEBOUNCE_MS);
+        }),
+      ],
+    });
 
   function openFile(f) {
     file = f;
@@ -220,14 +248,19 @@ export function mountShaderSandbox(root) {
   function tabs() {
     const bar = $(".tabs");
     const list = passFiles(edits.files(), passName);
-    bar.replaceChildren(...list.map((f) => {
-      const tab = Object.assign(document.createElement("button"), { type: "button", textContent: f + (f in edits.changed ? " *" : "") });
-      tab.setAttribute("role", "tab");
-      tab.setAttribute("aria-selected", String(f === file));
-      tab.dataset.file = f;
-      tab.addEventListener("click", () => openFile(f));
-      return tab;
-    }));
+    bar.replaceChildren(
+      ...list.map((f) => {
+        const tab = Object.assign(document.createElement("button"), {
+          type: "button",
+          textContent: f + (f in edits.changed ? " *" : ""),
+        });
+        tab.setAttribute("role", "tab");
+        tab.setAttribute("aria-selected", String(f === file));
+        tab.dataset.file = f;
+        tab.addEventListener("click", () => openFile(f));
+        return tab;
+      }),
+    );
   }
 
   /** Every program the preview may run, checked with the browser's compiler. */
@@ -257,31 +290,36 @@ export function mountShaderSandbox(root) {
   }
 
   function showProblems() {
-    problemsList.replaceChildren(...problems.map((p) => {
-      const item = document.createElement("li");
-      const link = Object.assign(document.createElement("a"), { href: "#", textContent: `${p.file}:${p.line}` });
-      link.addEventListener("click", (event) => {
-        event.preventDefault();
-        openFile(p.file);
-        const line = editor.state.doc.line(Math.min(p.line, editor.state.doc.lines));
-        editor.dispatch({ selection: { anchor: line.from }, scrollIntoView: true });
-        editor.focus();
-      });
-      item.append(link, `: ${p.message}`);
-      return item;
-    }));
+    problemsList.replaceChildren(
+      ...problems.map((p) => {
+        const item = document.createElement("li");
+        const link = Object.assign(document.createElement("a"), { href: "#", textContent: `${p.file}:${p.line}` });
+        link.addEventListener("click", (event) => {
+          event.preventDefault();
+          openFile(p.file);
+          const line = editor.state.doc.line(Math.min(p.line, editor.state.doc.lines));
+          editor.dispatch({ selection: { anchor: line.from }, scrollIntoView: true });
+          editor.focus();
+        });
+        item.append(link, `: ${p.message}`);
+        return item;
+      }),
+    );
     $(".problems-title").hidden = !problems.length;
     const doc = editor.state.doc;
-    const here = problems.filter((p) => p.file === file).map((p) => {
-      const line = doc.line(Math.min(Math.max(p.line, 1), doc.lines));
-      return { from: line.from, to: line.to, severity: "error", message: p.message };
-    });
+    const here = problems
+      .filter((p) => p.file === file)
+      .map((p) => {
+        const line = doc.line(Math.min(Math.max(p.line, 1), doc.lines));
+        return { from: line.from, to: line.to, severity: "error", message: p.message };
+      });
     editor.dispatch(setDiagnostics(editor.state, here));
   }
 
   // -- controls: pass, scene, stage, the pass's parameters, the edit's own sliders
   const passPicker = $("#pass-picker");
-  for (const [name, pass] of Object.entries(manifest.passes)) passPicker.add(new Option(`${name}: ${pass.meaning ?? ""}`.slice(0, 90), name));
+  for (const [name, pass] of Object.entries(manifest.passes))
+    passPicker.add(new Option(`${name}: ${pass.meaning ?? ""}`.slice(0, 90), name));
   passPicker.value = passName;
   passPicker.addEventListener("change", () => {
     passName = passPicker.value;
@@ -307,11 +345,14 @@ export function mountShaderSandbox(root) {
     for (const name of Object.keys(manifest.passes[passName].params)) {
       const p = params[name];
       if (p.from_scene || !["float", "int", "enum"].includes(p.type)) continue;
-      rows.push(paramControl(name, values[name], (n, v) => {
-        values[n] = v;
-        if (params[n].type === "enum") check(); // another option is another program: check it first
-        else demo.requestRender();
-      }).element);
+      rows.push(
+        paramControl(name, values[name], (n, v) => {
+          values[n] = v;
+          if (params[n].type === "enum")
+            check(); // another option is another program: check it first
+          else demo.requestRender();
+        }).element,
+      );
     }
     for (const f of passFiles(goodFiles, passName)) {
       for (const line of (goodFiles[f] ?? "").split("\n")) {
@@ -319,12 +360,24 @@ export function mountShaderSandbox(root) {
         if (!match) continue;
         const [, name, low, high, start] = match;
         extraUniforms[name] ??= { value: Number(start ?? low) };
-        rows.push(rangeControl({ name: `edit-${name}`, label: `${name} (your uniform)`, min: low, max: high,
-          step: (Number(high) - Number(low)) / 100, value: extraUniforms[name].value, unit: "",
-          meaning: `from the comment on its declaration in ${f}` }, (v) => {
-          extraUniforms[name].value = v;
-          demo.requestRender();
-        }).element);
+        rows.push(
+          rangeControl(
+            {
+              name: `edit-${name}`,
+              label: `${name} (your uniform)`,
+              min: low,
+              max: high,
+              step: (Number(high) - Number(low)) / 100,
+              value: extraUniforms[name].value,
+              unit: "",
+              meaning: `from the comment on its declaration in ${f}`,
+            },
+            (v) => {
+              extraUniforms[name].value = v;
+              demo.requestRender();
+            },
+          ).element,
+        );
       }
     }
     box.replaceChildren(...rows);

@@ -142,7 +142,15 @@ export function vectorControl(name, value, onInput) {
   const inputs = ["red", "green", "blue"].map((channel, i) => {
     const id = `${name}-${channel}-${(counter += 1)}`;
     const label = Object.assign(document.createElement("label"), { htmlFor: id, textContent: channel });
-    const input = Object.assign(document.createElement("input"), { type: "range", id, name: `${name}.${channel}`, min: p.min, max: p.max, step: p.step, value: value[i] });
+    const input = Object.assign(document.createElement("input"), {
+      type: "range",
+      id,
+      name: `${name}.${channel}`,
+      min: p.min,
+      max: p.max,
+      step: p.step,
+      value: value[i],
+    });
     const output = document.createElement("output");
     output.textContent = input.value;
     input.addEventListener("input", () => {
@@ -159,11 +167,12 @@ export function vectorControl(name, value, onInput) {
   group.append(help);
   return {
     element: group,
-    set: (v) => v.forEach((x, i) => {
-      current[i] = x;
-      inputs[i].input.value = x;
-      inputs[i].output.textContent = String(x);
-    }),
+    set: (v) =>
+      v.forEach((x, i) => {
+        current[i] = x;
+        inputs[i].input.value = x;
+        inputs[i].output.textContent = String(x);
+      }),
   };
 }
 

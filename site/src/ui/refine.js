@@ -18,21 +18,25 @@ export class Refinement {
 
   /** The values to draw the next frame with. Jitter moves only invariant taps. */
   values(pipeline, scenePasses, camera, values) {
-    this.active = this.enabled && values.mode === "invariant" && this.sinceChange > 0 && pipeline.isHeld(scenePasses, camera);
+    this.active =
+      this.enabled && values.mode === "invariant" && this.sinceChange > 0 && pipeline.isHeld(scenePasses, camera);
     return this.active ? { ...values, tap_placement: "jittered", accumulate: "on" } : values;
   }
 
   /** After a frame: whether to draw another one. */
   more(pipeline, values) {
     this.sinceChange += 1;
-    return this.enabled && values.mode === "invariant" && (!this.active || pipeline.heldFrames < values.accumulate_frames);
+    return (
+      this.enabled && values.mode === "invariant" && (!this.active || pipeline.heldFrames < values.accumulate_frames)
+    );
   }
 
   /** A phrase for a status line: how far the mean has come. */
   describe(pipeline, values) {
     if (!this.active) return "";
     const n = pipeline.heldFrames;
-    return n < values.accumulate_frames ? `refining the held view: ${n} of ${values.accumulate_frames} frames` :
-      `refined: the mean of ${n} frames`;
+    return n < values.accumulate_frames
+      ? `refining the held view: ${n} of ${values.accumulate_frames} frames`
+      : `refined: the mean of ${n} frames`;
   }
 }

@@ -66,7 +66,10 @@ export function sunInView(camera, boxes, direction, radius = 0) {
   const centre = direction.clone().normalize();
   const forward = camera.getWorldDirection(new Vector3());
   if (forward.dot(centre) <= 0) return false;
-  const onScreen = camera.position.clone().addScaledVector(centre, (camera.near + camera.far) / 2).project(camera);
+  const onScreen = camera.position
+    .clone()
+    .addScaledVector(centre, (camera.near + camera.far) / 2)
+    .project(camera);
   if (Math.abs(onScreen.x) > 0.92 || Math.abs(onScreen.y) > 0.92) return false;
   const side = new Vector3(0, 1, 0).cross(centre);
   if (side.lengthSq() < 1e-8) side.set(1, 0, 0);
@@ -77,7 +80,11 @@ export function sunInView(camera, boxes, direction, radius = 0) {
   for (let k = 0; k < DISC_SAMPLES; k += 1) {
     const r = spread * Math.sqrt((k + 0.5) / DISC_SAMPLES);
     const a = k * GOLDEN_ANGLE;
-    const d = centre.clone().addScaledVector(side, r * Math.cos(a)).addScaledVector(up, r * Math.sin(a)).normalize();
+    const d = centre
+      .clone()
+      .addScaledVector(side, r * Math.cos(a))
+      .addScaledVector(up, r * Math.sin(a))
+      .normalize();
     if (!boxes.some((box) => new Ray(camera.position, d).intersectsBox(box))) clear += 1;
   }
   return clear >= DISC_SAMPLES / 2;

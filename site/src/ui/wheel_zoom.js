@@ -25,17 +25,21 @@ export function wheelZoom(container, canvas, controls) {
   canvas.addEventListener("focus", () => engage(true));
   canvas.addEventListener("blur", () => engage(false));
   // Capture on the container: this runs before the controls' own wheel listener on the canvas.
-  container.addEventListener("wheel", (event) => {
-    if (event.ctrlKey) {
-      controls().enableZoom = true; // this wheel zooms; preventDefault keeps the browser's page zoom out
-      event.preventDefault();
-      queueMicrotask(apply);
-      return;
-    }
-    if (engaged) return;
-    hint.hidden = false;
-    clearTimeout(hintTimer);
-    hintTimer = setTimeout(() => (hint.hidden = true), HINT_MS);
-  }, { capture: true, passive: false });
+  container.addEventListener(
+    "wheel",
+    (event) => {
+      if (event.ctrlKey) {
+        controls().enableZoom = true; // this wheel zooms; preventDefault keeps the browser's page zoom out
+        event.preventDefault();
+        queueMicrotask(apply);
+        return;
+      }
+      if (engaged) return;
+      hint.hidden = false;
+      clearTimeout(hintTimer);
+      hintTimer = setTimeout(() => (hint.hidden = true), HINT_MS);
+    },
+    { capture: true, passive: false },
+  );
   return { refresh: apply };
 }
