@@ -4,13 +4,12 @@ and NumPy executors, the shipped scenes, and a GL error check after every test."
 from __future__ import annotations
 
 import pytest
+from support.scenes import SCENE_FILES, shipped_scene
 
 from py_reference.gl_context import create_context
 from py_reference.gl_passes import GLPasses
 from py_reference.reference import ReferencePasses
-from py_reference.scene import load_scene, scene_files
-
-SCENE_FILES = scene_files()
+from py_reference.scene import load_scene
 
 
 @pytest.fixture(scope="session")
@@ -55,7 +54,7 @@ def open_sky(tmp_path):
 
 @pytest.fixture(params=[f.stem for f in SCENE_FILES])
 def scene(request):
-    return load_scene(next(f for f in SCENE_FILES if f.stem == request.param))
+    return shipped_scene(request.param)
 
 
 # -- the site, in headless Chromium -------------------------------------------------------

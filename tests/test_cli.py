@@ -9,8 +9,8 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from image_checks import assert_informative
+from support.scenes import SCENE_FILES
 
 from py_reference.cli import main
 from py_reference.image_io import read_image, write_image

@@ -9,8 +9,8 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from image_checks import assert_informative, peak
+from support.scenes import shipped_scene
 from test_skipping import Recording
 from thresholds import (
     FROXEL_CLOSED_FORM_EVERYWHERE,
@@ -26,7 +26,6 @@ from py_reference.errors import HarnessError
 from py_reference.froxel_grid import atlas_size, check_grid
 from py_reference.reference.participating_media import henyey_greenstein
 from py_reference.reference.raycast import view_directions
-from py_reference.scene import load_scene
 
 SIZE = (96, 54)
 SMALL_GRID = {"integration": "froxel", "froxel_width": 24, "froxel_height": 14, "froxel_slices": 20}
@@ -131,7 +130,7 @@ def test_history_follows_a_moving_camera(gl):
     256 steps), closer than the same grid without history. Measured RMSE over frames 8-11
     (fractions of peak): 2.4e-3 with the history, 4.2e-3 without (0.57); the benchmark
     measures 5 cm and 30 cm as well."""
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    scene = shipped_scene("colonnade")
     size = (160, 90)
     shots = [moved(scene, 0.005 * i) for i in range(12)]
     truth = {
@@ -161,7 +160,7 @@ def test_a_held_view_converges_with_the_history(gl):
     """32 jittered frames of a held view blended in the grid: nearer the truth than one
     frame without jitter (the froxels' centres alone). Measured RMSE: 8.7e-4 against
     3.0e-3 (0.29)."""
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    scene = shipped_scene("colonnade")
     size = (160, 90)
     truth = pass_graph.render(
         gl,
@@ -216,7 +215,7 @@ def test_the_per_pixel_history_and_upsample_stand_aside(gl, scene):
 
 
 def test_a_grid_nothing_changed_for_is_not_drawn_again(gl):
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    scene = shipped_scene("window_wall")
     still = dict(SMALL_GRID, jitter="none", froxel_history="off")
     for shots, values, drawn in (
         ([scene] * 3, still, 1),  # held, nothing moves: drawn once
@@ -241,7 +240,7 @@ def test_a_held_view_approaches_the_ground_truth(gl):
     march 4.3e-3 (0.54)."""
     from py_reference.reference.ground_truth import ground_truth
 
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    scene = shipped_scene("colonnade")
     size = (64, 36)
     params = dict(gl.manifest.defaults("volumetric"), jitter="none")
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from image_checks import assert_informative
+from support.scenes import SCENE_FILES
 
 from py_reference import goldens
 from py_reference.errors import HarnessError

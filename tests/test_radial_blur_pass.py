@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from image_checks import assert_close_to_peak, assert_informative, peak
+from support.scenes import shipped_scene
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import (
     CLASSIC_DIVERGES,
@@ -51,7 +52,7 @@ def check_against_reference(gl, ref, occlusion, params, name):
 
 @pytest.fixture(scope="module")
 def occlusion_maps(gl):
-    from conftest import SCENE_FILES
+    from support.scenes import SCENE_FILES
 
     from py_reference.scene import load_scene
 
@@ -127,11 +128,8 @@ def test_invariant_equals_classic_at_reference_samples(gl, occlusion_maps):
 
 
 def test_invariant_converges_and_classic_does_not(gl):
-    from conftest import SCENE_FILES
 
-    from py_reference.scene import load_scene
-
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    scene = shipped_scene("window_wall")
     occlusion = pass_graph.render(gl, scene, (160, 90), "occlusion", {})
     light = scene.light_uv(160, 90)[0].tolist()
 
@@ -214,7 +212,7 @@ def test_reduced_resolution_matches_reference(gl, ref, occlusion_maps, resolutio
 @pytest.fixture(scope="module")
 def scene_lights(gl):
     """Each scene's occlusion map at ODD_SIZE with its own sun's light_uv and light_radius."""
-    from conftest import SCENE_FILES
+    from support.scenes import SCENE_FILES
 
     from py_reference.scene import load_scene
 

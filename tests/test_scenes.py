@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from conftest import SCENE_FILES
+from support.scenes import SCENE_FILES
 
 from py_reference.errors import HarnessError
 from py_reference.scene import load_scene

@@ -10,11 +10,10 @@ from __future__ import annotations
 import json
 import random
 import re
-import shutil
-import subprocess
 
 import pytest
-from conftest import SCENE_FILES
+from support.node import run_node
+from support.scenes import SCENE_FILES, scene_file
 
 from py_reference import pass_graph
 from py_reference.errors import HarnessError
@@ -22,18 +21,12 @@ from py_reference.manifest import VECTOR_SIZES, load_manifest
 from py_reference.paths import REPO_ROOT, SHADERS_DIR
 from py_reference.scene import load_scene
 
-NODE = shutil.which("node")
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SIZE = (160, 90)
-pytestmark = pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 
 
 def run_js(cases: list[dict]) -> list[dict]:
-    result = subprocess.run(
-        [NODE, "site/tools/core_cases.mjs"], cwd=REPO_ROOT, input=json.dumps(cases), capture_output=True, text=True
-    )
-    assert result.returncode == 0, result.stderr
-    out = json.loads(result.stdout)
+    out = run_node("site/tools/core_cases.mjs", cases)
     assert len(out) == len(cases)
     return out
 
@@ -164,7 +157,7 @@ def test_option_defines_match():
 def scenes() -> list[tuple[str, object]]:
     """The shipped scenes, and one with the sun behind the camera and one with it far aside."""
     out = [(f.stem, load_scene(f)) for f in SCENE_FILES]
-    raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    raw = json.loads(scene_file("window_wall").read_text())
     for label, target in (("behind", [0.0, 2.0, 6.0]), ("aside", [-8.0, 2.0, -2.5])):  # aside: uv (12.0, 6.6)
         moved = json.loads(json.dumps(raw))
         moved["camera"]["position"], moved["camera"]["target"] = [0.0, 2.0, -2.0], target

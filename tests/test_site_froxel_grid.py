@@ -5,22 +5,17 @@ the smallest to past the largest texture of a WebGL2 device."""
 from __future__ import annotations
 
 import itertools
-import json
-import shutil
-import subprocess
 
-import pytest
+from support.node import run_node
 
 from py_reference.errors import HarnessError
 from py_reference.froxel_grid import atlas_size, atlas_tiles, check_grid
 from py_reference.manifest import load_manifest
-from py_reference.paths import REPO_ROOT, SHADERS_DIR
+from py_reference.paths import SHADERS_DIR
 
-NODE = shutil.which("node")
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 
 
-@pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_and_python_agree_on_the_grid():
     grid = MANIFEST.get_pass("froxel_scatter").grid
     defaults = MANIFEST.defaults("volumetric")
@@ -29,12 +24,8 @@ def test_js_and_python_agree_on_the_grid():
         for w, h, s, m in itertools.product((2, 97, 256), (2, 54, 256), (2, 5, 64, 65, 255, 256), (2048, 16384))
     ]
     cases.append({"values": dict(defaults, froxel_near=70.0), "maxSize": 16384})  # beyond max_distance
-    result = subprocess.run(
-        [NODE, "site/tools/froxel_grid_cases.mjs", json.dumps(cases)], cwd=REPO_ROOT, capture_output=True, text=True
-    )
-    assert result.returncode == 0, result.stderr
     refused = 0
-    for case, js in zip(cases, json.loads(result.stdout)):
+    for case, js in zip(cases, run_node("site/tools/froxel_grid_cases.mjs", cases)):
         values = case["values"]
         width, height, slices = (values[grid[r]] for r in ("width", "height", "slices"))
         assert js["tiles"] == atlas_tiles(slices) and tuple(js["atlas"]) == atlas_size(width, height, slices)

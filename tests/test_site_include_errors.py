@@ -2,17 +2,12 @@
 
 from __future__ import annotations
 
-import json
-import shutil
-import subprocess
-
 import pytest
+from support.node import run_node
 
 from py_reference.errors import HarnessError
 from py_reference.glsl_include import flatten
-from py_reference.paths import REPO_ROOT
 
-NODE = shutil.which("node")
 CASES = {
     "cycle": (
         {"a.glsl": '#include "b.glsl"\n', "b.glsl": '#include "a.glsl"\n'},
@@ -26,7 +21,8 @@ CASES = {
 }
 SCRIPT = """
 import { flatten } from './site/src/core/glsl_include.js';
-const cases = JSON.parse(process.argv[1]);
+import { readFileSync } from 'node:fs';
+const cases = JSON.parse(readFileSync(0, 'utf8'));
 const out = {};
 for (const [name, [files, entry]] of Object.entries(cases)) {
   try { flatten(files, entry); out[name] = null; } catch (e) { out[name] = e.message; }
@@ -35,13 +31,8 @@ console.log(JSON.stringify(out));
 """
 
 
-@pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_resolver_errors_match_python(tmp_path):
-    result = subprocess.run(
-        [NODE, "--input-type=module", "-e", SCRIPT, json.dumps(CASES)], cwd=REPO_ROOT, capture_output=True, text=True
-    )
-    assert result.returncode == 0, result.stderr
-    js = json.loads(result.stdout)
+    js = run_node(SCRIPT, CASES, inline=True)
     for name, (files, entry, phrase) in CASES.items():
         folder = tmp_path / name
         for file, text in files.items():

@@ -4,24 +4,15 @@ pick a pass's program) for every pass."""
 
 from __future__ import annotations
 
-import json
-import shutil
-import subprocess
-
-import pytest
+from support.node import run_node
 
 from py_reference.glsl_include import build_source
 from py_reference.manifest import load_manifest
-from py_reference.paths import REPO_ROOT, SHADERS_DIR
-
-NODE = shutil.which("node")
+from py_reference.paths import SHADERS_DIR
 
 
-@pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_and_python_resolvers_agree_on_every_file():
-    result = subprocess.run([NODE, "site/tools/flatten_shaders.mjs"], cwd=REPO_ROOT, capture_output=True, text=True)
-    assert result.returncode == 0, result.stderr
-    from_js = json.loads(result.stdout)["files"]
+    from_js = run_node("site/tools/flatten_shaders.mjs")["files"]
     files = sorted(
         str(p.relative_to(SHADERS_DIR)) for p in SHADERS_DIR.rglob("*") if p.suffix in {".glsl", ".vert", ".frag"}
     )
@@ -35,12 +26,9 @@ def test_js_and_python_resolvers_agree_on_every_file():
             assert [tuple(x) for x in js["lineMap"]] == list(python.line_map), f"{file} ({dialect}) line map differs"
 
 
-@pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_and_python_agree_on_option_defines():
-    result = subprocess.run([NODE, "site/tools/flatten_shaders.mjs"], cwd=REPO_ROOT, capture_output=True, text=True)
-    assert result.returncode == 0, result.stderr
     manifest = load_manifest(SHADERS_DIR / "manifest.json")
-    cases = json.loads(result.stdout)["options"]
+    cases = run_node("site/tools/flatten_shaders.mjs")["options"]
     assert sorted(cases) == sorted(manifest.passes)
     for pass_name, variants in cases.items():
         for variant in variants:

@@ -13,8 +13,8 @@ import json
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from site_page import goto_pass_lab
+from support.scenes import SCENE_FILES, scene_file, shipped_scene
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE, SITE_STAGE_RELATIVE
 
@@ -72,7 +72,7 @@ def decode(result: dict) -> np.ndarray:
 
 @pytest.fixture(scope="module")
 def inputs(gl):
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    scene = shipped_scene("window_wall")
     slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", {"rays_resolution": "full"})
     half = pass_graph.render_slots(gl, scene, ODD_SIZE, "rays", {"rays_resolution": "half"})["rays"]
     half_size = half.shape[1::-1]
@@ -196,13 +196,13 @@ def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, back
     messages = []
     page.on("console", lambda m: messages.append(m.text) if m.type == "error" else None)
     goto_pass_lab(page, site_origin)
-    for scene_file in SCENE_FILES:
-        scene = load_scene(scene_file)
+    for file in SCENE_FILES:
+        scene = load_scene(file)
         uv, _ = scene.light_uv(*ODD_SIZE)
         for resolution, upsample in REDUCED:
             settings = reduced_settings(resolution, upsample)
             slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", settings)
-            name = f"{backend}/{scene_file.stem}/{resolution}/{upsample}"
+            name = f"{backend}/{file.stem}/{resolution}/{upsample}"
             rays_peak = float(slots["rays"][..., :3].max())
             assert rays_peak > 0, f"{name}: no rays"
             blur_params = dict(
@@ -258,9 +258,9 @@ def test_the_pipeline_makes_reduced_resolution_rays_as_the_harness(launch, site_
     from test_skipping import Recording
 
     page = goto_pass_lab(launch("mesa").new_page(), site_origin)
-    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
-    raw = json.loads(scene_file.read_text())
-    scene = load_scene(scene_file)
+    wall = scene_file("window_wall")
+    raw = json.loads(wall.read_text())
+    scene = load_scene(wall)
     for resolution, upsample in REDUCED:
         settings = reduced_settings(resolution, upsample)
         name = f"{resolution}/{upsample}"
@@ -289,10 +289,10 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
     from test_skipping import Recording
 
     page = goto_pass_lab(launch("mesa").new_page(), site_origin)
-    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
-    raw = json.loads(scene_file.read_text())
+    wall = scene_file("window_wall")
+    raw = json.loads(wall.read_text())
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, load_scene(scene_file), ODD_SIZE, "composite", FROXEL)
+    slots = pass_graph.render_slots(recording, load_scene(wall), ODD_SIZE, "composite", FROXEL)
     ran, composite = site_frame(page, raw, "composite", FROXEL)
     assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
     assert "froxel_integrate" in ran and "temporal" not in ran and "volumetric_upsample" not in ran
@@ -308,7 +308,7 @@ def test_a_grid_larger_than_the_device_allows_is_refused_with_what_fits(chromium
     """Planned as for a device whose largest texture is 2048 (WebGL2's minimum), a grid
     whose atlas needs 4096 is not drawn: one message, naming the grids that fit."""
     page = goto_pass_lab(chromium.new_page(), site_origin)
-    raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    raw = json.loads(scene_file("window_wall").read_text())
     big = dict(FROXEL, froxel_width=256, froxel_height=144, froxel_slices=256)
     with pytest.raises(Exception) as error:
         page.evaluate(
@@ -340,9 +340,9 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
     from test_skipping import Recording
 
     page = goto_pass_lab(launch("mesa").new_page(), site_origin)
-    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")  # the scene with a spot light
-    raw = json.loads(scene_file.read_text())
-    scene = load_scene(scene_file)
+    wall = scene_file("window_wall")  # the scene with a spot light
+    raw = json.loads(wall.read_text())
+    scene = load_scene(wall)
     measured = {}
     settings = {}
     for stage in STAGES:
@@ -379,8 +379,8 @@ def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site
     again, the next frame must blend the previous frame's fog, not its own that it has
     just drawn into that target: the site against render_slots with that history."""
     page = goto_pass_lab(launch("mesa").new_page(), site_origin)
-    scene_file = next(f for f in SCENE_FILES if f.stem == "window_wall")
-    scene = load_scene(scene_file)
+    wall = scene_file("window_wall")
+    scene = load_scene(wall)
     values = {"resolution": "full"}
     first = pass_graph.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
     second = pass_graph.render_slots(
@@ -388,7 +388,7 @@ def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site
     )
     page.evaluate(
         "([s, o]) => passLab.open(s, o)",
-        [json.loads(scene_file.read_text()), {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}],
+        [json.loads(wall.read_text()), {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}],
     )
     page.evaluate("(v) => passLab.step('volumetric', v)", dict(values, temporal="off"))
     site = decode(page.evaluate("(v) => passLab.step('volumetric', v)", dict(values, temporal="on"))["image"])

@@ -10,8 +10,8 @@ import json
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from site_page import goto_pass_lab
+from support.scenes import SCENE_FILES, scene_file
 
 from py_reference import pass_graph
 from py_reference.manifest import load_manifest
@@ -36,7 +36,7 @@ def variants() -> list[dict]:
 
 def scenes() -> list[tuple[str, dict]]:
     out = [(f.stem, json.loads(f.read_text())) for f in SCENE_FILES]
-    behind = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    behind = json.loads(scene_file("window_wall").read_text())
     behind["camera"]["position"], behind["camera"]["target"] = [0.0, 2.0, -2.0], [0.0, 2.0, 6.0]  # back to the sun
     out.append(("window_wall, sun behind the camera", behind))
     return out

@@ -4,18 +4,13 @@ mode, lights near and far, densities short of the light and past it, with the cu
 
 from __future__ import annotations
 
-import json
-import shutil
-import subprocess
-
 import numpy as np
-import pytest
+from support.node import run_node
 
 from py_reference.manifest import load_manifest
-from py_reference.paths import REPO_ROOT, SHADERS_DIR
+from py_reference.paths import SHADERS_DIR
 from py_reference.reference.radial_blur import interleaved_gradient_noise, tap_layout
 
-NODE = shutil.which("node")
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 # Float64 in both, the same formulas in the same order but for library exp and log: a
 # few ulps of each tap's s and weight. Measured: 5.0e-16 relative.
@@ -23,11 +18,7 @@ LAYOUT_RELATIVE = 1e-12
 
 
 def run_js(cases: list[dict]) -> list:
-    result = subprocess.run(
-        [NODE, "site/tools/tap_layouts.mjs"], cwd=REPO_ROOT, input=json.dumps(cases), capture_output=True, text=True
-    )
-    assert result.returncode == 0, result.stderr
-    return json.loads(result.stdout)
+    return run_node("site/tools/tap_layouts.mjs", cases)
 
 
 CASES = [
@@ -51,7 +42,6 @@ CASES = [
 ]
 
 
-@pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_tap_layout_equals_the_reference():
     defaults = MANIFEST.defaults("radial_blur")
     cases, expected = [], []
@@ -78,7 +68,6 @@ def test_js_tap_layout_equals_the_reference():
     assert worst <= LAYOUT_RELATIVE
 
 
-@pytest.mark.skipif(NODE is None, reason="node is needed for the site")
 def test_js_noise_equals_the_reference():
     pixels = [(0.5, 0.5), (123.5, 77.5), (1919.5, 1079.5), (4000.5, 3.5)]
     got = run_js([{"noise": list(p)} for p in pixels])

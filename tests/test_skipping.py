@@ -7,13 +7,12 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from image_checks import assert_informative
+from support.scenes import shipped_scene
 from thresholds import FOG_CLIP_CONVERGED_STEPS, FOG_CLIP_GAIN, FOG_CLIP_TRANSMITTANCE
 
 from py_reference import pass_graph
 from py_reference.reference.radial_blur import tap_weight_and_decay
-from py_reference.scene import load_scene
 
 SIZE = (64, 36)
 
@@ -38,7 +37,7 @@ class Recording:
 
 @pytest.fixture
 def window_wall():
-    return load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    return shipped_scene("window_wall")
 
 
 @pytest.mark.parametrize(

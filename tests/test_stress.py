@@ -9,8 +9,8 @@ import json
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from image_checks import assert_close_to_peak
+from support.scenes import SCENE_FILES
 from synthetic import hdr_noise
 from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
 

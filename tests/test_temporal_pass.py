@@ -7,12 +7,11 @@ import dataclasses
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from image_checks import assert_informative, peak
+from support.scenes import shipped_scene
 
 from py_reference import pass_graph
 from py_reference.reference.ground_truth import ground_truth
-from py_reference.scene import load_scene
 
 SIZE = (64, 36)
 FEW_STEPS = {"steps": 8, "resolution": "full"}
@@ -20,7 +19,7 @@ FEW_STEPS = {"steps": 8, "resolution": "full"}
 
 @pytest.fixture(scope="module")
 def colonnade():
-    return load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    return shipped_scene("colonnade")
 
 
 def moved(scene, dx):
@@ -74,7 +73,7 @@ def test_accumulation_on_a_short_camera_path(gl, colonnade):
 
 
 def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
-    other = load_scene(next(f for f in SCENE_FILES if f.stem == "window_wall"))
+    other = shipped_scene("window_wall")
     other = dataclasses.replace(other, primitives=colonnade.primitives)  # same world, another view
     shots = [colonnade] * 4 + [other]
     frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS, cuts={4})
@@ -84,5 +83,22 @@ def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
 
 
 def test_temporal_off_passes_the_frame_through(gl, colonnade):
-    frames = pass_graph.render_sequence(gl, [colonnade] * 3, SIZE, "volumetric", dict(FEW_STEPS, temporal="off"))
-    np.testing.assert_array_equal(frames[-1]["volumetric"], frames[-1]["volumetric_frame"])
+    """The shader's own pass-through, drawn (the planner makes the pass an identity and
+    never draws it, so a sequence with the blend off cannot show it): with a valid
+    history that differs everywhere, TEMPORAL off returns this frame exactly, and on
+    blends the history in."""
+    frames = pass_graph.render_sequence(gl, [colonnade] * 2, SIZE, "volumetric", FEW_STEPS)
+    bindings = {
+        "previousViewMatrix": colonnade.view(),
+        "previousProjectionMatrix": colonnade.projection(*SIZE),
+        "historyValid": 1,
+    }
+    frame = frames[-1]["volumetric_frame"]
+    history = frame[..., :3].max() - frame  # a history unlike the frame at every pixel
+    history[..., 3] = 1.0
+    inputs = {"volumetric_frame": frame, "history": history, "depth": frames[-1]["depth"]}
+    values = gl.manifest.defaults("temporal")
+    off = pass_graph.run_image_pass(gl, "temporal", inputs, dict(values, temporal="off"), colonnade, bindings)
+    on = pass_graph.run_image_pass(gl, "temporal", inputs, dict(values, temporal="on"), colonnade, bindings)
+    np.testing.assert_array_equal(off, frame)
+    assert np.abs(on - frame).max() > 1e-3 * peak(frame), "with the blend on the history had no effect"

@@ -8,9 +8,9 @@ import json
 
 import numpy as np
 import pytest
-from conftest import SCENE_FILES
 from glsl_eval import evaluate_glsl
 from image_checks import assert_informative, peak
+from support.scenes import SCENE_FILES, scene_file, shipped_scene
 from thresholds import (
     CLOSED_FORM_RELATIVE,
     GROUND_TRUTH_RMSE,
@@ -213,7 +213,7 @@ def test_phase_function_is_finite_at_the_extremes(gl):
 
 
 def turned(tmp_path, edit) -> object:
-    raw = json.loads(next(f for f in SCENE_FILES if f.stem == "window_wall").read_text())
+    raw = json.loads(scene_file("window_wall").read_text())
     edit(raw)
     path = tmp_path / "turned.json"
     path.write_text(json.dumps(raw))
@@ -251,7 +251,7 @@ def test_off_screen_sun_still_lights_the_fog(gl, tmp_path, where):
 
 
 def test_more_steps_approach_the_ground_truth(gl):
-    scene = load_scene(next(f for f in SCENE_FILES if f.stem == "colonnade"))
+    scene = shipped_scene("colonnade")
     size = (48, 27)
     truth = ground_truth(scene, size, volumetric_params(gl, {"jitter": "none"}), gl.manifest.constants, steps=256)
     errors = []

@@ -1,12 +1,12 @@
 // Prints, as JSON, the site's froxel grid layout and size check (src/core/froxel_grid.js)
-// for the cases given as JSON in the first argument ([{values, maxSize}], values by
+// for the cases given as JSON on standard input ([{values, maxSize}], values by
 // parameter name); tests/test_site_froxel_grid.py holds them to py_reference/froxel_grid.py.
 import { readFileSync } from "node:fs";
 import { atlasSize, atlasTiles, gridOf, gridProblem } from "../src/core/froxel_grid.js";
 
 const manifest = JSON.parse(readFileSync(new URL("../../shaders/manifest.json", import.meta.url), "utf8"));
 const grid = Object.values(manifest.passes).find((p) => p.grid).grid;
-const cases = JSON.parse(process.argv[2]);
+const cases = JSON.parse(readFileSync(0, "utf8"));
 const out = cases.map(({ values, maxSize }) => {
   const [width, height, slices] = gridOf(grid, values);
   return {
