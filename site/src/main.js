@@ -53,6 +53,10 @@ mountGl(
   () => import("./demos/raymarch.js").then((m) => m.mountRaymarch),
   "The window wall scene filled with fog: shafts of sunlight through the windows and a spot light's cone.",
 );
+// An older shared link of the sandbox carried its settings but no #sandbox: open it there.
+if (new URLSearchParams(location.search).has("scene") && !location.hash) {
+  document.getElementById("sandbox")?.scrollIntoView();
+}
 mountTransmittance(document.getElementById("transmittance-figure"));
 mountPhase(document.getElementById("phase-figure"));
 mountFroxels(document.getElementById("froxel-figure"));

@@ -140,6 +140,7 @@ export function mountSandbox(root) {
       defaults: allDefaults,
       sun: [azimuth.input.value, elevation.input.value].map(Number),
       camera: [c.position.x, c.position.y, c.position.z, t.x, t.y, t.z],
+      anchor: "#sandbox",
     });
   }
   let saveTimer = 0;

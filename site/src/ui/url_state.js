@@ -31,7 +31,9 @@ export function readUrl(search, { scenes, stages }) {
   return state;
 }
 
-export function writeUrl({ scene, stage, values, defaults, camera, sun }) {
+/** The address of a demo's state: its settings as the query, the demo's own anchor as
+ *  the fragment, so that a shared link opens at the demo and not at the page's top. */
+export function writeUrl({ scene, stage, values, defaults, camera, sun, anchor }) {
   const query = new URLSearchParams();
   query.set("scene", scene);
   if (stage !== "composite") query.set("stage", stage);
@@ -40,5 +42,5 @@ export function writeUrl({ scene, stage, values, defaults, camera, sun }) {
   }
   if (sun) query.set("sun", sun.map((x) => +x.toFixed(2)).join(","));
   if (camera) query.set("camera", camera.map((x) => +x.toFixed(3)).join(","));
-  history.replaceState(null, "", `${location.pathname}?${query}${location.hash}`);
+  history.replaceState(null, "", `${location.pathname}?${query}${anchor}`);
 }
