@@ -229,6 +229,24 @@ def test_the_sun_sway_keeps_the_sun_in_sight(chromium, site_origin):
     opened.close()
 
 
+def test_setting_the_sun_stops_its_motion_and_says_so(chromium, site_origin):
+    """Issue 23, item 16: the azimuth a reader sets while the sun sways is kept (the sway
+    used to overwrite it within 200 ms): the motion stops, and the notice says why."""
+    opened = OpenedPage(
+        chromium, f"{site_origin}/index.html#sandbox", reduced_motion="no-preference", viewport=VIEWPORTS["desktop"]
+    )
+    opened.wait_frames(SANDBOX)
+    page = opened.page
+    page.wait_for_function("document.querySelector('#sandbox button[aria-pressed=true]') !== null")
+    slider = page.locator("#sandbox input[name=sun-azimuth]")
+    slider.evaluate("(e) => { e.value = '20'; e.dispatchEvent(new Event('input', { bubbles: true })); }")
+    page.wait_for_timeout(800)
+    assert float(slider.input_value()) == 20.0, "the sway overwrote the azimuth the reader set"
+    assert "stopped moving" in page.locator("#sandbox .notice").inner_text()
+    assert page.locator("#sandbox button", has_text="Move the sun").get_attribute("aria-pressed") == "false"
+    opened.close()
+
+
 def test_every_try_this_look_link_opens_its_preset(chromium, site_origin):
     opened = OpenedPage(chromium, f"{site_origin}/games.html", viewport=VIEWPORTS["desktop"])
     links = opened.page.eval_on_selector_all(

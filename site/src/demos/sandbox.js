@@ -207,7 +207,7 @@ export function mountSandbox(root) {
       unit: "°",
       meaning: "compass direction of the sun, 0 straight ahead of the scene's camera",
     },
-    () => applySun(),
+    () => setSunByHand(),
   );
   const elevation = rangeControl(
     {
@@ -220,7 +220,7 @@ export function mountSandbox(root) {
       unit: "°",
       meaning: "height of the sun above the horizon",
     },
-    () => applySun(),
+    () => setSunByHand(),
   );
   const colour = Object.assign(document.createElement("input"), { type: "color", id: "sun-colour" });
   const colourRow = document.createElement("div");
@@ -230,6 +230,16 @@ export function mountSandbox(root) {
     colour,
   );
   colour.addEventListener("input", () => applySun());
+  // A sun the reader places stays where it was put: a moving sun stops, and says so.
+  function setSunByHand() {
+    if (sway.running) {
+      setPlaying(false);
+      notice.hidden = false;
+      notice.textContent =
+        "The sun stopped moving so that it stays where you set it; “Move the sun” sways it again from there.";
+    }
+    applySun();
+  }
   function applySun() {
     const passes = demo.scenePasses;
     passes.sun.direction.copy(sunDirection(+azimuth.input.value, +elevation.input.value));
