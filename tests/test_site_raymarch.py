@@ -79,3 +79,33 @@ def test_the_froxel_grid_is_a_method_of_its_own(demo):
     change(demo, "integration", "per_pixel")
     assert steps.is_visible()
     assert demo.own_messages() == []
+
+
+def test_its_settings_live_in_the_address(chromium, site_origin):
+    """Issue 23, item 18: a change to the ray-marching demo is in the address (with
+    #raymarch), a reload brings it back, and the sandbox neither takes it nor warns."""
+    opened = OpenedPage(chromium, f"{site_origin}/index.html#raymarch", viewport=(560, 1200))
+    opened.page.locator(RAYMARCH).scroll_into_view_if_needed()
+    opened.wait_frames(RAYMARCH)
+    change(opened, "temporal", "off")
+    opened.page.wait_for_function("location.search.includes('temporal=off') && location.hash === '#raymarch'")
+    link = opened.page.url
+    opened.page.goto(link)
+    opened.page.locator(RAYMARCH).scroll_into_view_if_needed()
+    opened.wait_frames(RAYMARCH)
+    assert opened.page.eval_on_selector("#raymarch [name=temporal]", "e => e.value") == "off"
+    assert opened.page.locator("#raymarch .notice").is_hidden()
+    assert opened.page.locator("#sandbox .notice").is_hidden()
+    opened.close()
+
+
+def test_a_bad_setting_in_its_address_gets_its_notice(chromium, site_origin):
+    opened = OpenedPage(
+        chromium, f"{site_origin}/index.html?steps=many&tap_spacing=graded#raymarch", viewport=(560, 1200)
+    )
+    opened.page.locator(RAYMARCH).scroll_into_view_if_needed()
+    opened.wait_frames(RAYMARCH)
+    notice = opened.page.locator("#raymarch .notice").inner_text()
+    assert "steps" in notice and '"tap_spacing" is not a setting of this demo' in notice
+    assert opened.page.eval_on_selector("#raymarch [name=steps]", "e => e.dataset.value ?? e.value") == "64"
+    opened.close()

@@ -13,7 +13,7 @@ import { announcer } from "../ui/announcer.js";
 import { limitCamera } from "../ui/camera_limits.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { scenes } from "./scenes.js";
-import { readUrl } from "../ui/url_state.js";
+import { claimAddressOnUse, ownSearch, readUrl, writeUrl } from "../ui/url_state.js";
 
 // Parameters with controls here, pass by pass; `frame` is the pipeline's own counter.
 const CONTROLLED = {
@@ -82,8 +82,11 @@ const PRESETS = [
   },
 ];
 
+const ANCHOR = "#raymarch"; // the address is this demo's when its fragment names it
+
 export function mountRaymarch(root, sceneName = "window_wall") {
   const view = root.querySelector(".demo-view");
+  const notice = root.querySelector(".notice");
   const form = root.querySelector(".controls");
   const say = announcer(root.querySelector(".status"));
   const values = Object.assign({}, ...Object.keys(manifest.passes).map(defaults), { method: "both" });
@@ -155,11 +158,28 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     },
   });
 
+  let saveTimer = 0;
   const changed = ({ cut = false } = {}) => {
     if (cut) demo.pipeline.cut();
     settle = SETTLE_FRAMES;
     demo.requestRender();
+    clearTimeout(saveTimer);
+    saveTimer = setTimeout(saveUrl, 150);
   };
+  // This demo's state in the address (written only while the address is this demo's).
+  function saveUrl() {
+    const c = demo.camera;
+    const t = controls.target;
+    writeUrl({
+      scene: sceneName,
+      stage: "composite",
+      values,
+      defaults: defaultValues,
+      sun: [+azimuth.input.value, elevation],
+      camera: [c.position.x, c.position.y, c.position.z, t.x, t.y, t.z],
+      anchor: ANCHOR,
+    });
+  }
 
   const more = foldedGroup();
   const setters = {};
@@ -213,15 +233,22 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     }),
   );
   form.append(azimuth.element, more.element);
-  // A look given in the address (the Games page's froxel engines link here): its values
-  // for this demo's controls; the sandbox above reads the same address and says what
-  // was not valid.
-  for (const [name, value] of Object.entries(
-    readUrl(location.search, { scenes: Object.keys(scenes), stages: [] }).values,
-  )) {
-    if (!(name in setters)) continue;
+  // The address, when it is this demo's (#raymarch: the Games page's looks, or a link a
+  // reader shared): its values for this demo's controls, validated as the sandbox's are,
+  // and a notice of what was not valid or not a setting here.
+  const state = readUrl(ownSearch(ANCHOR), { scenes: Object.keys(scenes), stages: [] });
+  const notices = [...state.notices];
+  for (const [name, value] of Object.entries(state.values)) {
+    if (!(name in setters)) {
+      notices.push(`"${name}" is not a setting of this demo; ignored`);
+      continue;
+    }
     values[name] = value;
     setters[name](value);
+  }
+  if (notices.length) {
+    notice.hidden = false;
+    notice.textContent = `Some settings in the address were not valid and use their defaults: ${notices.join("; ")}.`;
   }
   showRelevant();
 
@@ -261,6 +288,15 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   demo.setScene(json);
   const controls = new OrbitControls(demo.camera, demo.canvas);
   controls.target.fromArray(json.camera.target);
+  if (state.camera) {
+    demo.camera.position.fromArray(state.camera.slice(0, 3));
+    controls.target.fromArray(state.camera.slice(3));
+  }
+  if (state.sun) {
+    azimuth.set(state.sun[0]);
+    setSun(state.sun[0]);
+  }
+  claimAddressOnUse(root, ANCHOR);
   controls.enableDamping = false;
   controls.listenToKeyEvents(demo.canvas);
   controls.update();

@@ -8,7 +8,7 @@ import { manifest } from "../gl/shader_library.js";
 import { stages } from "../core/pass_graph.js";
 import { foldedGroup, paramControl, presetControl, rangeControl, toggleButton } from "../ui/controls.js";
 import { createSway, sunAngles, sunDirection, sunInView, visibleSway } from "../ui/sun_motion.js";
-import { readUrl, writeUrl } from "../ui/url_state.js";
+import { claimAddressOnUse, ownSearch, readUrl, writeUrl } from "../ui/url_state.js";
 import { Refinement } from "../ui/refine.js";
 import { announcer } from "../ui/announcer.js";
 import { limitCamera } from "../ui/camera_limits.js";
@@ -58,7 +58,8 @@ export function mountSandbox(root) {
   // Every pass's defaults: the composite's method, say, has no slider here yet but must
   // have its value (screen space: the ray-marching demo is not on this page yet).
   const allDefaults = Object.assign({}, ...Object.keys(manifest.passes).map(defaults));
-  const state = readUrl(location.search, { scenes: sceneNames, stages: SANDBOX_STAGES });
+  const state = readUrl(ownSearch("#sandbox"), { scenes: sceneNames, stages: SANDBOX_STAGES });
+  claimAddressOnUse(root, "#sandbox");
   if (state.notices.length) {
     notice.hidden = false;
     notice.textContent = `Some settings in the address were not valid and use their defaults: ${state.notices.join("; ")}.`;

@@ -31,9 +31,29 @@ export function readUrl(search, { scenes, stages }) {
   return state;
 }
 
+// One address, one demo's state: the address belongs to the demo whose anchor it carries
+// (a bare one, as older links were, to the sandbox), and a reader's hand on another
+// demo's controls or picture moves it there. Only the owner reads or writes it, so a
+// demo that draws on by itself (a swaying sun) never overwrites another's link.
+let owner = typeof location === "undefined" ? "#sandbox" : location.hash || "#sandbox";
+
+/** The query of the address if it belongs to the demo at `anchor`, else an empty one. */
+export function ownSearch(anchor) {
+  return owner === anchor ? location.search : "";
+}
+
+/** The address follows the reader to this demo as soon as they use it. */
+export function claimAddressOnUse(root, anchor) {
+  for (const type of ["input", "change", "pointerdown", "wheel", "keydown"]) {
+    root.addEventListener(type, () => (owner = anchor), { capture: true });
+  }
+}
+
 /** The address of a demo's state: its settings as the query, the demo's own anchor as
- *  the fragment, so that a shared link opens at the demo and not at the page's top. */
+ *  the fragment, so that a shared link opens at the demo and not at the page's top. A
+ *  demo that does not own the address writes nothing. */
 export function writeUrl({ scene, stage, values, defaults, camera, sun, anchor }) {
+  if (owner !== anchor) return;
   const query = new URLSearchParams();
   query.set("scene", scene);
   if (stage !== "composite") query.set("stage", stage);
