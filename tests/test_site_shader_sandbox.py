@@ -333,3 +333,18 @@ def test_a_file_past_the_editors_bound_is_refused(sandbox):
     notice = sandbox.page.locator(f"{PAGE} .notice")
     assert "more than the 65536 the editor takes for one file" in notice.inner_text()
     assert "*" not in sandbox.page.locator(f"{PAGE} .tabs").inner_text()
+
+
+def test_a_compile_error_shows_where_the_eye_is(sandbox):
+    """Issue 23, item 20: with the editor in view, the message of a compile error is on
+    screen, above the code (it was below the fold); the pass picker names passes whole."""
+    sandbox.page.locator(f"{PAGE} .editor").scroll_into_view_if_needed()
+    edit(sandbox, "radial_blur.frag", BLUR.replace("void main", "void main broken"))
+    message = sandbox.page.locator(f"{PAGE} .problems li").first
+    box, editor = message.bounding_box(), sandbox.page.locator(f"{PAGE} .editor").bounding_box()
+    height = sandbox.page.viewport_size["height"]
+    assert 0 <= box["y"] and box["y"] + box["height"] <= height, f"message off screen at y={box['y']:.0f}"
+    assert box["y"] < editor["y"], "the message is not over the editor"
+    options = sandbox.page.eval_on_selector_all(f"{PAGE} #pass-picker option", "o => o.map(e => e.textContent)")
+    assert "radial_blur" in options and all(" " not in o for o in options)
+    assert len(sandbox.page.locator(f"{PAGE} .pass-meaning").inner_text()) > 20

@@ -317,12 +317,15 @@ export function mountShaderSandbox(root) {
   }
 
   // -- controls: pass, scene, stage, the pass's parameters, the edit's own sliders
+  // The picker names the passes; what the chosen one does is said in full beneath it.
   const passPicker = $("#pass-picker");
-  for (const [name, pass] of Object.entries(manifest.passes))
-    passPicker.add(new Option(`${name}: ${pass.meaning ?? ""}`.slice(0, 90), name));
+  const passMeaning = $(".pass-meaning");
+  for (const name of Object.keys(manifest.passes)) passPicker.add(new Option(name, name));
   passPicker.value = passName;
+  passMeaning.textContent = manifest.passes[passName].meaning ?? "";
   passPicker.addEventListener("change", () => {
     passName = passPicker.value;
+    passMeaning.textContent = manifest.passes[passName].meaning ?? "";
     openFile(passFiles(edits.files(), passName)[0]);
     sliders();
     demo.requestRender();
