@@ -174,7 +174,26 @@ def test_split_view_compares_two_settings(article):
     # Right: the pinned settings, as before. Left: the live ones, at maximum exposure.
     assert np.abs(after[:, half + 1 :] - before[:, half + 1 :]).max() <= 1 / 255
     assert after[:, :half].mean() > before[:, :half].mean() + 0.02
+    # The picture says which half is which (issue 23, item 22).
+    left, right = page.locator("#sandbox .split-label.left"), page.locator("#sandbox .split-label.right")
+    assert left.is_visible() and "live" in left.inner_text() and right.is_visible() and "pinned" in right.inner_text()
+    assert left.bounding_box()["x"] < right.bounding_box()["x"]
     article.screenshot("#sandbox .demo-view", "sandbox-split")
+    page.locator("#sandbox button", has_text="Unpin the right half").click()
+    assert left.is_hidden() and right.is_hidden()
+
+
+def test_a_preset_is_named_only_while_its_values_are_shown(article):
+    """Issue 23, item 22: after a preset is picked and then a slider moved, the menu no
+    longer names the preset."""
+    page = article.page
+    picker = page.locator("#sandbox-preset")
+    picker.select_option(index=1)
+    assert picker.input_value() == "0"
+    slider = page.locator("#sandbox input[name=exposure]")
+    slider.focus()
+    page.keyboard.press("ArrowRight")
+    assert picker.input_value() == ""
 
 
 def test_url_keeps_the_state(chromium, site_origin, article):

@@ -225,12 +225,17 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   }
   const defaultValues = { ...values };
   form.prepend(
-    presetControl("raymarch-preset", PRESETS, (preset) => {
-      Object.assign(values, defaultValues, preset.values);
-      for (const [name, set] of Object.entries(setters)) set(values[name]);
-      showRelevant();
-      changed({ cut: true });
-    }),
+    presetControl(
+      "raymarch-preset",
+      PRESETS,
+      (preset) => {
+        Object.assign(values, defaultValues, preset.values);
+        for (const [name, set] of Object.entries(setters)) set(values[name]);
+        showRelevant();
+        changed({ cut: true });
+      },
+      form,
+    ),
   );
   form.append(azimuth.element, more.element);
   // The address, when it is this demo's (#raymarch: the Games page's looks, or a link a

@@ -270,21 +270,36 @@ export function mountSandbox(root) {
 
   // Presets: each a query as the address holds it, applied over the defaults.
   pickerRow.after(
-    presetControl("sandbox-preset", PRESETS, (preset) => {
-      const chosen = readUrl(preset.query, { scenes: sceneNames, stages: SANDBOX_STAGES });
-      Object.assign(values, allDefaults, chosen.values);
-      for (const [name, set] of Object.entries(setters)) set(values[name]);
-      changed();
-    }),
+    presetControl(
+      "sandbox-preset",
+      PRESETS,
+      (preset) => {
+        const chosen = readUrl(preset.query, { scenes: sceneNames, stages: SANDBOX_STAGES });
+        Object.assign(values, allDefaults, chosen.values);
+        for (const [name, set] of Object.entries(setters)) set(values[name]);
+        changed();
+      },
+      form,
+    ),
   );
 
   // Split view, sun animation, reset.
   const buttons = document.createElement("div");
   buttons.className = "buttons";
+  // Labels on the picture itself, so that a glance says which half is which.
+  const halves = ["live: the settings below", "pinned"].map((text, i) =>
+    Object.assign(document.createElement("span"), {
+      className: `split-label ${i ? "right" : "left"}`,
+      textContent: text,
+      hidden: true,
+    }),
+  );
+  view.append(...halves);
   const split = toggleButton("Pin these settings to the right half", (pressed) => {
     pinned = pressed ? { ...values } : null;
     split.textContent = pinned ? "Unpin the right half" : "Pin these settings to the right half";
     root.dataset.split = pinned ? "on" : "off";
+    for (const label of halves) label.hidden = !pinned;
     changed();
   });
   const play = Object.assign(document.createElement("button"), { type: "button" });

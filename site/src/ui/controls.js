@@ -199,12 +199,17 @@ export function foldedGroup(summary = "More settings") {
 }
 
 /** A labelled select of presets ({label}); onPick(preset) when one is chosen. */
-export function presetControl(id, presets, onPick) {
+/** A select of looks; it names the preset picked only until a control of `form` changes
+ *  one of its values, then says "choose a look" again (it would name settings no longer shown). */
+export function presetControl(id, presets, onPick, form) {
   const select = Object.assign(document.createElement("select"), { id });
   select.add(new Option("choose a look", ""));
   presets.forEach((preset, i) => select.add(new Option(preset.label, String(i))));
   select.addEventListener("change", () => {
     if (select.value !== "") onPick(presets[+select.value]);
+  });
+  form.addEventListener("input", (event) => {
+    if (event.target !== select) select.value = "";
   });
   const row = Object.assign(document.createElement("div"), { className: "control" });
   row.append(Object.assign(document.createElement("label"), { htmlFor: id, textContent: "preset" }), select);
