@@ -305,3 +305,23 @@ def test_a_setting_past_the_frame_budget_asks_first(sandbox):
     ask.get_by_role("button", name="Go back").click()
     ask.wait_for(state="hidden")
     assert page.eval_on_selector("#sandbox input[name=samples]", "e => e.dataset.value") == "32"
+
+
+def test_a_phone_sees_the_figures_legend_and_that_equations_scroll(chromium, site_origin):
+    """Issue 23, item 21, at 390 px: the Beer-Lambert figure's legend lies under its
+    plot, not over the curves; a display equation wider than the column scrolls and
+    shows a glow at the edge where it runs on."""
+    opened = OpenedPage(chromium, f"{site_origin}/index.html", viewport=VIEWPORTS["phone"])
+    page = opened.page
+    canvas = page.locator("#transmittance-figure canvas").bounding_box()
+    legend = page.locator("#transmittance-figure .legend")
+    assert legend.locator("li").count() == 3
+    assert legend.bounding_box()["y"] >= canvas["y"] + canvas["height"] - 1
+    wide = page.eval_on_selector_all(
+        ".katex-display",
+        """es => es.filter(e => e.scrollWidth > e.clientWidth + 1)
+                 .map(e => getComputedStyle(e).backgroundImage)""",
+    )
+    assert wide, "no display equation overflows at 390 px: nothing to check"
+    assert all(image.count("gradient") == 4 for image in wide), wide
+    opened.close()

@@ -49,6 +49,9 @@ export function mountTransmittance(root) {
   );
   root.querySelector(".controls").append(control.element, glowControl.element);
 
+  const legend = Object.assign(document.createElement("ul"), { className: "legend" });
+  canvas.after(legend);
+
   function draw() {
     const { context: g, width: w, height: h } = prepareCanvas(canvas);
     const pad = 36;
@@ -72,7 +75,7 @@ export function mountTransmittance(root) {
       ["#e8edf2", "what the eye receives", (t) => t + glow * (1 - t)],
     ];
     g.lineWidth = 2;
-    curves.forEach(([colour, label, value], k) => {
+    curves.forEach(([colour, , value]) => {
       g.strokeStyle = colour;
       g.beginPath();
       for (let i = 0; i <= 200; i += 1) {
@@ -82,10 +85,18 @@ export function mountTransmittance(root) {
         else g.lineTo(x(d), y(v));
       }
       g.stroke();
-      g.fillStyle = colour;
-      g.fillText(label, w - pad - 200, pad - 10 + 15 * k);
     });
     g.lineWidth = 1;
+    // The legend is a list under the plot: drawn into it, on a phone it covered the curves.
+    legend.replaceChildren(
+      ...curves.map(([colour, label]) => {
+        const item = document.createElement("li");
+        const swatch = Object.assign(document.createElement("span"), { className: "swatch" });
+        swatch.style.background = colour;
+        item.append(swatch, label);
+        return item;
+      }),
+    );
     const half = sigma > 0 ? Math.log(2) / sigma : Infinity;
     const text =
       sigma > 0
