@@ -4,14 +4,105 @@
 // settings as points, log-log: the 99th percentile of HDR-FLIP against the converged look
 // (what shows rings and blocks), filled where the case looks converged (results.json's
 // looks_converged bounds), the Pareto front joined, the machine it was measured on
-// underneath, the legend as a list under it. A point's method, setting, time and error show
-// on hover, and on keyboard focus (the arrow keys step through the points, fastest first).
+// underneath, the legend as a list under it (a colour and a shape per method) and the
+// front as a folded table. A point's method, setting, time and error show on hover, on a
+// tap, and on keyboard focus (the arrow keys step through the points, fastest first).
 // The table under it comes from the same file.
 import results from "../../../benchmark/results.json";
 import { prepareCanvas } from "../ui/canvas2d.js";
 import { announcer } from "../ui/announcer.js";
 
-const COLOURS = ["#ffc870", "#7fc8ff", "#ff8a8a", "#a0e39a", "#d6a2ff", "#ffe066", "#7ee0d0", "#f0a0c8"];
+// Each method keeps one colour and one shape in every panel: ten colours that stay apart
+// on the dark page (Okabe and Ito's, lightened, and three more) and nine shapes, so no two
+// methods of fewer than ninety share both, and a reader who cannot tell two colours apart
+// still tells the shapes.
+const COLOURS = [
+  "#f0b040",
+  "#66c2ff",
+  "#2fc08f",
+  "#f0e442",
+  "#5a8fe0",
+  "#ff7a45",
+  "#e08fc2",
+  "#f2f2f2",
+  "#a6a6a6",
+  "#b39cff",
+];
+const SHAPES = ["circle", "square", "triangle", "diamond", "down", "cross", "plus", "star", "hexagon"];
+const METHODS = [...new Set(results.records.map((r) => r.method))];
+const styleOf = (method) => {
+  const i = METHODS.indexOf(method);
+  return { colour: COLOURS[i % COLOURS.length], shape: SHAPES[i % SHAPES.length] };
+};
+
+/** Trace one marker's outline at (x, y), about 2r across. */
+function markerPath(g, shape, x, y, r) {
+  g.beginPath();
+  const polygon = (corners, turn = 0) => {
+    for (let k = 0; k < corners; k += 1) {
+      const a = turn + (2 * Math.PI * k) / corners;
+      g[k ? "lineTo" : "moveTo"](x + r * Math.sin(a), y - r * Math.cos(a));
+    }
+    g.closePath();
+  };
+  if (shape === "circle") g.arc(x, y, r, 0, 2 * Math.PI);
+  else if (shape === "square") g.rect(x - 0.85 * r, y - 0.85 * r, 1.7 * r, 1.7 * r);
+  else if (shape === "triangle") polygon(3);
+  else if (shape === "down") polygon(3, Math.PI);
+  else if (shape === "diamond") polygon(4);
+  else if (shape === "hexagon") polygon(6);
+  else if (shape === "star") {
+    for (let k = 0; k < 10; k += 1) {
+      const a = (Math.PI * k) / 5;
+      const q = k % 2 ? 0.45 * r : 1.15 * r;
+      g[k ? "lineTo" : "moveTo"](x + q * Math.sin(a), y - q * Math.cos(a));
+    }
+    g.closePath();
+  } else {
+    const d = shape === "cross" ? 0.8 * r : r; // cross: an x; plus: a +
+    const lines =
+      shape === "cross"
+        ? [
+            [-d, -d, d, d],
+            [-d, d, d, -d],
+          ]
+        : [
+            [-d, 0, d, 0],
+            [0, -d, 0, d],
+          ];
+    for (const [x0, y0, x1, y1] of lines) {
+      g.moveTo(x + x0, y + y0);
+      g.lineTo(x + x1, y + y1);
+    }
+  }
+}
+
+/** A marker: filled where the case looks converged, an outline where it does not (the
+ *  two line shapes are drawn thick or thin instead). */
+function drawMarker(g, { colour, shape }, x, y, filled, r = 4.5) {
+  markerPath(g, shape, x, y, r);
+  g.strokeStyle = colour;
+  g.fillStyle = colour;
+  if (shape === "cross" || shape === "plus") {
+    g.lineWidth = filled ? 2.6 : 1.2;
+    g.stroke();
+  } else if (filled) g.fill();
+  else {
+    g.lineWidth = 1.4;
+    g.stroke();
+  }
+  g.lineWidth = 1;
+}
+
+/** The legend's swatch: the method's marker on a small canvas of its own. */
+function swatch(style) {
+  const c = Object.assign(document.createElement("canvas"), { className: "swatch-marker", width: 28, height: 28 });
+  const g = c.getContext("2d");
+  g.scale(2, 2);
+  drawMarker(g, style, 7, 7, true, 5);
+  c.setAttribute("aria-hidden", "true");
+  return c;
+}
 const FAMILY_NAMES = { screen: "screen space", march: "ray marching" };
 
 /** Indices of the points (time, error) on the Pareto front, fastest first (as pareto.py). */
@@ -43,6 +134,14 @@ export function mountBenchmark(root) {
   const tipSay = announcer(tip);
   canvas.after(legend);
   canvas.parentElement.append(tip);
+  const frontTable = document.createElement("details");
+  frontTable.className = "front";
+  const frontSummary = document.createElement("summary");
+  const table = document.createElement("table");
+  table.innerHTML = "<thead><tr><th>setting</th><th>time</th><th>HDR-FLIP p99</th></tr></thead><tbody></tbody>";
+  const frontRows = table.querySelector("tbody");
+  frontTable.append(frontSummary, table);
+  legend.after(frontTable);
   canvas.tabIndex = 0;
   let drawn = []; // {x, y, record}, fastest first
   let focused = -1;
@@ -83,19 +182,33 @@ export function mountBenchmark(root) {
     tip.style.top = `${point.y + canvas.offsetTop + 12}px`;
     tip.dataset.index = String(index);
   }
-  canvas.addEventListener("mousemove", (event) => {
+  // The nearest point to a pointer: within 10 px of a mouse, 24 px of a finger.
+  function pointAt(event) {
     const box = canvas.getBoundingClientRect();
     const [mx, my] = [event.clientX - box.left, event.clientY - box.top];
     let best = -1;
-    let bestDistance = 10; // px: the nearest point within this
+    let bestDistance = event.pointerType === "touch" ? 24 : 10;
     drawn.forEach((p, i) => {
       const d = Math.hypot(p.x - mx, p.y - my);
       if (d < bestDistance) [best, bestDistance] = [i, d];
     });
+    return best;
+  }
+  canvas.addEventListener("pointermove", (event) => {
+    if (event.pointerType === "touch") return; // a finger reads a point by tapping it
+    const best = pointAt(event);
     if (best >= 0) show(best);
     else if (focused < 0) tip.hidden = true;
   });
-  canvas.addEventListener("mouseleave", () => focused < 0 && (tip.hidden = true));
+  canvas.addEventListener("pointerdown", (event) => {
+    const best = pointAt(event);
+    if (best >= 0) show(best);
+    else tip.hidden = true;
+  });
+  canvas.addEventListener(
+    "pointerleave",
+    (event) => event.pointerType !== "touch" && focused < 0 && (tip.hidden = true),
+  );
   canvas.addEventListener("focus", () => show((focused = Math.max(focused, 0))));
   canvas.addEventListener("blur", () => {
     focused = -1;
@@ -124,6 +237,10 @@ export function mountBenchmark(root) {
     g.font = "12px sans-serif";
     g.strokeStyle = "#3a4654";
     g.fillStyle = "#c8d0d8";
+    // Ticks at 1, 2 and 5 of each decade; a label only where it clears the one before (at
+    // 390 px they ran together).
+    let clear = -Infinity;
+    const labels = []; // [left, right] of each tick label drawn, for the layout's record
     for (let p = Math.floor(tx0); p <= tx1; p += 1) {
       for (const m of [1, 2, 5]) {
         const t = m * 10 ** p;
@@ -132,7 +249,12 @@ export function mountBenchmark(root) {
         g.moveTo(x(t), pad.top);
         g.lineTo(x(t), h - pad.bottom);
         g.stroke();
-        g.fillText(`${Number(t.toPrecision(1))}x`, x(t) - 10, h - pad.bottom + 16);
+        const label = `${Number(t.toPrecision(1))}x`;
+        const half = g.measureText(label).width / 2;
+        if (x(t) - half < clear + 6) continue;
+        g.fillText(label, x(t) - half, h - pad.bottom + 16);
+        clear = x(t) + half;
+        labels.push([x(t) - half, clear]);
       }
     }
     for (let p = Math.ceil(ey0); p <= ey1; p += 1) {
@@ -164,37 +286,38 @@ export function mountBenchmark(root) {
     drawn = [...records]
       .sort((a, b) => a.time_ratio - b.time_ratio)
       .map((r) => ({ x: x(r.time_ratio), y: y(r.flip_p99), record: r }));
-    records.forEach((r) => {
-      const colour = COLOURS[methods.indexOf(r.method) % COLOURS.length];
-      g.beginPath();
-      g.arc(x(r.time_ratio), y(r.flip_p99), 3.5, 0, 2 * Math.PI);
-      if (r.looks_converged) {
-        g.fillStyle = colour;
-        g.fill();
-      } else {
-        g.strokeStyle = colour;
-        g.stroke();
-      }
-    });
+    for (const r of records) drawMarker(g, styleOf(r.method), x(r.time_ratio), y(r.flip_p99), r.looks_converged);
+    // What was drawn where, in CSS pixels (read by the browser tests): the axis labels and the points.
+    canvas.dataset.layout = JSON.stringify({ labels, points: drawn.map((d) => [d.x, d.y]) });
     legend.replaceChildren(
-      ...methods.map((method, k) => {
+      ...methods.map((method) => {
         const item = document.createElement("li");
-        const swatch = Object.assign(document.createElement("span"), { className: "swatch" });
-        swatch.style.background = COLOURS[k % COLOURS.length];
-        item.append(swatch, method);
+        item.append(swatch(styleOf(method)), method);
         return item;
       }),
     );
-    const listed = front.map(
-      (r) => `${r.method}, ${r.setting} (${r.time_ratio.toPrecision(2)}x, FLIP p99 ${r.flip_p99.toPrecision(2)})`,
+    // The front as a table of its own, folded under the figure; the caption says little.
+    frontRows.replaceChildren(
+      ...front.map((r) => {
+        const row = document.createElement("tr");
+        for (const text of [
+          `${r.method}, ${r.setting}`,
+          `${r.time_ratio.toPrecision(2)}x`,
+          r.flip_p99.toPrecision(2),
+        ]) {
+          row.append(Object.assign(document.createElement("td"), { textContent: text }));
+        }
+        return row;
+      }),
     );
+    frontSummary.textContent = `The Pareto front of this panel: ${front.length} settings, fastest first`;
     const converged = records
       .filter((r) => r.looks_converged && r.frames === 1)
       .sort((a, b) => a.time_ratio - b.time_ratio)[0];
     const fastest = converged
-      ? `The fastest that looks converged in one frame: ${converged.method}, ${converged.setting} (${converged.time_ratio.toPrecision(2)}x). `
-      : "";
-    const text = `${records.length} settings; filled points look converged (mean FLIP at most ${bound.flip}, 99th percentile at most ${bound.flip_p99}). ${fastest}On the Pareto front, fastest first: ${listed.join("; ")}.`;
+      ? ` The fastest that looks converged in one frame: ${converged.method}, ${converged.setting} (${converged.time_ratio.toPrecision(2)}x).`
+      : " None looks converged in one frame.";
+    const text = `${records.length} settings of ${methods.length} methods; filled points look converged (mean FLIP at most ${bound.flip}, 99th percentile at most ${bound.flip_p99}).${fastest}`;
     canvas.setAttribute("role", "img");
     say(text);
     canvas.setAttribute(
