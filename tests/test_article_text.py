@@ -86,3 +86,20 @@ def test_every_citation_has_its_reference_and_every_reference_is_cited():
 def test_a_dangling_citation_is_caught():
     cited, listed = _citations(ARTICLE.replace('href="#ref-chen2011"', 'href="#ref-chen2012"', 1))
     assert set(cited) - set(listed) == {"chen2012"}
+
+
+def test_every_equation_of_the_article_names_its_test_and_back():
+    """Each equation the code implements (div.equation in the article) is named by the
+    test that holds the shader to it (index.html#ANCHOR in that test's text), and every
+    anchor a test names is in the article: a reader can follow the text to its check."""
+    anchors = set(re.findall(r'<div class="equation" id="([a-z-]+)"', ARTICLE))
+    named = {}
+    for test in (REPO_ROOT / "tests").glob("test_*.py"):
+        text = test.read_text()
+        if "index.html#eq-" not in text or test.name == "test_article_text.py":
+            continue
+        for anchor in re.findall(r"#(eq-[a-z-]+)", text):
+            named.setdefault(anchor, set()).add(test.name)
+    assert len(anchors) >= 7
+    assert sorted(anchors - set(named)) == [], "equations no test names"
+    assert sorted(set(named) - anchors) == [], "anchors a test names that the article lacks"

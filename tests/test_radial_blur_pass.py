@@ -1,7 +1,10 @@
 """Radial blur pass: shader against the NumPy reference on scene occlusion maps and on
 HDR noise, in both modes and every tap layout (spacing, placement), and the properties
 they promise: invariance, convergence, graded taps converging faster than even ones,
-jittered taps moving each frame and averaging to the integral."""
+jittered taps moving each frame and averaging to the integral.
+
+The article's equations these tests hold the shaders to: index.html#eq-radial-blur (the
+classic sum) and #eq-graded-taps (where graded taps lie)."""
 
 from __future__ import annotations
 

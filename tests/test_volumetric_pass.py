@@ -1,6 +1,11 @@
 """Volumetric pass (ray-marched single scattering): against its same-inputs reference on
 every scene, against the closed form of homogeneous fog, against the ground truth with
-the sun behind the camera, and the phase function's normalisation in GLSL."""
+the sun behind the camera, and the phase function's normalisation in GLSL.
+
+The article's equations these tests hold the shaders to: index.html#eq-vre (the volume
+rendering equation), #eq-step-integral and #eq-march-order (the step's integral and the
+march's order), #eq-beer-lambert (homogeneous fog's closed form) and
+#eq-henyey-greenstein (the phase function)."""
 
 from __future__ import annotations
 
