@@ -1,10 +1,13 @@
 """Prints the article's bundle size (gzipped; every chunk it may load, the lazily loaded
-demos included) and its time to first frame in headless
-Chromium, on both GL back ends, as a table: `make site-metrics`.
+demos included), its time to first frame and how each demo follows a drag, in headless
+Chromium on both GL back ends, as tables: `make site-metrics`.
 
 Time to first frame is performance.now() when the sandbox finished drawing its first
-frame, median of five page loads in one browser; the machines are shared, so compare
-rows measured in the same run."""
+frame, median of five page loads in one browser. A drag is a reader orbiting a demo's
+picture for DRAG_SECONDS at 1440x900: DRAG_MOVES pointer moves sent at an even pace, the
+frames the demo presented meanwhile over the drag's wall time (it lasts longer when the
+page is too busy to take the moves), and how many of the moves the page handled while
+the button was down. The machines are shared, so compare rows measured in the same run."""
 
 from __future__ import annotations
 
@@ -19,6 +22,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 from browser import BACKENDS, CHROMIUM, QUIET, StaticServer, build_site  # noqa: E402
 
 LOADS = 5
+DRAG_SECONDS = 3.0
+DRAG_MOVES = 60
+DRAG_VIEWPORT = (1440, 900)
 
 
 # Chunks of other pages: the pass lab (a test page) and the Shader Sandbox's editor.
@@ -62,6 +68,58 @@ def first_frames(origin: str) -> dict[str, list[float]]:
     return times
 
 
+def drag(page, demo: str) -> dict:
+    """Orbit `demo`'s picture for DRAG_SECONDS: frames presented per second of the drag,
+    and the share of the pointer moves the page handled while the button was down."""
+    import time
+
+    view = page.locator(f"{demo} .demo-view")
+    view.scroll_into_view_if_needed()
+    page.wait_for_function(
+        "(s) => Number(document.querySelector(s).dataset.frames || 0) >= 1", arg=f"{demo} .demo-view"
+    )
+    page.wait_for_timeout(1500)  # let a held view finish refining
+    page.eval_on_selector(
+        f"{demo} canvas",
+        "c => { c.dataset.moves = '0'; c.addEventListener('pointermove', e => { if (e.buttons) c.dataset.moves = "
+        "String(Number(c.dataset.moves) + 1); }); }",
+    )
+    box = view.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    frames = int(view.get_attribute("data-frames"))
+    page.mouse.move(x, y)
+    page.mouse.down()
+    start = time.perf_counter()
+    for i in range(1, DRAG_MOVES + 1):
+        page.mouse.move(x + 200 * i / DRAG_MOVES, y + 40 * i / DRAG_MOVES)
+        pause = start + DRAG_SECONDS * i / DRAG_MOVES - time.perf_counter()
+        if pause > 0:
+            time.sleep(pause)
+    elapsed = time.perf_counter() - start
+    drawn = int(view.get_attribute("data-frames")) - frames
+    moves = int(page.eval_on_selector(f"{demo} canvas", "c => c.dataset.moves"))
+    page.mouse.up()
+    return {"fps": drawn / elapsed, "seconds": elapsed, "moves": moves}
+
+
+def drags(origin: str) -> dict[tuple[str, str], dict]:
+    from playwright.sync_api import sync_playwright
+
+    out = {}
+    with sync_playwright() as p:
+        for backend, args in BACKENDS.items():
+            browser = p.chromium.launch(executable_path=str(CHROMIUM), args=QUIET + args)
+            for demo in ("#sandbox", "#raymarch"):
+                page = browser.new_page(
+                    viewport={"width": DRAG_VIEWPORT[0], "height": DRAG_VIEWPORT[1]}, reduced_motion="reduce"
+                )
+                page.goto(f"{origin}/index.html{demo}")
+                out[(backend, demo)] = drag(page, demo)
+                page.close()
+            browser.close()
+    return out
+
+
 def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         dist = build_site(Path(tmp) / "dist")
@@ -74,11 +132,16 @@ def main() -> None:
         server = StaticServer(dist)
         try:
             times = first_frames(server.origin)
+            dragged = drags(server.origin)
         finally:
             server.close()
         print("| back end | first frame, median ms | spread (min-max) |\n|---|---:|---:|")
         for backend, values in times.items():
             print(f"| {backend} | {statistics.median(values):.0f} | {min(values):.0f}-{max(values):.0f} |")
+        print(f"\nA {DRAG_SECONDS:g} s drag of {DRAG_MOVES} pointer moves at {DRAG_VIEWPORT[0]}x{DRAG_VIEWPORT[1]}:\n")
+        print("| back end | demo | frames a second | drag lasted, s | moves handled |\n|---|---|---:|---:|---:|")
+        for (backend, demo), r in dragged.items():
+            print(f"| {backend} | {demo} | {r['fps']:.1f} | {r['seconds']:.1f} | {r['moves']} of {DRAG_MOVES} |")
 
 
 if __name__ == "__main__":
