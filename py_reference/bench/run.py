@@ -20,11 +20,11 @@ from ..scene import Scene, load_scene
 from .calibration import tap_cost, tap_cost_text
 from .cases import Case
 from .clock import choose_clock
-from .gpu_chain import GpuChain, renamed
+from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
-from .pairing import spread, time_pairs
 from .screen_methods import screen_cases
+from .timing import DRIFT_BOUND, check_across_scenes, time_cases, timed_within_bound
 from .upsample_floor import upsample_floors
 
 BASELINES = {
@@ -33,16 +33,6 @@ BASELINES = {
 }
 FAMILIES = ("screen", "march")
 CLOCK_CHECK_SIZE = (512, 512)
-# A group's baseline times the same draw for every case: its medians over the cases may
-# spread this far (greatest over least) before the group is timed again (RETIMES at most)
-# and then marked drifted. The same bound holds a group's baseline against the other
-# scenes' at that size. Measured on this machine (2026-12-18, llvmpipe, 2 cores): over
-# the four minutes of one group the baseline's medians spread 1.73x, while the group's
-# paired ratios matched another scene's of another day's run to within about 10 % (the
-# committed run's colonnade, timed unpaired, was 2.2x off). So the bound is where the
-# machine's state changes within a group by more than pairing is shown to absorb.
-DRIFT_BOUND = 2.0
-RETIMES = 2
 
 
 def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
@@ -126,10 +116,10 @@ def run(
                     if not found:
                         continue
                     key = (family, file.stem, size)
-                    groups.append(_timed_within_bound(key, time_group, progress))
+                    groups.append(timed_within_bound(key, time_group, progress))
                     records += found
                     retimers[key] = (scene, time_group)
-        _check_across_scenes(gl, chain, groups, retimers, progress)
+        check_across_scenes(groups, retimers, lambda scene, size: _upload_scene(gl, chain, scene, size), progress)
         froxel = None
         # The froxel grid's own tables are measured at the issue's sizes: only in a whole
         # run that includes 1280x720 (a small exploratory run skips them).
@@ -162,65 +152,6 @@ def run(
     finally:
         chain.release()
         gl.ctx.release()
-
-
-def _timed_within_bound(key, time_group, progress) -> dict:
-    """Time a group; while its baseline's medians spread past DRIFT_BOUND over its cases,
-    time it again (RETIMES at most), keeping the steadiest attempt; still past the bound,
-    it is marked drifted and its ratios are not quoted as findings."""
-    family, scene, size = key
-    attempts = []
-    for attempt in range(1 + RETIMES):
-        drift = time_group()
-        attempts.append(drift["baseline_spread"])
-        if drift["baseline_spread"] <= DRIFT_BOUND:
-            break
-        print(
-            f"[drift] {family} {scene} {size[0]}x{size[1]}: the baseline's medians spread "
-            f"{drift['baseline_spread']:.2f}x over the group (bound {DRIFT_BOUND:g}x)"
-            + ("; timing it again" if attempt < RETIMES else "; marked drifted"),
-            file=progress,
-            flush=True,
-        )
-    return {
-        "family": family,
-        "scene": scene,
-        "width": size[0],
-        "height": size[1],
-        **drift,
-        "attempts": attempts,
-        "drifted": drift["baseline_spread"] > DRIFT_BOUND,
-    }
-
-
-def _check_across_scenes(gl, chain, groups: list[dict], retimers: dict, progress) -> None:
-    """The baseline does the same work on every scene of one size (the screen-space blur
-    exactly; the march nearly: its early exit depends on the fog). A group whose baseline
-    median lies further than DRIFT_BOUND from the others' median is timed again (its
-    scene's inputs uploaded anew); if it still does, it is marked drifted."""
-    by_size: dict[tuple, list[dict]] = {}
-    for g in groups:
-        by_size.setdefault((g["family"], g["width"], g["height"]), []).append(g)
-    for (family, width, height), same in by_size.items():
-        if len(same) < 2:
-            continue
-        for g in same:
-            others = statistics.median(o["baseline_ms_median"] for o in same if o is not g)
-            g["across_scenes"] = g["baseline_ms_median"] / others
-            if spread([g["baseline_ms_median"], others]) <= DRIFT_BOUND:
-                continue
-            print(
-                f"[drift] {family} {g['scene']} {width}x{height}: its baseline took {g['across_scenes']:.2f}x the "
-                f"other scenes'; timing it again",
-                file=progress,
-                flush=True,
-            )
-            scene, time_group = retimers[(family, g["scene"], (width, height))]
-            _upload_scene(gl, chain, scene, (width, height))
-            again = _timed_within_bound((family, g["scene"], (width, height)), time_group, progress)
-            g.update({k: v for k, v in again.items() if k != "attempts"}, attempts=g["attempts"] + again["attempts"])
-            g["across_scenes"] = g["baseline_ms_median"] / others
-            g["drifted"] = g["drifted"] or spread([g["baseline_ms_median"], others]) > DRIFT_BOUND
 
 
 def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
@@ -352,46 +283,6 @@ def _sweep(
         return group["drift"]
 
     return out, time_group
-
-
-def time_cases(
-    chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs: int, label: str, progress=None
-) -> dict:
-    """Every case timed in `pairs` ABBA pairs with the baseline (pairing.py), the
-    baseline's steps drawn into textures of their own. Returns each case's timing fields
-    and the group's drift: the spread of the baseline's medians over the group's cases,
-    and the load average before and after."""
-    base_steps = renamed(baseline.build(chain, baseline.frames - 1), "baseline ")
-    draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
-    clock.time_ms(draw_baseline)  # compiled and warm for the group
-    load_before = os.getloadavg()
-    timed = []
-    for case in cases:
-        steps = case.build(chain, case.frames - 1)  # the steady-state frame
-        paired = time_pairs(clock.time_ms, draw_baseline, lambda: chain.draw(steps), pairs)
-        timed.append(
-            {
-                "time_ms_median": statistics.median(paired.case_ms),
-                "time_ms_min": min(paired.case_ms),
-                "time_ms_max": max(paired.case_ms),
-                **paired.record(),
-            }
-        )
-        if progress:
-            print(
-                f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
-                f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})",
-                file=progress,
-                flush=True,
-            )
-    medians = [t["baseline_ms_median"] for t in timed]
-    drift = {
-        "baseline_ms_median": statistics.median(medians),
-        "baseline_spread": spread(medians),
-        "load_before": list(load_before),
-        "load_after": list(os.getloadavg()),
-    }
-    return {"cases": timed, "drift": drift}
 
 
 def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:

@@ -14,7 +14,8 @@ from pathlib import Path
 from ..errors import HarnessError
 from ..scene import load_scene, scene_files
 from .report import targets
-from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene, time_cases
+from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene
+from .timing import time_cases
 
 # A replayed ratio may lie this far (as a factor) outside the committed interval. The
 # interval holds a run's own pair-to-pair scatter; between runs on this machine the
