@@ -32,10 +32,19 @@ export function readUrl(search, { scenes, stages }) {
 }
 
 // One address, one demo's state: the address belongs to the demo whose anchor it carries
-// (a bare one, as older links were, to the sandbox), and a reader's hand on another
-// demo's controls or picture moves it there. Only the owner reads or writes it, so a
+// (a bare one with settings, as older links were, to the sandbox; a bare one without, to
+// none, so that merely opening the article leaves its address alone), and a reader's hand
+// on a demo's controls or picture moves it there. Only the owner reads or writes it, so a
 // demo that draws on by itself (a swaying sun) never overwrites another's link.
-let owner = typeof location === "undefined" ? "#sandbox" : location.hash || "#sandbox";
+const DEMOS = ["#sandbox", "#raymarch"];
+let owner =
+  typeof location === "undefined"
+    ? null
+    : DEMOS.includes(location.hash)
+      ? location.hash
+      : !location.hash && location.search
+        ? "#sandbox"
+        : null;
 
 /** The query of the address if it belongs to the demo at `anchor`, else an empty one. */
 export function ownSearch(anchor) {
