@@ -219,14 +219,14 @@ export function mountShaderSandbox(root) {
         basicSetup,
         cpp(),
         darkTheme,
-        EditorState.transactionFilter.of((tr) => {
+        EditorState.changeFilter.of((tr) => {
           // A file past the editor's bound is refused before it is checked or compiled.
-          if (!tr.docChanged || tr.newDoc.length <= MAX_FILE) return tr;
+          if (tr.newDoc.length <= MAX_FILE) return true;
           say(
             `That change would make ${file} ${tr.newDoc.length} characters long, more than the ${MAX_FILE} the editor ` +
               "takes for one file; it was not made.",
           );
-          return [];
+          return false;
         }),
         EditorView.updateListener.of((update) => {
           if (!update.docChanged) return;
