@@ -263,6 +263,7 @@ def test_a_shared_link_is_a_view_that_keeps_the_readers_own_edits(chromium, site
     edit(reader, "radial_blur.frag", BRIGHTER)
     own = reader.page.evaluate(SAVED)
     assert "2.0 * radialBlurRays" in own
+    reader.page.goto("about:blank")  # a link opened anew, as from another page
     reader.page.goto(link)
     reader.wait_frames(VIEW)
     notice = reader.page.locator(f"{PAGE} .notice")
@@ -275,6 +276,7 @@ def test_a_shared_link_is_a_view_that_keeps_the_readers_own_edits(chromium, site
     reader.page.wait_for_function("document.querySelector('#shader-sandbox').dataset.drawn === '1'")
     assert "radial_blur.frag *" in reader.page.locator(f"{PAGE} .tabs").inner_text()
     assert reader.page.evaluate(SAVED) == own
+    reader.page.goto("about:blank")
     reader.page.goto(link)
     reader.wait_frames(VIEW)
     reader.page.locator(f"{PAGE} .notice button.keep-link").click()
@@ -289,6 +291,7 @@ def test_back_to_own_edits_leaves_the_link(chromium, site_origin, sandbox):
     reader = OpenedPage(chromium, f"{site_origin}/shader_sandbox.html", viewport=(1440, 900))
     reader.wait_frames(VIEW)
     edit(reader, "radial_blur.frag", BRIGHTER)
+    reader.page.goto("about:blank")
     reader.page.goto(link)
     reader.wait_frames(VIEW)
     reader.page.locator(f"{PAGE} .notice button.back-to-own").click()

@@ -55,6 +55,10 @@ export function mountShaderSandbox(root) {
   const status = $(".status");
   const edits = new Edits(shaderFiles);
   const fromLink = new URLSearchParams(location.hash.slice(1)).get("edits");
+  // A link pasted over this page's own address changes only its fragment: open it anew.
+  window.addEventListener("hashchange", () => {
+    if (new URLSearchParams(location.hash.slice(1)).has("edits")) location.reload();
+  });
   const said = fromLink ? edits.fromLink(fromLink) : edits.load();
   const say = (text, ...buttons) => {
     notice.hidden = false;
