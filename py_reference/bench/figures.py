@@ -6,6 +6,7 @@ kind in it) is the word "not measured", never a stale number."""
 
 from __future__ import annotations
 
+import math
 import statistics
 
 from ..manifest import load_manifest
@@ -169,7 +170,7 @@ def _polar(records: list[dict]) -> dict:
     if not full:
         return {k: MISSING for k in ("polar_rmse", "polar_ratio", "polar_p99", "polar_grid_per_pixel")}
     per_pixel = [
-        statistics.prod(int(n) for n in r["polar_grid"].split(" x ")) / (r["width"] * r["height"]) for r in full
+        math.prod(int(n) for n in r["polar_grid"].split(" x ")) / (r["width"] * r["height"]) for r in full
     ]
     return {
         "polar_rmse": _range([r["rmse"] for r in full], 2),
