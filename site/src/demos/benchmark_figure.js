@@ -94,7 +94,7 @@ export function mountBenchmark(root) {
     (results.calibration.ns_per_tap === null
       ? "The cost of one bilinear tap was not measured in this run."
       : `One bilinear tap cost ${results.calibration.ns_per_tap.toPrecision(3)} ns.`);
-  fillTargets(root.querySelector("tbody"));
+  fillTargets(root.querySelector("table.targets tbody")); // not the front's table inside the figure
   select.addEventListener("change", () => {
     focused = -1;
     tip.hidden = true;
