@@ -33,7 +33,7 @@ def test_chart_draws_and_names_the_machine(section):
     section.screenshot("#performance", "benchmark")
     machine = section.page.text_content("#benchmark-figure .machine")
     assert RESULTS["machine"]["gl_renderer"] in machine and RESULTS["machine"]["cpu"] in machine
-    rows = section.page.locator("#performance tbody tr").count()
+    rows = section.page.locator("#performance table.targets tbody tr").count()
     assert rows == len(RESULTS["targets"]) > 0
 
 

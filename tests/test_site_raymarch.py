@@ -25,6 +25,9 @@ def demo(chromium, site_origin):
 def change(demo, name, value):
     frames = demo.frames(RAYMARCH)
     demo.page.locator(f"#raymarch select[name={name}]").select_option(value)
+    # The demo draws only while its picture is on screen: look at it, as a reader would
+    # (after the section's screenshot the page can rest with the picture scrolled away).
+    demo.page.locator(RAYMARCH).scroll_into_view_if_needed()
     demo.wait_frames(RAYMARCH, frames + 1)
     demo.page.wait_for_timeout(100)
     return demo.canvas("#raymarch canvas")
