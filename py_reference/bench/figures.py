@@ -169,9 +169,7 @@ def _polar(records: list[dict]) -> dict:
     full = [r for r in polar if r["resolution"] == "full"]
     if not full:
         return {k: MISSING for k in ("polar_rmse", "polar_ratio", "polar_p99", "polar_grid_per_pixel")}
-    per_pixel = [
-        math.prod(int(n) for n in r["polar_grid"].split(" x ")) / (r["width"] * r["height"]) for r in full
-    ]
+    per_pixel = [math.prod(int(n) for n in r["polar_grid"].split(" x ")) / (r["width"] * r["height"]) for r in full]
     return {
         "polar_rmse": _range([r["rmse"] for r in full], 2),
         "polar_ratio": _range([r["time_ratio"] for r in full], 2),
