@@ -7,7 +7,7 @@ import os
 import sys
 from pathlib import Path
 
-from . import pass_graph
+from . import frame_loop, image_pass, pass_graph
 from .errors import HarnessError
 from .image_io import read_image, write_image
 from .manifest import load_manifest
@@ -59,7 +59,7 @@ def _executor(args):
 
 def _finish(executor, image, out: Path, display_overrides: dict[str, str]) -> None:
     if out.suffix.lower() == ".png":
-        image = pass_graph.display(executor, image, display_overrides)
+        image = frame_loop.display(executor, image, display_overrides)
     elif display_overrides:
         raise HarnessError(f"{', '.join(display_overrides)} only apply to .png output")
     write_image(out, image)
@@ -74,11 +74,11 @@ def cmd_render(args) -> None:
     if args.frames < 1:
         raise HarnessError(f"--frames {args.frames}: at least 1")
     if args.frames == 1:
-        image = pass_graph.render(executor, scene, _size(args.size), args.stage, overrides)
+        image = frame_loop.render(executor, scene, _size(args.size), args.stage, overrides)
     else:
         if "frame" in overrides:
             raise HarnessError("--frames numbers the frames itself; leave out --set frame")
-        frames = pass_graph.render_sequence(executor, [scene] * args.frames, _size(args.size), args.stage, overrides)
+        frames = frame_loop.render_sequence(executor, [scene] * args.frames, _size(args.size), args.stage, overrides)
         image = frames[-1][args.stage]
     _finish(executor, image, out, display)
 
@@ -100,7 +100,7 @@ def cmd_pass(args) -> None:
     params = pass_graph.resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[pass_.name]
     inputs = {slot: read_image(path) for slot, path in _pairs(args.inputs, "--in").items()}
     executor = _executor(args)
-    image = pass_graph.run_image_pass(executor, pass_.name, inputs, params)
+    image = image_pass.run_image_pass(executor, pass_.name, inputs, params)
     _finish(executor, image, out, display)
 
 

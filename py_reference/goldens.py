@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import OpenImageIO as oiio
 
-from . import pass_graph
+from . import frame_loop, pass_graph
 from .errors import HarnessError
 from .image_io import read_image, write_image
 from .manifest import SEQUENCE
@@ -145,7 +145,7 @@ def render_stages(executor, scene_file: Path) -> dict[str, np.ndarray]:
         slots = {}
         for stage in ends(manifest):
             slots.update(
-                pass_graph.render_slots(executor, scene, GOLDEN_SIZE, stage, _run_values(manifest, settings, stage))
+                frame_loop.render_slots(executor, scene, GOLDEN_SIZE, stage, _run_values(manifest, settings, stage))
             )
         out.update({name: slots[slot] for slot, name in kept.items()})
     return out

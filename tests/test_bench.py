@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from py_reference.bench.pareto import pareto_front
-from py_reference.bench.report import front_of, groups
+from py_reference.bench.targets import front_of, groups
 from py_reference.cli import main
 from py_reference.image_io import read_image
 
@@ -201,8 +201,9 @@ def test_the_froxel_study_at_a_small_scale(gl, tmp_path):
     from py_reference.bench import froxel_study
     from py_reference.bench.clock import choose_clock
     from py_reference.bench.gpu_chain import GpuChain
-    from py_reference.bench.report import froxel_targets, markdown
+    from py_reference.bench.report import markdown
     from py_reference.bench.run import _calibration_draw, _upload_scene
+    from py_reference.bench.targets import froxel_targets
     from py_reference.paths import SCENES_DIR
     from py_reference.scene import load_scene
 
@@ -331,7 +332,7 @@ def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, sett
     screen-space rays of the blur and composite over a black scene (the benchmark's), the
     fog after the case's frames of a held view (render_sequence). The errors the benchmark
     reports are those of the product's own passes, not of a set-up of its own."""
-    from py_reference import pass_graph
+    from py_reference import frame_loop, image_pass
     from py_reference.bench import run as bench_module
     from py_reference.bench.gpu_chain import GpuChain
     from py_reference.bench.march_methods import march_cases
@@ -350,20 +351,20 @@ def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, sett
     finally:
         chain.release()
     if family == "march":
-        expected = pass_graph.render_sequence(gl, [scene] * case.frames, size, "volumetric", case.values)[-1][
+        expected = frame_loop.render_sequence(gl, [scene] * case.frames, size, "volumetric", case.values)[-1][
             "volumetric"
         ]
     else:
         sun = {name: scene.from_scene(name, *size, gl.manifest.constants) for name in ("light_uv", "light_radius")}
         params = dict(gl.manifest.defaults("composite"), **case.values, **sun)
         blur = {name: params[name] for name in gl.manifest.defaults("radial_blur")}
-        rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": inputs["occlusion"]}, blur)
+        rays = image_pass.run_image_pass(gl, "radial_blur", {"occlusion": inputs["occlusion"]}, blur)
         images = {
-            "scene": pass_graph.black(*size),
+            "scene": image_pass.black(*size),
             "rays": rays,
             "occlusion": inputs["occlusion"],
             "depth": inputs["depth"],
         }
-        expected = pass_graph.run_image_pass(gl, "composite", images, params)
+        expected = image_pass.run_image_pass(gl, "composite", images, params)
     assert from_chain[..., :3].max() > 0
     np.testing.assert_array_equal(from_chain, expected)

@@ -10,7 +10,7 @@ from image_checks import assert_informative
 from synthetic import hdr_noise
 from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.reference.composite import near_light_mask
 from py_reference.sizes import reduced
 
@@ -26,8 +26,8 @@ def test_shader_adds_exactly_on_hdr_noise(gl, ref):
     for method in ("screen", "volumetric", "both"):
         inputs = {"scene": hdr_noise(1), "rays": hdr_noise(2), "volumetric": fog}
         params = params_of(gl, method=method)
-        shader = pass_graph.run_image_pass(gl, "composite", inputs, params)
-        expected = pass_graph.run_image_pass(ref, "composite", inputs, params)
+        shader = image_pass.run_image_pass(gl, "composite", inputs, params)
+        expected = image_pass.run_image_pass(ref, "composite", inputs, params)
         assert_informative(expected, "composite")
         # One multiply-add and one add: a few ulps of the result.
         relative = np.abs(shader[..., :3] - expected[..., :3]) / np.maximum(np.abs(expected[..., :3]), 1e-30)
@@ -36,8 +36,8 @@ def test_shader_adds_exactly_on_hdr_noise(gl, ref):
 
 def test_screen_method_adds_exactly(gl, ref):
     inputs = {"scene": hdr_noise(1), "rays": hdr_noise(2)}
-    shader = pass_graph.run_image_pass(gl, "composite", inputs, params_of(gl, method="screen"))
-    expected = pass_graph.run_image_pass(ref, "composite", inputs, params_of(gl, method="screen"))
+    shader = image_pass.run_image_pass(gl, "composite", inputs, params_of(gl, method="screen"))
+    expected = image_pass.run_image_pass(ref, "composite", inputs, params_of(gl, method="screen"))
     assert_informative(expected, "composite")
     relative = np.abs(shader[..., :3] - expected[..., :3]) / np.maximum(np.abs(expected[..., :3]), 1e-30)
     assert relative.max() <= COMPOSITE_RELATIVE, relative.max()
@@ -45,9 +45,9 @@ def test_screen_method_adds_exactly(gl, ref):
 
 def test_shader_matches_reference_on_scenes(gl, ref, scene):
     # Full-resolution rays: each pixel adds its own texel (reduced ones are tested below).
-    slots = pass_graph.render_slots(gl, scene, (160, 90), "composite", {"rays_resolution": "full"})
+    slots = frame_loop.render_slots(gl, scene, (160, 90), "composite", {"rays_resolution": "full"})
     inputs = {"scene": slots["scene"], "rays": slots["rays"]}
-    expected = pass_graph.run_image_pass(ref, "composite", inputs, params_of(gl, method="screen"))
+    expected = image_pass.run_image_pass(ref, "composite", inputs, params_of(gl, method="screen"))
     relative = np.abs(slots["composite"] - expected)[..., :3] / np.maximum(np.abs(expected[..., :3]), 1e-30)
     assert relative.max() <= COMPOSITE_RELATIVE
     assert (slots["rays"][..., :3] > 0.01).mean() > 0.05, "the rays add next to nothing"
@@ -60,14 +60,14 @@ def test_reduced_resolution_rays_are_upsampled_as_the_reference_does(gl, ref, sc
     the last block is partial) and upsampled in the composite."""
     size = (157, 91)
     settings = {"rays_resolution": resolution, "rays_upsample": upsample}
-    slots = pass_graph.render_slots(gl, scene, size, "composite", settings)
+    slots = frame_loop.render_slots(gl, scene, size, "composite", settings)
     divisor = {"half": 2, "quarter": 4}[resolution]
     assert slots["rays"].shape[1::-1] == reduced(size, divisor)
     inputs = {k: slots[k] for k in ("scene", "rays", "depth", "occlusion") if k in slots}
     assert ("depth" in inputs) == (upsample == "depth_aware"), "depth is drawn only for the depth-aware upsample"
     params = params_of(gl, rays_upsample=upsample, rays_resolution=resolution, near_light_radius=0.0)
-    shader = pass_graph.run_image_pass(gl, "composite", inputs, params)  # the upsample alone
-    expected = pass_graph.run_image_pass(ref, "composite", inputs, params)
+    shader = image_pass.run_image_pass(gl, "composite", inputs, params)  # the upsample alone
+    expected = image_pass.run_image_pass(ref, "composite", inputs, params)
     rays_peak = float(slots["rays"][..., :3].max())
     error = np.abs(shader - expected)[..., :3].max() / rays_peak
     assert error <= RAYS_UPSAMPLE_RELATIVE, f"{error:.3g} of the rays' peak"
@@ -79,10 +79,10 @@ def test_reduced_resolution_rays_approach_the_full_resolution_ones(gl, scene, up
     (Depth weights do not help these rays: they run on across silhouettes, so the
     benchmark shows the depth-aware upsample losing to the bilinear one.)"""
     size = (160, 90)
-    full = pass_graph.render(gl, scene, size, "composite", {"rays_resolution": "full"})
+    full = frame_loop.render(gl, scene, size, "composite", {"rays_resolution": "full"})
     errors = []
     for resolution in ("half", "quarter"):
-        low = pass_graph.render(
+        low = frame_loop.render(
             gl, scene, size, "composite", {"rays_resolution": resolution, "rays_upsample": upsample}
         )
         errors.append(float(np.sqrt(np.mean((low - full)[..., :3] ** 2))))
@@ -97,14 +97,14 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     the blur's own tolerance."""
     size = (157, 91)
     light = {"light_uv": [0.43, 0.61]}
-    slots = pass_graph.render_slots(gl, scene, size, "composite", {"rays_resolution": resolution})
+    slots = frame_loop.render_slots(gl, scene, size, "composite", {"rays_resolution": resolution})
     inputs = {k: slots[k] for k in ("scene", "rays", "occlusion")}
     params = params_of(gl, rays_resolution=resolution, **light)
-    patched = pass_graph.run_image_pass(gl, "composite", inputs, params)
-    plain = pass_graph.run_image_pass(gl, "composite", inputs, dict(params, near_light_radius=0.0))
+    patched = image_pass.run_image_pass(gl, "composite", inputs, params)
+    plain = image_pass.run_image_pass(gl, "composite", inputs, dict(params, near_light_radius=0.0))
     blur = dict(gl.manifest.defaults("radial_blur"), rays_resolution="full", **light)
-    full_rays = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]}, blur)
-    with_full = pass_graph.run_image_pass(
+    full_rays = image_pass.run_image_pass(gl, "radial_blur", {"occlusion": slots["occlusion"]}, blur)
+    with_full = image_pass.run_image_pass(
         gl, "composite", {"scene": slots["scene"], "rays": full_rays}, params_of(gl, **light)
     )
     box = near_light_mask(params, size, gl.manifest.get_pass("radial_blur").output_divisor[1][resolution])
@@ -113,7 +113,7 @@ def test_near_the_light_the_rays_are_the_full_resolution_ones(gl, ref, scene, re
     np.testing.assert_array_equal(patched[box], with_full[box])
     np.testing.assert_array_equal(patched[~box], plain[~box])
     assert np.abs(patched[box] - plain[box]).max() > 0, "the box changed nothing: the test would pass without it"
-    expected = pass_graph.run_image_pass(ref, "composite", inputs, params)
+    expected = image_pass.run_image_pass(ref, "composite", inputs, params)
     peak = float(full_rays[..., :3].max())
     error = np.abs(patched - expected)[..., :3].max() / peak
     assert error <= RADIAL_BLUR_RELATIVE, f"{error:.3g} of the rays' peak"
@@ -137,10 +137,10 @@ def test_near_light_reduces_the_error_of_reduced_rays(gl, scene):
     the sun's disc; the benchmark's upsample_floors table measures it)."""
     size = (320, 180)
     converged = {"samples": 4096, "tap_cutoff": 0.0}
-    reference = pass_graph.render(gl, scene, size, "composite", dict(converged, rays_resolution="full"))
+    reference = frame_loop.render(gl, scene, size, "composite", dict(converged, rays_resolution="full"))
     errors = {}
     for radius in (0.0, 0.05):
-        image = pass_graph.render(
+        image = frame_loop.render(
             gl, scene, size, "composite", dict(converged, rays_resolution="quarter", near_light_radius=radius)
         )
         errors[radius] = float(np.sqrt(np.mean((image - reference)[..., :3] ** 2)))
@@ -158,8 +158,8 @@ def test_accumulation_matches_reference(gl, ref):
         history[..., 3] = count
         inputs = {"scene": hdr_noise(1), "rays": hdr_noise(2), "composite_history": history}
         params = params_of(gl, accumulate="on", accumulate_frames=frames)
-        shader = pass_graph.run_image_pass(gl, "composite", inputs, params)
-        expected = pass_graph.run_image_pass(ref, "composite", inputs, params)
+        shader = image_pass.run_image_pass(gl, "composite", inputs, params)
+        expected = image_pass.run_image_pass(ref, "composite", inputs, params)
         assert_informative(expected, "accumulated")
         assert (shader[..., 3] == min(count + 1, frames)).all(), "the count in alpha"
         # A mix of two values and the add before it: a few ulps of the larger.
@@ -172,9 +172,9 @@ def test_a_held_view_accumulates_and_a_moved_one_starts_again(gl, scene):
     converged rays than one frame); a frame whose camera moved starts a new mean."""
     size = (96, 54)
     jittered = {"tap_placement": "jittered", "samples": 8, "accumulate": "on"}
-    frames = pass_graph.render_sequence(gl, [scene] * 8, size, "composite", jittered)
+    frames = frame_loop.render_sequence(gl, [scene] * 8, size, "composite", jittered)
     assert [float(f["composite"][0, 0, 3]) for f in frames] == [float(n) for n in range(1, 9)]
-    converged = pass_graph.render(
+    converged = frame_loop.render(
         gl,
         scene,
         size,
@@ -185,7 +185,7 @@ def test_a_held_view_accumulates_and_a_moved_one_starts_again(gl, scene):
     eight = float(np.abs(frames[-1]["composite"] - converged)[..., :3].mean())
     assert eight < 0.7 * one, f"8 frames {eight:.3g}, one {one:.3g}"
     shots = [scene, dataclasses.replace(scene, camera_position=scene.camera_position + np.array([0.05, 0.0, 0.0]))]
-    again = pass_graph.render_sequence(gl, shots, size, "composite", jittered)
+    again = frame_loop.render_sequence(gl, shots, size, "composite", jittered)
     assert float(again[1]["composite"][0, 0, 3]) == 1.0, "a moved camera kept the mean of another view"
 
 
@@ -203,10 +203,10 @@ def test_radial_upsample_averages_along_the_rays_not_across(gl):
     black = np.zeros((size[1], size[0], 4), np.float32)
     inputs = {"scene": black, "rays": rays, "occlusion": black}  # no near-light box: radius 0
     common = dict(rays_resolution="half", near_light_radius=0.0, light_uv=light)
-    radial = pass_graph.run_image_pass(
+    radial = image_pass.run_image_pass(
         gl, "composite", inputs, params_of(gl, rays_upsample="radial", denoise_taps=8, **common)
     )
-    bilinear = pass_graph.run_image_pass(gl, "composite", inputs, params_of(gl, rays_upsample="bilinear", **common))
+    bilinear = image_pass.run_image_pass(gl, "composite", inputs, params_of(gl, rays_upsample="bilinear", **common))
     away = (
         np.hypot(
             *np.meshgrid(

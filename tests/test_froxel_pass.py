@@ -21,10 +21,10 @@ from thresholds import (
     VOLUMETRIC_OUTLIER_PERCENT,
 )
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.errors import HarnessError
 from py_reference.froxel_grid import atlas_size, check_grid
-from py_reference.reference.participating_media import henyey_greenstein
+from py_reference.reference.lib.henyey_greenstein import henyey_greenstein
 from py_reference.reference.raycast import view_directions
 
 SIZE = (96, 54)
@@ -57,7 +57,7 @@ def channel_errors(shader, expected):
 def test_each_pass_matches_its_reference(gl, ref, scene, config):
     values = dict(SMALL_GRID, **CONFIGS[config])
     shots = [scene, moved(scene, 0.3, 0.05)]
-    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", values)
+    frames = frame_loop.render_sequence(gl, shots, SIZE, "volumetric", values)
     slots = frames[-1]
     params = dict(gl.manifest.defaults("volumetric"), **values, frame=1)
     previous = {
@@ -67,7 +67,7 @@ def test_each_pass_matches_its_reference(gl, ref, scene, config):
     }
     inputs = {k: slots[k] for k in ("sun_shadow", "spot_shadow") if k in slots}
     inputs["froxel_scattering_history"] = frames[0]["froxel_scattering"]
-    expected = pass_graph.run_image_pass(ref, "froxel_scatter", inputs, params, shots[1], previous, SIZE)
+    expected = image_pass.run_image_pass(ref, "froxel_scatter", inputs, params, shots[1], previous, SIZE)
     assert expected.shape[1::-1] == atlas_size(24, 14, 20)
     assert_informative(expected[..., :1], "froxels' sunlight")
     error = channel_errors(slots["froxel_scattering"], expected).max(axis=-1)
@@ -75,12 +75,12 @@ def test_each_pass_matches_its_reference(gl, ref, scene, config):
     assert outliers <= VOLUMETRIC_OUTLIER_PERCENT, f"scatter: {outliers:.2f}% of froxels off, worst {error.max():.3g}"
 
     grid = {"froxel_scattering": slots["froxel_scattering"]}
-    expected = pass_graph.run_image_pass(ref, "froxel_integrate", grid, params, shots[1], None, SIZE)
+    expected = image_pass.run_image_pass(ref, "froxel_integrate", grid, params, shots[1], None, SIZE)
     worst = channel_errors(slots["froxel_integrated"], expected).max()
     assert worst <= FROXEL_INTEGRATE_RELATIVE, f"integrate: {worst:.3g} of peak"
 
     lookup = {"depth": slots["depth"], "froxel_integrated": slots["froxel_integrated"]}
-    expected = pass_graph.run_image_pass(ref, "volumetric", lookup, params, shots[1])
+    expected = image_pass.run_image_pass(ref, "volumetric", lookup, params, shots[1])
     assert_informative(expected, "froxel lookup")
     worst = channel_errors(slots["volumetric_raw"], expected).max()
     assert worst <= FROXEL_LOOKUP_RELATIVE, f"lookup: {worst:.3g} of peak"
@@ -107,7 +107,7 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, case, above_eye, 
         "fog_top": top,
     }
     width, height = 320, 180
-    shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", values).astype(np.float64)
+    shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", values).astype(np.float64)
     directions = view_directions(open_sky, width, height)
     params = dict(gl.manifest.defaults("volumetric"), **values)
     phase = henyey_greenstein(
@@ -134,7 +134,7 @@ def test_history_follows_a_moving_camera(gl):
     size = (160, 90)
     shots = [moved(scene, 0.005 * i) for i in range(12)]
     truth = {
-        i: pass_graph.render(
+        i: frame_loop.render(
             gl,
             shots[i],
             size,
@@ -145,7 +145,7 @@ def test_history_follows_a_moving_camera(gl):
     }
 
     def error(values):
-        frames = pass_graph.render_sequence(gl, shots, size, "volumetric", dict(values, integration="froxel"))
+        frames = frame_loop.render_sequence(gl, shots, size, "volumetric", dict(values, integration="froxel"))
         return float(
             np.mean(
                 [np.sqrt(np.mean((frames[i]["volumetric"] - truth[i])[..., :3] ** 2)) / peak(truth[i]) for i in truth]
@@ -162,7 +162,7 @@ def test_a_held_view_converges_with_the_history(gl):
     3.0e-3 (0.29)."""
     scene = shipped_scene("colonnade")
     size = (160, 90)
-    truth = pass_graph.render(
+    truth = frame_loop.render(
         gl,
         scene,
         size,
@@ -170,8 +170,8 @@ def test_a_held_view_converges_with_the_history(gl):
         {"steps": 256, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0},
     )
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
-    held = pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
-    centres = pass_graph.render(gl, scene, size, "volumetric", {"integration": "froxel", "jitter": "none"})
+    held = frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
+    centres = frame_loop.render(gl, scene, size, "volumetric", {"integration": "froxel", "jitter": "none"})
     assert error(held) < 0.7 * error(centres), (error(held), error(centres))
 
 
@@ -190,14 +190,14 @@ def test_a_grid_over_the_texture_limit_names_the_largest_that_fits(gl):
 
 def test_a_first_slice_beyond_the_far_end_is_refused(gl, scene):
     with pytest.raises(HarnessError, match="froxel_near .* must be less than max_distance"):
-        pass_graph.render(
+        frame_loop.render(
             gl, scene, (32, 18), "volumetric", {"integration": "froxel", "froxel_near": 20.0, "max_distance": 10.0}
         )
 
 
 def test_no_medium_runs_no_grid_pass(gl, scene):
     recording = Recording(gl)
-    out = pass_graph.render(
+    out = frame_loop.render(
         recording, scene, (32, 18), "volumetric", {"integration": "froxel", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}
     )
     assert not {"froxel_scatter", "froxel_integrate", "volumetric"} & set(recording.ran), recording.ran
@@ -208,7 +208,7 @@ def test_the_per_pixel_history_and_upsample_stand_aside(gl, scene):
     """Under a froxel grid the lookup is at full resolution and its history is the grid's:
     the upsample and the temporal pass pass it on untouched."""
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, scene, (32, 18), "volumetric", dict(SMALL_GRID, resolution="half"))
+    slots = frame_loop.render_slots(recording, scene, (32, 18), "volumetric", dict(SMALL_GRID, resolution="half"))
     assert slots["volumetric_raw"].shape[:2] == (18, 32)
     assert slots["volumetric"] is slots["volumetric_raw"]
     assert "temporal" not in recording.ran and "volumetric_upsample" not in recording.ran
@@ -224,10 +224,10 @@ def test_a_grid_nothing_changed_for_is_not_drawn_again(gl):
         ([scene] * 3, dict(SMALL_GRID, jitter="none"), 3),  # a history is blended in: it moves on
     ):
         recording = Recording(gl)
-        frames = pass_graph.render_sequence(recording, shots, (32, 18), "volumetric", values)
+        frames = frame_loop.render_sequence(recording, shots, (32, 18), "volumetric", values)
         assert recording.ran.count("froxel_scatter") == drawn, (values, recording.ran)
         assert recording.ran.count("froxel_integrate") == drawn
-        fresh = pass_graph.render(gl, shots[-1], (32, 18), "volumetric", dict(values, frame=2))
+        fresh = frame_loop.render(gl, shots[-1], (32, 18), "volumetric", dict(values, frame=2))
         if values.get("froxel_history") == "off":
             np.testing.assert_array_equal(frames[-1]["volumetric"], fresh)  # what is kept is what would be drawn
 
@@ -246,9 +246,9 @@ def test_a_held_view_approaches_the_ground_truth(gl):
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
     grid = error(
-        pass_graph.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
+        frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
     )
     march = error(
-        pass_graph.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
+        frame_loop.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
     )
     assert grid < 0.8 * march, f"grid {grid:.3g}, march {march:.3g} of peak from the ground truth"

@@ -8,14 +8,14 @@ from image_checks import assert_informative, peak
 from synthetic import ODD_SIZE, edge_classes
 from thresholds import OCCLUSION_DIFFER, OCCLUSION_MAX_DIFFERING_PERCENT
 
-from py_reference import pass_graph
+from py_reference import frame_loop
 from py_reference.reference.raycast import primary_hits, sun_disc
 
 
 def test_shader_matches_ray_cast_except_at_edges(gl, ref, scene):
     width, height = ODD_SIZE
-    shader = pass_graph.render(gl, scene, ODD_SIZE, "occlusion", {})
-    expected = pass_graph.render(ref, scene, ODD_SIZE, "occlusion", {})
+    shader = frame_loop.render(gl, scene, ODD_SIZE, "occlusion", {})
+    expected = frame_loop.render(ref, scene, ODD_SIZE, "occlusion", {})
     assert_informative(expected, "reference occlusion")
     hits = primary_hits(scene, width, height)
     edges = edge_classes(hits.index, sun_disc(hits.directions, scene))
@@ -27,7 +27,7 @@ def test_shader_matches_ray_cast_except_at_edges(gl, ref, scene):
 
 
 def test_sun_sky_and_occluders_all_appear(gl, scene):
-    occlusion = pass_graph.render(gl, scene, ODD_SIZE, "occlusion", {})
+    occlusion = frame_loop.render(gl, scene, ODD_SIZE, "occlusion", {})
     rgb = occlusion[..., :3]
     sun = scene.sun_color * scene.sun_intensity
     sky = scene.sun_color * gl.manifest.defaults("occlusion")["sky"]
@@ -37,8 +37,8 @@ def test_sun_sky_and_occluders_all_appear(gl, scene):
 
 
 def test_sky_level_scales_only_the_open_sky(gl, scene):
-    low = pass_graph.render(gl, scene, (96, 54), "occlusion", {"sky": 0.0})
-    high = pass_graph.render(gl, scene, (96, 54), "occlusion", {"sky": 0.5})
+    low = frame_loop.render(gl, scene, (96, 54), "occlusion", {"sky": 0.0})
+    high = frame_loop.render(gl, scene, (96, 54), "occlusion", {"sky": 0.5})
     sky_pixels = np.isclose(high[..., :3], scene.sun_color * 0.5, rtol=1e-6).all(axis=-1)
     assert sky_pixels.any()
     assert (low[sky_pixels][:, :3] == 0).all()

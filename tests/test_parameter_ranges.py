@@ -9,7 +9,7 @@ from image_checks import assert_close_to_peak
 from synthetic import hdr_noise
 from thresholds import DISPLAY_ABSOLUTE, RADIAL_BLUR_RELATIVE
 
-from py_reference import pass_graph
+from py_reference import image_pass
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
 
@@ -38,8 +38,8 @@ def test_shader_matches_reference_across_the_range(gl, ref, pass_name, name, val
     image = hdr_noise(11, size=SIZE, peak=4.0)
     image[4:11, 6:14, :3] = 50.0
     inputs = {slot: image}
-    shader = pass_graph.run_image_pass(gl, pass_name, inputs, params)
-    expected = pass_graph.run_image_pass(ref, pass_name, inputs, params)
+    shader = image_pass.run_image_pass(gl, pass_name, inputs, params)
+    expected = image_pass.run_image_pass(ref, pass_name, inputs, params)
     assert np.isfinite(shader).all()
     if np.abs(expected[..., :3]).max() == 0:  # exposure 0, weight 0: exactly nothing
         assert np.abs(shader[..., :3]).max() == 0

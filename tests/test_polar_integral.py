@@ -13,7 +13,7 @@ from image_checks import assert_close_to_peak, assert_informative
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import POLAR_CELLS_GAIN, POLAR_CONVERGED_RMSE, POLAR_INTEGRAL_NOISE_RELATIVE, POLAR_INTEGRAL_RELATIVE
 
-from py_reference import pass_graph
+from py_reference import frame_loop
 from py_reference.bench.gpu_chain import GpuChain
 from py_reference.bench.polar_steps import polar_steps
 from py_reference.errors import HarnessError
@@ -49,7 +49,7 @@ def samples(gl):
 @pytest.mark.parametrize("divisor", [1, 2])
 def test_scene_maps_match_reference(gl, chain, name, divisor):
     scene = load_scene(f"scenes/{name}.json")
-    occlusion = pass_graph.render(gl, scene, SIZE, "occlusion", {})
+    occlusion = frame_loop.render(gl, scene, SIZE, "occlusion", {})
     light_uv, _ = scene.light_uv(*SIZE)
     p = plan(SIZE, divisor, invariant(gl, [float(c) for c in light_uv]), samples(gl), 4)
     expected = polar_rays(occlusion, p)
@@ -72,7 +72,7 @@ def test_converges_to_the_invariant_look(gl, name):
     """The integral each ray stands for, up to resampling: against 1024 midpoint taps at
     full resolution, and closer with more cells along each radius."""
     scene = load_scene(f"scenes/{name}.json")
-    occlusion = pass_graph.render(gl, scene, SIZE, "occlusion", {})
+    occlusion = frame_loop.render(gl, scene, SIZE, "occlusion", {})
     light_uv, _ = scene.light_uv(*SIZE)
     look = invariant(
         gl,

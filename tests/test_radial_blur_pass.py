@@ -24,7 +24,7 @@ from thresholds import (
     SPACINGS_AGREE,
 )
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.reference.radial_blur import ambiguous_pixels
 from py_reference.sizes import reduced
 
@@ -41,8 +41,8 @@ def check_against_reference(gl, ref, occlusion, params, name):
     """Every pixel but those where a tap lies within float32 rounding of a boundary of the
     disc's zone (ambiguous_pixels: measured 1 pixel in 60000, at 200 taps), where either
     side is right and the tap's weight differs by disc_tap_density."""
-    shader = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
-    expected = pass_graph.run_image_pass(ref, "radial_blur", {"occlusion": occlusion}, params)
+    shader = image_pass.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
+    expected = image_pass.run_image_pass(ref, "radial_blur", {"occlusion": occlusion}, params)
     ambiguous = ambiguous_pixels(
         occlusion.shape,
         params,
@@ -59,7 +59,7 @@ def occlusion_maps(gl):
 
     from py_reference.scene import load_scene
 
-    return {f.stem: pass_graph.render(gl, load_scene(f), ODD_SIZE, "occlusion", {}) for f in SCENE_FILES}
+    return {f.stem: frame_loop.render(gl, load_scene(f), ODD_SIZE, "occlusion", {}) for f in SCENE_FILES}
 
 
 # One tap toward a corner or outside lands on black geometry in some scenes: nothing to test.
@@ -133,7 +133,7 @@ def test_invariant_equals_classic_at_reference_samples(gl, occlusion_maps):
 def test_invariant_converges_and_classic_does_not(gl):
 
     scene = shipped_scene("window_wall")
-    occlusion = pass_graph.render(gl, scene, (160, 90), "occlusion", {})
+    occlusion = frame_loop.render(gl, scene, (160, 90), "occlusion", {})
     light = scene.light_uv(160, 90)[0].tolist()
 
     def rays(mode, samples):
@@ -206,7 +206,7 @@ def test_reduced_resolution_matches_reference(gl, ref, occlusion_maps, resolutio
     the block of occlusion texels it covers (ODD_SIZE leaves a partial last block)."""
     for name, occlusion in occlusion_maps.items():
         params = blur_params(gl, samples=64, light_uv=LIGHTS[light], rays_resolution=resolution)
-        shader = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
+        shader = image_pass.run_image_pass(gl, "radial_blur", {"occlusion": occlusion}, params)
         divisor = {"half": 2, "quarter": 4}[resolution]
         assert shader.shape[:2] == reduced(occlusion.shape[:2], divisor)
         check_against_reference(gl, ref, occlusion, params, f"radial_blur/{name}-{resolution}-{light}")
@@ -223,7 +223,7 @@ def scene_lights(gl):
     for f in SCENE_FILES:
         scene = load_scene(f)
         sun = {name: scene.from_scene(name, *ODD_SIZE, gl.manifest.constants) for name in ("light_uv", "light_radius")}
-        out[f.stem] = (pass_graph.render(gl, scene, ODD_SIZE, "occlusion", {}), sun)
+        out[f.stem] = (frame_loop.render(gl, scene, ODD_SIZE, "occlusion", {}), sun)
     return out
 
 

@@ -7,14 +7,14 @@ from image_checks import assert_close_to_peak, peak
 from synthetic import ODD_SIZE, edge_classes
 from thresholds import OCCLUSION_MAX_DIFFERING_PERCENT, scene_shading_tolerance
 
-from py_reference import pass_graph
+from py_reference import frame_loop
 from py_reference.reference.raycast import primary_hits, sun_disc
 
 
 def test_shader_matches_analytic_shading(gl, ref, scene):
     width, height = ODD_SIZE
-    shader = pass_graph.render(gl, scene, ODD_SIZE, "scene", {})
-    expected = pass_graph.render(ref, scene, ODD_SIZE, "scene", {})
+    shader = frame_loop.render(gl, scene, ODD_SIZE, "scene", {})
+    expected = frame_loop.render(ref, scene, ODD_SIZE, "scene", {})
     hits = primary_hits(scene, width, height)
     edges = edge_classes(hits.index, sun_disc(hits.directions, scene))
     tolerance = scene_shading_tolerance(scene)
@@ -24,7 +24,7 @@ def test_shader_matches_analytic_shading(gl, ref, scene):
 
 
 def test_geometry_is_lit_and_sky_is_behind_it(gl, scene):
-    image = pass_graph.render(gl, scene, (96, 54), "scene", {})
+    image = frame_loop.render(gl, scene, (96, 54), "scene", {})
     rgb = image[..., :3]
     assert np.isclose(rgb, scene.sky_color, rtol=1e-6).all(axis=-1).any(), "no sky"
     lit = ~np.isclose(rgb, scene.sky_color, rtol=1e-6).all(axis=-1) & (rgb.max(axis=-1) < scene.sun_intensity)

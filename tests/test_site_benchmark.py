@@ -10,7 +10,7 @@ import pytest
 from image_checks import assert_informative
 from site_page import OpenedPage
 
-from py_reference.bench.report import front_of, groups
+from py_reference.bench.targets import front_of, groups
 from py_reference.paths import BENCHMARK_DIR
 
 RESULTS = json.loads((BENCHMARK_DIR / "results.json").read_text())

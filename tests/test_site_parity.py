@@ -18,7 +18,7 @@ from support.scenes import SCENE_FILES, scene_file, shipped_scene
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE, SITE_STAGE_RELATIVE
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.scene import load_scene
 
 # The bound for SwiftShader, whose sampler and arithmetic are its own. Measured
@@ -73,8 +73,8 @@ def decode(result: dict) -> np.ndarray:
 @pytest.fixture(scope="module")
 def inputs(gl):
     scene = shipped_scene("window_wall")
-    slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", {"rays_resolution": "full"})
-    half = pass_graph.render_slots(gl, scene, ODD_SIZE, "rays", {"rays_resolution": "half"})["rays"]
+    slots = frame_loop.render_slots(gl, scene, ODD_SIZE, "composite", {"rays_resolution": "full"})
+    half = frame_loop.render_slots(gl, scene, ODD_SIZE, "rays", {"rays_resolution": "half"})["rays"]
     half_size = half.shape[1::-1]
     return {
         "occlusion": slots["occlusion"],
@@ -117,7 +117,7 @@ def test_browser_output_matches_the_harness(launch, site_origin, gl, inputs, bac
                     [pass_name, {k: encode(v) for k, v in images.items()}, params],
                 )
             )
-            harness_out = pass_graph.run_image_pass(gl, pass_name, images, params)
+            harness_out = image_pass.run_image_pass(gl, pass_name, images, params)
             name = f"{backend}/{pass_name}/{occlusion_name}/{overrides}"
             peak = float(np.abs(harness_out[..., :3]).max())
             assert peak > 0 and harness_out[..., :3].max() > harness_out[..., :3].min(), f"{name}: trivial output"
@@ -160,7 +160,7 @@ def test_half_float_targets_hold_the_demos_hdr_values(chromium, site_origin, gl,
             "([p, i, v]) => passLab.run(p, i, v, {half: true})", ["radial_blur", {"occlusion": encode(image)}, params]
         )
     )
-    harness_out = pass_graph.run_image_pass(gl, "radial_blur", {"occlusion": image}, params)
+    harness_out = image_pass.run_image_pass(gl, "radial_blur", {"occlusion": image}, params)
     assert np.isfinite(browser_out).all(), "half float overflowed"
     peak = float(np.abs(harness_out[..., :3]).max())
     assert 1000 < peak < 65504, peak
@@ -201,7 +201,7 @@ def test_reduced_resolution_rays_match_the_harness(launch, site_origin, gl, back
         uv, _ = scene.light_uv(*ODD_SIZE)
         for resolution, upsample in REDUCED:
             settings = reduced_settings(resolution, upsample)
-            slots = pass_graph.render_slots(gl, scene, ODD_SIZE, "composite", settings)
+            slots = frame_loop.render_slots(gl, scene, ODD_SIZE, "composite", settings)
             name = f"{backend}/{file.stem}/{resolution}/{upsample}"
             rays_peak = float(slots["rays"][..., :3].max())
             assert rays_peak > 0, f"{name}: no rays"
@@ -265,7 +265,7 @@ def test_the_pipeline_makes_reduced_resolution_rays_as_the_harness(launch, site_
         settings = reduced_settings(resolution, upsample)
         name = f"{resolution}/{upsample}"
         recording = Recording(gl)
-        slots = pass_graph.render_slots(recording, scene, ODD_SIZE, "composite", settings)
+        slots = frame_loop.render_slots(recording, scene, ODD_SIZE, "composite", settings)
         _, rays = site_frame(page, raw, "rays", settings)
         assert rays.shape == slots["rays"].shape, (
             f"{name}: rays of {rays.shape[1::-1]}, not {slots['rays'].shape[1::-1]}"
@@ -292,7 +292,7 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
     wall = scene_file("window_wall")
     raw = json.loads(wall.read_text())
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, load_scene(wall), ODD_SIZE, "composite", FROXEL)
+    slots = frame_loop.render_slots(recording, load_scene(wall), ODD_SIZE, "composite", FROXEL)
     ran, composite = site_frame(page, raw, "composite", FROXEL)
     assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
     assert "froxel_integrate" in ran and "temporal" not in ran and "volumetric_upsample" not in ran
@@ -347,7 +347,7 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
     settings = {}
     for stage in STAGES:
         recording = Recording(gl)
-        frames = pass_graph.render_sequence(recording, [scene, scene], ODD_SIZE, stage, settings)
+        frames = frame_loop.render_sequence(recording, [scene, scene], ODD_SIZE, stage, settings)
         page.evaluate("([s, o]) => passLab.open(s, o)", [raw, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
         page.evaluate("([stage, v]) => passLab.step(stage, v)", [stage, settings])
         second = page.evaluate("([stage, v]) => passLab.step(stage, v)", [stage, settings])
@@ -360,10 +360,10 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
         if stage == "volumetric":
             assert not np.array_equal(frames[0][stage], harness), "the second frame blended no history"
     # The display step (each tone map, sRGB) on the harness's HDR composite.
-    image = pass_graph.render(gl, scene, ODD_SIZE, "composite", {"method": "both"})
+    image = frame_loop.render(gl, scene, ODD_SIZE, "composite", {"method": "both"})
     for tonemap in gl.manifest.params["tonemap"].options:
         params = dict(gl.manifest.defaults(gl.manifest.display_pass), tonemap=tonemap)
-        harness = pass_graph.display(gl, image, {"tonemap": tonemap})
+        harness = frame_loop.display(gl, image, {"tonemap": tonemap})
         site = run_in_browser(page, gl.manifest.display_pass, {"image": image}, params)
         measured[f"display/{tonemap}"] = float(np.abs(site - harness).max()) / float(np.abs(harness).max())
     print({k: f"{v:.3g}" for k, v in measured.items()})
@@ -382,8 +382,8 @@ def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site
     wall = scene_file("window_wall")
     scene = load_scene(wall)
     values = {"resolution": "full"}
-    first = pass_graph.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
-    second = pass_graph.render_slots(
+    first = frame_loop.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
+    second = frame_loop.render_slots(
         gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="on", frame=1), previous=(scene, first)
     )
     page.evaluate(

@@ -17,7 +17,7 @@ from site_page import OpenedPage
 from test_skipping import Recording
 from thresholds import SITE_SKIP_RELATIVE
 
-from py_reference import pass_graph
+from py_reference import frame_loop
 from py_reference.paths import REPO_ROOT
 from py_reference.scene import load_scene
 
@@ -67,11 +67,11 @@ def site_frame(lab, raw, stage, overrides, shortcuts=True):
 
 
 def harness_ran(gl, raw, stage, overrides, tmp_path) -> list[str]:
-    """The passes pass_graph.render_slots draws for the same scene, stage and values."""
+    """The passes frame_loop.render_slots draws for the same scene, stage and values."""
     path = tmp_path / "scene.json"
     path.write_text(json.dumps(raw))
     recording = Recording(gl)
-    pass_graph.render_slots(recording, load_scene(path), SIZE, stage, overrides)
+    frame_loop.render_slots(recording, load_scene(path), SIZE, stage, overrides)
     return recording.ran
 
 
@@ -129,7 +129,7 @@ def with_sun(raw: dict, direction) -> dict:
 def harness_occlusion(gl, raw, tmp_path) -> np.ndarray:
     path = tmp_path / "scene.json"
     path.write_text(json.dumps(raw))
-    return pass_graph.render(gl, load_scene(path), SIZE, "occlusion", NO_SKY)
+    return frame_loop.render(gl, load_scene(path), SIZE, "occlusion", NO_SKY)
 
 
 class Session:
@@ -184,7 +184,7 @@ def test_a_black_occlusion_map_is_not_blurred(lab, session, gl, tmp_path):
     path = tmp_path / "scene.json"
     path.write_text(json.dumps(hidden))
     recording = Recording(gl)
-    harness = pass_graph.render_slots(recording, load_scene(path), SIZE, "rays", NO_SKY)
+    harness = frame_loop.render_slots(recording, load_scene(path), SIZE, "rays", NO_SKY)
     assert not harness["occlusion"][..., :3].any(), "the sun should be behind the wall"
     assert "radial_blur" not in recording.ran, "the harness skips this blur too"
     history, not_run, rays = session(hidden).frames_until_no_blur("rays", NO_SKY)

@@ -11,7 +11,7 @@ from image_checks import assert_informative
 from support.scenes import shipped_scene
 from thresholds import FOG_CLIP_CONVERGED_STEPS, FOG_CLIP_GAIN, FOG_CLIP_TRANSMITTANCE
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass, pass_graph
 from py_reference.reference.radial_blur import tap_weight_and_decay
 
 SIZE = (64, 36)
@@ -50,25 +50,25 @@ def window_wall():
 )
 def test_a_stage_runs_only_what_it_needs(gl, window_wall, stage, expected):
     recording = Recording(gl)
-    pass_graph.render(recording, window_wall, SIZE, stage, {})
+    frame_loop.render(recording, window_wall, SIZE, stage, {})
     assert recording.ran == expected
 
 
 def test_screen_method_runs_no_march(gl, window_wall):
     recording = Recording(gl)
-    pass_graph.render(recording, window_wall, SIZE, "composite", {"method": "screen"})
+    frame_loop.render(recording, window_wall, SIZE, "composite", {"method": "screen"})
     assert not {"volumetric", "sun_shadow", "spot_shadow", "depth"} & set(recording.ran)
 
 
 def test_sun_behind_the_camera_runs_no_occlusion_or_blur(gl, window_wall):
     behind = dataclasses.replace(window_wall, camera_target=2 * window_wall.camera_position - window_wall.camera_target)
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, behind, SIZE, "composite", {"method": "screen"})
+    slots = frame_loop.render_slots(recording, behind, SIZE, "composite", {"method": "screen"})
     assert recording.ran == ["scene"], "the composite of the scene and nothing is the scene"
     assert not slots["rays"][..., :3].any()
     # The near-light box's occlusion is not made either: the composite reads black there.
-    black = pass_graph.black(*SIZE)
-    unskipped = pass_graph.run_image_pass(
+    black = image_pass.black(*SIZE)
+    unskipped = image_pass.run_image_pass(
         gl,
         "composite",
         {"scene": slots["scene"], "rays": slots["rays"], "occlusion": black},
@@ -84,9 +84,9 @@ def test_with_the_sun_behind_the_camera_the_near_light_box_adds_nothing(gl, wind
     behind = dataclasses.replace(window_wall, camera_target=2 * window_wall.camera_position - window_wall.camera_target)
     recording = Recording(gl)
     settings = {"method": "both", "steps": 8, "sky": 0.5}  # a bright sky: the map would not be black
-    boxed = pass_graph.render_slots(recording, behind, SIZE, "composite", settings)
+    boxed = frame_loop.render_slots(recording, behind, SIZE, "composite", settings)
     assert "occlusion" not in recording.ran and "radial_blur" not in recording.ran
-    without = pass_graph.render(gl, behind, SIZE, "composite", dict(settings, near_light_radius=0.0))
+    without = frame_loop.render(gl, behind, SIZE, "composite", dict(settings, near_light_radius=0.0))
     assert boxed["composite"][..., :3].max() > 0
     np.testing.assert_array_equal(boxed["composite"], without)
 
@@ -95,9 +95,9 @@ def test_with_the_sun_behind_the_camera_the_near_light_box_adds_nothing(gl, wind
 def test_no_blur_when_it_adds_nothing(gl, window_wall, setting):
     recording = Recording(gl)
     setting = dict(setting, rays_resolution="full")  # compared with a blur at the map's size
-    slots = pass_graph.render_slots(recording, window_wall, SIZE, "rays", setting)
+    slots = frame_loop.render_slots(recording, window_wall, SIZE, "rays", setting)
     assert recording.ran == [], "neither the blur nor the occlusion map it would read should run"
-    occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
+    occlusion = frame_loop.render(gl, window_wall, SIZE, "occlusion", {})
     unskipped = gl.run_image(
         "radial_blur",
         {"occlusion": occlusion},
@@ -111,10 +111,10 @@ def test_no_blur_for_a_black_occlusion_map(gl, window_wall, resolution):
     behind_pillar = np.array([0.6, 0.3, -1.0])  # onto the solid wall right of the windows
     hidden = dataclasses.replace(window_wall, sun_direction=behind_pillar / np.linalg.norm(behind_pillar))
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0, "rays_resolution": resolution})
+    slots = frame_loop.render_slots(recording, hidden, SIZE, "rays", {"sky": 0.0, "rays_resolution": resolution})
     assert not slots["occlusion"][..., :3].any(), "the sun should be behind the wall"
     assert "radial_blur" not in recording.ran
-    unskipped = pass_graph.run_image_pass(
+    unskipped = image_pass.run_image_pass(
         gl,
         "radial_blur",
         {"occlusion": slots["occlusion"]},
@@ -126,7 +126,7 @@ def test_no_blur_for_a_black_occlusion_map(gl, window_wall, resolution):
 def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):
     """Stopping once the remaining weight is below tap_cutoff of the whole changes a
     pixel by at most tap_cutoff * exposure * (total weight) * (brightest texel)."""
-    occlusion = pass_graph.render(gl, window_wall, SIZE, "occlusion", {})
+    occlusion = frame_loop.render(gl, window_wall, SIZE, "occlusion", {})
     for mode, decay, samples in (("classic", 0.9, 256), ("invariant", 0.8, 128)):
         params = dict(
             gl.manifest.defaults("radial_blur"),
@@ -149,11 +149,11 @@ def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):
 def test_no_march_without_a_medium(gl, window_wall):
     clear = {"sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3, "resolution": "full"}
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, window_wall, SIZE, "volumetric", clear)
+    slots = frame_loop.render_slots(recording, window_wall, SIZE, "volumetric", clear)
     assert recording.ran == [], "no march, no shadow maps, no depth, no upsample, no history"
     params = dict(gl.manifest.defaults("volumetric"), **clear)
-    maps = {k: pass_graph.render(gl, window_wall, SIZE, k, {}) for k in ("depth", "sun_shadow", "spot_shadow")}
-    unskipped = pass_graph.run_image_pass(gl, "volumetric", maps, params, window_wall)
+    maps = {k: frame_loop.render(gl, window_wall, SIZE, k, {}) for k in ("depth", "sun_shadow", "spot_shadow")}
+    unskipped = image_pass.run_image_pass(gl, "volumetric", maps, params, window_wall)
     np.testing.assert_array_equal(slots["volumetric_raw"], unskipped)
     np.testing.assert_array_equal(slots["volumetric"], unskipped)  # upsample and temporal pass it on
 
@@ -165,14 +165,14 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     the temporal pass runs."""
     values = {"resolution": "full", "temporal": "off"}
     recording = Recording(gl)
-    slots = pass_graph.render_slots(recording, window_wall, SIZE, "volumetric", values)
+    slots = frame_loop.render_slots(recording, window_wall, SIZE, "volumetric", values)
     assert recording.ran == ["depth", "sun_shadow", "spot_shadow", "volumetric"]
     params = pass_graph.resolve_params(gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False)
     raw = slots["volumetric_raw"]
-    upsampled = pass_graph.run_image_pass(
+    upsampled = image_pass.run_image_pass(
         gl, "volumetric_upsample", {"depth": slots["depth"], "volumetric_raw": raw}, params["volumetric_upsample"]
     )
-    blended = pass_graph.run_image_pass(
+    blended = image_pass.run_image_pass(
         gl,
         "temporal",
         {"volumetric_frame": upsampled, "history": raw, "depth": slots["depth"]},
@@ -184,7 +184,7 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     np.testing.assert_array_equal(blended, raw)
     np.testing.assert_array_equal(slots["volumetric"], raw)
     recording.ran = []
-    pass_graph.render_sequence(recording, [window_wall] * 2, SIZE, "volumetric", dict(values, temporal="on"))
+    frame_loop.render_sequence(recording, [window_wall] * 2, SIZE, "volumetric", dict(values, temporal="on"))
     assert recording.ran.count("temporal") == 2 and "volumetric_upsample" not in recording.ran
 
 
@@ -194,10 +194,10 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     from py_reference.reference.volumetric import volumetric
 
     low = {"fog_top": 1.0, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0}
-    steps_view = pass_graph.render(gl, window_wall, SIZE, "volumetric", dict(low, march_view="steps"))
+    steps_view = frame_loop.render(gl, window_wall, SIZE, "volumetric", dict(low, march_view="steps"))
     missed = steps_view[..., 0] == 0
     assert 0.3 < missed.mean() < 0.9, f"{missed.mean():.0%} of rays missed the layer"
-    slots = pass_graph.render_slots(gl, window_wall, SIZE, "volumetric", low)
+    slots = frame_loop.render_slots(gl, window_wall, SIZE, "volumetric", low)
     clipped = slots["volumetric_raw"].astype(np.float64)
     assert (clipped[missed] == [0, 0, 0, 1]).all()
     assert_informative(clipped[~missed], "ground fog")
@@ -224,10 +224,10 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
 
 def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, window_wall):
     absorbing = {"sigma_s": [0.0] * 3, "sigma_a": [0.05, 0.1, 0.2], "resolution": "full"}
-    slots = pass_graph.render_slots(gl, window_wall, SIZE, "volumetric", absorbing)
+    slots = frame_loop.render_slots(gl, window_wall, SIZE, "volumetric", absorbing)
     raw = slots["volumetric_raw"]
     assert (raw[..., :3] == 0).all() and raw[..., 3].min() < 0.5
-    expected = pass_graph.run_image_pass(
+    expected = image_pass.run_image_pass(
         ref,
         "volumetric",
         {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")},
@@ -244,8 +244,8 @@ def test_shadow_maps_are_drawn_again_only_when_a_light_moves(gl, window_wall):
     )
     for shots, sun_maps in ((still, 1), (still[:2] + [turned], 2)):
         recording = Recording(gl)
-        frames = pass_graph.render_sequence(recording, shots, SIZE, "volumetric", {"steps": 8})
+        frames = frame_loop.render_sequence(recording, shots, SIZE, "volumetric", {"steps": 8})
         assert recording.ran.count("sun_shadow") == sun_maps
         assert recording.ran.count("spot_shadow") == 1
-        fresh = pass_graph.render_slots(gl, shots[-1], SIZE, "volumetric", {"steps": 8, "frame": 2})
+        fresh = frame_loop.render_slots(gl, shots[-1], SIZE, "volumetric", {"steps": 8, "frame": 2})
         np.testing.assert_array_equal(frames[-1]["sun_shadow"], fresh["sun_shadow"])

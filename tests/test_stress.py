@@ -14,7 +14,7 @@ from support.scenes import SCENE_FILES
 from synthetic import hdr_noise
 from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.reference.radial_blur import tap_weight_and_decay
 from py_reference.scene import load_scene
 
@@ -78,7 +78,7 @@ def test_rays_fall_as_decay_falls(gl):
 @pytest.mark.parametrize("size", [(1, 1), (3, 7), (4096, 16), (1024, 1024)])
 def test_every_stage_at_extreme_sizes(gl, size):
     scene = load_scene(SCENE_FILES[0])
-    slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both", "steps": 8, "samples": 16})
+    slots = frame_loop.render_slots(gl, scene, size, "composite", {"method": "both", "steps": 8, "samples": 16})
     for slot, image in slots.items():
         assert np.isfinite(image).all(), f"{slot} at {size}"
         assert (image[..., :3] >= 0).all(), f"{slot} at {size}"
@@ -101,10 +101,10 @@ def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
     }
     params = dict(gl.manifest.defaults("volumetric"), **overrides)
     size = (24, 14)
-    depth = pass_graph.render(gl, open_sky, size, "depth", {})
-    inputs = {"depth": depth, "sun_shadow": pass_graph.black(1, 1), "spot_shadow": pass_graph.black(1, 1)}
-    shader = pass_graph.run_image_pass(gl, "volumetric", inputs, params, open_sky)
-    expected = pass_graph.run_image_pass(ref, "volumetric", inputs, params, open_sky)
+    depth = frame_loop.render(gl, open_sky, size, "depth", {})
+    inputs = {"depth": depth, "sun_shadow": image_pass.black(1, 1), "spot_shadow": image_pass.black(1, 1)}
+    shader = image_pass.run_image_pass(gl, "volumetric", inputs, params, open_sky)
+    expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, open_sky)
     assert np.isfinite(shader).all() and (shader >= 0).all()
     assert (shader[..., 3] <= 1).all()
     g = params["g"]
@@ -130,7 +130,7 @@ def test_sun_behind_the_camera_throws_no_rays(gl, tmp_path):
     path.write_text(json.dumps(raw))
     scene = load_scene(path)
     assert scene.light_uv(64, 36)[1] <= 0
-    slots = pass_graph.render_slots(gl, scene, (64, 36), "composite", {"method": "screen"})
+    slots = frame_loop.render_slots(gl, scene, (64, 36), "composite", {"method": "screen"})
     assert (slots["rays"][..., :3] == 0).all()
     np.testing.assert_array_equal(slots["composite"][..., :3], slots["scene"][..., :3])
 
@@ -142,7 +142,7 @@ def test_sun_in_the_camera_plane(gl):
     right = scene.camera_to_world()[:3, 0]
     edge = dataclasses.replace(scene, sun_direction=right / np.linalg.norm(right))
     assert abs(edge.light_uv(64, 36)[1]) < 1e-12
-    slots = pass_graph.render_slots(gl, edge, (64, 36), "composite", {"method": "both", "steps": 8})
+    slots = frame_loop.render_slots(gl, edge, (64, 36), "composite", {"method": "both", "steps": 8})
     for slot, image in slots.items():
         assert np.isfinite(image).all(), slot
     assert not slots["rays"][..., :3].any()

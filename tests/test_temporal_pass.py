@@ -10,7 +10,7 @@ import pytest
 from image_checks import assert_informative, peak
 from support.scenes import shipped_scene
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
 
 SIZE = (64, 36)
@@ -28,7 +28,7 @@ def moved(scene, dx):
 
 def test_shader_matches_reference(gl, ref, colonnade):
     shots = [moved(colonnade, 0.0), moved(colonnade, 0.1)]
-    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
+    frames = frame_loop.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
     last, before = frames[-1], frames[0]
     bindings = {
         "previousViewMatrix": shots[0].view(),
@@ -36,7 +36,7 @@ def test_shader_matches_reference(gl, ref, colonnade):
         "historyValid": 1,
     }
     inputs = {"volumetric_frame": last["volumetric_frame"], "history": before["volumetric"], "depth": last["depth"]}
-    expected = pass_graph.run_image_pass(ref, "temporal", inputs, gl.manifest.defaults("temporal"), shots[1], bindings)
+    expected = image_pass.run_image_pass(ref, "temporal", inputs, gl.manifest.defaults("temporal"), shots[1], bindings)
     assert_informative(expected, "temporal reference")
     # Reprojection, a bilinear history tap, clamp and blend in float32: measured 2.6e-6.
     assert np.abs(last["volumetric"] - expected).max() <= 1e-5 * peak(expected)
@@ -50,10 +50,10 @@ def test_accumulated_jitter_approaches_the_ground_truth(gl, colonnade):
     params = dict(gl.manifest.defaults("volumetric"), jitter="none", resolution="full")
     truth = ground_truth(colonnade, SIZE, params, gl.manifest.constants, steps=256)
     error = lambda image: float(np.sqrt(((image - truth)[..., :3] ** 2).mean())) / peak(truth)  # noqa: E731
-    frames = pass_graph.render_sequence(gl, [colonnade] * 32, SIZE, "volumetric", FEW_STEPS)
+    frames = frame_loop.render_sequence(gl, [colonnade] * 32, SIZE, "volumetric", FEW_STEPS)
     single = error(frames[-1]["volumetric_frame"])
     dense = error(
-        pass_graph.render(gl, colonnade, SIZE, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
+        frame_loop.render(gl, colonnade, SIZE, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
     )
     accumulated = error(frames[-1]["volumetric"])
     assert accumulated < 0.25 * single and accumulated < dense, (single, dense, accumulated)
@@ -68,7 +68,7 @@ def test_accumulation_on_a_short_camera_path(gl, colonnade):
     params = dict(gl.manifest.defaults("volumetric"), jitter="none", resolution="full")
     truth = ground_truth(shots[-1], SIZE, params, gl.manifest.constants, steps=256)
     error = lambda image: float(np.sqrt(((image - truth)[..., :3] ** 2).mean())) / peak(truth)  # noqa: E731
-    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
+    frames = frame_loop.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
     assert error(frames[-1]["volumetric"]) < 0.6 * error(frames[-1]["volumetric_frame"])
 
 
@@ -76,8 +76,8 @@ def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
     other = shipped_scene("window_wall")
     other = dataclasses.replace(other, primitives=colonnade.primitives)  # same world, another view
     shots = [colonnade] * 4 + [other]
-    frames = pass_graph.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS, cuts={4})
-    fresh = pass_graph.render(gl, other, SIZE, "volumetric", dict(FEW_STEPS, frame=4))
+    frames = frame_loop.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS, cuts={4})
+    fresh = frame_loop.render(gl, other, SIZE, "volumetric", dict(FEW_STEPS, frame=4))
     assert_informative(fresh, "after the cut")
     np.testing.assert_array_equal(frames[-1]["volumetric"], fresh)
 
@@ -87,7 +87,7 @@ def test_temporal_off_passes_the_frame_through(gl, colonnade):
     never draws it, so a sequence with the blend off cannot show it): with a valid
     history that differs everywhere, TEMPORAL off returns this frame exactly, and on
     blends the history in."""
-    frames = pass_graph.render_sequence(gl, [colonnade] * 2, SIZE, "volumetric", FEW_STEPS)
+    frames = frame_loop.render_sequence(gl, [colonnade] * 2, SIZE, "volumetric", FEW_STEPS)
     bindings = {
         "previousViewMatrix": colonnade.view(),
         "previousProjectionMatrix": colonnade.projection(*SIZE),
@@ -98,7 +98,7 @@ def test_temporal_off_passes_the_frame_through(gl, colonnade):
     history[..., 3] = 1.0
     inputs = {"volumetric_frame": frame, "history": history, "depth": frames[-1]["depth"]}
     values = gl.manifest.defaults("temporal")
-    off = pass_graph.run_image_pass(gl, "temporal", inputs, dict(values, temporal="off"), colonnade, bindings)
-    on = pass_graph.run_image_pass(gl, "temporal", inputs, dict(values, temporal="on"), colonnade, bindings)
+    off = image_pass.run_image_pass(gl, "temporal", inputs, dict(values, temporal="off"), colonnade, bindings)
+    on = image_pass.run_image_pass(gl, "temporal", inputs, dict(values, temporal="on"), colonnade, bindings)
     np.testing.assert_array_equal(off, frame)
     assert np.abs(on - frame).max() > 1e-3 * peak(frame), "with the blend on the history had no effect"

@@ -26,9 +26,10 @@ from thresholds import (
     VOLUMETRIC_RELATIVE,
 )
 
-from py_reference import pass_graph
+from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
-from py_reference.reference.participating_media import henyey_greenstein, step_integral
+from py_reference.reference.lib.henyey_greenstein import henyey_greenstein
+from py_reference.reference.lib.step_integral import step_integral
 from py_reference.scene import load_scene
 
 SIZE = (96, 54)
@@ -55,9 +56,9 @@ def volumetric_params(gl, overrides):
 @pytest.mark.parametrize("config", list(CONFIGS))
 def test_matches_same_inputs_reference(gl, ref, scene, config):
     overrides = CONFIGS[config]
-    slots = pass_graph.render_slots(gl, scene, SIZE, "volumetric", overrides)
+    slots = frame_loop.render_slots(gl, scene, SIZE, "volumetric", overrides)
     params = volumetric_params(gl, overrides)
-    expected = pass_graph.run_image_pass(ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots}, params, scene)
+    expected = image_pass.run_image_pass(ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots}, params, scene)
     shader = slots["volumetric_raw"]
     assert_informative(expected, "reference in-scattering")
     error = np.abs(shader - expected)[..., :3].max(axis=-1) / peak(expected)
@@ -71,8 +72,8 @@ def test_spot_light_adds_light(gl):
     lit = [s for s in map(load_scene, SCENE_FILES) if s.spot is not None]
     assert lit, "no shipped scene has a spot light"
     for scene in lit:
-        on = pass_graph.render(gl, scene, SIZE, "volumetric", FULL)
-        off = pass_graph.render(gl, scene, SIZE, "volumetric", dict(FULL, spot_light="off"))
+        on = frame_loop.render(gl, scene, SIZE, "volumetric", FULL)
+        off = frame_loop.render(gl, scene, SIZE, "volumetric", dict(FULL, spot_light="off"))
         assert (on[..., :3] - off[..., :3]).max() > 0.05 * peak(on)
         assert (on[..., :3] >= off[..., :3] - 1e-6).all()
 
@@ -96,7 +97,7 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
         "fog_top": fog_top,
     }
     width, height = 48, 27
-    shader = pass_graph.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
+    shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
 
     directions = view_directions(open_sky, width, height)
@@ -133,8 +134,8 @@ def test_naive_step_integration_overestimates_as_predicted(gl, open_sky):
         "max_distance": distance,
         "fog_top": 500.0,
     }
-    analytic = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
-    naive = pass_graph.render(gl, open_sky, (16, 9), "volumetric", dict(overrides, step_integration="naive"))
+    analytic = frame_loop.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
+    naive = frame_loop.render(gl, open_sky, (16, 9), "volumetric", dict(overrides, step_integration="naive"))
     x = sigma * distance / steps
     per_step = x / -np.expm1(-x) - 1
     ratio = naive[..., :3] / analytic[..., :3] - 1
@@ -155,7 +156,7 @@ def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
         "max_distance": 50.0,
         "fog_top": 500.0,
     }  # no ray leaves the layer
-    shader = pass_graph.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
+    shader = frame_loop.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
 
     phase = henyey_greenstein(
@@ -244,7 +245,7 @@ def test_off_screen_sun_still_lights_the_fog(gl, tmp_path, where):
     assert (w <= 0) if where == "behind the camera" else (w > 0 and not ((0 <= uv) & (uv <= 1)).all())
     # Enough steps that what remains is the shadow map's and the tessellation's error.
     params = volumetric_params(gl, {**FULL, "jitter": "none", "steps": 256})
-    slots = pass_graph.render_slots(
+    slots = frame_loop.render_slots(
         gl, scene, size, "composite", {**FULL, "method": "both", "jitter": "none", "steps": 256}
     )
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
@@ -261,7 +262,7 @@ def test_more_steps_approach_the_ground_truth(gl):
     truth = ground_truth(scene, size, volumetric_params(gl, {"jitter": "none"}), gl.manifest.constants, steps=256)
     errors = []
     for steps in (8, 64):
-        shader = pass_graph.render(gl, scene, size, "volumetric", {**FULL, "steps": steps, "jitter": "none"})
+        shader = frame_loop.render(gl, scene, size, "volumetric", {**FULL, "steps": steps, "jitter": "none"})
         errors.append(float(np.sqrt(((shader - truth)[..., :3] ** 2).mean())))
     assert errors[1] < 0.7 * errors[0], errors
 
@@ -280,8 +281,8 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
         "jitter": "none",
     }
     size = (48, 27)
-    full = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.0))
-    cut = pass_graph.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.01))
+    full = frame_loop.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.0))
+    cut = frame_loop.render(gl, scene, size, "volumetric", dict(thick, transmittance_cutoff=0.01))
     phase = henyey_greenstein(
         volumetric_params(gl, {})["g"],
         scene.sun_direction,
@@ -295,11 +296,11 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
 
 
 def test_upsample_matches_reference(gl, ref, scene):
-    slots = pass_graph.render_slots(gl, scene, (97, 55), "volumetric", {})  # odd: edge blocks clamp
+    slots = frame_loop.render_slots(gl, scene, (97, 55), "volumetric", {})  # odd: edge blocks clamp
     for mode in ("bilateral", "bilinear"):
         inputs = {"depth": slots["depth"], "volumetric_raw": slots["volumetric_raw"]}
-        shader = pass_graph.run_image_pass(gl, "volumetric_upsample", inputs, {"upsample": mode})
-        expected = pass_graph.run_image_pass(ref, "volumetric_upsample", inputs, {"upsample": mode})
+        shader = image_pass.run_image_pass(gl, "volumetric_upsample", inputs, {"upsample": mode})
+        expected = image_pass.run_image_pass(ref, "volumetric_upsample", inputs, {"upsample": mode})
         assert_informative(expected, "upsampled")
         error = np.abs(shader - expected).max(axis=-1) / peak(expected)
         # Weights are float32 exp() of the same depths. Measured: 1.3e-7 of peak.
@@ -311,7 +312,7 @@ def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):
     upsample is closer than plain bilinear."""
     size = (160, 90)
     common = {"jitter": "none", "steps": 48}
-    full = pass_graph.render_slots(gl, scene, size, "volumetric", {**common, "resolution": "full"})
+    full = frame_loop.render_slots(gl, scene, size, "volumetric", {**common, "resolution": "full"})
     depth = full["depth"][..., 0]
     padded = np.pad(np.where(depth > 0, depth, 1e6), 1, mode="edge")
     ratio = np.ones_like(depth)
@@ -324,16 +325,16 @@ def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):
     assert edges.mean() > 0.01
     errors = {}
     for mode in ("bilateral", "bilinear"):
-        half = pass_graph.render(gl, scene, size, "volumetric", {**common, "upsample": mode})
+        half = frame_loop.render(gl, scene, size, "volumetric", {**common, "upsample": mode})
         errors[mode] = float(np.sqrt(((half - full["volumetric"])[..., :3][edges] ** 2).mean()))
     assert errors["bilateral"] < errors["bilinear"], errors
 
 
 def test_steps_view_shows_early_termination(gl, ref, scene):
     thick = {**FULL, "sigma_s": [0.3] * 3, "sigma_a": [0.1] * 3, "height_falloff": 0.0, "march_view": "steps"}
-    slots = pass_graph.render_slots(gl, scene, (48, 27), "volumetric", thick)
+    slots = frame_loop.render_slots(gl, scene, (48, 27), "volumetric", thick)
     shader = slots["volumetric_raw"]
-    expected = pass_graph.run_image_pass(
+    expected = image_pass.run_image_pass(
         ref, "volumetric", {k: slots[k] for k in SLOTS if k in slots}, volumetric_params(gl, thick), scene
     )
     assert_informative(shader, "steps taken")

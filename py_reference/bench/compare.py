@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import statistics
 
-from .report import speedup_of, targets
+from .targets import speedup_of, targets
 
 TARGET_BOUND = 0.20  # issue 20: no target speed-up more than 20 % apart between two quiet runs
 

@@ -12,6 +12,7 @@ import statistics
 from ..manifest import load_manifest
 from ..paths import SHADERS_DIR
 from .metrics import LOOKS_CONVERGED
+from .targets import froxel_targets
 
 MISSING = "not measured"
 # The sizes the article's sentences name: the benchmark's default sizes (cli.py's --sizes).
@@ -179,8 +180,6 @@ def _polar(records: list[dict]) -> dict:
 
 
 def _froxel(results: dict) -> dict:
-    from .report import froxel_targets
-
     study, met = results.get("froxel"), froxel_targets(results)
     keys = (
         "froxel_small_size",

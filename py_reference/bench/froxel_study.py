@@ -15,9 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import pass_graph
+from .. import frame_loop
 from ..gl_passes import GLPasses
-from ..reference.participating_media import henyey_greenstein
+from ..reference.lib.henyey_greenstein import henyey_greenstein
 from ..reference.raycast import view_directions
 from ..scene import Scene, load_scene
 from .gpu_chain import GpuChain, renamed
@@ -63,7 +63,7 @@ def closed_form(gl: GLPasses, scene_file: Path) -> list[dict]:
             "max_distance": distance,
             "fog_top": top,
         }
-        shader = pass_graph.render(gl, sky, CLOSED_FORM_SIZE, "volumetric", values).astype(np.float64)
+        shader = frame_loop.render(gl, sky, CLOSED_FORM_SIZE, "volumetric", values).astype(np.float64)
         params = dict(gl.manifest.defaults("volumetric"), **values)
         phase = henyey_greenstein(
             params["g"], sky.sun_direction, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"]
@@ -158,9 +158,9 @@ def moving_camera(
             dataclasses.replace(scene, camera_position=scene.camera_position + np.array([step * i, 0.0, 0.0]))
             for i in range(frames)
         ]
-        truths = {i: pass_graph.render_slots(gl, shots[i], size, "composite", truth_values) for i in scored}
+        truths = {i: frame_loop.render_slots(gl, shots[i], size, "composite", truth_values) for i in scored}
         for name, values in methods.items():
-            drawn = pass_graph.render_sequence(gl, shots, size, "composite", dict(values, method="volumetric"))
+            drawn = frame_loop.render_sequence(gl, shots, size, "composite", dict(values, method="volumetric"))
             rmse, flips = [], []
             for i in scored:
                 truth = truths[i]["volumetric"]

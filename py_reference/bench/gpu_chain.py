@@ -3,7 +3,7 @@ a float target that stays on the GPU, and nothing is read back until the timing 
 
 The product's passes reach the chain through graph_steps, an executor of
 pass_graph.plan(): the same plan, parameter values, identities, constants and histories
-as pass_graph.render_slots, each pass drawn by GLPasses.draw_image (the same programs,
+as frame_loop.render_slots, each pass drawn by GLPasses.draw_image (the same programs,
 uniforms and slice sweep as the harness's run_image). The peer methods of shaders/peers/
 and shaders/polar_integral/ are not passes of the manifest; they are Steps of a program
 of their own (GLPasses.fullscreen_program, the same include resolver and prelude)."""
@@ -16,9 +16,10 @@ from typing import Any
 import moderngl
 import numpy as np
 
-from .. import pass_graph
+from .. import frame_loop, frames, image_pass
 from ..errors import HarnessError
 from ..gl_passes import GLPasses, _write_uniform
+from ..pass_graph import passes_for, plan, resolve_params
 from ..scene import Scene
 from ..sizes import reduced
 
@@ -118,73 +119,75 @@ def graph_steps(
     frame: int = 0,
     out: str | None = None,
 ) -> list[PassStep]:
-    """The steps of one frame of `stage`, as pass_graph.render_slots runs it: the plan's
-    passes in order with the values resolve_params gives (the sun's from the scene), an
-    identity pass handing on its input, a constant input filled with its colour. `given`
-    names the resident textures of slots drawn before the timed frame (the scene's maps,
-    the data textures, or a peer method's rays): their passes, and what only they read,
-    are not drawn. Frame `frame` of a held view: a slot that a history carries is drawn
-    into one of two textures by the frame's parity and read from the other by the next
-    frame; frame 0 has no history. `out`: the name the stage's texture gets, unless a
-    history carries it (then it is drawn by parity as above)."""
+    """The steps of frame `frame` of a held view of `stage`, as frame_loop draws it: the
+    records of frames.frame_record (frames 0 to `frame`, the same view and values), each
+    drawn pass a PassStep with the values resolve_params gives (the sun's from the
+    scene), its inputs the resident textures the record's locations name. `given` names
+    the resident textures of slots drawn before the timed frame (the scene's maps, the
+    data textures, or a peer method's rays): their passes, and what only they read, are
+    not drawn. A history source alternates between two targets by the frame's parity
+    (the record's names), so frame i reads what frame i - 1 drew. `out`: the name the
+    stage's texture gets, unless a history carries it."""
     manifest = gl.manifest
-    params = pass_graph.resolve_params(
-        manifest, pass_graph.passes_for(manifest, stage), dict(overrides, frame=frame), from_scene_allowed=False
+    params = resolve_params(
+        manifest, passes_for(manifest, stage), dict(overrides, frame=frame), from_scene_allowed=False
     )
-    order, constants = pass_graph.plan(manifest, scene, size, stage, params)
-    every_value = {name: value for values in params.values() for name, value in values.items()}
-    histories = manifest.history_slots
-    this_frame = {source: f"{source}@{frame % 2}" for source in histories.values()}
-    previous = {slot: f"{source}@{(frame - 1) % 2}" for slot, source in histories.items()} if frame else {}
+    order, constants = plan(manifest, scene, size, stage, params)
+    keys = frame_loop.view_keys(scene, size)
+    record = None
+    for i in range(frame + 1):  # a held view: each frame's record from the one before
+        values = {name: dict(v, frame=i) for name, v in params.items()}
+        record = frames.frame_record(manifest, stage, values, [p.name for p in order], constants, keys, record, i)
+    sources = frames.history_sources(manifest)
     bindings = scene.bindings(*size)
-    if frame:  # a held view: the history is of the same camera
+    if record["history_valid"]:  # a held view: the history is of the same camera
         bindings.update(
             previousViewMatrix=bindings["viewMatrix"],
             previousProjectionMatrix=bindings["projectionMatrix"],
             historyValid=1,
         )
-    made = dict(given)
+    names: dict[str, str] = {}  # the record's target -> the resident texture's name
+
+    def texture(location: dict) -> str:
+        if "constant" in location:
+            producer = manifest.producer_of(location["of"])
+            return chain.constant(location["constant"], reduced(size, producer.divisor(params[producer.name])))
+        if "black" in location:
+            return chain.constant((0.0, 0.0, 0.0, 1.0), size)
+        if "empty" in location:
+            return chain.constant(image_pass.EMPTY, size)
+        if "data" in location:
+            return given[location["data"]]
+        name = location.get("target") or location["history"]
+        return names.get(name, name)
+
     steps: list[PassStep] = []
-    for pass_ in order:
+    for step in record["steps"]:
+        pass_ = manifest.passes[step["pass"]]
         (slot,) = pass_.outputs
-        if slot in made:
+        if slot in given:
+            if step.get("target"):
+                names[step["target"]] = given[slot]
             continue
         if pass_.kind == "geometry":
             raise HarnessError(f"graph_steps draws image passes only: give the {slot} texture")
-        p = params[pass_.name]
-        identity = pass_graph.identity_input(pass_, p, every_value, constants)
-        if identity is not None:
-            made[slot] = made[identity]
-            continue
-        # Unlike render_slots, a blur of an occlusion map that is black is drawn: the
+        if step["do"] != "draw":
+            continue  # an identity: the record's locations name its input already
+        # Unlike frame_loop, a blur of an occlusion map that is black is drawn: the
         # harness sees that on the CPU, and no benchmark scene has one.
-        p = pass_graph.with_scene_values(manifest, pass_, p, scene, size)
-        inputs = {}
-        for input_slot in pass_.inputs:  # as render_slots and run_image_pass fill them
-            if input_slot in made:
-                inputs[input_slot] = made[input_slot]
-            elif input_slot in constants:
-                value, divisor = constants[input_slot]
-                inputs[input_slot] = chain.constant(value, reduced(size, divisor))
-            elif input_slot in previous:
-                inputs[input_slot] = previous[input_slot]
-            else:  # not read with these values, or a history with no frames yet
-                inputs[input_slot] = chain.constant(
-                    pass_graph.EMPTY if input_slot in histories else (0.0, 0.0, 0.0, 1.0), size
-                )
-        name = this_frame.get(slot) or (out if slot == stage and out else slot)
-        steps.append(
-            PassStep(
-                pass_.name,
-                p,
-                inputs,
-                name,
-                pass_.output_size(p, size),
-                bindings if pass_.needs_scene or pass_.grid else None,
+        p = frame_loop.with_scene_values(params[pass_.name], step["from_scene"], scene, size, manifest.constants)
+        inputs = {s: texture(location) for s, location in step["inputs"].items()}
+        for s in pass_.inputs:  # not read with these values: bound to black (or to no frames)
+            inputs.setdefault(
+                s, chain.constant(image_pass.EMPTY if s in manifest.history_slots else (0.0, 0.0, 0.0, 1.0), size)
             )
+        name = out if slot == stage and out and slot not in sources else step["target"]
+        names[step["target"]] = name
+        steps.append(
+            PassStep(pass_.name, p, inputs, name, pass_.output_size(p, size), bindings if step["bindings"] else None)
         )
-        made[slot] = name
-    if not steps or steps[-1].output != made.get(stage):
+    final = texture(record["stage"]) if record["stage"] is not None else None
+    if not steps or steps[-1].output != final:
         raise HarnessError(
             f"graph_steps: the plan of {stage} draws nothing here; it is "
             f"{'a constant' if stage in constants else 'given'}"

@@ -13,7 +13,7 @@ from typing import Callable
 
 import numpy as np
 
-from .. import pass_graph
+from .. import frame_loop, image_pass
 from ..errors import HarnessError
 from ..gl_passes import GLPasses
 from ..scene import Scene, load_scene
@@ -37,9 +37,9 @@ CLOCK_CHECK_SIZE = (512, 512)
 
 def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
     """Render the inputs every case shares and keep them on the GPU."""
-    slots = pass_graph.render_slots(gl, scene, size, "composite", {"method": "both"})
+    slots = frame_loop.render_slots(gl, scene, size, "composite", {"method": "both"})
     inputs = {
-        "occlusion": pass_graph.render(gl, scene, size, "occlusion", {}),
+        "occlusion": frame_loop.render(gl, scene, size, "occlusion", {}),
         "depth": slots["depth"],
         "sun_shadow": slots["sun_shadow"],
         "spot_shadow": slots["spot_shadow"],
@@ -50,7 +50,7 @@ def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str
         chain.upload(name, np.ascontiguousarray(inputs[name]))
     chain.upload("black_full", np.broadcast_to(np.float32([0, 0, 0, 1]), (size[1], size[0], 4)).copy())
     chain.upload(
-        "empty_full", np.broadcast_to(np.float32(pass_graph.EMPTY), (size[1], size[0], 4)).copy()
+        "empty_full", np.broadcast_to(np.float32(image_pass.EMPTY), (size[1], size[0], 4)).copy()
     )  # no history
     return inputs
 

@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from .. import pass_graph
+from .. import frame_loop
 from ..gl_context import create_context, renderer
 from ..gl_passes import GLPasses
 from ..scene import load_scene, scene_files
@@ -86,7 +86,7 @@ def _table(gl, size, repeats) -> None:
             def load_data(self, slot):
                 return gl.load_data(slot)
 
-        pass_graph.render(Counting(), shot, size, stage, overrides)  # warm-up, and the passes it runs
+        frame_loop.render(Counting(), shot, size, stage, overrides)  # warm-up, and the passes it runs
         draw = _timed_render(gl, (name, shot, stage, overrides), size)
         # In ABBA pairs with the scene-only frame (pairing.py), so that a slow stretch of the
         # machine slows both sides of a ratio.
@@ -104,7 +104,7 @@ def _timed_render(gl, case, size):
 
     def timed() -> float:
         start = time.perf_counter()
-        pass_graph.render(gl, shot, size, stage, overrides)
+        frame_loop.render(gl, shot, size, stage, overrides)
         return 1000 * (time.perf_counter() - start)
 
     return timed

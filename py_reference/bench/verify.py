@@ -13,8 +13,8 @@ from pathlib import Path
 
 from ..errors import HarnessError
 from ..scene import load_scene, scene_files
-from .report import targets
 from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene
+from .targets import targets
 from .timing import time_cases
 
 # A replayed ratio may lie this far (as a factor) outside the committed interval. The

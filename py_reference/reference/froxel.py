@@ -8,8 +8,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..froxel_grid import atlas_size, atlas_tiles, grid_of
-from .participating_media import fog_density, henyey_greenstein, step_integral
-from .volumetric import march_depth, shadow_visibility
+from .lib.fog_density import fog_density
+from .lib.henyey_greenstein import henyey_greenstein
+from .lib.march_depth import march_depth
+from .lib.shadow_lookup import shadow_visibility
+from .lib.step_integral import step_integral
 
 
 def boundary_depth(b, slices: int, near: float, far: float):

@@ -8,8 +8,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..scene import Scene
+from .lib.fog_lights import lights
 from .raycast import occluded, primary_distances, view_directions
-from .volumetric import lights, march
+from .volumetric import march
 
 GROUND_TRUTH_STEPS = 2048
 
@@ -32,7 +33,7 @@ def ground_truth(
         lambda p, to_spot, d2: (~occluded(scene, p, to_spot / np.sqrt(d2)[:, None], np.sqrt(d2))).astype(float),
     )
     offsets = np.full(len(directions), 0.5)
-    inscattered, transmittance = march(
+    inscattered, transmittance, _ = march(
         scene.camera_position, directions, ray_end, offsets, params, light_at, steps=steps, cutoff=0.0
     )
     out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)

@@ -2,10 +2,12 @@
 // cases read as JSON from stdin and prints each result, or its error's message, as JSON;
 // tests/test_site_core.py holds them to py_reference/manifest.py and pass_graph.py.
 // A case: {call: "check", name, value} | {call: "parse", name, text} |
-// {call: "optionDefines", pass, values} | {call: "plan", stage, values, light: {uv, w}}.
+// {call: "optionDefines", pass, values} | {call: "plan", stage, values, light: {uv, w}} |
+// {call: "frames", stage, frames: [{values, light, view, sameShot}]}: a sequence's records.
 import { readFileSync } from "node:fs";
 import { check, defaults, optionDefines, param, parse } from "../src/core/manifest.js";
 import { plan } from "../src/core/pass_graph.js";
+import { frameRecord } from "../src/core/frames.js";
 
 const manifest = JSON.parse(readFileSync(new URL("../../shaders/manifest.json", import.meta.url), "utf8"));
 const every = Object.assign({}, ...Object.keys(manifest.passes).map((name) => defaults(manifest, name)));
@@ -17,6 +19,23 @@ const calls = {
   plan: ({ stage, values, light }) => {
     const { order, constants } = plan(manifest, stage, { ...every, ...values }, { light: () => light });
     return { order, constants };
+  },
+  frames: ({ stage, frames }) => {
+    let previous = null;
+    return frames.map(({ values, light, view, sameShot }, frame) => {
+      const all = { ...every, ...values, frame };
+      previous = frameRecord(
+        manifest,
+        stage,
+        all,
+        plan(manifest, stage, all, { light: () => light }),
+        view,
+        previous,
+        frame,
+        sameShot,
+      );
+      return previous;
+    });
   },
 };
 

@@ -129,20 +129,3 @@ export function plan(manifest, stage, values, { light, shortcuts = true, knownBl
 export function waitsOn(manifest, passName, slot) {
   return slot === "about" ? undefined : manifest.passes[passName].input_with?.[slot];
 }
-
-/** The input slot a pass's output equals when every input it would add is known to add
- * nothing (identity_when: not read with these values, or the constant named there);
- * null otherwise. E.g. no rays and no fog: the composite is the scene itself. */
-export function identityInput(manifest, passName, values, constants) {
-  const identity = manifest.passes[passName].identity_when;
-  if (!identity) return null;
-  // By values (of any pass: names are unique), any one of its conditions: e.g. the
-  // temporal pass under a froxel grid, or with its blend off.
-  if (identity.values) {
-    const holds = (condition) => Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
-    return identity.values.some(holds) ? identity.input : null;
-  }
-  const addsNothing = ([slot, value]) =>
-    !needs(manifest, passName, slot, values) || (slot in constants && same(constants[slot], value));
-  return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
-}

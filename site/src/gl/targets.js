@@ -18,3 +18,20 @@ export function makeTarget(renderer, width, height, depth) {
     generateMipmaps: false,
   });
 }
+
+/** Target `low` blitted onto `full` with linear filtering, its destination rectangle
+ * `divisor` times its size (clipped to `full`): full-resolution pixel x then samples low
+ * texel coordinate (x + 0.5) / divisor. */
+export function stretch(renderer, low, full, divisor) {
+  const { state, properties } = renderer;
+  const gl = renderer.getContext();
+  renderer.setRenderTarget(full); // three.js makes its framebuffer on first use
+  state.bindFramebuffer(gl.READ_FRAMEBUFFER, properties.get(low).__webglFramebuffer);
+  state.bindFramebuffer(gl.DRAW_FRAMEBUFFER, properties.get(full).__webglFramebuffer);
+  const [w, h] = [low.width, low.height];
+  gl.blitFramebuffer(0, 0, w, h, 0, 0, w * divisor, h * divisor, gl.COLOR_BUFFER_BIT, gl.LINEAR);
+  // Unbound through three.js's state, as its own copyTextureToTexture leaves them, so
+  // that its cache of the bindings stays true.
+  state.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+  state.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+}
