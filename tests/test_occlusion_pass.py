@@ -9,7 +9,8 @@ from synthetic import ODD_SIZE, edge_classes
 from thresholds import OCCLUSION_DIFFER, OCCLUSION_MAX_DIFFERING_PERCENT
 
 from py_reference import frame_loop
-from py_reference.reference.raycast import primary_hits, sun_disc
+from py_reference.reference.lib.sun_disc import sun_disc
+from py_reference.reference.raycast import primary_hits
 
 
 def test_shader_matches_ray_cast_except_at_edges(gl, ref, scene):

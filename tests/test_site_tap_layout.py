@@ -9,7 +9,8 @@ from support.node import run_node
 
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
-from py_reference.reference.radial_blur import interleaved_gradient_noise, tap_layout
+from py_reference.reference.lib.interleaved_gradient_noise import interleaved_gradient_noise
+from py_reference.reference.radial_blur import tap_layout
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 # Float64 in both, the same formulas in the same order but for library exp and log: a

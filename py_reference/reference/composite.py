@@ -7,9 +7,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .depth_weighted import depth_weighted
+from .lib.accumulate import accumulate
+from .lib.radial_denoise_rays import radial_denoise_rays
+from .lib.scene_through_fog import scene_through_fog
+from .lib.upsample_rays import upsample_rays
 from .radial_blur import first_offset, rays_at
-from .sampling import bilinear, rgba
+from .sampling import rgba
 
 
 def composite(
@@ -28,7 +31,7 @@ def composite(
     method = params["method"]
     color = scene[..., :3].astype(np.float64)
     if method != "screen":
-        color = color * volumetric[..., 3:4] + volumetric[..., :3]
+        color = scene_through_fog(color, volumetric)
     if method != "volumetric":
         if params["rays_upsample"] == "radial" and divisor > 1:
             added = radial_denoise_rays(rays, scene.shape[:2], params["light_uv"], divisor, params["denoise_taps"])
@@ -62,13 +65,6 @@ def composite(
     return rgba(color)
 
 
-def accumulate(color: np.ndarray, history: np.ndarray, max_frames: int) -> np.ndarray:
-    """lib/accumulate.glsl: the frame blended into the mean of the frames before it."""
-    count = np.minimum(history[..., 3:4].astype(np.float64), max_frames - 1)
-    mean = history[..., :3] + (color - history[..., :3]) / (count + 1)
-    return np.concatenate([mean, count + 1], axis=-1)
-
-
 def near_light_mask(params: dict, size, divisor: int) -> np.ndarray:
     """The pixels (rows top-down) of the near-light box for these values and the rays'
     divisor: where the composite's near_light program writes."""
@@ -98,46 +94,6 @@ def near_light_box(params: dict, width: int, height: int, divisor: int):
     if np.any(high <= low):
         return None
     return tuple(low), tuple(high)
-
-
-def radial_denoise_rays(rays: np.ndarray, full_shape, light_uv, divisor: int, taps: int) -> np.ndarray:
-    """lib/radial_denoise_rays.glsl: the mean of `taps` bilinear reads along the line to
-    the light, one rays texel apart; rows top-down."""
-    full_h, full_w = full_shape
-    low_h, low_w = rays.shape[:2]
-    x, y = np.broadcast_arrays((np.arange(full_w) + 0.5)[None, :], (np.arange(full_h)[::-1] + 0.5)[:, None])  # GL
-    dx, dy = light_uv[0] * full_w - x, light_uv[1] * full_h - y
-    distance = np.hypot(dx, dy)
-    safe = np.where(distance > 0, distance, 1.0)
-    ax, ay = np.where(distance > 0, dx / safe, 0.0), np.where(distance > 0, dy / safe, 0.0)
-    values = rays[..., :3].astype(np.float64)
-    total = np.zeros(x.shape + (3,))
-    for i in range(taps):
-        k = i - 0.5 * (taps - 1)
-        total += bilinear(values, (x / divisor + k * ax) / low_w, (y / divisor + k * ay) / low_h)
-    return total / taps
-
-
-def upsample_rays(
-    rays: np.ndarray, depth: np.ndarray | None, full_shape, depth_aware: bool, sigma: float, divisor: int
-) -> np.ndarray:
-    """As lib/upsample_rays.glsl; rows top-down. Low texel i holds the ray of full
-    position (i + 0.5) divisor."""
-    full_h, full_w = full_shape
-    low_h, low_w = rays.shape[:2]
-    values = rays[..., :3].astype(np.float64)
-    if divisor == 1:
-        return values
-    x = (np.arange(full_w) + 0.5) / divisor  # in low texels, GL order
-    y = (np.arange(full_h) + 0.5) / divisor
-    if not depth_aware:
-        u, v = np.broadcast_arrays((x / low_w)[None, :], (y[::-1] / low_h)[:, None])
-        return bilinear(values, u, v)
-    full = np.flipud(depth[..., 0].astype(np.float64))  # GL rows
-    # Each low texel's depth: the full-resolution depth where its ray was made.
-    sy = np.minimum(np.arange(low_h) * divisor + divisor // 2, full_h - 1)
-    sx = np.minimum(np.arange(low_w) * divisor + divisor // 2, full_w - 1)
-    return np.flipud(depth_weighted(np.flipud(values), full[np.ix_(sy, sx)], full, divisor, sigma))
 
 
 def composite_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .depth_gap import depth_gap
+from .lib.depth_gap import depth_gap
 
 
 def depth_weighted(

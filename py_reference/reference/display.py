@@ -4,19 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from .lib.srgb_encode import srgb_encode
+from .lib.tonemap_aces import tonemap_aces
+from .lib.tonemap_reinhard import tonemap_reinhard
 from .sampling import rgba
 
 
 def tonemap(x: np.ndarray, curve: str) -> np.ndarray:
-    if curve == "reinhard":
-        return x / (1 + x)
-    if curve == "aces":
-        return np.clip((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)
-    return x
-
-
-def srgb_encode(linear: np.ndarray) -> np.ndarray:
-    return np.where(linear <= 0.0031308, linear * 12.92, 1.055 * np.power(linear, 1 / 2.4) - 0.055)
+    """The tone curve the display pass's option picks (none passes x on)."""
+    return {"reinhard": tonemap_reinhard, "aces": tonemap_aces}.get(curve, lambda v: v)(x)
 
 
 def display(image: np.ndarray, params: dict) -> np.ndarray:

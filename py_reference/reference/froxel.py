@@ -7,25 +7,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..froxel_grid import atlas_size, atlas_tiles, grid_of
+from ..froxel_grid import atlas_size, grid_of
 from .lib.fog_density import fog_density
+from .lib.froxel_grid import boundary_coordinate, boundary_depth, from_atlas, to_atlas
+from .lib.froxel_sample import froxel_bilinear, froxel_trilinear
 from .lib.henyey_greenstein import henyey_greenstein
 from .lib.march_depth import march_depth
 from .lib.shadow_lookup import shadow_visibility
 from .lib.step_integral import step_integral
-
-
-def boundary_depth(b, slices: int, near: float, far: float):
-    """View depth of slice boundary b (lib/froxel_grid.glsl): linear in slice 0, exponential after."""
-    b = np.asarray(b, float)
-    return np.where(b <= 1, b * near, near * (far / near) ** ((np.maximum(b, 1) - 1) / (slices - 1)))
-
-
-def boundary_coordinate(depth, slices: int, near: float, far: float):
-    depth = np.asarray(depth, float)
-    with np.errstate(divide="ignore"):
-        beyond = 1 + (slices - 1) * np.log(np.maximum(depth, near) / near) / np.log(far / near)
-    return np.where(depth <= near, depth / near, beyond)
 
 
 def _grid(pass_grid, params):
@@ -48,51 +37,6 @@ def _columns(width: int, height: int):
     """uv of every column's centre, (height, width, 2), rows bottom first."""
     x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
     return np.stack([x, y], axis=-1)
-
-
-def _to_atlas(grid: np.ndarray, width: int, height: int, slices: int) -> np.ndarray:
-    """(slices, height, width, 4), rows bottom first -> the atlas as an image, top-down."""
-    atlas_w, atlas_h = atlas_size(width, height, slices)
-    tiles = atlas_tiles(slices)
-    out = np.zeros((atlas_h, atlas_w, 4))
-    for k in range(slices):
-        x0, y0 = (k % tiles) * width, (k // tiles) * height
-        out[y0 : y0 + height, x0 : x0 + width] = grid[k]
-    return np.flipud(out)
-
-
-def _from_atlas(atlas: np.ndarray, width: int, height: int, slices: int) -> np.ndarray:
-    gl = np.flipud(np.asarray(atlas, float))
-    tiles = atlas_tiles(slices)
-    return np.stack(
-        [
-            gl[(k // tiles) * height : (k // tiles + 1) * height, (k % tiles) * width : (k % tiles + 1) * width]
-            for k in range(slices)
-        ]
-    )
-
-
-def _bilinear(grid: np.ndarray, uv: np.ndarray, slice_: np.ndarray) -> np.ndarray:
-    """As froxelBilinear: grid (slices, height, width, 4); uv (n, 2); slice_ (n,) ints."""
-    _, height, width, _ = grid.shape
-    position = np.clip(uv * [width, height] - 0.5, 0, [width - 1, height - 1])
-    low = np.floor(position).astype(int)
-    high = np.minimum(low + 1, [width - 1, height - 1])
-    f = position - low
-    at = lambda x, y: grid[slice_, y, x]  # noqa: E731
-    bottom = at(low[:, 0], low[:, 1]) * (1 - f[:, :1]) + at(high[:, 0], low[:, 1]) * f[:, :1]
-    top = at(low[:, 0], high[:, 1]) * (1 - f[:, :1]) + at(high[:, 0], high[:, 1]) * f[:, :1]
-    return bottom * (1 - f[:, 1:]) + top * f[:, 1:]
-
-
-def _trilinear(grid: np.ndarray, uv: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """As froxelTrilinear: slice k's texels at s = k, clamped to the grid."""
-    slices = grid.shape[0]
-    position = np.clip(s, 0, slices - 1)
-    low = np.floor(position).astype(int)
-    high = np.minimum(low + 1, slices - 1)
-    f = (position - low)[:, None]
-    return _bilinear(grid, uv, low) * (1 - f) + _bilinear(grid, uv, high) * f
 
 
 def arriving(inputs: dict, params: dict, bindings: dict, constants: dict, points: np.ndarray):
@@ -160,8 +104,8 @@ def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constan
         b = boundary_coordinate(np.maximum(-view[:, 2], 0), slices, near, far)
         inside = (clip[:, 3] > 0) & np.all((previous_uv >= 0) & (previous_uv <= 1), axis=1) & (b <= slices)
         if inside.any():
-            old = _trilinear(
-                _from_atlas(history, width, height, slices), np.nan_to_num(previous_uv[inside]), b[inside] - 0.5
+            old = froxel_trilinear(
+                from_atlas(history, width, height, slices), np.nan_to_num(previous_uv[inside]), b[inside] - 0.5
             )
             column = (k + 0.5)[inside]
             moved = np.concatenate(
@@ -172,12 +116,12 @@ def scatter(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constan
                 np.minimum(1.0, np.linalg.norm(moved, axis=1) / constants["FROXEL_HISTORY_MOTION"]),
             )
             current[inside] = old + (current[inside] - old) * weight[:, None]
-    return _to_atlas(current.reshape(slices, height, width, 4), width, height, slices)
+    return to_atlas(current.reshape(slices, height, width, 4), width, height, slices)
 
 
 def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict, constants: dict) -> np.ndarray:
     width, height, slices, near, far = _grid(pass_grid, params)
-    medium = _from_atlas(inputs["froxel_scattering"], width, height, slices)
+    medium = from_atlas(inputs["froxel_scattering"], width, height, slices)
     directions, per_depth = _rays(bindings, _columns(width, height))
     sigma_s = np.asarray(params["sigma_s"], float)
     sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
@@ -208,13 +152,13 @@ def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict, const
         inscattered = total[..., :3] + np.exp(-sigma_t * total[..., 3:4]) * scattered * weight
         total = np.concatenate([inscattered, total[..., 3:4] + medium[k, ..., 3:4] * dt], axis=-1)
         out[k] = total
-    return _to_atlas(out, width, height, slices)
+    return to_atlas(out, width, height, slices)
 
 
 def lookup(pass_grid: dict, inputs: dict, params: dict, bindings: dict, divisor: int) -> np.ndarray:
     """The froxel branch of volumetric.frag, per pixel (at 1/divisor resolution)."""
     width, height, slices, near, far = _grid(pass_grid, params)
-    grid = _from_atlas(inputs["froxel_integrated"], width, height, slices)
+    grid = from_atlas(inputs["froxel_integrated"], width, height, slices)
     full_depth = inputs["depth"][..., 0].astype(np.float64)
     depth = np.flipud(march_depth(full_depth, divisor))  # GL rows
     low_h, low_w = depth.shape
@@ -227,7 +171,7 @@ def lookup(pass_grid: dict, inputs: dict, params: dict, bindings: dict, divisor:
     b = boundary_coordinate(ray_end / per_depth, slices, near, far)
     first = b <= 1
     integrated = np.where(
-        first[:, None], b[:, None] * _bilinear(grid, uv, np.zeros(len(b), int)), _trilinear(grid, uv, b - 1)
+        first[:, None], b[:, None] * froxel_bilinear(grid, uv, np.zeros(len(b), int)), froxel_trilinear(grid, uv, b - 1)
     )
     sigma_t = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
     transmitted = np.exp(-sigma_t * integrated[:, 3:4]).mean(axis=1, keepdims=True)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..sizes import reduced
+from .lib.interleaved_gradient_noise import interleaved_gradient_noise
 from .sampling import bilinear, rgba
 
 
@@ -50,13 +51,6 @@ def first_offset(params: dict, pixel_x: np.ndarray, pixel_y: np.ndarray, golden:
     if params["tap_placement"] == "jittered":
         return 1.0 - np.mod(interleaved_gradient_noise(pixel_x, pixel_y) + params["frame"] * golden, 1.0)
     return np.full(shape, 0.5)
-
-
-def interleaved_gradient_noise(x, y) -> np.ndarray:
-    """lib/interleaved_gradient_noise.glsl, in float32 as the shader computes it."""
-    f32 = np.float32
-    inner = np.mod(np.asarray(x, f32) * f32(0.06711056) + np.asarray(y, f32) * f32(0.00583715), f32(1.0))
-    return np.mod(f32(52.9829189) * inner, f32(1.0)).astype(np.float64)
 
 
 def cutoff_s(params: dict, reference_samples: int) -> float:

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..scene import Scene
-from .sampling import pixel_centres
+from .lib.view_ray import view_directions_from
 
 BACKGROUND = -1
 
@@ -26,29 +26,6 @@ class Hits:
 def view_directions(scene: Scene, width: int, height: int) -> np.ndarray:
     """As background.vert/view_ray.glsl: unproject the far-plane point, rotate to world."""
     return view_directions_from(np.linalg.inv(scene.projection(width, height)), scene.camera_to_world(), width, height)
-
-
-def view_directions_from(
-    projection_inverse,
-    camera_to_world,
-    width: int,
-    height: int,
-    scale: int = 1,
-    full_size: tuple[int, int] | None = None,
-) -> np.ndarray:
-    """Rays through pixel centres; at reduced resolution (scale > 1) through the centres
-    of scale x scale blocks of a full_size image, as volumetric.frag computes them."""
-    u, v = pixel_centres(width, height)
-    if scale > 1:
-        full_w, full_h = full_size
-        x = (np.arange(width) + 0.5) * scale / full_w
-        y = (np.arange(height)[::-1] + 0.5) * scale / full_h
-        u, v = np.broadcast_to(x[None, :], (height, width)), np.broadcast_to(y[:, None], (height, width))
-    ndc = np.stack([u * 2 - 1, v * 2 - 1, np.ones_like(u), np.ones_like(u)], axis=-1)
-    far_point = ndc @ np.asarray(projection_inverse).T
-    view_dir = far_point[..., :3] / far_point[..., 3:]
-    world = view_dir @ np.asarray(camera_to_world)[:3, :3].T
-    return world / np.linalg.norm(world, axis=-1, keepdims=True)
 
 
 def _crossings(kind: str, o: np.ndarray, d: np.ndarray):
@@ -148,13 +125,6 @@ def primary_hits(scene: Scene, width: int, height: int) -> Hits:
     normal[facing_away] *= -1
     h, w = height, width
     return Hits(directions, index.reshape(h, w), normal.reshape(h, w, 3), best_t.reshape(h, w))
-
-
-def sun_disc(directions: np.ndarray, scene: Scene) -> np.ndarray:
-    """1 inside the sun disc, as lib/sun_disc.glsl (chord-length form)."""
-    chord = 2 * np.sin(np.radians(0.25 * scene.sun_angular_diameter_deg))
-    gap = directions - scene.sun_direction
-    return (np.einsum("...i,...i->...", gap, gap) <= chord * chord).astype(np.float64)
 
 
 def primitive_colors(scene: Scene) -> np.ndarray:

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..scene import Scene
-from .raycast import BACKGROUND, primary_hits, primitive_colors, sun_disc
+from .lib.sun_disc import sun_disc
+from .raycast import BACKGROUND, primary_hits, primitive_colors
 from .sampling import rgba
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .raycast import view_directions_from
+from .lib.view_ray import view_directions_from
 from .sampling import bilinear
 
 

@@ -18,7 +18,7 @@ from .lib.fog_segment import fog_segment
 from .lib.march_depth import march_depth
 from .lib.shadow_lookup import shadow_visibility
 from .lib.step_integral import step_integral
-from .raycast import view_directions_from
+from .lib.view_ray import view_directions_from
 
 
 def march(

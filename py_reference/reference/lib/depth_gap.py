@@ -1,4 +1,4 @@
-"""As lib/depth_gap.glsl: how unlike two view depths are, for depth-aware upsampling."""
+"""NumPy twin of shaders/lib/depth_gap.glsl: how unlike two view depths are, for depth-aware upsampling."""
 
 from __future__ import annotations
 
