@@ -7,7 +7,7 @@ PY := $(VENV)/bin/python
 HOST ?= 127.0.0.1
 PORT ?= 5173
 
-.PHONY: serve test build setup update-goldens site-metrics lint format
+.PHONY: serve test test-fast build setup update-goldens site-metrics lint format
 
 serve: build
 	npx vite preview --config site/vite.config.mjs --host $(HOST) --port $(PORT) --strictPort
@@ -26,6 +26,11 @@ site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*
 
 test: setup node_modules/.installed site/public/stills/.made lint
 	$(PY) -m pytest
+
+# A newcomer's minute: the shaders against their references and the core's rules, no
+# browser and nothing marked slow (pyproject.toml's markers). `make test` stays the whole suite.
+test-fast: setup node_modules/.installed
+	$(PY) -m pytest -q -m "not browser and not slow"
 
 # Style, checked by `make test`: ruff (lint and format, 120 columns, pyproject.toml) for the
 # Python, prettier (.prettierrc.json) for the site's scripts and styles. `make format` fixes both.

@@ -103,3 +103,20 @@ def launch(playwright_instance):
     yield start
     for browser in started:
         browser.close()
+
+
+# -- markers, from what a test uses (registered in pyproject.toml) --------------------------
+# A test is `browser` when it needs the built site or a browser, `gl` when it needs a GL
+# context, by its fixtures: the marks cannot drift from what the tests do. `slow` is
+# marked by hand where a measured run takes long (README: `make test-fast` leaves them out).
+BROWSER_FIXTURES = {"site_origin", "playwright_instance", "chromium", "launch"}
+GL_FIXTURES = {"gl_ctx", "gl"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        used = set(getattr(item, "fixturenames", ()))
+        if used & BROWSER_FIXTURES:
+            item.add_marker(pytest.mark.browser)
+        if used & GL_FIXTURES:
+            item.add_marker(pytest.mark.gl)

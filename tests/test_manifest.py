@@ -124,7 +124,7 @@ def test_a_constant_needs_its_type(tmp_path, spec):
     raw = json.loads(path.read_text())
     raw["constants"]["SOME_CONSTANT"] = dict(spec, meaning="a test")
     path.write_text(json.dumps(raw))
-    with pytest.raises(HarnessError, match="constant SOME_CONSTANT needs a type"):
+    with pytest.raises(HarnessError, match="manifest: constants/SOME_CONSTANT(/type|/value)?: "):
         load_manifest(path)
 
 
@@ -180,5 +180,23 @@ def test_a_reference_that_is_not_there_is_refused(tmp_path):
     def none(raw):
         del raw["passes"]["display"]["reference"]
 
-    with pytest.raises(HarnessError, match="reference must name a module.function"):
+    with pytest.raises(HarnessError, match="manifest: passes/display: 'reference' is a required property"):
         load_manifest(edited(tmp_path / "none", none))
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda raw: raw["passes"]["composite"].update(idenity_when={}), "passes/composite: Additional properties"),
+        (lambda raw: raw["passes"]["radial_blur"]["params"]["decay"].pop("unit"), "decay: 'unit' is a required"),
+        (lambda raw: raw["passes"]["scene"].update(kind="compute"), "passes/scene/kind: 'compute' is not one of"),
+        (lambda raw: raw["passes"]["radial_blur"]["params"]["mode"].pop("options"), "'options' is a required"),
+        (lambda raw: raw["passes"]["volumetric"]["params"]["steps"].update(step=0), "steps/step: 0 is less than"),
+    ],
+    ids=["a misspelt rule", "a parameter without its unit", "an unknown kind", "an enum without options", "step 0"],
+)
+def test_the_schema_refuses_a_bad_shape_with_one_message(tmp_path, edit, message):
+    """shaders/manifest.schema.json says the file's shape; the loader gives its first
+    complaint, at its place in the file."""
+    with pytest.raises(HarnessError, match=message):
+        load_manifest(edited(tmp_path, edit))

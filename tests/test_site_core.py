@@ -192,14 +192,19 @@ def test_plans_match(tmp_path, label, scene):
         assert j == {"value": p}, case
 
 
+# Packages the core may import: Node runs them as the browser does (no three.js, no Vite).
+CORE_PACKAGES = {"ajv/dist/2020.js"}  # the manifest's schema check (core/manifest.js loadManifest)
+
+
 def test_the_core_imports_only_itself():
     """site/src/core/ stays runnable by Node: no three.js, no Vite (import.meta.glob, ?raw
-    imports), no module outside the folder."""
+    imports), no module outside the folder but the packages declared above."""
     core = REPO_ROOT / "site" / "src" / "core"
     files = sorted(core.glob("*.js"))
     assert {f.name for f in files} >= {"manifest.js", "pass_graph.js", "glsl_include.js", "froxel_grid.js"}
     for file in files:
         text = file.read_text()
         for target in re.findall(r'^\s*import\b[^"\']*["\']([^"\']+)["\']', text, re.M):
-            assert target.startswith("./") and "/" not in target[2:], f"{file.name} imports {target}"
+            inside = target.startswith("./") and "/" not in target[2:]
+            assert inside or target in CORE_PACKAGES, f"{file.name} imports {target}"
         assert "import.meta" not in text, file.name

@@ -6,7 +6,7 @@ import { readFileSync, readdirSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
 import { buildSource } from "../src/core/glsl_include.js";
-import { glslDefines, optionDefines, passParams } from "../src/core/manifest.js";
+import { glslDefines, loadManifest, optionDefines, passParams } from "../src/core/manifest.js";
 
 const shaders = fileURLToPath(new URL("../../shaders/", import.meta.url));
 const files = {};
@@ -19,7 +19,8 @@ const files = {};
   }
 })(shaders);
 
-const manifest = JSON.parse(readFileSync(join(shaders, "manifest.json"), "utf8"));
+const read = (file) => JSON.parse(readFileSync(join(shaders, file), "utf8"));
+const manifest = loadManifest(read("manifest.json"), read("manifest.schema.json"));
 const defines = glslDefines(manifest);
 const flattened = {};
 for (const entry of Object.keys(files).sort()) {

@@ -5,11 +5,10 @@
 // tell plan() instead). Pure functions of the parsed manifest.
 import { historySlots, passParams } from "./manifest.js";
 import { needs, waitsOn } from "./pass_graph.js";
+import { holds } from "./params.js";
 
 // The cameras whose maps depend on a light and the geometry alone: kept while both hold.
 export const LIGHT_CAMERAS = ["sun", "spot"];
-
-const withoutAbout = (object) => Object.entries(object ?? {}).filter(([name]) => name !== "about");
 
 /** Slots whose previous frame a history slot carries (e.g. volumetric). */
 export function historySources(manifest) {
@@ -33,12 +32,11 @@ const sameList = (a, b) => a.length === b.length && a.every((x, i) => x === b[i]
 export function identityInput(manifest, passName, values, constants) {
   const identity = manifest.passes[passName].identity_when;
   if (!identity) return null;
-  const holds = (condition) => withoutAbout(condition).every(([name, allowed]) => allowed.includes(values[name]));
-  if ((identity.values ?? []).some(holds)) return identity.input;
+  if ((identity.values ?? []).some((condition) => holds(condition, values))) return identity.input;
   if (!identity.constants) return null;
   const addsNothing = ([slot, value]) =>
     !needs(manifest, passName, slot, values) || (slot in constants && sameList(constants[slot], value));
-  return withoutAbout(identity.constants).every(addsNothing) ? identity.input : null;
+  return Object.entries(identity.constants).every(addsNothing) ? identity.input : null;
 }
 
 /** Whether a pass's output moves with the frame number (reads_frame_when; absent: always). */
@@ -46,8 +44,7 @@ export function readsFrame(pass, values) {
   const when = pass.reads_frame_when;
   if (when === undefined) return true;
   if (when === false) return false;
-  const conditions = withoutAbout(when);
-  return conditions.length > 0 && conditions.every(([name, allowed]) => allowed.includes(values[name]));
+  return Object.keys(when).length > 0 && holds(when, values);
 }
 
 /** What a froxel grid depends on besides its inputs: the camera, the lights and the

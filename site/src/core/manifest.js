@@ -1,17 +1,54 @@
-// The manifest (shaders/manifest.json) read in JavaScript, the twin of
-// py_reference/manifest.py: parameters by name, their checks and their messages, the
-// #defines of constants and options, output divisors. Pure functions of the parsed
-// manifest, importing neither three.js nor Vite, so Node runs them against the Python
-// (tests/test_site_core.py). The manifest is validated by the Python loader, which
-// every test run goes through; nothing here repeats a value from it.
+// The manifest (shaders/manifest.json) loaded once in JavaScript, the twin of
+// py_reference/manifest.py: its shape checked against shaders/manifest.schema.json, the
+// prose ("about") taken out of every map that mixes it with entries, and what the
+// runtimes read of it: parameters by name, the #defines of constants and options, output
+// divisors. Pure functions (the schema check is Ajv's), importing neither three.js nor
+// Vite, so Node runs them against the Python (tests/test_site_core.py); nothing here
+// repeats a value from the manifest.
+import Ajv2020 from "ajv/dist/2020.js";
+import { SEQUENCE, check, holds, shown } from "./params.js";
 
-export const SEQUENCE = "sequence"; // the pass of sequence_params (frame), which every pass reads
-export const VECTOR_SIZES = { vec2: 2, vec3: 3 };
-// How a number is written in the address and the fields, as on the command line
-// (NUMBER_TEXT in py_reference/manifest.py): decimal, with an optional exponent.
-export const NUMBER_TEXT = /^\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$/;
+const withoutAbout = (object) =>
+  object && Object.fromEntries(Object.entries(object).filter(([name]) => name !== "about"));
+const mapEach = (object, f) => Object.fromEntries(Object.entries(object ?? {}).map(([k, v]) => [k, f(v)]));
 
-const withoutAbout = (object) => Object.entries(object ?? {}).filter(([name]) => name !== "about");
+/** The manifest's first shape problem against its schema, as the Python loader writes
+ * one ("manifest: passes/scene/kind: ..."), or null. */
+export function shapeProblem(raw, schema) {
+  const validate = new Ajv2020({ allErrors: false, strict: false }).compile(schema);
+  if (validate(raw)) return null;
+  const [error] = validate.errors;
+  const where = error.instancePath.replace(/^\//, "") || "(top)";
+  return `manifest: ${where}: ${error.message}`;
+}
+
+/** The manifest, its shape checked (an Error with shapeProblem's message otherwise) and
+ * the prose taken out of its maps: the sections of constants, bindings, data and
+ * parameters, and each pass's conditions, input_with, grid and slice_sweep. A rule's own
+ * prose (skip_when.about, the planner's reason) stays. */
+export function loadManifest(raw, schema) {
+  const problem = shapeProblem(raw, schema);
+  if (problem) throw new Error(problem);
+  const pass = (spec) => {
+    const out = { ...spec, params: withoutAbout(spec.params) };
+    if (spec.input_when) out.input_when = mapEach(spec.input_when, withoutAbout);
+    for (const key of ["input_with", "grid", "slice_sweep"]) if (spec[key]) out[key] = withoutAbout(spec[key]);
+    if (spec.output_divisor?.only_when)
+      out.output_divisor = { ...spec.output_divisor, only_when: withoutAbout(spec.output_divisor.only_when) };
+    if (spec.reads_frame_when) out.reads_frame_when = withoutAbout(spec.reads_frame_when);
+    if (spec.identity_when?.values)
+      out.identity_when = { ...spec.identity_when, values: spec.identity_when.values.map(withoutAbout) };
+    return out;
+  };
+  return {
+    ...raw,
+    constants: withoutAbout(raw.constants),
+    sequence_params: withoutAbout(raw.sequence_params),
+    bindings: withoutAbout(raw.bindings),
+    data: withoutAbout(raw.data),
+    passes: mapEach(raw.passes, pass),
+  };
+}
 
 const byName = new WeakMap();
 
@@ -22,7 +59,7 @@ export function paramsByName(manifest) {
     byName.set(
       manifest,
       Object.fromEntries([
-        ...withoutAbout(manifest.sequence_params).map(([name, spec]) => [name, { ...spec, name, pass: SEQUENCE }]),
+        ...Object.entries(manifest.sequence_params).map(([name, spec]) => [name, { ...spec, name, pass: SEQUENCE }]),
         ...Object.entries(manifest.passes).flatMap(([passName, pass]) =>
           Object.entries(pass.params).map(([name, spec]) => [name, { ...spec, name, pass: passName }]),
         ),
@@ -45,7 +82,7 @@ export function param(manifest, name) {
 export function passParams(manifest, passName) {
   const pass = manifest.passes[passName];
   const shared = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass].params : {};
-  return Object.fromEntries(withoutAbout({ ...manifest.sequence_params, ...shared, ...pass.params }));
+  return { ...manifest.sequence_params, ...shared, ...pass.params };
 }
 
 /** The defaults of every parameter a pass's programs read: Manifest.defaults. */
@@ -67,78 +104,6 @@ export function producerOf(manifest, slot) {
   return entry[0];
 }
 
-const isNumber = (x) => typeof x === "number";
-
-/** A value as the messages write it, the same text as shown() in py_reference/manifest.py:
- * strings quoted as JSON, lists in brackets, numbers as JavaScript writes them. */
-export function shown(value) {
-  if (value === null || value === undefined) return "null";
-  if (typeof value === "string") return JSON.stringify(value);
-  if (Array.isArray(value)) return `[${value.map(shown).join(", ")}]`;
-  if (typeof value === "object")
-    return `{${Object.entries(value)
-      .map(([k, v]) => `${JSON.stringify(k)}: ${shown(v)}`)
-      .join(", ")}}`;
-  return String(value);
-}
-
-/** The value if it is valid for the parameter `p` (from paramsByName), else an Error
- * with Param.check's message. */
-export function check(p, value) {
-  const where = `parameter ${p.name}`;
-  if (p.type === "enum") {
-    if (typeof value !== "string" || !p.options.includes(value))
-      throw new Error(`${where}: ${shown(value)} is not one of ${p.options.join(", ")}`);
-    return value;
-  }
-  let parts;
-  if (p.type in VECTOR_SIZES) {
-    const size = VECTOR_SIZES[p.type];
-    if (!Array.isArray(value) || value.length !== size || !value.every(isNumber)) {
-      throw new Error(`${where}: needs ${size} comma-separated numbers, got ${shown(value)}`);
-    }
-    parts = value;
-  } else if (p.type === "int") {
-    if (!Number.isInteger(value)) throw new Error(`${where}: ${shown(value)} is not an integer`);
-    parts = [value];
-  } else {
-    if (!isNumber(value)) throw new Error(`${where}: ${shown(value)} is not a number`);
-    parts = [value];
-  }
-  for (const x of parts) {
-    if (!Number.isFinite(x)) throw new Error(`${where}: ${shown(value)} is not finite`);
-    if (!(x >= p.min && x <= p.max))
-      throw new Error(`${where}: ${shown(value)} is outside its range [${shown(p.min)}, ${shown(p.max)}]`);
-  }
-  return value;
-}
-
-/** Text (the address, a form field) to a checked value: Param.parse. */
-export function parse(p, text) {
-  const where = `parameter ${p.name}`;
-  if (p.type === "enum") return check(p, text);
-  if (p.type in VECTOR_SIZES) {
-    const size = VECTOR_SIZES[p.type];
-    const parts = text.split(",");
-    if (parts.length !== size || !parts.every((t) => NUMBER_TEXT.test(t))) {
-      throw new Error(`${where}: needs ${size} comma-separated numbers, got ${shown(text)}`);
-    }
-    return check(p, parts.map(Number));
-  }
-  if (!NUMBER_TEXT.test(text)) throw new Error(`${where}: ${shown(text)} is not a number`);
-  return check(p, Number(text));
-}
-
-/** A value as text that parse() reads back. */
-export function format(value) {
-  return Array.isArray(value) ? value.join(",") : String(value);
-}
-
-/** What the GL uniform receives: an enum becomes its option index (Param.uniform_value). */
-export function uniformValue(p, value) {
-  return p.type === "enum" ? p.options.indexOf(value) : value;
-}
-
 /** GLSL #defines from the manifest: constants, then each enum option's index and its
  * default's (MODE_DEFAULT) (Manifest.glsl_defines). A float constant stays a float literal: JSON gives
  * JavaScript 1.0 as 1, which GLSL would read as an int. */
@@ -147,10 +112,7 @@ export function glslDefines(manifest) {
   for (const [name, spec] of Object.entries(manifest.constants ?? {})) {
     defines[name] = spec.type === "float" && Number.isInteger(spec.value) ? spec.value.toFixed(1) : spec.value;
   }
-  for (const pass of [
-    { params: Object.fromEntries(withoutAbout(manifest.sequence_params)) },
-    ...Object.values(manifest.passes),
-  ]) {
+  for (const pass of [{ params: manifest.sequence_params }, ...Object.values(manifest.passes)]) {
     for (const [name, p] of Object.entries(pass.params)) {
       if (p.type !== "enum") continue;
       p.options.forEach((option, i) => {
@@ -190,6 +152,6 @@ export function optionDefines(manifest, passName, values) {
 export function outputDivisor(pass, values) {
   const d = pass.output_divisor;
   if (!d) return 1;
-  if (!withoutAbout(d.only_when).every(([name, allowed]) => allowed.includes(values[name]))) return 1;
+  if (!holds(d.only_when, values)) return 1;
   return d.values[values[d.param]];
 }

@@ -3,6 +3,7 @@
 // them a frame runs (skip_when, passes_constant, identity_when). Pure functions of the
 // parsed manifest, so Node runs them against the Python (tests/test_site_core.py).
 import { historySlots, outputDivisor, producerOf } from "./manifest.js";
+import { holds } from "./params.js";
 import { atlasSize, gridOf } from "./froxel_grid.js";
 
 /** Slots a viewer can look at: every pass output but the display step's (display_pass). */
@@ -14,8 +15,7 @@ export function stages(manifest) {
 
 /** Whether a pass reads `slot` with these parameter values (the manifest's input_when). */
 export function needs(manifest, passName, slot, values) {
-  const condition = manifest.passes[passName].input_when?.[slot];
-  return !condition || Object.entries(condition).every(([name, allowed]) => allowed.includes(values[name]));
+  return holds(manifest.passes[passName].input_when?.[slot], values);
 }
 
 /** A pass's output size for full-resolution size [width, height]: its fixed size (the
@@ -127,5 +127,5 @@ export function plan(manifest, stage, values, { light, shortcuts = true, knownBl
 /** The slot that must be computed for a pass to read `slot` (the manifest's input_with),
  * or undefined. */
 export function waitsOn(manifest, passName, slot) {
-  return slot === "about" ? undefined : manifest.passes[passName].input_with?.[slot];
+  return manifest.passes[passName].input_with?.[slot];
 }

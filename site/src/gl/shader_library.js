@@ -1,7 +1,7 @@
 // The shared shader files and the manifest, bundled from shaders/ at build time (never
 // copied), turned into three.js materials with the WebGL2 prelude.
 import { GLSL3, RawShaderMaterial } from "three";
-import manifest from "../../../shaders/manifest.json";
+import { manifest } from "../bundled_manifest.js";
 import { DIALECT_HEADERS, buildSource, remapLog } from "../core/glsl_include.js";
 import { glslDefines, optionDefines, passParams } from "../core/manifest.js";
 
@@ -60,7 +60,7 @@ export function passMaterial(passName, role, options = {}, values = {}) {
   const all = passParams(manifest, passName);
   const params = Object.keys(all).filter((name) => isUniform(all[name]));
   const names = [...params, ...pass.inputs, ...Object.keys(manifest.bindings)];
-  for (const name of names) if (!THREE_BUILT_INS.has(name) && name !== "about") uniforms[name] = { value: null };
+  for (const name of names) if (!THREE_BUILT_INS.has(name)) uniforms[name] = { value: null };
   for (const [name, uniform] of Object.entries(extraUniforms)) uniforms[name] ??= uniform;
   const material = new RawShaderMaterial({
     glslVersion: GLSL3,

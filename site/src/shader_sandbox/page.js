@@ -16,7 +16,8 @@ import { Pipeline } from "../gl/pipeline.js";
 import { ScenePasses } from "../gl/scene_passes.js";
 import { extraUniforms, manifest, shaderFiles, useShaderFiles } from "../gl/shader_library.js";
 import { flatten } from "../core/glsl_include.js";
-import { glslDefines, optionDefines } from "../core/manifest.js";
+import { glslDefines, optionDefines, shapeProblem } from "../core/manifest.js";
+import schema from "../../../shaders/manifest.schema.json";
 import { defaults, params } from "../gl/params.js";
 import { stages } from "../core/pass_graph.js";
 import { paramControl, rangeControl } from "../ui/controls.js";
@@ -29,6 +30,15 @@ import { allShaderFiles } from "./shader_folder.js";
 const DEBOUNCE_MS = 400;
 // `uniform float NAME; // slider MIN MAX [DEFAULT]` in an edited file gives NAME a slider.
 const SLIDER_COMMENT = /^\s*uniform\s+float\s+(\w+)\s*;\s*\/\/\s*slider\s+(-?[\d.]+)\s+(-?[\d.]+)(?:\s+(-?[\d.]+))?/;
+/** Why the harness would refuse this manifest text (not JSON, or not of the schema's shape), or null. */
+function manifestProblem(text) {
+  try {
+    return shapeProblem(JSON.parse(text), schema);
+  } catch (error) {
+    return `manifest.json is not JSON (${error.message})`;
+  }
+}
+
 const IMAGE_STAGES = stages(manifest).filter((s) => !["depth", "sun_shadow", "spot_shadow"].includes(s));
 const FOG_PASSES = new Set(["volumetric", "volumetric_upsample", "temporal"]);
 
@@ -431,6 +441,13 @@ export function mountShaderSandbox(root) {
   $("button.download").addEventListener("click", () => {
     const folder = allShaderFiles();
     for (const [f, text] of Object.entries(edits.changed)) folder[f] = text;
+    // The harness loads the folder as it is (--shaders DIR): a manifest it would refuse is
+    // not offered, and the reason is shown where the share link goes.
+    const problem = manifestProblem(folder["manifest.json"]);
+    if (problem) {
+      $(".share-result").textContent = `No download: ${problem}.`;
+      return;
+    }
     const zip = zipSync(Object.fromEntries(Object.entries(folder).map(([f, text]) => [`shaders/${f}`, strToU8(text)])));
     const url = URL.createObjectURL(new Blob([zip], { type: "application/zip" }));
     const a = Object.assign(document.createElement("a"), { href: url, download: "shaders.zip" });

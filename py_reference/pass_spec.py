@@ -1,0 +1,132 @@
+"""A pass of the manifest, typed: its programs, slots, parameters and the rules that say
+when it reads an input, when its output is a constant or one of its inputs, and how big
+its output is. Built by manifest.load_manifest; read by the planner and the executors."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .errors import HarnessError
+from .froxel_grid import atlas_size, grid_of
+from .params import Param, holds, shown
+from .sizes import reduced
+
+OUTPUT_DIVISOR_DEFINE = "OUTPUT_DIVISOR"  # a pass with output_divisor gets its value as this #define
+
+
+@dataclass(frozen=True)
+class Program:
+    vertex: str
+    fragment: str
+
+
+@dataclass(frozen=True)
+class Pass:
+    name: str
+    kind: str
+    meaning: str
+    programs: dict[str, Program]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    params: dict[str, Param]
+    needs_scene: bool = False  # image passes that read scene bindings (camera, lights)
+    camera: str = "scene"  # geometry passes: the scene camera, or a light's ("sun", "spot")
+    size: str | None = None  # a constant naming a fixed target size; None: the image's size
+    input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
+    output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
+    divisor_only_when: dict[str, tuple[str, ...]] | None = None  # output_divisor's only_when: else 1
+    history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
+    held_view_history: bool = False  # its history is of the same view: carried only while camera and sun hold
+    skip_when: tuple[dict, ...] = ()  # any of these parameter values: the output is skip_output
+    skip_output: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)
+    passes_constant: str | None = None  # an input whose constant value this pass passes on
+    identity_when: dict | None = None  # {"input": slot, "constants": {slot: rgba}}: output = input
+    black_when_black: str | None = None  # an input slot: black everywhere, this pass's output is black
+    needs_light_on_screen: str | None = None  # a parameter holding the sun's projection: unusable, output black
+    reads_params_of: str | None = None  # another pass whose parameter values this one also reads
+    shared_params: dict[str, Param] | None = None  # that pass's parameters (filled in by load_manifest)
+    input_with: dict[str, str] | None = None  # slot -> the slot that must be computed for it to be read
+    input_divisors: dict[str, tuple[str, dict[str, int]]] | None = None  # slot -> output_divisor of its
+    # producer, for inputs made by reads_params_of (whose values this pass knows): e.g. rays
+    sequence_params: dict[str, Param] | None = None  # the manifest's sequence_params (frame), which every pass reads
+    reads_frame_when: dict[str, tuple[str, ...]] | None = None  # the values under which the output moves with
+    # the frame number (jitter); None: always, {}: never. Read for reusing a froxel grid of an earlier frame.
+
+    def reads_frame(self, params: dict) -> bool:
+        when = self.reads_frame_when
+        return when is None or (bool(when) and holds(when, params))
+
+    slice_sweep: dict[str, str] | None = None  # main drawn once per slice of its grid, then a merge program
+    # (the manifest's slice_sweep: uniform names of the slice, the carry atlas, even and odd, the merge role)
+    grid: dict[str, str] | None = None  # role (width, height, slices, near, far) -> parameter: the output is that
+    # froxel grid's atlas (froxel_grid.py), sized by those values, not by the image
+    reference: str | None = None  # "module.function" of py_reference/reference/ that computes the output in
+    # NumPy; None only for a geometry pass whose map is taken from GL (depth, shadow maps: rasterised only)
+
+    def input_divisor(self, slot: str, params: dict) -> int | None:
+        """How many times smaller than the output an input is, where this pass knows it."""
+        if slot not in (self.input_divisors or {}):
+            return None
+        name, values = self.input_divisors[slot]
+        return values[params[name]]
+
+    @property
+    def all_params(self) -> dict[str, Param]:
+        """The parameters this pass's programs read: the sequence's, its own and those of
+        reads_params_of."""
+        return {**(self.sequence_params or {}), **(self.shared_params or {}), **self.params}
+
+    def skipped(self, params: dict) -> bool:
+        """Whether these values make the pass's output a constant (see skip_when)."""
+        return any(all(params[k] == v for k, v in condition.items()) for condition in self.skip_when)
+
+    def divisor(self, params: dict) -> int:
+        """How many times smaller than its first input this pass's output is."""
+        if self.output_divisor is None:
+            return 1
+        if self.divisor_only_when and not holds(self.divisor_only_when, params):
+            return 1  # e.g. a froxel grid, read at full resolution
+        name, values = self.output_divisor
+        return values[params[name]]
+
+    def output_size(self, params: dict, screen: tuple[int, int]) -> tuple[int, int]:
+        """The output's size for a full-resolution screen of this size."""
+        if self.grid is not None:
+            return atlas_size(*grid_of(self.grid, params))
+        return reduced(screen, self.divisor(params))
+
+    def identity_by_values(self, values: dict) -> bool:
+        """Whether these values (of every pass: names are unique) make the output its
+        identity_when input, by the rule's `values`: any one of its conditions, each a
+        {parameter: allowed values} that must all hold (e.g. the temporal pass under a
+        froxel grid, or with its blend off)."""
+        return any(holds(condition, values) for condition in (self.identity_when or {}).get("values", ()))
+
+    def option_defines(self, params: dict) -> dict[str, int]:
+        """The #defines of this pass's enum values (e.g. MODE 1), which pick its program.
+        An enum picks code, so it is compiled in rather than passed as a uniform: CPU
+        rasterisers (llvmpipe, SwiftShader) run both sides of a branch under a mask, and
+        the composite's unused depth-aware upsample made it 3x slower (24.7 against
+        8.1 ms at 1280x720 on llvmpipe)."""
+        defines = {}
+        for name, param in self.all_params.items():
+            if param.type != "enum":
+                continue
+            if name not in params:
+                raise HarnessError(f"pass {self.name}: no value for its option {shown(name)}, which picks its program")
+            defines[param.option_define] = param.options.index(param.check(params[name]))
+        if self.output_divisor is not None:
+            defines[OUTPUT_DIVISOR_DEFINE] = self.divisor(params)  # the shader's one source for it
+        for slot in self.input_divisors or {}:
+            defines[input_divisor_define(slot)] = self.input_divisor(slot, params)  # e.g. RAYS_DIVISOR 2
+        return defines
+
+    def needs(self, slot: str, params: dict) -> bool:
+        """Whether this pass reads `slot` with these parameter values."""
+        condition = (self.input_when or {}).get(slot)
+        return condition is None or holds(condition, params)
+
+
+def input_divisor_define(slot: str) -> str:
+    """The #define of an input's divisor where its pass knows it (Pass.input_divisors)."""
+    return f"{slot.upper()}_DIVISOR"
