@@ -4,9 +4,11 @@ converged reference of the same look and writes tables, a plot and the results J
 
     clock.py           which clock to trust on this driver (timer queries or finish + wall)
     gpu_chain.py       GPU-resident passes: inputs uploaded once, nothing read back while timed;
-                       graph_steps, the executor of pass_graph.plan() on resident textures
-    screen_methods.py  the screen-space methods (the project's through the graph; GPU Gems,
-                       three.js, Unreal, pmndrs, the polar integral)
+                       graph_steps, which draws frames.py's records on resident textures
+    screen_steps.py    one frame of screen-space rays as steps, and the blur's converged look
+    screen_methods.py  the screen-space cases (the project's through the graph, GPU Gems, the
+                       polar integral)
+    peer_methods.py    three.js's, Unreal's and pmndrs's god rays, each with its look
     march_methods.py   the ray-marching variants and froxel grids, through the graph
     froxel_study.py    the froxel grid's own tables
     polar_steps.py     the polar integral's passes (a benchmark method, not a manifest pass)
@@ -20,6 +22,9 @@ converged reference of the same look and writes tables, a plot and the results J
     calibration.py     the cost of one bilinear tap on this driver
     metrics.py         RMSE, PSNR, max error, FLIP
     pareto.py          the error-against-time front
-    report.py          CSV, JSON, markdown and the PNG plot
+    targets.py         the groups, fronts and targets (speed-ups with intervals) of a run
+    report.py          CSV and JSON, and every output written whole
+    report_markdown.py the markdown tables
+    report_plot.py     the error-against-time PNG
     run.py             the sweep and the command line
 """

@@ -224,7 +224,7 @@ def _sweep(
     if family == "screen":
         # The composite with full-resolution rays: the part of every screen-space frame that
         # no method can remove (it adds the rays to the scene), timed for the floor of the ratios.
-        from .screen_methods import PLAIN_COMPOSITE, screen_steps
+        from .screen_steps import PLAIN_COMPOSITE, screen_steps
 
         plain = screen_steps(gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution="full"), rays="occlusion")
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
@@ -287,7 +287,7 @@ def _sweep(
 
 def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:
     """The upsample's error floor at each reduced resolution (upsample_floor.py)."""
-    from .screen_methods import PLAIN_COMPOSITE, screen_steps
+    from .screen_steps import PLAIN_COMPOSITE, screen_steps
 
     def render(params):  # the upsampled rays alone: no near-light box
         steps = screen_steps(gl, chain, scene, size, dict(params, **PLAIN_COMPOSITE))

@@ -36,11 +36,11 @@ from ..gl_passes import GLPasses
 from ..reference.composite import near_light_box
 from ..reference.polar_integral import plan as polar_plan
 from ..scene import Scene
-from ..sizes import reduced
 from .cases import Case
-from .gpu_chain import GpuChain, PassStep, Step, graph_steps
+from .peer_methods import PEER_CONVERGED_TAPS, PMNDRS, THREEJS_TAPS, UNREAL_TAPS, pmndrs_case, threejs_case, unreal_case
 from .polar_steps import PASSES as POLAR_PASSES
 from .polar_steps import polar_steps
+from .screen_steps import CONVERGED_TAPS, NO_NEAR_LIGHT, PLAIN_COMPOSITE, invariant_look, own_defaults, screen_steps
 
 CLASSIC_TAPS = (16, 32, 64, 128, 256)
 EVEN_TAPS = {"full": (32, 64), "half": (32, 64), "quarter": (48, 96)}
@@ -48,57 +48,6 @@ GRADED_TAPS = {"full": (16, 24, 32), "half": (16, 24, 32, 48), "quarter": (24, 3
 JITTERED_TAPS = {"half": (24, 32), "quarter": (32, 48)}
 ACCUMULATED = {"full": ((8, 16),), "half": ((8, 16), (16, 16))}  # (taps, frames) of a held view
 POLAR = {"full": ((4, 1), (6, 1)), "half": ((4, 1), (4, 2))}  # (moments, radial cells per output pixel)
-THREEJS_STEPS = (1 / 6, 1 / 36, 1 / 216)
-THREEJS_TAPS = 6
-KAWASE_OFFSETS = (0, 1, 2, 2, 3)
-PMNDRS = {"samples": 60, "density": 0.96, "decay": 0.9, "weight": 0.4, "exposure": 0.6}
-UNREAL_REACH = tuple(0.1 * (0.4 * 12) ** k for k in range(3))  # r.LightShaftFirstPassDistance x 4.8^pass
-UNREAL_TAPS = 12
-CONVERGED_TAPS = 4096  # the end rule's error falls as 1/N (BRIEF section 3), the midpoint's faster
-PEER_CONVERGED_TAPS = 96  # per pass, for the multi-pass peers: the same segments sampled 8-16 times as densely
-# The timed frame starts from the scene's maps, drawn before it; a black scene, so that
-# the composite's output is the upsampled rays alone.
-SCREEN_GIVEN = {"scene": "black_full", "occlusion": "occlusion", "depth": "depth"}
-NO_NEAR_LIGHT = {"near_light_radius": 0.0}  # the composite makes no rays again around the light
-# The composite of rays alone (a look, a peer's rays, the floors): one bilinear read, no
-# near-light box, nothing accumulated.
-PLAIN_COMPOSITE = dict(NO_NEAR_LIGHT, rays_upsample="bilinear", accumulate="off")
-
-
-def screen_steps(
-    gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict, frame: int = 0, rays: str | None = None
-) -> list[PassStep]:
-    """One frame of the screen-space rays through the pass graph, from the occlusion map
-    to the composite (graph_steps), with `values` of the blur and the composite (the
-    sun's come from the scene). `rays`: a resident texture of rays that a peer method
-    made, which the composite reads instead of the blur's."""
-    given = dict(SCREEN_GIVEN, **({"rays": rays} if rays else {}))
-    return graph_steps(gl, chain, scene, size, "composite", dict(values, method="screen"), given, frame, out="result")
-
-
-def own_defaults(gl: GLPasses, pass_name: str) -> dict:
-    """A pass's own defaults without the values that come from the scene (light_uv,
-    light_radius): graph_steps takes those from the scene."""
-    return {
-        name: value
-        for name, value in gl.manifest.defaults(pass_name).items()
-        if not gl.manifest.params[name].from_scene
-    }
-
-
-def invariant_look(gl: GLPasses, **values) -> dict:
-    """Blur parameters of a converged look: invariant, full resolution, every tap, evenly
-    spaced midpoint taps (which converge from their side as graded taps do from theirs)."""
-    return dict(
-        own_defaults(gl, "radial_blur"),
-        mode="invariant",
-        samples=CONVERGED_TAPS,
-        tap_cutoff=0.0,
-        tap_spacing="uniform",
-        tap_placement="middle",
-        rays_resolution="full",
-        **values,
-    )
 
 
 def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
@@ -230,7 +179,7 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
             )
 
     cases.append(
-        _threejs_case(
+        threejs_case(
             gl,
             scene,
             size,
@@ -242,11 +191,11 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
             "three.js look",
         )
     )
-    looks["three.js look"] = _threejs_case(
+    looks["three.js look"] = threejs_case(
         gl, scene, size, light_uv, PEER_CONVERGED_TAPS, (1, 1, 1), "reference", "three.js look", "three.js look"
     )
     cases.append(
-        _unreal_case(
+        unreal_case(
             gl,
             scene,
             size,
@@ -258,7 +207,7 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
             "Unreal look",
         )
     )
-    looks["Unreal look"] = _unreal_case(
+    looks["Unreal look"] = unreal_case(
         gl, scene, size, light_uv, PEER_CONVERGED_TAPS, 1, "reference", "Unreal look", "Unreal look"
     )
 
@@ -273,133 +222,14 @@ def screen_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
             decay=PMNDRS["decay"] ** ratio,
         ),
     )
-    cases.append(_pmndrs_case(gl, scene, size, defaults, sun))
+    cases.append(pmndrs_case(gl, scene, size, defaults, sun))
     return cases, looks
-
-
-def peer_composite(gl, chain, scene, size, rays: str, divisor: int) -> list[PassStep]:
-    """The composite of a peer method's rays, made at 1/divisor resolution: bilinear,
-    without the near-light box (which is the project's, not the peer's)."""
-    return screen_steps(
-        gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution=_resolution(gl, divisor)), rays=rays
-    )
-
-
-def _resolution(gl: GLPasses, divisor: int) -> str:
-    """The rays_resolution whose divisor a peer's last pass has."""
-    values = gl.manifest.get_pass("radial_blur").output_divisor[1]
-    return next(name for name, d in values.items() if d == divisor)
 
 
 def _taps_taken(params: dict, reference_samples: int) -> int:
     from ..reference.radial_blur import tap_weight_and_decay, taps_to_take
 
     return taps_to_take(params, tap_weight_and_decay(params, reference_samples)[1])
-
-
-def _threejs_case(gl, scene, size, light_uv, taps, divisors, method, setting, look) -> Case:
-    def build(chain, frame=0):
-        steps, source = [], "occlusion"
-        for k, (step_size, divisor) in enumerate(zip(THREEJS_STEPS, divisors)):
-            out = reduced(size, divisor)
-            program = chain.peer_program("peers/threejs_godrays_generate.frag")
-            steps.append(
-                Step(
-                    program,
-                    {"source": source},
-                    f"threejs_{k}",
-                    out,
-                    {
-                        "light_uv": tuple(light_uv),
-                        "output_size": (float(out[0]), float(out[1])),
-                        "step_size": step_size * THREEJS_TAPS / taps,
-                        "taps": taps,
-                    },
-                )
-            )
-            source = f"threejs_{k}"
-        return steps + peer_composite(gl, chain, scene, size, source, divisors[-1])
-
-    per_pixel = sum(taps / d**2 for d in divisors) + 1
-    return Case(
-        "screen",
-        method,
-        setting,
-        per_pixel,
-        build,
-        look,
-        extra={"taps_per_ray": taps, "look": look, "passes": len(divisors) + 1},
-    )
-
-
-def _unreal_case(gl, scene, size, light_uv, taps, divisor, method, setting, look) -> Case:
-    def build(chain, frame=0):
-        steps, source = [], "occlusion"
-        out = reduced(size, divisor)
-        for k, reach in enumerate(UNREAL_REACH):
-            program = chain.peer_program("peers/unreal_light_shaft_blur.frag")
-            steps.append(
-                Step(
-                    program,
-                    {"source": source},
-                    f"unreal_{k % 2}",
-                    out,
-                    {
-                        "light_uv": tuple(light_uv),
-                        "output_size": (float(out[0]), float(out[1])),
-                        "reach": reach,
-                        "taps": taps,
-                    },
-                )
-            )
-            source = f"unreal_{k % 2}"
-        return steps + peer_composite(gl, chain, scene, size, source, divisor)
-
-    per_pixel = len(UNREAL_REACH) * taps / divisor**2 + 1
-    return Case(
-        "screen",
-        method,
-        setting,
-        per_pixel,
-        build,
-        look,
-        extra={"taps_per_ray": taps, "look": look, "passes": len(UNREAL_REACH) + 1},
-    )
-
-
-def _pmndrs_case(gl, scene, size, defaults, sun) -> Case:
-    half = reduced(size, 2)
-
-    def build(chain, frame=0):
-        steps, source = [], "occlusion"
-        for k, offset in enumerate(KAWASE_OFFSETS):
-            steps.append(
-                Step(
-                    chain.peer_program("peers/kawase_blur.frag"),
-                    {"source": source},
-                    f"kawase_{k % 2}",
-                    half,
-                    {"output_size": (float(half[0]), float(half[1])), "offset": float(offset)},
-                )
-            )
-            source = f"kawase_{k % 2}"
-        # The project's blur, but on the pre-blurred half-size map with every output
-        # texel its own (rays_resolution full over a half-size input): the peer's wiring,
-        # not the graph's, which blurs the full-size map.
-        params = dict(defaults, **sun, mode="classic", tap_cutoff=0.0, rays_resolution="full", **PMNDRS)
-        steps.append(PassStep("radial_blur", params, {"occlusion": source}, "pmndrs_rays", half))
-        return steps + peer_composite(gl, chain, scene, size, "pmndrs_rays", 2)
-
-    per_pixel = (len(KAWASE_OFFSETS) * 4 + PMNDRS["samples"]) / 4 + 1
-    return Case(
-        "screen",
-        "pmndrs/postprocessing",
-        "Kawase x 5 + 60 taps, half",
-        per_pixel,
-        build,
-        "pmndrs look",
-        extra={"taps_per_ray": PMNDRS["samples"], "look": "pmndrs look", "passes": len(KAWASE_OFFSETS) + 2},
-    )
 
 
 def _polar_case(

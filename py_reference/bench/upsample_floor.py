@@ -30,7 +30,7 @@ def floor_record(upsampled: np.ndarray, reference: np.ndarray, peak: float, near
 def upsample_floors(gl: GLPasses, size, light_uv, reference: np.ndarray, peak: float, render) -> list[dict]:
     """One floor record per reduced resolution; `render(params)` draws the converged look
     at those blur parameters through the composite and returns its rays."""
-    from .screen_methods import invariant_look
+    from .screen_steps import invariant_look
 
     divisors = gl.manifest.get_pass("radial_blur").output_divisor[1]
     composite = dict(gl.manifest.defaults("composite"), method="screen")  # the default near_light_radius
