@@ -25,3 +25,10 @@ def create_context() -> moderngl.Context:
 
 def renderer(ctx: moderngl.Context) -> str:
     return f"{ctx.info['GL_RENDERER']} / {ctx.info['GL_VERSION']}"
+
+
+def as_input(texture: moderngl.Texture) -> moderngl.Texture:
+    """Sampled as every input of a pass is: bilinear, clamped to its edges."""
+    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    texture.repeat_x = texture.repeat_y = False
+    return texture

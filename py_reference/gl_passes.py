@@ -16,35 +16,17 @@ import numpy as np
 from .blue_noise import load_noise
 from .errors import HarnessError
 from .froxel_grid import atlas_tiles, grid_of
-from .glsl_include import FlatSource, build_source
+from .gl_context import as_input
+from .gl_programs import ShaderPrograms, write_uniform, write_values
+from .glsl_include import FlatSource
 from .manifest import Manifest, Pass, load_manifest
 from .meshes import unit_mesh
 from .paths import SHADERS_DIR
 from .scene import Scene
 from .sizes import ceil_div
 
-DIALECT = "gl330"
 # Two triangles covering clip space; z is set by the vertex shader.
 QUAD = np.array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0], dtype=np.float32)
-
-
-def _write_uniform(program: moderngl.Program, name: str, value: Any) -> None:
-    if name not in program:
-        return  # declared but optimised out by this driver
-    array = np.asarray(value)
-    if array.ndim == 2:  # matrices: GL reads column-major, the transpose of NumPy's rows
-        program[name].write(np.ascontiguousarray(array.T, dtype=np.float32).tobytes())
-    elif array.ndim == 1:
-        program[name].value = tuple(float(v) for v in array)
-    else:
-        program[name].value = value
-
-
-def _as_input(texture: moderngl.Texture) -> moderngl.Texture:
-    """Sampled as every input of a pass is: bilinear, clamped to its edges."""
-    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
-    texture.repeat_x = texture.repeat_y = False
-    return texture
 
 
 class GLPasses:
@@ -55,7 +37,7 @@ class GLPasses:
         self.make_current()
         self.shaders_dir = Path(shaders_dir)
         self.manifest: Manifest = load_manifest(self.shaders_dir / "manifest.json")
-        self._programs: dict[tuple, moderngl.Program] = {}  # (pass, role, option defines)
+        self.programs = ShaderPrograms(ctx, self.shaders_dir, self.manifest)
         self._quad = ctx.buffer(QUAD.tobytes())
         self._meshes: dict[str, tuple[moderngl.Buffer, moderngl.Buffer, moderngl.Buffer]] = {}
         self.max_size = ctx.info["GL_MAX_TEXTURE_SIZE"]
@@ -69,71 +51,23 @@ class GLPasses:
         entry point here claims its own first."""
         self.ctx.__enter__()
 
-    # -- programs -----------------------------------------------------------------------
+    # -- programs (gl_programs.py) ---------------------------------------------------------
     def source(self, file: str, options: dict[str, int] | None = None) -> FlatSource:
-        """A file as the compiler sees it; options: a pass's option #defines (MODE 1)."""
-        return build_source(self.shaders_dir, file, DIALECT, {**self.manifest.glsl_defines(), **(options or {})})
+        return self.programs.source(file, options)
 
     def program(self, pass_name: str, role: str, params: dict | None = None) -> moderngl.Program:
-        """The program of a pass for these parameter values: one per combination of its
-        enum values (they are compiled in, see Pass.option_defines), built once."""
         self.make_current()
-        return self._program(pass_name, role, params or {})
-
-    def _program(self, pass_name: str, role: str, params: dict) -> moderngl.Program:
-        pass_ = self.manifest.get_pass(pass_name)
-        options = pass_.option_defines(params)
-        key = (pass_name, role, tuple(sorted(options.items())))
-        if key not in self._programs:
-            spec = pass_.programs[role]
-            vertex, fragment = self.source(spec.vertex, options), self.source(spec.fragment, options)
-            try:
-                program = self.ctx.program(vertex_shader=vertex.text, fragment_shader=fragment.text)
-            except moderngl.Error as error:
-                message = str(error)
-                stage, flat = (spec.fragment, fragment) if "fragment_shader" in message else (spec.vertex, vertex)
-                raise HarnessError(
-                    f"shader {stage} (pass {pass_name}) does not build:\n{flat.remap_log(message)}"
-                ) from None
-            self._check_uniforms(pass_, program, spec.fragment)
-            self._programs[key] = program
-        return self._programs[key]
+        return self.programs.program(pass_name, role, params or {})
 
     def fullscreen_program(self, fragment: str) -> moderngl.Program:
-        """fullscreen.vert with a fragment shader that no manifest pass names (the
-        benchmark's peers and polar integral, whose uniforms their callers set), built
-        once and kept, as the passes' programs are."""
         self.make_current()
-        key = ("fullscreen", fragment)
-        if key not in self._programs:
-            vertex, flat = self.source("fullscreen.vert"), self.source(fragment)
-            try:
-                self._programs[key] = self.ctx.program(vertex_shader=vertex.text, fragment_shader=flat.text)
-            except moderngl.Error as error:
-                raise HarnessError(f"shader {fragment} does not build:\n{flat.remap_log(str(error))}") from None
-        return self._programs[key]
+        return self.programs.fullscreen(fragment)
 
     def draw_quad(self, program: moderngl.Program) -> None:
         """The full-screen quad (or wherever the program's vertex shader puts it) into
         the bound framebuffer, for a program made here."""
         self.make_current()
         self._draw_quad(program)
-
-    def _check_uniforms(self, pass_: Pass, program: moderngl.Program, file: str) -> None:
-        params = pass_.all_params
-        options = {name for name, p in params.items() if p.type == "enum"}
-        known = (set(params) - options) | set(pass_.inputs) | set(self.manifest.bindings)
-        for name in program:
-            if isinstance(program[name], moderngl.Uniform) and name in options:
-                raise HarnessError(
-                    f"shader {file} (pass {pass_.name}) declares uniform {name!r}, but an option is "
-                    f"compiled in: read the define {params[name].option_define} instead"
-                )
-            if isinstance(program[name], moderngl.Uniform) and name not in known:
-                raise HarnessError(
-                    f"shader {file} (pass {pass_.name}) uses uniform {name!r}, which the "
-                    "manifest declares neither as a parameter, an input slot nor a binding"
-                )
 
     # -- targets ------------------------------------------------------------------------
     def _target(self, width: int, height: int, depth: bool):
@@ -180,14 +114,14 @@ class GLPasses:
         texture = self.ctx.texture(
             (width, height), 4, np.ascontiguousarray(np.flipud(image), dtype=np.float32).tobytes(), dtype="f4"
         )
-        return _as_input(texture)
+        return as_input(texture)
 
     def float_target(self, size: tuple[int, int]) -> tuple[moderngl.Framebuffer, moderngl.Texture]:
         """A float32 RGBA target whose texture later passes read as an input (filtered
         and clamped as upload's): for executors that keep their slots on the GPU."""
         self.make_current()
         fbo, (color, _) = self._target(*size, depth=False)
-        return fbo, _as_input(color)
+        return fbo, as_input(color)
 
     def release_all(self, *resources) -> None:
         """Release framebuffers and textures made here (float_target, upload)."""
@@ -254,7 +188,7 @@ class GLPasses:
             # nothing).
             program = self.program(pass_.name, role, params)
             self._bind_inputs(program, pass_, textures)
-            self._set_all(program, pass_, bindings, params)
+            write_values(program, pass_, bindings, params)
             self._draw_quad(program)
 
     def _bind_inputs(self, program: moderngl.Program, pass_: Pass, textures: dict) -> None:
@@ -275,7 +209,7 @@ class GLPasses:
             self._carries[size] = [self._target(*size, depth=False) for _ in range(2)]
         carries = self._carries[size]
         main = self.program(pass_.name, "main", params)
-        self._set_all(main, pass_, bindings, params)
+        write_values(main, pass_, bindings, params)
         self._bind_inputs(main, pass_, textures)
         carry_unit = len(pass_.inputs)
         for row in range(ceil_div(slices, tiles)):
@@ -283,16 +217,16 @@ class GLPasses:
             carry.use()
             carry.viewport = carry.scissor = (0, row * height, tiles * width, height)
             carries[(row + 1) % 2][1][0].use(location=carry_unit)
-            _write_uniform(main, sweep["carry"], carry_unit)
-            _write_uniform(main, sweep["slice"], row * tiles)
+            write_uniform(main, sweep["carry"], carry_unit)
+            write_uniform(main, sweep["slice"], row * tiles)
             self._draw_quad(main)
         for carry, _ in carries:
             carry.viewport = carry.scissor = (0, 0, *size)
         merge = self.program(pass_.name, sweep["merge"], params)
-        self._set_all(merge, pass_, bindings, params)
+        write_values(merge, pass_, bindings, params)
         for unit, key in enumerate(("even", "odd")):
             carries[unit][1][0].use(location=unit)
-            _write_uniform(merge, sweep[key], unit)
+            write_uniform(merge, sweep[key], unit)
         fbo.use()
         fbo.viewport = (0, 0, *size)
         self._draw_quad(merge)
@@ -306,12 +240,11 @@ class GLPasses:
         self._vaos[key].render(moderngl.TRIANGLES)
 
     def _mesh_buffers(self, kind: str):
+        """A unit shape's (positions, normals, indices) buffers, made once."""
         if kind not in self._meshes:
             mesh = unit_mesh(kind)
-            self._meshes[kind] = (
-                self.ctx.buffer(mesh.positions.tobytes()),
-                self.ctx.buffer(mesh.normals.tobytes()),
-                self.ctx.buffer(mesh.indices.tobytes()),
+            self._meshes[kind] = tuple(
+                self.ctx.buffer(a.tobytes()) for a in (mesh.positions, mesh.normals, mesh.indices)
             )
         return self._meshes[kind]
 
@@ -336,12 +269,12 @@ class GLPasses:
             bindings.update(viewMatrix=view, projectionMatrix=projection)
 
             geometry = self.program(pass_name, "geometry", params)
-            self._set_all(geometry, pass_, bindings, params)
+            write_values(geometry, pass_, bindings, params)
             self.ctx.depth_func = "<"
             for primitive in scene.primitives:
-                _write_uniform(geometry, "modelMatrix", primitive.model)
-                _write_uniform(geometry, "worldNormalMatrix", primitive.normal_matrix)
-                _write_uniform(geometry, "albedo", primitive.color)
+                write_uniform(geometry, "modelMatrix", primitive.model)
+                write_uniform(geometry, "worldNormalMatrix", primitive.normal_matrix)
+                write_uniform(geometry, "albedo", primitive.color)
                 positions, normals, indices = self._mesh_buffers(primitive.type)
                 content = [(positions, "3f", "position")]
                 if "normal" in geometry:
@@ -353,7 +286,7 @@ class GLPasses:
             if "background" in pass_.programs:
                 # The background sits at depth 1 and passes LEQUAL only where nothing was drawn.
                 background = self.program(pass_name, "background", params)
-                self._set_all(background, pass_, bindings, params)
+                write_values(background, pass_, bindings, params)
                 self.ctx.depth_func = "<="
                 self._draw_quad(background)
                 self.ctx.depth_func = "<"
@@ -361,12 +294,3 @@ class GLPasses:
             return self._read(fbo, width, height)
         finally:
             self._release(fbo, owned)
-
-    @staticmethod
-    def _set_all(program, pass_: Pass, bindings: dict, params: dict) -> None:
-        for name, value in bindings.items():
-            _write_uniform(program, name, value)
-        known = pass_.all_params
-        for name, value in params.items():
-            if known[name].type != "enum":  # enums picked the program itself
-                _write_uniform(program, name, known[name].uniform_value(value))

@@ -27,7 +27,7 @@ from .errors import HarnessError
 from .image_io import read_image, write_image
 from .manifest import SEQUENCE
 from .paths import GOLDEN_DIR, REPO_ROOT
-from .scene import load_scene, scene_files
+from .scene_file import load_scene, scene_files
 
 FAIL_THRESHOLD = 1e-3
 FAIL_PERCENT = 0.1

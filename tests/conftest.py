@@ -9,7 +9,7 @@ from support.scenes import SCENE_FILES, shipped_scene
 from py_reference.gl_context import create_context
 from py_reference.gl_passes import GLPasses
 from py_reference.reference import ReferencePasses
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 
 @pytest.fixture(scope="session")

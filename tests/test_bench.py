@@ -205,7 +205,7 @@ def test_the_froxel_study_at_a_small_scale(gl, tmp_path):
     from py_reference.bench.run import _calibration_draw, _upload_scene
     from py_reference.bench.targets import froxel_targets
     from py_reference.paths import SCENES_DIR
-    from py_reference.scene import load_scene
+    from py_reference.scene_file import load_scene
 
     chain = GpuChain(gl)
     try:
@@ -271,7 +271,7 @@ def test_the_skips_table_names_what_each_case_runs(capsys):
     full resolution with no blend drawing neither the upsample nor the temporal copy."""
     from py_reference.bench.skips import cases
     from py_reference.paths import SCENES_DIR
-    from py_reference.scene import load_scene
+    from py_reference.scene_file import load_scene
 
     assert main(["bench-skips", "--size", "32x18", "--repeats", "1"]) == 0
     rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| ") and "---" not in line][1:]
@@ -338,7 +338,7 @@ def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, sett
     from py_reference.bench.march_methods import march_cases
     from py_reference.bench.screen_methods import screen_cases
     from py_reference.paths import SCENES_DIR
-    from py_reference.scene import load_scene
+    from py_reference.scene_file import load_scene
 
     scene = load_scene(SCENES_DIR / "window_wall.json")
     size = (96, 54)

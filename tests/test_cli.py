@@ -16,7 +16,7 @@ from py_reference.cli import main
 from py_reference.image_io import read_image, write_image
 from py_reference.manifest import load_manifest
 from py_reference.paths import REPO_ROOT, SHADERS_DIR
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 SCENE = str(SCENE_FILES[0])
 

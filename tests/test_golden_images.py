@@ -52,7 +52,7 @@ def test_every_stage_is_covered(gl):
 def test_compare_catches_a_changed_parameter(gl, rendered):
     """The comparison has teeth: rays with decay 0.97 instead of 0.975 fail it."""
     from py_reference import frame_loop
-    from py_reference.scene import load_scene
+    from py_reference.scene_file import load_scene
 
     scene = load_scene(SCENE_FILES[0])
     changed = frame_loop.render(gl, scene, goldens.GOLDEN_SIZE, "rays", {"decay": 0.97})

@@ -19,7 +19,7 @@ from py_reference.bench.polar_steps import polar_steps
 from py_reference.errors import HarnessError
 from py_reference.reference.polar_integral import fit_kernel, plan, polar_rays
 from py_reference.reference.radial_blur import radial_blur
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 SIZE = (320, 180)
 

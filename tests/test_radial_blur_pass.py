@@ -57,7 +57,7 @@ def check_against_reference(gl, ref, occlusion, params, name):
 def occlusion_maps(gl):
     from support.scenes import SCENE_FILES
 
-    from py_reference.scene import load_scene
+    from py_reference.scene_file import load_scene
 
     return {f.stem: frame_loop.render(gl, load_scene(f), ODD_SIZE, "occlusion", {}) for f in SCENE_FILES}
 
@@ -217,7 +217,7 @@ def scene_lights(gl):
     """Each scene's occlusion map at ODD_SIZE with its own sun's light_uv and light_radius."""
     from support.scenes import SCENE_FILES
 
-    from py_reference.scene import load_scene
+    from py_reference.scene_file import load_scene
 
     out = {}
     for f in SCENE_FILES:

@@ -8,7 +8,7 @@ import pytest
 from support.scenes import SCENE_FILES
 
 from py_reference.errors import HarnessError
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 
 def test_at_least_three_scenes_ship():

@@ -19,7 +19,7 @@ from py_reference import pass_graph
 from py_reference.errors import HarnessError
 from py_reference.manifest import VECTOR_SIZES, load_manifest
 from py_reference.paths import REPO_ROOT, SHADERS_DIR
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SIZE = (160, 90)

@@ -19,7 +19,7 @@ from synthetic import ODD_SIZE, hdr_noise
 from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE, SITE_STAGE_RELATIVE
 
 from py_reference import frame_loop, image_pass
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 # The bound for SwiftShader, whose sampler and arithmetic are its own. Measured
 # here: worst 4.7e-6 of peak (invariant, evenly spaced, 200 taps, light outside the

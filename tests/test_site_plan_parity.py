@@ -16,7 +16,7 @@ from support.scenes import SCENE_FILES, scene_file
 from py_reference import pass_graph
 from py_reference.manifest import load_manifest
 from py_reference.paths import SHADERS_DIR
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 SIZE = (160, 90)

@@ -19,7 +19,7 @@ from thresholds import SITE_SKIP_RELATIVE
 
 from py_reference import frame_loop
 from py_reference.paths import REPO_ROOT
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 SIZE = (64, 36)  # small: SwiftShader marches the fog in software
 WINDOW_WALL = json.loads((REPO_ROOT / "scenes" / "window_wall.json").read_text())

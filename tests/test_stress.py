@@ -16,7 +16,7 @@ from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
 
 from py_reference import frame_loop, image_pass
 from py_reference.reference.radial_blur import tap_weight_and_decay
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 HDR_PEAK = 1e4
 

@@ -30,7 +30,7 @@ from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
 from py_reference.reference.lib.henyey_greenstein import henyey_greenstein
 from py_reference.reference.lib.step_integral import step_integral
-from py_reference.scene import load_scene
+from py_reference.scene_file import load_scene
 
 SIZE = (96, 54)
 SLOTS = ("depth", "sun_shadow", "spot_shadow")

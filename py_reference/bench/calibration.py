@@ -46,3 +46,16 @@ def tap_cost_text(ns_per_tap: float | None) -> str:
             "order)."
         )
     return f"One bilinear tap costs {ns_per_tap:.3g} ns on this driver."
+
+
+def calibration_draw(chain: GpuChain, size):
+    """One draw of the tap-rate program, for choosing the clock (clock.choose_clock)."""
+    chain.upload("clock_source", np.zeros((size[1], size[0], 4), np.float32))
+    step = Step(
+        chain.peer_program("peers/tap_rate.frag"),
+        {"source": "clock_source"},
+        "clock",
+        size,
+        {"output_size": (float(size[0]), float(size[1])), "taps": MANY},
+    )
+    return lambda: chain.draw([step])

@@ -7,9 +7,11 @@ is exact on a CPU rasteriser, where the GPU is the CPU)."""
 
 from __future__ import annotations
 
+import platform
 import statistics
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable
 
 import moderngl
@@ -69,3 +71,14 @@ def choose_clock(ctx: moderngl.Context, one_draw: Callable[[], None]) -> tuple[C
         "draws": count,
     }
     return (query_clock if agree else wall_clock), evidence
+
+
+def cpu_name() -> str:
+    """The CPU's model name, for the results' machine record."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"

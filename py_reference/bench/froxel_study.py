@@ -19,7 +19,8 @@ from .. import frame_loop
 from ..gl_passes import GLPasses
 from ..reference.lib.henyey_greenstein import henyey_greenstein
 from ..reference.raycast import view_directions
-from ..scene import Scene, load_scene
+from ..scene import Scene
+from ..scene_file import load_scene
 from .gpu_chain import GpuChain, renamed
 from .march_methods import BASELINE_STEPS, march_steps
 from .metrics import flip

@@ -18,7 +18,8 @@ import numpy as np
 
 from .. import frame_loop, frames, image_pass
 from ..errors import HarnessError
-from ..gl_passes import GLPasses, _write_uniform
+from ..gl_passes import GLPasses
+from ..gl_programs import write_uniform
 from ..pass_graph import passes_for, plan, resolve_params
 from ..scene import Scene
 from ..sizes import reduced
@@ -95,7 +96,7 @@ class GpuChain:
                 if uniform in step.program:
                     step.program[uniform].value = unit
             for name, value in step.uniforms.items():
-                _write_uniform(step.program, name, value)
+                write_uniform(step.program, name, value)
             self.gl.draw_quad(step.program)
 
     def read(self, name: str) -> np.ndarray:

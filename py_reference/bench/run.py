@@ -16,10 +16,11 @@ import numpy as np
 from .. import frame_loop, image_pass
 from ..errors import HarnessError
 from ..gl_passes import GLPasses
-from ..scene import Scene, load_scene
-from .calibration import tap_cost, tap_cost_text
+from ..scene import Scene
+from ..scene_file import load_scene
+from .calibration import calibration_draw, tap_cost, tap_cost_text
 from .cases import Case
-from .clock import choose_clock
+from .clock import choose_clock, cpu_name
 from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
@@ -88,7 +89,7 @@ def run(
     load_start = os.getloadavg()
     try:
         # The clock check needs a draw long enough to tell the clocks apart, whatever the sizes.
-        clock, evidence = choose_clock(gl.ctx, _calibration_draw(chain, CLOCK_CHECK_SIZE))
+        clock, evidence = choose_clock(gl.ctx, calibration_draw(chain, CLOCK_CHECK_SIZE))
         calibration = tap_cost(chain, clock, sizes[0], repeats)
         print(f"clock: {clock.kind} ({evidence}); {tap_cost_text(calibration['ns_per_tap'])}", file=progress)
         retimers = {}
@@ -127,7 +128,7 @@ def run(
             froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress)
         machine = {
             "machine": platform.node(),
-            "cpu": _cpu_name(),
+            "cpu": cpu_name(),
             "cpus": os.cpu_count(),
             "system": f"{platform.system()} {platform.release()}",
             "gl_renderer": renderer(gl.ctx),
@@ -170,21 +171,6 @@ def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
     scaling = froxel_study.scaling(gl, chain, clock, scene, repeats, lambda size: _upload_scene(gl, chain, scene, size))
     moving = froxel_study.moving_camera(gl, scene, progress)
     return {"scene": colonnade.stem, "closed_form": closed, "scaling": scaling, "moving_camera": moving}
-
-
-def _calibration_draw(chain: GpuChain, size):
-    from .calibration import MANY
-    from .gpu_chain import Step
-
-    chain.upload("clock_source", np.zeros((size[1], size[0], 4), np.float32))
-    step = Step(
-        chain.peer_program("peers/tap_rate.frag"),
-        {"source": "clock_source"},
-        "clock",
-        size,
-        {"output_size": (float(size[0]), float(size[1])), "taps": MANY},
-    )
-    return lambda: chain.draw([step])
 
 
 def _sweep(
@@ -295,13 +281,3 @@ def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:
         return chain.read(steps[-1].output)
 
     return upsample_floors(gl, size, [float(c) for c in scene.light_uv(*size)[0]], effect, peak, render)
-
-
-def _cpu_name() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"

@@ -15,7 +15,7 @@ import numpy as np
 from .. import frame_loop
 from ..gl_context import create_context, renderer
 from ..gl_passes import GLPasses
-from ..scene import load_scene, scene_files
+from ..scene_file import load_scene, scene_files
 from .pairing import time_pairs
 
 

@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 from ..errors import HarnessError
-from ..scene import load_scene, scene_files
+from ..scene_file import load_scene, scene_files
 from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene
 from .targets import targets
 from .timing import time_cases

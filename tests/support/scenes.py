@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from py_reference.scene import Scene, load_scene, scene_files
+from py_reference.scene import Scene
+from py_reference.scene_file import load_scene, scene_files
 
 SCENE_FILES = scene_files()
 

@@ -1,0 +1,163 @@
+"""The benchmark's commands: bench (run, --verify, --rewrite), bench-compare and
+bench-skips; their options and what each checks before any work is done."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+from .errors import HarnessError
+from .paths import BENCHMARK_DIR
+from .sizes import parse_size
+
+
+def cmd_bench_skips(args) -> None:
+    from .bench import skips as bench_skips
+
+    if args.repeats < 1:
+        raise HarnessError("--repeats: at least 1")
+    bench_skips.main(parse_size(args.size), args.repeats)
+
+
+def cmd_bench(args) -> int:
+    from .bench.report import write_all
+    from .bench.run import FAMILIES, run
+    from .scene_file import scene_files
+
+    if args.verify:
+        return _verify(args)
+    if args.rewrite:
+        return _rewrite(Path(args.out))
+    sizes = list(dict.fromkeys(parse_size(text, "--sizes") for text in args.sizes.split(",")))
+    if args.repeats < 1:
+        raise HarnessError("--repeats: at least 1")
+    families = tuple(dict.fromkeys(args.families.split(",")))
+    unknown = set(families) - set(FAMILIES)
+    if unknown:
+        raise HarnessError(f"--families: unknown {sorted(unknown)[0]!r}; families are {', '.join(FAMILIES)}")
+    files = scene_files(list(dict.fromkeys(args.scenes.split(","))) if args.scenes else None)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise HarnessError(f"--out {out}: not a directory")
+    writable = out if out.is_dir() else next((p for p in out.parents if p.exists()), Path("."))
+    if not os.access(writable, os.W_OK):
+        raise HarnessError(f"--out {out}: {writable} is not writable")  # found now, not after the run
+    methods = tuple(m for m in args.methods.split(",") if m)
+    from .bench.busy_core import busy_core
+
+    with busy_core(args.busy_core):
+        results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip, methods=methods)
+    results["machine"]["busy_core"] = args.busy_core
+    for path in write_all(results, out):
+        print(f"wrote {path}")
+    return 0
+
+
+def cmd_bench_compare(args) -> int:
+    """bench-compare A B: 0 when every target of A holds in B (bench/compare.py), 1 naming those that do not."""
+    from .bench.compare import compare, table
+    from .bench.verify import load_results
+
+    first, second = load_results(Path(args.first), "first"), load_results(Path(args.second), "second")
+    result = compare(first, second, args.bound)
+    print(table(result, "A", "B"))
+    failing = [f"{' '.join(map(str, r['group']))}" for r in result["targets"] if not r["holds"]]
+    if failing:
+        print(
+            f"error: {len(failing)} target speed-ups of A do not hold in B (intervals apart, or more than "
+            f"{args.bound:.0%} moved): {'; '.join(failing)}",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
+def _rewrite(out: Path) -> int:
+    """bench --rewrite: the tables, plot and figures of a run again from its results.json."""
+    from .bench.report import write_all
+    from .bench.verify import load_results
+
+    results = load_results(out / "results.json", "--out")
+    for path in write_all(results, out):
+        print(f"wrote {path}")
+    return 0
+
+
+def _verify(args) -> int:
+    """bench --verify: 0 when every replayed ratio holds, 1 naming those that do not."""
+    from .bench.verify import DEFAULT_CASES, TOLERANCE, table, verify
+
+    cases = DEFAULT_CASES if args.cases is None else args.cases
+    tolerance = TOLERANCE if args.tolerance is None else args.tolerance
+    from .bench.busy_core import busy_core
+
+    with busy_core(args.busy_core):
+        rows = verify(Path(args.against), cases, tolerance, args.seed)
+    print(table(rows, tolerance))
+    outside = [r["case"] for r in rows if not r["holds"]]
+    if outside:
+        print(
+            f"error: {len(outside)} of {len(rows)} replayed ratios fall outside the committed interval widened by "
+            f"{tolerance:.0%}: {'; '.join(outside)}",
+            file=sys.stderr,
+        )
+        return 1
+    print(f"all {len(rows)} replayed ratios hold")
+    return 0
+
+
+def add_bench_commands(sub) -> None:
+    """The benchmark's subcommands on the harness's parser."""
+    skips = sub.add_parser("bench-skips", help="time each skipped case against the scene-only frame")
+    skips.add_argument("--size", default="640x360", help="WIDTHxHEIGHT")
+    skips.add_argument("--repeats", type=int, default=5)
+    skips.set_defaults(run=cmd_bench_skips)
+
+    bench = sub.add_parser("bench", help="time every method against its error; tables, plot and results JSON")
+    bench.add_argument("--sizes", default="1280x720,640x360", help="comma-separated WIDTHxHEIGHT list")
+    bench.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
+    bench.add_argument("--families", default="screen,march", help="comma-separated: screen, march")
+    bench.add_argument("--repeats", type=int, default=5, help="timed runs per case after one warm-up")
+    bench.add_argument(
+        "--methods",
+        default="",
+        help="comma-separated parts of method names: time only those (and the baseline); "
+        "a partial run, not for benchmark/",
+    )
+    bench.add_argument("--no-flip", action="store_true", help="skip the FLIP metric (the slowest part at 1280x720)")
+    bench.add_argument(
+        "--out",
+        default="bench-out",
+        help=f"directory for results.json/.csv/.md and the plot; {BENCHMARK_DIR.name}/ holds the "
+        "committed results the article draws",
+    )
+    bench.add_argument(
+        "--verify",
+        action="store_true",
+        help="replay cases of committed results (--against), each paired with its baseline, and fail "
+        "naming those whose ratio falls outside the committed interval widened by --tolerance",
+    )
+    bench.add_argument(
+        "--busy-core",
+        action="store_true",
+        help="keep one core busy with a spinning process for the whole run or --verify (the check "
+        "that paired ratios hold on a loaded machine; not for benchmark/)",
+    )
+    bench.add_argument(
+        "--rewrite",
+        action="store_true",
+        help="write the tables, plot and article figures of --out again from its results.json, "
+        "timing nothing (after a change to the report)",
+    )
+    bench.add_argument("--against", default=str(BENCHMARK_DIR / "results.json"), help="results.json to verify")
+    bench.add_argument("--cases", type=int, default=None, help="how many cases --verify replays (the targets' first)")
+    bench.add_argument("--tolerance", type=float, default=None, help="--verify's widening of each interval, a fraction")
+    bench.add_argument("--seed", type=int, default=0, help="--verify's draw of the cases beyond the targets'")
+    bench.set_defaults(run=cmd_bench)
+
+    compare = sub.add_parser("bench-compare", help="two benchmark runs' targets and ratios side by side")
+    compare.add_argument("first", help="results.json of the first run (A)")
+    compare.add_argument("second", help="results.json of the second run (B)")
+    compare.add_argument("--bound", type=float, default=0.2, help="how far (a fraction) a target speed-up may move")
+    compare.set_defaults(run=cmd_bench_compare)
