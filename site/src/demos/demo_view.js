@@ -11,7 +11,9 @@ export const reducedMotion = () => window.matchMedia("(prefers-reduced-motion: r
 
 export class DemoView {
   /** draw(view) renders one frame; it is called only when something changed. */
-  constructor(container, { draw, label }) {
+  /** `files()`: the shader files its pipeline and scene are built from (default the bundled ones). */
+  constructor(container, { draw, label, files = () => undefined }) {
+    this.files = files;
     this.container = container;
     this.drawFrame = draw;
     this.canvas = document.createElement("canvas");
@@ -64,12 +66,12 @@ export class DemoView {
         );
       }
     };
-    this.pipeline = new Pipeline(this.renderer);
+    this.pipeline = new Pipeline(this.renderer, { files: this.files() });
   }
 
   setScene(json) {
     this.scenePasses?.dispose();
-    this.scenePasses = new ScenePasses(json);
+    this.scenePasses = new ScenePasses(json, { files: this.files() });
     this.camera = makeCamera(json, this.aspect());
     this.requestRender();
   }

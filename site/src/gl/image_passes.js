@@ -1,14 +1,15 @@
 // Runs the image passes (every pass of kind "image" in the manifest) on a full-screen quad
 // with the shared shaders: fullscreen.vert ignores the camera, so any camera will do.
 import { DataTexture, FloatType, Mesh, OrthographicCamera, PlaneGeometry, RGBAFormat, Scene } from "three";
-import { manifest, passMaterial, isUniform } from "./shader_library.js";
+import { manifest, passMaterial, isUniform, shaderFiles } from "./shader_library.js";
 import { optionDefines, passParams } from "../core/manifest.js";
 import { uniformValue } from "./params.js";
 import { atlasTiles, gridOf } from "../core/froxel_grid.js";
 
 export class ImagePasses {
-  constructor(renderer) {
+  constructor(renderer, files = shaderFiles) {
     this.renderer = renderer;
+    this.files = files; // the shader files its materials are built from
     this.camera = new OrthographicCamera(-1, 1, 1, -1, 0, 1);
     this.quad = new Mesh(new PlaneGeometry(2, 2));
     this.quad.frustumCulled = false;
@@ -27,7 +28,7 @@ export class ImagePasses {
    * its options (enums are compiled in), built the first time it is drawn and kept. */
   material(passName, values, role = "main") {
     const key = `${passName}.${role} ${JSON.stringify(optionDefines(manifest, passName, values))}`;
-    this.materials[key] ??= passMaterial(passName, role, { depthTest: false, depthWrite: false }, values);
+    this.materials[key] ??= passMaterial(passName, role, { depthTest: false, depthWrite: false }, values, this.files);
     return this.materials[key];
   }
 

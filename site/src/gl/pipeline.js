@@ -59,9 +59,10 @@ function viewOf(scenePasses, camera) {
 export class GridError extends Error {}
 
 export class Pipeline {
-  constructor(renderer) {
+  /** `files`: the shader files to build from (default the bundled ones). */
+  constructor(renderer, { files } = {}) {
     this.renderer = renderer;
-    this.images = new ImagePasses(renderer);
+    this.images = new ImagePasses(renderer, files);
     this.targets = {};
     this.size = [0, 0];
     this.lastLight = null;

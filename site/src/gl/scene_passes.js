@@ -23,7 +23,7 @@ import {
 } from "three";
 import tessellation from "../../../scenes/format/tessellation.json";
 import derived from "../../../scenes/format/shapes_and_shadows.json";
-import { manifest, passMaterial, isUniform } from "./shader_library.js";
+import { manifest, passMaterial, isUniform, shaderFiles } from "./shader_library.js";
 import { uniformValue } from "./params.js";
 
 const UNIT_GEOMETRY = {
@@ -67,7 +67,8 @@ function screenPosition(d, camera) {
 }
 
 export class ScenePasses {
-  constructor(sceneJson) {
+  constructor(sceneJson, { files = shaderFiles } = {}) {
+    this.files = files; // the shader files its materials are built from
     this.id = ScenePasses.count = (ScenePasses.count ?? 0) + 1; // tells shadow maps of two loads apart
     this.json = sceneJson;
     this.geometries = {};
@@ -220,7 +221,7 @@ export class ScenePasses {
   build(passName) {
     const geometry = new Scene();
     for (const p of this.json.primitives) {
-      const material = passMaterial(passName, "geometry", { side: DoubleSide });
+      const material = passMaterial(passName, "geometry", { side: DoubleSide }, {}, this.files);
       const mesh = new Mesh(this.geometry(p.type), material);
       mesh.position.fromArray(p.position);
       const r = p.rotation_deg ?? [0, 0, 0];
@@ -241,7 +242,7 @@ export class ScenePasses {
       background = new Scene();
       const quad = new Mesh(
         new PlaneGeometry(2, 2),
-        passMaterial(passName, "background", { depthFunc: LessEqualDepth, depthWrite: false }),
+        passMaterial(passName, "background", { depthFunc: LessEqualDepth, depthWrite: false }, {}, this.files),
       );
       quad.frustumCulled = false;
       background.add(quad);

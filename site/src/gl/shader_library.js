@@ -16,13 +16,6 @@ export const shaderFiles = Object.fromEntries(
 );
 export { manifest };
 
-// The files materials are built from: the bundled ones, or (the Shader Sandbox page) a
-// reader's edit of them. A material is built on its first use and kept, so a pipeline
-// whose materials should follow an edit is made afresh after useShaderFiles.
-let activeFiles = shaderFiles;
-export function useShaderFiles(files = null) {
-  activeFiles = files ?? shaderFiles;
-}
 // Uniforms an edit adds (the Shader Sandbox's sliders): shared by every material built
 // while they are here, so moving a slider needs no rebuild.
 export const extraUniforms = {};
@@ -34,8 +27,8 @@ const VERSION_LINE = DIALECT_HEADERS.webgl2[0];
 /** Source for three.js: it writes the `#version 300 es` line itself (glslVersion GLSL3)
  * followed by its own #define lines, so the prelude's version line is left out here.
  * `options`: a pass's option #defines (optionDefines), after the manifest's. */
-export function webglSource(file, options = {}) {
-  const source = buildSource(activeFiles, file, "webgl2", { ...defines, ...options });
+export function webglSource(file, options = {}, files = shaderFiles) {
+  const source = buildSource(files, file, "webgl2", { ...defines, ...options });
   const lines = source.text.split("\n");
   if (lines[0] !== VERSION_LINE) throw new Error(`prelude of ${file} does not start with ${VERSION_LINE}`);
   return { text: lines.slice(1).join("\n"), source };
@@ -47,14 +40,15 @@ export const isUniform = (param) => param.type !== "enum";
 /** A RawShaderMaterial for one program of a pass, built for the enum values among
  * `values` (they are compiled in: another option is another material), with a uniform
  * object for every other parameter it reads (reads_params_of included), input slot and
- * binding. */
-export function passMaterial(passName, role, options = {}, values = {}) {
+ * binding. `files`: the shader files to build from (the Shader Sandbox's edit of them, or
+ * the bundled ones). */
+export function passMaterial(passName, role, options = {}, values = {}, files = shaderFiles) {
   const pass = manifest.passes[passName];
   if (!pass) throw new Error(`unknown pass ${passName}`);
   const program = pass.programs[role];
   const compiledIn = optionDefines(manifest, passName, values);
-  const vertex = webglSource(program.vertex, compiledIn);
-  const fragment = webglSource(program.fragment, compiledIn);
+  const vertex = webglSource(program.vertex, compiledIn, files);
+  const fragment = webglSource(program.fragment, compiledIn, files);
   // three.js fills its own matrices itself; a uniform no program uses is ignored.
   const uniforms = {};
   const all = passParams(manifest, passName);

@@ -3,6 +3,9 @@
 // program that drew. Errors come back at their own file and line, through the include
 // resolver's line map (the same map the Python resolver makes; a test holds them equal).
 import { ShaderSourceError, buildSource, originOf } from "../core/glsl_include.js";
+import { glslDefines, optionDefines } from "../core/manifest.js";
+import { params } from "../gl/params.js";
+import { manifest } from "../bundled_manifest.js";
 
 const LOG_LINE = /^(?:ERROR|WARNING):\s*0:(\d+):\s*(.*)$/;
 
@@ -104,4 +107,19 @@ export function checkProgram(gl, files, program, defines, manifestParams = {}) {
   }
   for (const s of shaders) gl.deleteShader(s);
   return problems;
+}
+
+/** Every program the preview may run with these values (each pass's, with its option
+ * #defines), checked with the browser's compiler: their problems, each once. */
+export function checkEveryProgram(gl, files, values) {
+  const found = [];
+  for (const [name, pass] of Object.entries(manifest.passes)) {
+    const defines = { ...glslDefines(manifest), ...optionDefines(manifest, name, values) };
+    for (const program of Object.values(pass.programs)) {
+      for (const p of checkProgram(gl, files, program, defines, params)) {
+        if (!found.some((q) => q.file === p.file && q.line === p.line && q.message === p.message)) found.push(p);
+      }
+    }
+  }
+  return found;
 }
