@@ -93,17 +93,22 @@ def _without_about(section: dict | None) -> dict:
     return {k: v for k, v in (section or {}).items() if k != "about"}
 
 
-def check_shape(raw: Any, schema_path: Path) -> None:
-    """The manifest against its JSON Schema: the first problem (by place in the file) as
-    one HarnessError, e.g. "manifest: passes/scene/params/x: 'unit' is a required property"."""
-    try:
-        schema = json.loads(Path(schema_path).read_text())
-    except (OSError, json.JSONDecodeError) as error:
-        raise HarnessError(f"cannot read the manifest's schema {schema_path}: {error}") from None
+def shape_problem(raw: Any, schema: dict) -> str | None:
+    """The manifest's first shape problem against its JSON Schema (by place in the file),
+    as one message, e.g. "manifest: passes/scene/params/x: 'unit' is a required property";
+    None when it has the schema's shape (shapeProblem in site/src/core/manifest.js)."""
     errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(raw), key=lambda e: [str(p) for p in e.path])
-    if errors:
-        where = "/".join(str(part) for part in errors[0].path) or "(top)"
-        raise HarnessError(f"manifest: {where}: {errors[0].message}")
+    if not errors:
+        return None
+    where = "/".join(str(part) for part in errors[0].path) or "(top)"
+    return f"manifest: {where}: {errors[0].message}"
+
+
+def _schema(path: Path) -> dict:
+    try:
+        return json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as error:
+        raise HarnessError(f"cannot read the manifest's schema {path}: {error}") from None
 
 
 def _param(pass_name: str, name: str, spec: dict) -> Param:
@@ -239,7 +244,9 @@ def load_manifest(path: Path) -> Manifest:
         raw = json.loads(Path(path).read_text())
     except (OSError, json.JSONDecodeError) as error:
         raise HarnessError(f"cannot read shader manifest {path}: {error}") from None
-    check_shape(raw, Path(path).parent / SCHEMA_NAME)
+    problem = shape_problem(raw, _schema(Path(path).parent / SCHEMA_NAME))
+    if problem:
+        raise HarnessError(problem)
     # Typed, since JSON writes 1.0 as 1 to a JavaScript reader: a float constant must
     # reach GLSL as a float literal in both runtimes (glsl_defines; glslDefines in the site).
     constants = {

@@ -1,16 +1,16 @@
 // The ray-marching demo: the same scenes with the volumetric passes of shaders/, every
 // fog parameter and optimisation as a control (from the manifest), the frame time, and
 // a side-by-side with screen space while the sun moves off screen.
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { defaults } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
-import { foldedGroup, paramControl, presetControl, rangeControl, toggleButton, vectorControl } from "../ui/controls.js";
+import { presetControl, rangeControl, toggleButton } from "../ui/controls.js";
+import { parameterControls } from "../ui/parameter_form.js";
 import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
 import { GridError, Pipeline } from "../gl/pipeline.js";
 import { FrameTimer } from "../gl/frame_timer.js";
 import { announcer } from "../ui/announcer.js";
-import { limitCamera } from "../ui/camera_limits.js";
+import { orbitControls } from "../ui/orbit_controls.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { scenes } from "./scenes.js";
 import { claimAddressOnUse, ownSearch, readUrl, writeUrl } from "../ui/url_state.js";
@@ -181,26 +181,19 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     });
   }
 
-  const more = foldedGroup();
-  const setters = {};
-  const rows = {}; // control element by parameter name
-  const showRelevant = () => {
+  const names = Object.values(CONTROLLED).flat();
+  const { more, rows, setters, setAll } = parameterControls(
+    names,
+    values,
+    (n) => {
+      if (n === "integration") showRelevant();
+      changed();
+    },
+    { form, essential: ESSENTIAL },
+  );
+  function showRelevant() {
     for (const [integration, names] of Object.entries(ONLY_UNDER)) {
       for (const name of names) if (rows[name]) rows[name].hidden = values.integration !== integration;
-    }
-  };
-  for (const [passName, names] of Object.entries(CONTROLLED)) {
-    for (const name of names) {
-      const p = manifest.passes[passName].params[name];
-      const onInput = (n, v) => {
-        values[n] = v;
-        if (n === "integration") showRelevant();
-        changed();
-      };
-      const control = (p.type === "vec3" ? vectorControl : paramControl)(name, values[name], onInput);
-      setters[name] = control.set;
-      rows[name] = control.element;
-      (ESSENTIAL.has(name) ? form : more.body).append(control.element);
     }
   }
 
@@ -230,7 +223,7 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       PRESETS,
       (preset) => {
         Object.assign(values, defaultValues, preset.values);
-        for (const [name, set] of Object.entries(setters)) set(values[name]);
+        setAll();
         showRelevant();
         changed({ cut: true });
       },
@@ -291,23 +284,14 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   form.prepend(buttons);
 
   demo.setScene(json);
-  const controls = new OrbitControls(demo.camera, demo.canvas);
-  controls.target.fromArray(json.camera.target);
-  if (state.camera) {
-    demo.camera.position.fromArray(state.camera.slice(0, 3));
-    controls.target.fromArray(state.camera.slice(3));
-  }
+  // The history is reprojected when the camera moves, not cut.
+  const controls = orbitControls(demo, json, () => changed(), { place: state.camera, keys: true });
   if (state.sun) {
     azimuth.set(state.sun[0]);
     setSun(state.sun[0]);
   }
   claimAddressOnUse(root, ANCHOR);
-  controls.enableDamping = false;
-  controls.listenToKeyEvents(demo.canvas);
-  controls.update();
-  limitCamera(controls, demo.camera, demo.scenePasses);
   wheelZoom(view, demo.canvas, () => controls).refresh();
-  controls.addEventListener("change", () => changed()); // history is reprojected, not cut
   root.dataset.motion = reducedMotion() ? "reduced" : "allowed";
   return demo;
 }

@@ -2,53 +2,32 @@
 // from shaders/, sliders from the manifest, a pass inspector, a split view against pinned
 // settings, and the whole state in the URL.
 import { Color, LinearSRGBColorSpace } from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { defaults, params } from "../gl/params.js";
+import { defaults } from "../gl/params.js";
 import { manifest } from "../gl/shader_library.js";
-import { stages } from "../core/pass_graph.js";
-import { foldedGroup, paramControl, presetControl, rangeControl, toggleButton } from "../ui/controls.js";
-import { createSway, sunAngles, sunDirection, sunInView, visibleSway } from "../ui/sun_motion.js";
+import { labelledSelect, presetControl, radioGroup, toggleButton } from "../ui/controls.js";
+import { parameterControls } from "../ui/parameter_form.js";
+import { splitToggle } from "../ui/split_toggle.js";
+import { createSway, sunAngles, sunDirection, swayInView } from "../ui/sun_motion.js";
+import { sunAngleControls, sunColourControl } from "../ui/sun_controls.js";
+import { sandboxStatus } from "./sandbox_status.js";
+import {
+  DERIVED,
+  ESSENTIAL,
+  PRESETS,
+  SANDBOX_STAGES,
+  SLIDERS,
+  STAGE_LABELS,
+  SWAY_DEGREES,
+} from "./sandbox_settings.js";
 import { claimAddressOnUse, ownSearch, readUrl, writeUrl } from "../ui/url_state.js";
 import { Refinement } from "../ui/refine.js";
 import { announcer } from "../ui/announcer.js";
-import { limitCamera } from "../ui/camera_limits.js";
+import { orbitControls } from "../ui/orbit_controls.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { FrameBudget } from "../ui/frame_budget.js";
 import { FrameTimer } from "../gl/frame_timer.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
 import { sceneNames, scenes } from "./scenes.js";
-
-// Parameters that get controls, pass by pass (null: every one of the pass); those the
-// manifest marks from_scene (light_uv, light_radius) are projected from the sun instead,
-// and the sequence's (frame) is the pipeline's own counter.
-// Of the composite only what goes with the blur's rays (their upsample, the near-light box,
-// how many frames a held view averages): the method stays screen here (the ray-marching
-// demo has the fog), and accumulation is the "Refine a held view" button's.
-const SLIDERS = {
-  radial_blur: null,
-  composite: ["rays_upsample", "denoise_taps", "near_light_radius", "accumulate_frames"],
-  occlusion: null,
-  display: null,
-};
-// The few controls shown first; the rest are folded under "More settings".
-const ESSENTIAL = new Set(["samples", "tap_spacing", "rays_resolution", "exposure", "decay", "density"]);
-// Looks to start from, as the address would hold them (the Games page links the same way).
-export const PRESETS = [
-  { label: "Defaults: converged in one frame", query: "" },
-  { label: "GPU Gems 3: 64 classic taps", query: "mode=classic&samples=64&rays_resolution=full" },
-  { label: "Cheap: 16 jittered taps, refined while held", query: "samples=16&tap_placement=jittered" },
-  { label: "Long soft rays", query: "decay=0.99&density=1&exposure=0.05" },
-  { label: "Short punchy rays", query: "decay=0.94&weight=0.4&exposure=0.1" },
-];
-const DERIVED = new Set(
-  Object.values(params)
-    .filter((p) => p.from_scene || p.pass === "sequence")
-    .map((p) => p.name),
-);
-const STAGE_LABELS = { composite: "composite", occlusion: "occlusion map", rays: "rays alone", scene: "scene alone" };
-// The screen-space stages; the ray-marching stages join with their own demo.
-const SANDBOX_STAGES = stages(manifest).filter((s) => s in STAGE_LABELS);
-const SWAY_DEGREES = 12; // the widest sway either way of where the sun was
 
 export function mountSandbox(root) {
   const view = root.querySelector(".demo-view");
@@ -107,25 +86,9 @@ export function mountSandbox(root) {
       if (more) v.requestRender();
       const light = v.pipeline.lastLight;
       root.dataset.lightUv = light ? light.uv.join(",") : "";
-      v.canvas.setAttribute(
-        "aria-label",
-        `${scenes[sceneName].name} scene, showing the ${STAGE_LABELS[stage]}${
-          pinned ? " (left: the live settings, right: the pinned ones)" : ""
-        }. Drag to orbit, click then scroll or pinch to ` + "zoom, arrow keys to pan.",
-      );
-      say(
-        !light
-          ? `Showing the ${STAGE_LABELS[stage]}.`
-          : light.w <= 0
-            ? "The sun is behind the camera: screen-space rays have nothing to blur toward, so none are added."
-            : `Showing the ${STAGE_LABELS[stage]}; the sun is at screen position (${light.uv.map((x) => x.toFixed(2)).join(", ")})${
-                light.uv.some((x) => x < 0 || x > 1)
-                  ? ", off screen: its rays fade as only the sky near the frame's edge is blurred"
-                  : ""
-              }. Passes run: ${ran.join(", ") || "none"}${
-                notRun.length ? `; not run: ${notRun.join("; ")}` : ""
-              }${refining ? `; ${refining}` : ""}.`,
-      );
+      const status = sandboxStatus({ scene: scenes[sceneName].name, stage: STAGE_LABELS[stage], pinned, light });
+      v.canvas.setAttribute("aria-label", status.label);
+      say(status.text(ran, notRun, refining));
       root.dataset.passes = ran.join(",");
       end();
     },
@@ -165,72 +128,31 @@ export function mountSandbox(root) {
   };
 
   // Scene picker and inspector.
-  const picker = document.createElement("select");
-  picker.id = "sandbox-scene";
-  for (const name of sceneNames) picker.add(new Option(scenes[name].name, name));
-  picker.value = sceneName;
-  const pickerRow = document.createElement("div");
-  pickerRow.className = "control";
-  pickerRow.append(
-    Object.assign(document.createElement("label"), { htmlFor: picker.id, textContent: "scene" }),
-    picker,
+  const { row: pickerRow, select: picker } = labelledSelect(
+    "sandbox-scene",
+    "scene",
+    sceneNames,
+    sceneName,
+    (n) => scenes[n].name,
   );
-  const inspector = document.createElement("fieldset");
-  inspector.className = "inspector";
-  inspector.append(Object.assign(document.createElement("legend"), { textContent: "Show" }));
-  for (const s of SANDBOX_STAGES) {
-    const label = document.createElement("label");
-    const radio = Object.assign(document.createElement("input"), {
-      type: "radio",
-      name: "stage",
-      value: s,
-      checked: s === stage,
-    });
-    radio.addEventListener("change", () => {
+  const inspector = radioGroup(
+    "Show",
+    "stage",
+    SANDBOX_STAGES,
+    stage,
+    (s) => STAGE_LABELS[s],
+    (s) => {
       stage = s;
       changed();
-    });
-    label.append(radio, ` ${STAGE_LABELS[s]}`);
-    inspector.append(label);
-  }
+    },
+  );
+  inspector.className = "inspector";
   form.append(pickerRow, inspector);
 
   // Sun direction and colour (scene properties, not shader parameters).
   const [az0, el0] = state.sun ?? sunAngles(scenes[sceneName].sun.direction);
-  const azimuth = rangeControl(
-    {
-      name: "sun-azimuth",
-      label: "sun azimuth",
-      min: -180,
-      max: 180,
-      step: 0.5,
-      value: az0,
-      unit: "°",
-      meaning: "compass direction of the sun, 0 straight ahead of the scene's camera",
-    },
-    () => setSunByHand(),
-  );
-  const elevation = rangeControl(
-    {
-      name: "sun-elevation",
-      label: "sun elevation",
-      min: -30,
-      max: 90,
-      step: 0.5,
-      value: el0,
-      unit: "°",
-      meaning: "height of the sun above the horizon",
-    },
-    () => setSunByHand(),
-  );
-  const colour = Object.assign(document.createElement("input"), { type: "color", id: "sun-colour" });
-  const colourRow = document.createElement("div");
-  colourRow.className = "control";
-  colourRow.append(
-    Object.assign(document.createElement("label"), { htmlFor: colour.id, textContent: "sun colour" }),
-    colour,
-  );
-  colour.addEventListener("input", () => applySun());
+  const { azimuth, elevation } = sunAngleControls("sun", az0, el0, () => setSunByHand());
+  const { row: colourRow, input: colour } = sunColourControl("sun-colour", () => applySun());
   // A sun the reader places stays where it was put: a moving sun stops, and says so.
   function setSunByHand() {
     if (sway.running) {
@@ -252,19 +174,13 @@ export function mountSandbox(root) {
 
   // One control per shader parameter, straight from the manifest: the essential few
   // first, the rest folded.
-  const setters = {};
-  const more = foldedGroup();
-  for (const [passName, names] of Object.entries(SLIDERS)) {
-    for (const name of names ?? Object.keys(defaults(passName))) {
-      if (DERIVED.has(name)) continue;
-      const control = paramControl(name, values[name], (n, v) => {
-        values[n] = v;
-        changed();
-      });
-      setters[name] = control.set;
-      (ESSENTIAL.has(name) ? form : more.body).append(control.element);
-    }
-  }
+  const names = Object.entries(SLIDERS).flatMap(([passName, some]) => some ?? Object.keys(defaults(passName)));
+  const { more, setAll } = parameterControls(
+    names.filter((name) => !DERIVED.has(name)),
+    values,
+    () => changed(),
+    { form, essential: ESSENTIAL },
+  );
   more.body.append(colourRow);
   form.append(more.element);
 
@@ -276,7 +192,7 @@ export function mountSandbox(root) {
       (preset) => {
         const chosen = readUrl(preset.query, { scenes: sceneNames, stages: SANDBOX_STAGES });
         Object.assign(values, allDefaults, chosen.values);
-        for (const [name, set] of Object.entries(setters)) set(values[name]);
+        setAll();
         changed();
       },
       form,
@@ -286,20 +202,9 @@ export function mountSandbox(root) {
   // Split view, sun animation, reset.
   const buttons = document.createElement("div");
   buttons.className = "buttons";
-  // Labels on the picture itself, so that a glance says which half is which.
-  const halves = ["live: the settings below", "pinned"].map((text, i) =>
-    Object.assign(document.createElement("span"), {
-      className: `split-label ${i ? "right" : "left"}`,
-      textContent: text,
-      hidden: true,
-    }),
-  );
-  view.append(...halves);
-  const split = toggleButton("Pin these settings to the right half", (pressed) => {
-    pinned = pressed ? { ...values } : null;
-    split.textContent = pinned ? "Unpin the right half" : "Pin these settings to the right half";
-    root.dataset.split = pinned ? "on" : "off";
-    for (const label of halves) label.hidden = !pinned;
+  const split = splitToggle(view, (on) => {
+    pinned = on ? { ...values } : null;
+    root.dataset.split = on ? "on" : "off";
     changed();
   });
   const play = Object.assign(document.createElement("button"), { type: "button" });
@@ -317,20 +222,7 @@ export function mountSandbox(root) {
   });
   const setPlaying = (on) => {
     if (on) {
-      const elevationNow = +elevation.input.value;
-      const boxes = demo.scenePasses
-        .primitiveBoxes()
-        .filter((b) => b.type !== "plane")
-        .map((b) => b.box);
-      demo.camera.updateMatrixWorld();
-      const arc = visibleSway(+azimuth.input.value, SWAY_DEGREES, (a) =>
-        sunInView(
-          demo.camera,
-          boxes,
-          sunDirection(a, elevationNow),
-          demo.scenePasses.json.sun.angular_diameter_deg / 2,
-        ),
-      );
+      const arc = swayInView(demo, +azimuth.input.value, +elevation.input.value, SWAY_DEGREES);
       sway.start(+azimuth.input.value, arc);
       root.dataset.sway = arc ? `${arc.centre.toFixed(1)} ± ${arc.amplitude.toFixed(1)}` : `any, ± ${SWAY_DEGREES}`;
     } else sway.stop();
@@ -341,7 +233,7 @@ export function mountSandbox(root) {
   const reset = Object.assign(document.createElement("button"), { type: "button", textContent: "Reset to defaults" });
   reset.addEventListener("click", () => {
     Object.assign(values, allDefaults);
-    for (const [name, set] of Object.entries(setters)) set(values[name]);
+    setAll();
     loadScene(sceneName, true);
   });
   const refineButton = toggleButton("Refine a held view", () => changed(), true);
@@ -362,20 +254,10 @@ export function mountSandbox(root) {
     }
     colour.value = `#${new Color().setRGB(...json.sun.color, LinearSRGBColorSpace).getHexString()}`;
     controls?.dispose();
-    controls = new OrbitControls(demo.camera, demo.canvas);
-    controls.target.fromArray(json.camera.target);
-    if (!resetView && state.camera) {
-      demo.camera.position.fromArray(state.camera.slice(0, 3));
-      controls.target.fromArray(state.camera.slice(3));
-      state.camera = null;
-    }
-    controls.enableDamping = false; // no motion after the hand stops: renders only on change
-    controls.listenToKeyEvents(demo.canvas);
-    controls.keyPanSpeed = 20;
-    controls.update();
-    limitCamera(controls, demo.camera, demo.scenePasses);
+    const place = resetView ? null : state.camera;
+    state.camera = null;
+    controls = orbitControls(demo, json, changed, { place, keys: true, keyPanSpeed: 20 });
     wheel.refresh();
-    controls.addEventListener("change", changed);
     state.sun = null;
     applySun();
   }
@@ -387,7 +269,7 @@ export function mountSandbox(root) {
   });
   ask.querySelector("button.back").addEventListener("click", () => {
     Object.assign(values, drawn);
-    for (const [name, set] of Object.entries(setters)) set(values[name]);
+    setAll();
     changed();
   });
   loadScene(sceneName, false);

@@ -4,7 +4,6 @@
 // reported at its own file and line and the last program that compiled keeps drawing.
 // A difference view compares the edited output with the unedited one.
 import "../style.css";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { EditorView } from "codemirror";
 import { DemoView } from "../demos/demo_view.js";
 import { sceneNames, scenes } from "../demos/scenes.js";
@@ -13,7 +12,7 @@ import { ScenePasses } from "../gl/scene_passes.js";
 import { manifest, shaderFiles } from "../gl/shader_library.js";
 import { defaults, params } from "../gl/params.js";
 import { stages } from "../core/pass_graph.js";
-import { limitCamera } from "../ui/camera_limits.js";
+import { orbitControls } from "../ui/orbit_controls.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { checkEveryProgram } from "./check_program.js";
 import { showDifference } from "./difference.js";
@@ -239,13 +238,8 @@ export function mountShaderSandbox(root) {
     uneditedScene?.dispose();
     uneditedScene = null;
     controls?.dispose();
-    controls = new OrbitControls(demo.camera, demo.canvas);
-    controls.target.fromArray(scenes[name].camera.target);
-    controls.enableDamping = false;
-    controls.update();
-    limitCamera(controls, demo.camera, demo.scenePasses);
+    controls = orbitControls(demo, scenes[name], () => demo.requestRender());
     wheel.refresh();
-    controls.addEventListener("change", () => demo.requestRender());
   }
   const wheel = wheelZoom($(".demo-view"), demo.canvas, () => controls);
 

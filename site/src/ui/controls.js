@@ -215,3 +215,34 @@ export function presetControl(id, presets, onPick, form) {
   row.append(Object.assign(document.createElement("label"), { htmlFor: id, textContent: "preset" }), select);
   return row;
 }
+
+/** A labelled <select> of `names` (shown by `label`), `chosen` selected: {row, select}. */
+export function labelledSelect(id, text, names, chosen, label = (name) => name) {
+  const select = Object.assign(document.createElement("select"), { id });
+  for (const name of names) select.add(new Option(label(name), name));
+  select.value = chosen;
+  const row = document.createElement("div");
+  row.className = "control";
+  row.append(Object.assign(document.createElement("label"), { htmlFor: id, textContent: text }), select);
+  return { row, select };
+}
+
+/** A fieldset of radio buttons under `legend`, one per value (shown by `label`), `chosen`
+ * checked, `picked(value)` when another is. */
+export function radioGroup(legend, name, values, chosen, label, picked) {
+  const group = document.createElement("fieldset");
+  group.append(Object.assign(document.createElement("legend"), { textContent: legend }));
+  for (const value of values) {
+    const row = document.createElement("label");
+    const radio = Object.assign(document.createElement("input"), {
+      type: "radio",
+      name,
+      value,
+      checked: value === chosen,
+    });
+    radio.addEventListener("change", () => picked(value));
+    row.append(radio, ` ${label(value)}`);
+    group.append(row);
+  }
+  return group;
+}

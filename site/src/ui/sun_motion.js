@@ -101,3 +101,16 @@ export function visibleSway(azimuth, amplitude, visible, step = 0.5) {
   while (high + step <= azimuth + amplitude && visible(high + step)) high += step;
   return { centre: (low + high) / 2, amplitude: (high - low) / 2 };
 }
+
+/** The arc about `azimuth` (at most `amplitude` degrees either way, at `elevation`) over
+ * which the sun stays on `demo`'s screen and unblocked by its scene's primitives (ground
+ * planes aside), as visibleSway gives it. */
+export function swayInView(demo, azimuth, elevation, amplitude) {
+  const boxes = demo.scenePasses
+    .primitiveBoxes()
+    .filter((b) => b.type !== "plane")
+    .map((b) => b.box);
+  demo.camera.updateMatrixWorld();
+  const radius = demo.scenePasses.json.sun.angular_diameter_deg / 2;
+  return visibleSway(azimuth, amplitude, (a) => sunInView(demo.camera, boxes, sunDirection(a, elevation), radius));
+}
