@@ -11,34 +11,17 @@ same methods, run_geometry, run_image and load_data, so the loop is shared.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
 from . import frames
 from .errors import HarnessError
+from .executor import Executor
 from .image_pass import black, constant, run_image_pass
-from .manifest import Manifest
 from .pass_graph import passes_for, plan, resolve_params, stages
 from .scene import Scene
 from .sizes import reduced
-
-
-class Executor(Protocol):
-    manifest: Manifest
-
-    def run_geometry(self, pass_name: str, scene: Scene, size: tuple[int, int], params: dict) -> np.ndarray: ...
-
-    def run_image(
-        self,
-        pass_name: str,
-        inputs: dict[str, np.ndarray],
-        params: dict,
-        bindings: dict | None = None,
-        size: tuple[int, int] | None = None,
-    ) -> np.ndarray: ...
-
-    def load_data(self, slot: str) -> np.ndarray: ...
 
 
 def light_key(scene: Scene, which: str):

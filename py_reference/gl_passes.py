@@ -13,8 +13,8 @@ from typing import Any
 import moderngl
 import numpy as np
 
-from .blue_noise import load_noise
 from .errors import HarnessError
+from .executor import Executor
 from .froxel_grid import atlas_tiles, grid_of
 from .gl_context import as_input
 from .gl_programs import ShaderPrograms, write_uniform, write_values
@@ -29,7 +29,7 @@ from .sizes import ceil_div
 QUAD = np.array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0], dtype=np.float32)
 
 
-class GLPasses:
+class GLPasses(Executor):
     """The GL executor of the pass graph (pass_graph.py); see reference/ for the NumPy one."""
 
     def __init__(self, ctx: moderngl.Context, shaders_dir: Path = SHADERS_DIR):
@@ -131,17 +131,7 @@ class GLPasses:
             resource.release()
 
     # -- passes -------------------------------------------------------------------------
-    def load_data(self, slot: str) -> np.ndarray:
-        return load_noise(self.manifest.path.parent / self.manifest.data[slot])
-
-    def run_image(
-        self,
-        pass_name: str,
-        inputs: dict[str, np.ndarray],
-        params: dict[str, Any],
-        bindings: dict | None = None,
-        size: tuple[int, int] | None = None,
-    ) -> np.ndarray:
+    def run_image(self, pass_name: str, inputs: dict, params: dict, bindings=None, size=None) -> np.ndarray:
         self.make_current()
         return self._run_image(pass_name, inputs, params, bindings, size)
 

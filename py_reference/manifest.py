@@ -10,7 +10,6 @@ the manifest; nothing here repeats a value from it.
 from __future__ import annotations
 
 import dataclasses
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,6 +18,7 @@ import jsonschema
 
 from .errors import HarnessError
 from .froxel_grid import GRID_ROLES
+from .json_file import read_json
 from .params import SEQUENCE, VECTOR_SIZES, Param, shown
 from .pass_spec import OUTPUT_DIVISOR_DEFINE, Pass, Program, input_divisor_define
 
@@ -102,13 +102,6 @@ def shape_problem(raw: Any, schema: dict) -> str | None:
         return None
     where = "/".join(str(part) for part in errors[0].path) or "(top)"
     return f"manifest: {where}: {errors[0].message}"
-
-
-def _schema(path: Path) -> dict:
-    try:
-        return json.loads(Path(path).read_text())
-    except (OSError, json.JSONDecodeError) as error:
-        raise HarnessError(f"cannot read the manifest's schema {path}: {error}") from None
 
 
 def _param(pass_name: str, name: str, spec: dict) -> Param:
@@ -240,11 +233,8 @@ def _linked(passes: dict[str, Pass], sequence: dict[str, Param]) -> dict[str, Pa
 
 def load_manifest(path: Path) -> Manifest:
     """The manifest at `path`, its shape checked against manifest.schema.json beside it."""
-    try:
-        raw = json.loads(Path(path).read_text())
-    except (OSError, json.JSONDecodeError) as error:
-        raise HarnessError(f"cannot read shader manifest {path}: {error}") from None
-    problem = shape_problem(raw, _schema(Path(path).parent / SCHEMA_NAME))
+    raw = read_json(path, "shader manifest")
+    problem = shape_problem(raw, read_json(Path(path).parent / SCHEMA_NAME, "the manifest's schema"))
     if problem:
         raise HarnessError(problem)
     # Typed, since JSON writes 1.0 as 1 to a JavaScript reader: a float constant must

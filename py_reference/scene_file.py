@@ -4,7 +4,6 @@ same files."""
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -12,6 +11,7 @@ import numpy as np
 
 from . import camera as cam
 from .errors import HarnessError
+from .json_file import read_json
 from .paths import SCENES_DIR
 from .scene import Primitive, Scene, SpotLight
 
@@ -61,12 +61,7 @@ def _vector(
 
 def load_scene(path: Path | str) -> Scene:
     path = Path(path)
-    try:
-        raw = json.loads(path.read_text())
-    except OSError as error:
-        raise HarnessError(f"cannot read scene {path}: {error.strerror}") from None
-    except json.JSONDecodeError as error:
-        raise HarnessError(f"scene {path} is not valid JSON: {error}") from None
+    raw = read_json(path, "scene")
     if not isinstance(raw, dict):
         raise HarnessError(f"scene {path}: the top level must be an object")
     try:

@@ -46,20 +46,8 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
         params = dict(base, **values, upsample=upsample, temporal="on" if frames > 1 else "off")
         steps_per_pixel = params["steps"] / gl.manifest.get_pass("volumetric").divisor(params) ** 2
 
-        def build(chain, frame=0):
-            return march_steps(gl, chain, scene, size, params, frame)
-
-        return Case(
-            "march",
-            method,
-            setting,
-            steps_per_pixel,
-            build,
-            "march look",
-            frames=frames,
-            extra={"steps_per_ray": params["steps"], "resolution": params["resolution"], "look": "march look"},
-            values=params,
-        )
+        extra = {"steps_per_ray": params["steps"], "resolution": params["resolution"]}
+        return _march_case(gl, scene, size, method, setting, steps_per_pixel, params, frames, extra)
 
     for steps in UNIFORM_STEPS:
         cases.append(case("uniform steps", f"{steps} steps, full", {"steps": steps}))
@@ -121,17 +109,18 @@ def froxel_case(gl, scene, size, base, grid, frames: int) -> Case:
     # Per pixel one lookup; per froxel one light sample and (tiles + 1) / 2 integration steps.
     per_pixel = 1 + width * height * slices / (size[0] * size[1])
 
+    extra = {"grid": f"{width}x{height}x{slices}", "passes": 3}
+    return _march_case(gl, scene, size, method, setting, per_pixel, values, frames, extra)
+
+
+def _march_case(gl, scene, size, method, setting, per_pixel, values, frames, extra) -> Case:
+    """A fog case: frame i of a held view of `values` through the pass graph, measured
+    against the converged march."""
+
     def build(chain, frame=0):
         return march_steps(gl, chain, scene, size, values, frame)
 
+    look = "march look"
     return Case(
-        "march",
-        method,
-        setting,
-        per_pixel,
-        build,
-        "march look",
-        frames=frames,
-        extra={"grid": f"{width}x{height}x{slices}", "passes": 3, "look": "march look"},
-        values=values,
+        "march", method, setting, per_pixel, build, look, frames=frames, extra=dict(extra, look=look), values=values
     )

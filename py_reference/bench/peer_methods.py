@@ -42,15 +42,7 @@ def threejs_case(gl, scene, size, light_uv, taps, divisors, method, setting, loo
         return steps + peer_composite(gl, chain, scene, size, source, divisors[-1])
 
     per_pixel = sum(taps / d**2 for d in divisors) + 1
-    return Case(
-        "screen",
-        method,
-        setting,
-        per_pixel,
-        build,
-        look,
-        extra={"taps_per_ray": taps, "look": look, "passes": len(divisors) + 1},
-    )
+    return _peer_case(method, setting, per_pixel, build, look, taps, len(divisors) + 1)
 
 
 def unreal_case(gl, scene, size, light_uv, taps, divisor, method, setting, look) -> Case:
@@ -77,15 +69,7 @@ def unreal_case(gl, scene, size, light_uv, taps, divisor, method, setting, look)
         return steps + peer_composite(gl, chain, scene, size, source, divisor)
 
     per_pixel = len(UNREAL_REACH) * taps / divisor**2 + 1
-    return Case(
-        "screen",
-        method,
-        setting,
-        per_pixel,
-        build,
-        look,
-        extra={"taps_per_ray": taps, "look": look, "passes": len(UNREAL_REACH) + 1},
-    )
+    return _peer_case(method, setting, per_pixel, build, look, taps, len(UNREAL_REACH) + 1)
 
 
 def pmndrs_case(gl, scene, size, defaults, sun) -> Case:
@@ -112,12 +96,14 @@ def pmndrs_case(gl, scene, size, defaults, sun) -> Case:
         return steps + peer_composite(gl, chain, scene, size, "pmndrs_rays", 2)
 
     per_pixel = (len(KAWASE_OFFSETS) * 4 + PMNDRS["samples"]) / 4 + 1
+    setting = "Kawase x 5 + 60 taps, half"
+    return _peer_case(
+        "pmndrs/postprocessing", setting, per_pixel, build, "pmndrs look", PMNDRS["samples"], len(KAWASE_OFFSETS) + 2
+    )
+
+
+def _peer_case(method, setting, per_pixel, build, look, taps, passes) -> Case:
+    """A peer's case, recorded with its look, its taps per ray and its passes."""
     return Case(
-        "screen",
-        "pmndrs/postprocessing",
-        "Kawase x 5 + 60 taps, half",
-        per_pixel,
-        build,
-        "pmndrs look",
-        extra={"taps_per_ray": PMNDRS["samples"], "look": "pmndrs look", "passes": len(KAWASE_OFFSETS) + 2},
+        "screen", method, setting, per_pixel, build, look, extra={"taps_per_ray": taps, "look": look, "passes": passes}
     )

@@ -8,8 +8,9 @@ import os
 import platform
 import statistics
 import sys
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 
@@ -20,7 +21,7 @@ from ..scene import Scene
 from ..scene_file import load_scene
 from .calibration import calibration_draw, tap_cost, tap_cost_text
 from .cases import Case
-from .clock import choose_clock, cpu_name
+from .clock import Clock, choose_clock, cpu_name
 from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
@@ -92,28 +93,14 @@ def run(
         clock, evidence = choose_clock(gl.ctx, calibration_draw(chain, CLOCK_CHECK_SIZE))
         calibration = tap_cost(chain, clock, sizes[0], repeats)
         print(f"clock: {clock.kind} ({evidence}); {tap_cost_text(calibration['ns_per_tap'])}", file=progress)
+        sweep = Sweep(gl, chain, clock, repeats, with_flip, calibration, progress, floors, methods)
         retimers = {}
         for file in scene_files:
             scene = load_scene(file)
             for size in sizes:
                 inputs = _upload_scene(gl, chain, scene, size)
                 for family in families:
-                    found, time_group = _sweep(
-                        gl,
-                        chain,
-                        clock,
-                        scene,
-                        file.stem,
-                        size,
-                        family,
-                        inputs,
-                        repeats,
-                        with_flip,
-                        calibration,
-                        progress,
-                        floors,
-                        methods,
-                    )
+                    found, time_group = _sweep(sweep, scene, file.stem, size, family, inputs)
                     if not found:
                         continue
                     key = (family, file.stem, size)
@@ -173,24 +160,33 @@ def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
     return {"scene": colonnade.stem, "closed_form": closed, "scaling": scaling, "moving_camera": moving}
 
 
-def _sweep(
-    gl,
-    chain,
-    clock,
-    scene,
-    scene_name,
-    size,
-    family,
-    inputs,
-    repeats,
-    with_flip,
-    calibration,
-    progress,
-    floors: list,
-    methods: tuple[str, ...] = (),
-) -> tuple[list[dict], Callable[[], dict]]:
+@dataclass
+class Sweep:
+    """What every group of a run shares: the executor and its resident textures, the
+    clock, the options, the tap calibration, where progress goes and the floors found."""
+
+    gl: GLPasses
+    chain: GpuChain
+    clock: Clock
+    repeats: int
+    with_flip: bool
+    calibration: dict
+    progress: Any
+    floors: list
+    methods: tuple[str, ...] = ()
+
+
+def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[dict], Callable[[], dict]]:
     """The group's records (errors measured, then every case timed in pairs with the
     baseline) and a function that times the group again (pairs only), for the drift checks."""
+    gl, chain, clock, repeats, progress, methods = (
+        sweep.gl,
+        sweep.chain,
+        sweep.clock,
+        sweep.repeats,
+        sweep.progress,
+        sweep.methods,
+    )
     if family == "screen":
         uv, w = scene.light_uv(*size)
         limit = gl.manifest.params["light_uv"]
@@ -223,7 +219,7 @@ def _sweep(
             )
         references[key] = (frame, float(effect.max()))
         if family == "screen" and key == "project look":
-            floors += [
+            sweep.floors += [
                 dict(scene=scene_name, width=size[0], height=size[1], **f)
                 for f in _floors(gl, chain, scene, size, effect, float(effect.max()))
             ]
@@ -231,7 +227,7 @@ def _sweep(
     for n, case in enumerate(cases, 1):
         frame, _ = _frame(family, inputs["scene"], _render(chain, case))
         reference, peak = references[case.look]
-        measured = errors(frame, reference, peak, with_flip)
+        measured = errors(frame, reference, peak, sweep.with_flip)
         out.append(
             {
                 "family": family,
@@ -264,8 +260,8 @@ def _sweep(
         for record, timed in zip(out, group["cases"]):
             record.update(timed)
             tap_rate = record["taps_per_pixel"] * size[0] * size[1] / (record["time_ms_median"] * 1e6)
-            known = family == "screen" and calibration["ns_per_tap"] is not None
-            record["tap_rate_fraction"] = tap_rate * calibration["ns_per_tap"] if known else None
+            known = family == "screen" and sweep.calibration["ns_per_tap"] is not None
+            record["tap_rate_fraction"] = tap_rate * sweep.calibration["ns_per_tap"] if known else None
         return group["drift"]
 
     return out, time_group

@@ -6,12 +6,12 @@ committed run whose ratios this machine cannot reproduce is found before it is q
 
 from __future__ import annotations
 
-import json
 import random
 import sys
 from pathlib import Path
 
 from ..errors import HarnessError
+from ..json_file import read_json
 from ..scene_file import load_scene, scene_files
 from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene
 from .targets import targets
@@ -28,12 +28,7 @@ NEEDED = ("family", "scene", "width", "height", "method", "setting", "time_ratio
 
 def load_results(path: Path, option: str = "--against") -> dict:
     """A results.json of `bench`, checked for what replaying and reporting it need."""
-    try:
-        results = json.loads(path.read_text())
-    except OSError as error:
-        raise HarnessError(f"{option} {path}: {error.strerror}") from None
-    except json.JSONDecodeError as error:
-        raise HarnessError(f"{option} {path}: not JSON ({error.msg}, line {error.lineno})") from None
+    results = read_json(path, f"the benchmark's results ({option})")
     records = results.get("records") if isinstance(results, dict) else None
     if not records or not all(isinstance(r, dict) for r in records):
         raise HarnessError(f"{option} {path}: no benchmark records in it")

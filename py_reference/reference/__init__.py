@@ -11,8 +11,8 @@ from typing import Callable
 
 import numpy as np
 
-from ..blue_noise import load_noise
 from ..errors import HarnessError
+from ..executor import Executor
 from ..manifest import Manifest, Pass, load_manifest
 from ..paths import SHADERS_DIR
 from ..scene import Scene
@@ -35,7 +35,7 @@ def reference_of(manifest: Manifest, pass_: Pass) -> Callable | None:
     return function
 
 
-class ReferencePasses:
+class ReferencePasses(Executor):
     """The NumPy executor of the pass graph, twin of gl_passes.GLPasses."""
 
     def __init__(self, shaders_dir: Path = SHADERS_DIR):
@@ -50,16 +50,6 @@ class ReferencePasses:
             )
         return reference(scene, size, params)
 
-    def load_data(self, slot: str) -> np.ndarray:
-        return load_noise(self.manifest.path.parent / self.manifest.data[slot])
-
-    def run_image(
-        self,
-        pass_name: str,
-        inputs: dict[str, np.ndarray],
-        params: dict,
-        bindings: dict | None = None,
-        size: tuple[int, int] | None = None,
-    ) -> np.ndarray:
+    def run_image(self, pass_name: str, inputs: dict, params: dict, bindings=None, size=None) -> np.ndarray:
         pass_ = self.manifest.get_pass(pass_name)
         return reference_of(self.manifest, pass_)(self.manifest, pass_, inputs, params, bindings)
