@@ -30,7 +30,7 @@ QUAD = np.array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0], dt
 
 
 class GLPasses(Executor):
-    """The GL executor of the pass graph (pass_graph.py); see reference/ for the NumPy one."""
+    """The GL executor of the pass graph (executor.py); see reference/ for the NumPy one."""
 
     def __init__(self, ctx: moderngl.Context, shaders_dir: Path = SHADERS_DIR):
         self.ctx = ctx

@@ -199,24 +199,25 @@ def test_committed_results_are_complete():
 def test_the_froxel_study_at_a_small_scale(gl, tmp_path):
     """froxel_study's three tables on tiny sizes, and the report's section from them."""
     from py_reference.bench import froxel_study
+    from py_reference.bench.calibration import calibration_draw
     from py_reference.bench.clock import choose_clock
     from py_reference.bench.gpu_chain import GpuChain
     from py_reference.bench.report import markdown
-    from py_reference.bench.run import _calibration_draw, _upload_scene
+    from py_reference.bench.run import upload_scene
     from py_reference.bench.targets import froxel_targets
     from py_reference.paths import SCENES_DIR
     from py_reference.scene_file import load_scene
 
     chain = GpuChain(gl)
     try:
-        clock, _ = choose_clock(gl.ctx, _calibration_draw(chain, (32, 32)))
+        clock, _ = choose_clock(gl.ctx, calibration_draw(chain, (32, 32)))
         file = SCENES_DIR / "colonnade.json"
         scene = load_scene(file)
         closed = froxel_study.closed_form(gl, file)
         assert [r["case"] for r in closed] == ["fog everywhere", "layer top 3 m over the eye"]
         assert all(0 < r["p99"] < 1e-2 for r in closed)  # the issue's bound (tests/test_froxel_pass.py measures it)
         scaling = froxel_study.scaling(
-            gl, chain, clock, scene, 1, lambda size: _upload_scene(gl, chain, scene, size), sizes=((32, 18), (48, 27))
+            gl, chain, clock, scene, 1, lambda size: upload_scene(gl, chain, scene, size), sizes=((32, 18), (48, 27))
         )
         assert [(r["width"], r["height"]) for r in scaling] == [(32, 18), (48, 27)]
         assert all(r["froxel_ms"] > 0 and r["per_pixel_ms"] > 0 for r in scaling)
@@ -344,10 +345,10 @@ def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, sett
     size = (96, 54)
     chain = GpuChain(gl)
     try:
-        inputs = bench_module._upload_scene(gl, chain, scene, size)
+        inputs = bench_module.upload_scene(gl, chain, scene, size)
         cases, _ = (screen_cases if family == "screen" else march_cases)(gl, scene, size)
         case = next(c for c in cases if (c.method, c.setting) == (method, setting))
-        from_chain = bench_module._render(chain, case)
+        from_chain = bench_module.render_case(chain, case)
     finally:
         chain.release()
     if family == "march":

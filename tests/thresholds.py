@@ -158,7 +158,7 @@ SITE_SKIP_RELATIVE = 4 * F32_EPS
 # float32 rounding. Bound 1e-5. Measured: 3.7e-7 (forest, half, bilinear); depth-aware
 # at most 5.6e-8, the rounding of scene + rays (a scene colour of up to 20).
 SITE_RAYS_UPSAMPLE_RELATIVE = 1e-5
-# The site's whole pipeline (passLab.frame) through ANGLE on Mesa against render_slots,
+# The site's whole pipeline (passLab.frame) through ANGLE on Mesa against frame_loop.render_slots,
 # window_wall. The occlusion map and the rays are bit-identical; the scene pass differs
 # by 4e-9 absolute and the depth pass by up to 5.7e-7 relative (three.js and NumPy round
 # the camera matrices differently). The depth-aware weights are exp(-gap / sigma) with

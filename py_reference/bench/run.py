@@ -37,7 +37,7 @@ FAMILIES = ("screen", "march")
 CLOCK_CHECK_SIZE = (512, 512)
 
 
-def _upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
+def upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
     """Render the inputs every case shares and keep them on the GPU."""
     slots = frame_loop.render_slots(gl, scene, size, "composite", {"method": "both"})
     inputs = {
@@ -64,7 +64,7 @@ def _frame(family: str, scene_colour: np.ndarray, result: np.ndarray) -> tuple[n
     return scene_colour[..., :3] * result[..., 3:4] + result[..., :3], result[..., :3]
 
 
-def _render(chain: GpuChain, case: Case) -> np.ndarray:
+def render_case(chain: GpuChain, case: Case) -> np.ndarray:
     for frame in range(case.frames):
         steps = case.build(chain, frame)
         chain.draw(steps)
@@ -98,7 +98,7 @@ def run(
         for file in scene_files:
             scene = load_scene(file)
             for size in sizes:
-                inputs = _upload_scene(gl, chain, scene, size)
+                inputs = upload_scene(gl, chain, scene, size)
                 for family in families:
                     found, time_group = _sweep(sweep, scene, file.stem, size, family, inputs)
                     if not found:
@@ -107,7 +107,7 @@ def run(
                     groups.append(timed_within_bound(key, time_group, progress))
                     records += found
                     retimers[key] = (scene, time_group)
-        check_across_scenes(groups, retimers, lambda scene, size: _upload_scene(gl, chain, scene, size), progress)
+        check_across_scenes(groups, retimers, lambda scene, size: upload_scene(gl, chain, scene, size), progress)
         froxel = None
         # The froxel grid's own tables are measured at the issue's sizes: only in a whole
         # run that includes 1280x720 (a small exploratory run skips them).
@@ -155,7 +155,7 @@ def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
     print("[froxel] closed form", file=progress, flush=True)
     closed = froxel_study.closed_form(gl, scene_files[0])
     print("[froxel] cost from 640x360 to 1920x1080", file=progress, flush=True)
-    scaling = froxel_study.scaling(gl, chain, clock, scene, repeats, lambda size: _upload_scene(gl, chain, scene, size))
+    scaling = froxel_study.scaling(gl, chain, clock, scene, repeats, lambda size: upload_scene(gl, chain, scene, size))
     moving = froxel_study.moving_camera(gl, scene, progress)
     return {"scene": colonnade.stem, "closed_form": closed, "scaling": scaling, "moving_camera": moving}
 
@@ -212,7 +212,7 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
     references = {}
     for key in sorted({c.look for c in cases}):
-        frame, effect = _frame(family, inputs["scene"], _render(chain, looks[key]))
+        frame, effect = _frame(family, inputs["scene"], render_case(chain, looks[key]))
         if not effect.max() > 0:
             raise HarnessError(
                 f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be measured against it"
@@ -225,7 +225,7 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
             ]
     out = []
     for n, case in enumerate(cases, 1):
-        frame, _ = _frame(family, inputs["scene"], _render(chain, case))
+        frame, _ = _frame(family, inputs["scene"], render_case(chain, case))
         reference, peak = references[case.look]
         measured = errors(frame, reference, peak, sweep.with_flip)
         out.append(

@@ -13,7 +13,8 @@ from pathlib import Path
 from ..errors import HarnessError
 from ..json_file import read_json
 from ..scene_file import load_scene, scene_files
-from .run import BASELINES, CLOCK_CHECK_SIZE, _calibration_draw, _upload_scene
+from .calibration import calibration_draw
+from .run import BASELINES, CLOCK_CHECK_SIZE, upload_scene
 from .targets import targets
 from .timing import time_cases
 
@@ -100,7 +101,7 @@ def verify(
                 f"--against {path}: measured on {committed_on}, and this is {renderer(gl.ctx)}: "
                 "ratios of another driver are not comparable"
             )
-        clock, _ = choose_clock(gl.ctx, _calibration_draw(chain, CLOCK_CHECK_SIZE))
+        clock, _ = choose_clock(gl.ctx, calibration_draw(chain, CLOCK_CHECK_SIZE))
         if clock.kind != results.get("machine", {}).get("clock", clock.kind):
             raise HarnessError(
                 f"--against {path}: timed with {results['machine']['clock']}, this driver's is {clock.kind}"
@@ -111,7 +112,7 @@ def verify(
             by_group.setdefault((r["scene"], r["width"], r["height"], r["family"]), []).append(r)
         for (scene_name, width, height, family), wanted in by_group.items():
             scene, size = load_scene(files[scene_name]), (width, height)
-            _upload_scene(gl, chain, scene, size)
+            upload_scene(gl, chain, scene, size)
             cases, _ = (screen_cases if family == "screen" else march_cases)(gl, scene, size)
             by_name = {(c.method, c.setting): c for c in cases}
             baseline = by_name[BASELINES[family]]

@@ -72,7 +72,7 @@ window.passLab = {
       if (!freeSize(manifest, slot)) full.add(`${image.width}x${image.height}`);
     }
     // The output is the full-resolution inputs' size over the pass's own divisor, as
-    // run_image_pass in pass_graph.py has it: not any input's size, since the composite
+    // run_image_pass in image_pass.py has it: not any input's size, since the composite
     // reads rays at a reduced resolution and the blur may write them at one.
     if (full.size !== 1)
       throw new Error(`${passName}: full-resolution inputs must be one size, not ${[...full].join(", ") || "none"}`);

@@ -1,6 +1,7 @@
 // Runs the site's core (src/core/: parameter checks, option #defines, the planner) on
 // cases read as JSON from stdin and prints each result, or its error's message, as JSON;
-// tests/test_site_core.py holds them to py_reference/manifest.py and pass_graph.py.
+// tests/test_site_core.py holds them to py_reference/manifest.py, params.py and pass_graph.py, and the frames
+// to frames.py (tests/test_frames_parity.py).
 // A case: {call: "check", name, value} | {call: "parse", name, text} |
 // {call: "optionDefines", pass, values} | {call: "plan", stage, values, light: {uv, w}} |
 // {call: "frames", stage, frames: [{values, light, view, sameShot}]}: a sequence's records.

@@ -18,7 +18,7 @@ export function holds(condition, values) {
 
 const isNumber = (x) => typeof x === "number";
 
-/** A value as the messages write it, the same text as shown() in py_reference/manifest.py:
+/** A value as the messages write it, the same text as shown() in py_reference/params.py:
  * strings quoted as JSON, lists in brackets, numbers as JavaScript writes them. */
 export function shown(value) {
   if (value === null || value === undefined) return "null";

@@ -20,7 +20,7 @@ export function needs(manifest, passName, slot, values) {
 
 /** A pass's output size for full-resolution size [width, height]: its fixed size (the
  * shadow maps), its froxel grid's atlas, else ceil(n / divisor) with the divisor its
- * output_divisor names, as pass_graph.py sizes them (e.g. rays at quarter resolution,
+ * output_divisor names, as Pass.output_size (pass_spec.py) sizes them (e.g. rays at quarter resolution,
  * 157x91 -> 40x23). */
 export function outputSize(manifest, pass, values, [width, height]) {
   if (pass.size) {
@@ -34,7 +34,7 @@ export function outputSize(manifest, pass, values, [width, height]) {
   return [Math.ceil(width / divisor), Math.ceil(height / divisor)];
 }
 
-/** Input slots of their own size, not the output's (_free_size in pass_graph.py): data
+/** Input slots of their own size, not the output's (_free_size in image_pass.py): data
  * textures, shadow maps, reduced-resolution results and froxel grids (and their histories). */
 export function freeSize(manifest, slot) {
   if (manifest.data?.[slot]) return true;
@@ -50,7 +50,7 @@ export function skipped(manifest, passName, values) {
   return !!skip && skip.any.some((condition) => Object.entries(condition).every(([k, v]) => same(values[k], v)));
 }
 
-// Black and opaque: adds no light and transmits everything (pass_graph.py's black()).
+// Black and opaque: adds no light and transmits everything (image_pass.py's black()).
 const BLACK = [0, 0, 0, 1];
 
 /** Whether the sun's projection {uv, w} leaves a pass that needs the light on screen
@@ -88,7 +88,7 @@ function ownConstant(manifest, passName, values, light, shortcuts, knownBlack) {
  * is what the pass means, not a saving) holds: every other pass the stage reads runs,
  * for holding each shortcut to the unskipped result. `knownBlack(pass)`, if given, is the
  * reason the runtime knows a pass's output is black where nothing here says so (the blur
- * of an occlusion map that a query found black: pass_graph.py finds that at run time on
+ * of an occlusion map that a query found black: frame_loop.py finds that at run time on
  * the CPU), else null; a shortcut too.
  * Returns {order: [pass], constants: {slot: rgba}, why: {pass: reason}}. */
 export function plan(manifest, stage, values, { light, shortcuts = true, knownBlack = null }) {
