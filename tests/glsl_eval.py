@@ -40,7 +40,8 @@ void main() {{
     vao = ctx.vertex_array(program, [(quad, "2f", "p")])
     fbo.use()
     texture.use(0)
-    program["grid"].value = 0
+    if "grid" in program:  # an expression that does not depend on q (a constant) reads no texel
+        program["grid"].value = 0
     vao.render(moderngl.TRIANGLES)
     out = np.frombuffer(fbo.read(components=4, dtype="f4"), np.float32).reshape(height, width, 4)[..., 0].copy()
     gl.release(fbo, [vao, quad, target, texture, program])
