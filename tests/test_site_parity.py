@@ -377,15 +377,15 @@ def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site
     """With the blend off the temporal pass draws nothing and hands on the fog's own
     target as the frame's output, which the next frame reads as its history. Turned on
     again, the next frame must blend the previous frame's fog, not its own that it has
-    just drawn into that target: the site against render_slots with that history."""
+    just drawn into that target: the site against frame_loop with that history."""
     page = goto_pass_lab(launch("mesa").new_page(), site_origin)
     wall = scene_file("window_wall")
     scene = load_scene(wall)
     values = {"resolution": "full"}
-    first = frame_loop.render_slots(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
-    second = frame_loop.render_slots(
-        gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="on", frame=1), previous=(scene, first)
-    )
+    first = frame_loop.render_frame(gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="off", frame=0))
+    second = frame_loop.render_frame(
+        gl, scene, ODD_SIZE, "volumetric", dict(values, temporal="on", frame=1), previous=first
+    ).slots
     page.evaluate(
         "([s, o]) => passLab.open(s, o)",
         [json.loads(wall.read_text()), {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}],
