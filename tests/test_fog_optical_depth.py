@@ -114,7 +114,8 @@ def test_glsl_sun_transmittance_agrees_with_the_reference(gl):
     for to_sun in ((0.6, 0.2, 0.2), (0.8, 0.0, 0.6), (0.3, 0.9, 0.3)):
         d = np.array(to_sun) / np.linalg.norm(to_sun)
         for channel, sigma in enumerate((0.035, 0.2, 0.0)):
-            expression = f"sunTransmittance(q.xyz, vec3({float(d[0])!r}, {float(d[1])!r}, {float(d[2])!r}), vec3({sigma!r}), {TOP:.1f}, 0.05).x"
+            sun = ", ".join(repr(float(c)) for c in d)
+            expression = f"sunTransmittance(q.xyz, vec3({sun}), vec3({sigma!r}), {TOP:.1f}, 0.05).x"
             got = evaluate_glsl(gl, "lib/fog_optical_depth.glsl", expression, data)[0]
             expected = sun_transmittance(data[0, :, :3].astype(np.float64), d, np.full(3, sigma), TOP, 0.05)[:, 0]
             np.testing.assert_allclose(got, expected, rtol=FLOAT32, atol=1e-30, err_msg=f"{to_sun} {sigma}")
