@@ -111,6 +111,17 @@ def launch(playwright_instance):
 # marked by hand where a measured run takes long (README: `make test-fast` leaves them out).
 BROWSER_FIXTURES = {"site_origin", "playwright_instance", "chromium", "launch"}
 GL_FIXTURES = {"gl_ctx", "gl"}
+# Slow: seconds each took on a quiet 2-core machine (pytest --durations, 2026-12-18).
+SLOW = {
+    "tests/test_bench.py::test_every_output_is_written": 39.2,  # a small whole run, in its fixture
+    "tests/test_bench.py::test_the_froxel_study_at_a_small_scale": 13.7,
+    "tests/test_froxel_pass.py::test_a_held_view_approaches_the_ground_truth": 14.4,
+    "tests/test_froxel_pass.py::test_a_held_view_converges_with_the_history": 11.0,
+    "tests/test_froxel_pass.py::test_history_follows_a_moving_camera": 8.7,
+    "tests/test_skipping.py::test_rays_that_miss_the_fog_layer_are_not_marched": 7.9,
+    "tests/test_temporal_pass.py::test_accumulation_on_a_short_camera_path": 5.6,
+    "tests/test_temporal_pass.py::test_accumulated_jitter_approaches_the_ground_truth": 5.6,
+}
 
 
 def pytest_collection_modifyitems(config, items):
@@ -120,3 +131,5 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.browser)
         if used & GL_FIXTURES:
             item.add_marker(pytest.mark.gl)
+        if item.nodeid.split("[")[0] in SLOW:
+            item.add_marker(pytest.mark.slow)

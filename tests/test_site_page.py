@@ -47,6 +47,9 @@ def test_equations_are_typeset_at_build_time(article):
 def test_every_demo_draws_a_real_picture(article):
     image = article.canvas(SANDBOX_CANVAS)
     assert_informative(image, "sandbox canvas")
+    # Its refinement of the held view done: until then each frame rewrites the status
+    # beneath the picture, the section's box moves and the screenshot waits for it to hold.
+    article.wait_settled()
     article.screenshot("#sandbox", "sandbox")
     article.page.locator("#taps").scroll_into_view_if_needed()
     article.wait_frames(TAPS)
