@@ -1,17 +1,22 @@
 """The article's performance section draws the committed benchmark results: a real chart,
-one panel per group of the JSON, the same Pareto front (time ratio against FLIP's
-99th percentile) as the harness computes, and the targets table."""
+one panel per group of the JSON, the same Pareto front (paired time ratio against FLIP's
+99th percentile) as the harness computes, and the targets table with its intervals; and
+every benchmark figure the article's text quotes is one the committed results hold."""
 
 from __future__ import annotations
 
 import json
+import math
+import re
+from html.parser import HTMLParser
 
 import pytest
 from image_checks import assert_informative
 from site_page import OpenedPage
 
-from py_reference.bench.targets import front_of, groups
-from py_reference.paths import BENCHMARK_DIR
+from py_reference.bench.figures import MISSING, article_figures
+from py_reference.bench.targets import front_of, groups, targets
+from py_reference.paths import BENCHMARK_DIR, REPO_ROOT
 
 RESULTS = json.loads((BENCHMARK_DIR / "results.json").read_text())
 
@@ -35,6 +40,91 @@ def test_chart_draws_and_names_the_machine(section):
     assert RESULTS["machine"]["gl_renderer"] in machine and RESULTS["machine"]["cpu"] in machine
     rows = section.page.locator("#performance table.targets tbody tr").count()
     assert rows == len(RESULTS["targets"]) > 0
+    cells = section.page.eval_on_selector_all(
+        "#performance table.targets tbody tr td:last-child", "c => c.map(e => e.textContent)"
+    )
+    for t, cell in zip(RESULTS["targets"], cells):
+        if t["speedup"]:
+            # The page writes three significant digits (toPrecision(3)): within 5e-3 of each bound.
+            shown = re.search(r"\(([\d.e+-]+) to ([\d.e+-]+)\)", cell)
+            assert shown, cell
+            for text, bound in zip(shown.groups(), (t["speedup_low"], t["speedup_high"])):
+                assert math.isclose(float(text), bound, rel_tol=5e-3), cell
+            assert ("drifted" in cell) == t["drifted"]
+
+
+def test_the_article_quotes_the_committed_figures(section):
+    """The built page says what results.json's figures say, where the source has {{bench.NAME}}."""
+    text = " ".join(section.page.text_content("#performance").split())
+    for name in _placeholders():
+        assert " ".join(RESULTS["figures"][name].split()) in text, name
+    assert "{{" not in text
+
+
+class _SectionText(HTMLParser):
+    """The text of the article's performance section as written in site/index.html."""
+
+    def __init__(self):
+        super().__init__()
+        self.depth, self.parts = 0, []
+
+    def handle_starttag(self, tag, attrs):
+        if self.depth or (tag == "section" and ("id", "performance") in attrs):
+            self.depth += tag not in ("br", "img", "input", "meta")
+
+    def handle_endtag(self, tag):
+        if self.depth:
+            self.depth -= 1
+
+    def handle_data(self, data):
+        if self.depth:
+            self.parts.append(data)
+
+
+def _section_source() -> str:
+    parser = _SectionText()
+    parser.feed((REPO_ROOT / "site" / "index.html").read_text())
+    assert parser.parts, "site/index.html has no section#performance"
+    return " ".join(parser.parts)
+
+
+def _placeholders() -> list[str]:
+    return re.findall(r"\{\{bench\.([a-z0-9_]+)\}\}", _section_source())
+
+
+# The one number the section may write itself: the percentile that defines FLIP p99
+# (metrics.py's np.percentile(..., 99)), a definition and not a measurement.
+DEFINITIONS = re.compile(r"\b99th\b")
+
+
+def test_the_performance_section_types_no_figure_by_hand():
+    """Every number in the section's text comes from the results: a digit outside a
+    {{bench.NAME}} (a figure typed by hand, which a new run would leave behind) fails."""
+    text = DEFINITIONS.sub("", re.sub(r"\{\{bench\.[a-z0-9_]+\}\}", "", _section_source()))
+    typed = [m.group(0) for m in re.finditer(r"\S*\d\S*", text)]
+    assert typed == [], f"numbers typed into the performance section: {typed}"
+    assert len(_placeholders()) > 20
+
+
+def test_every_quoted_figure_is_in_the_committed_results():
+    missing = sorted(set(_placeholders()) - set(RESULTS["figures"]))
+    assert missing == [], f"the article quotes figures the results do not hold: {missing}"
+    unmeasured = sorted(n for n in set(_placeholders()) if RESULTS["figures"][n] == MISSING)
+    assert unmeasured == [], f"the committed run did not measure: {unmeasured} (a whole run does)"
+
+
+def test_the_committed_figures_and_targets_are_the_results_own():
+    """results.json's figures and targets are what figures.py and report.py derive from its
+    records today (after a change to either: bench --rewrite --out benchmark)."""
+    assert RESULTS["targets"] == json.loads(json.dumps(targets(RESULTS)))
+    assert RESULTS["figures"] == article_figures(RESULTS)
+
+
+def test_a_figure_edited_in_the_results_is_caught(monkeypatch):
+    """The check above fails when the committed JSON says one thing and its records another."""
+    edited = json.loads(json.dumps(RESULTS))
+    edited["figures"]["screen_speedups_1280"] = "31 times"
+    assert edited["figures"] != article_figures(edited)
 
 
 def test_every_panel_shows_the_harness_pareto_front(section):

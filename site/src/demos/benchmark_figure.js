@@ -87,10 +87,7 @@ export function mountBenchmark(root) {
   const m = results.machine;
   machine.textContent =
     `Measured ${results.generated.slice(0, 10)} on ${m.cpu} (${m.cpus} cores) with ${m.gl_renderer}, ` +
-    `clock: ${m.clock.replaceAll("_", " ")}; ` +
-    (results.pairs
-      ? `each ratio the median of ${results.pairs} pairs with the baseline. `
-      : `median of ${results.repeats} runs, each ratio over the baseline's median (a run before paired timing). `) +
+    `clock: ${m.clock.replaceAll("_", " ")}; each ratio the median of ${results.pairs} pairs with the baseline. ` +
     (results.calibration.ns_per_tap === null
       ? "The cost of one bilinear tap was not measured in this run."
       : `One bilinear tap cost ${results.calibration.ns_per_tap.toPrecision(3)} ns.`);
@@ -108,7 +105,7 @@ export function mountBenchmark(root) {
     const r = point.record;
     tipSay(
       `${r.method}, ${r.setting}: ${r.time_ratio.toPrecision(3)} times the baseline's time ` +
-        `(${interval(r.time_ratio_low, r.time_ratio_high)}${r.time_ms_median.toPrecision(3)} ms); ` +
+        `(${r.time_ratio_low.toPrecision(3)} to ${r.time_ratio_high.toPrecision(3)}; ${r.time_ms_median.toPrecision(3)} ms); ` +
         `HDR-FLIP mean ${r.flip.toPrecision(2)}, 99th percentile ${r.flip_p99.toPrecision(2)}` +
         `${r.looks_converged ? ": looks converged" : ""}${r.frames > 1 ? ` (after ${r.frames} frames of a held view)` : ""}.`,
     );
@@ -264,19 +261,13 @@ export function mountBenchmark(root) {
   }
 }
 
-/** "low to high; " of a ratio's interval, or nothing for a run timed before pairing. */
-function interval(low, high) {
-  return low === undefined ? "" : `${low.toPrecision(3)} to ${high.toPrecision(3)}; `;
-}
-
 function fillTargets(body) {
   for (const t of results.targets) {
     const row = document.createElement("tr");
     // best: the fastest single-frame case that looks converged (none for most ray-marching groups).
     // The speed-up is the median of the pairs' ratios with its interval; a drifted group's is no finding.
     const speedup = t.speedup
-      ? `${t.speedup.toPrecision(3)} times` +
-        (t.speedup_low ? ` (${t.speedup_low.toPrecision(3)} to ${t.speedup_high.toPrecision(3)})` : "") +
+      ? `${t.speedup.toPrecision(3)} times (${t.speedup_low.toPrecision(3)} to ${t.speedup_high.toPrecision(3)})` +
         (t.drifted ? ", drifted: not a finding" : "")
       : "-";
     const cells = [
