@@ -36,7 +36,9 @@ class OpenedPage:
     def frames(self, selector: str) -> int:
         return int(self.page.eval_on_selector(selector, "e => e.dataset.frames || 0"))
 
-    def wait_frames(self, selector: str, at_least: int = 1, timeout: float = 20000) -> None:
+    def wait_frames(self, selector: str, at_least: int = 1, timeout: float = 60000) -> None:
+        # 60 s: on a software renderer a frame can take seconds while a demo refines a
+        # held view, and 20 s timed out on a busy machine (2026-12-18).
         self.page.wait_for_function(
             "([s, n]) => Number(document.querySelector(s)?.dataset.frames || 0) >= n",
             arg=[selector, at_least],
