@@ -18,7 +18,10 @@ BROWSER_CHATTER = ("GL Driver Message",)
 
 
 class OpenedPage:
-    def __init__(self, browser, url: str, reduced_motion: str = "reduce", viewport=(1000, 1700)):
+    # 1000 px tall: the sandbox and its controls fill it and the ray-marching demo below
+    # is out of view, so it draws nothing. At 1700 px both drew, the fog's frames took
+    # 2-3 s each on SwiftShader, and the sandbox's refinement took 40 s instead of 7 s.
+    def __init__(self, browser, url: str, reduced_motion: str = "reduce", viewport=(1000, 1000)):
         self.context = browser.new_context(
             viewport={"width": viewport[0], "height": viewport[1]}, reduced_motion=reduced_motion
         )
@@ -68,7 +71,13 @@ class OpenedPage:
     def screenshot(self, selector: str, name: str) -> Path:
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         path = SCREENSHOTS / f"{name}.png"
-        self.page.locator(selector).screenshot(path=str(path))
+        # A clip of the page, not the element's own screenshot: that waits for the element
+        # to hold still over two animation frames, and while another demo in view refines,
+        # each frame blocks the page for its GPU time (software compositing reads every
+        # WebGL frame back: 350 ms a frame on SwiftShader), so it timed out (2026-12-18).
+        element = self.page.locator(selector)
+        element.scroll_into_view_if_needed()
+        self.page.screenshot(path=str(path), clip=element.bounding_box())
         return path
 
     def close(self) -> None:

@@ -25,6 +25,12 @@ TAPS = "#taps .demo-view"
 def article(chromium, site_origin):
     opened = OpenedPage(chromium, f"{site_origin}/index.html#sandbox")
     opened.wait_frames(SANDBOX)
+    # The tests act once the held view is refined. While it refines, every frame blocks
+    # the page for its GPU time (software compositing reads each WebGL frame back, 350 ms
+    # on SwiftShader): a reader's click is still handled within 0.6 s (measured with
+    # page.mouse.click), but Playwright's checks before a click wait for several frames
+    # each and a radio's check() took up to 47 s (2026-12-18).
+    opened.wait_settled()
     yield opened
     opened.close()
 
@@ -389,8 +395,10 @@ def test_without_webgl2_each_demo_shows_a_still_and_a_reason(launch, site_origin
 
 
 def test_pixel_ratio_is_capped_and_resizing_redraws(chromium, site_origin):
+    # 800 px tall, the sandbox alone in view (at 1400 the ray-marching demo drew too, at
+    # twice the pixel ratio, and the test took 149 s).
     context = chromium.new_context(
-        viewport={"width": 900, "height": 1400}, device_scale_factor=3, reduced_motion="reduce"
+        viewport={"width": 900, "height": 800}, device_scale_factor=3, reduced_motion="reduce"
     )
     page = context.new_page()
     page.goto(f"{site_origin}/index.html#sandbox")
@@ -398,7 +406,7 @@ def test_pixel_ratio_is_capped_and_resizing_redraws(chromium, site_origin):
     width, css = page.eval_on_selector(SANDBOX_CANVAS, "c => [c.width, c.clientWidth]")
     assert width == round(css * 2), f"drawing buffer {width} for {css} CSS px at ratio 3: not capped at 2"
     frames = int(page.eval_on_selector(SANDBOX, "e => e.dataset.frames"))
-    page.set_viewport_size({"width": 600, "height": 1400})
+    page.set_viewport_size({"width": 600, "height": 800})
     page.wait_for_function(
         "([n]) => Number(document.querySelector('#sandbox .demo-view').dataset.frames) > n", arg=[frames]
     )
