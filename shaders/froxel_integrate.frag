@@ -34,12 +34,14 @@ uniform vec3 cameraPosition;
 uniform vec3 sigma_s;
 uniform vec3 sigma_a;
 uniform float g;
+uniform float fog_top;
+uniform float height_falloff;
 uniform float max_distance;
 uniform int froxel_width;
 uniform int froxel_height;
 uniform int froxel_slices;
 uniform float froxel_near;
-// Options, compiled in (see shaders/README.md): STEP_INTEGRATION, SPOT_LIGHT.
+// Options, compiled in (see shaders/README.md): STEP_INTEGRATION, SPOT_LIGHT, SUN_TRANSMITTANCE.
 
 layout(location = 0) out vec4 fragColor;
 
@@ -64,10 +66,15 @@ void main() {
         float far = froxelBoundaryDepth(float(i + 1), froxel_slices, froxel_near, max_distance);
         float dt = (far - near) * perDepth;
         vec4 medium = texelFetch(froxel_scattering, froxelTexel(froxel.xy, i, grid), 0);
-        vec3 scattered = sunScattered * medium.r;
+        vec3 centre = cameraPosition + 0.5 * (near + far) * perDepth * direction;
+        // With SUN_TRANSMITTANCE on, each light's light dimmed on its way in, at the
+        // froxel's centre: both transmittances are smooth in space (no shadow edge in
+        // them), so the centre serves the froxel, and what the grid stores and blends over
+        // frames stays what arrives undimmed, as the march would see it at the same point.
+        vec3 scattered = sunScattered * medium.r * exp(-fogSunDepth(lights, centre, sigmaT, fog_top, height_falloff));
         if (medium.g > 0.0) {
-            vec3 centre = cameraPosition + 0.5 * (near + far) * perDepth * direction;
-            scattered += sigma_s * spotColor * (medium.g * henyeyGreenstein(g, normalize(spotPosition - centre), direction));
+            scattered += sigma_s * spotColor * (medium.g * henyeyGreenstein(g, normalize(spotPosition - centre), direction))
+                * fogSpotTransmittance(centre, sigmaT, fog_top, height_falloff);
         }
         near = far;
         vec3 extinction = sigmaT * medium.a;

@@ -8,6 +8,7 @@
 // transmittance (a), which dims the scene in the composite.
 #include "lib/view_ray.glsl"
 #include "lib/step_integral.glsl"
+#include "lib/step_integral_dimmed.glsl"
 #include "lib/fog_density.glsl"
 #include "lib/fog_segment.glsl"
 #include "lib/fog_lights.glsl"
@@ -38,7 +39,7 @@ uniform int froxel_height;
 uniform int froxel_slices;
 uniform float froxel_near;
 // Options, compiled in (see shaders/README.md): INTEGRATION, STEP_INTEGRATION, JITTER,
-// SPOT_LIGHT, RESOLUTION, MARCH_VIEW, and OUTPUT_DIVISOR, the manifest's divisor for
+// SPOT_LIGHT, SUN_TRANSMITTANCE, RESOLUTION, MARCH_VIEW, and OUTPUT_DIVISOR, the manifest's divisor for
 // RESOLUTION.
 
 layout(location = 0) out vec4 fragColor;
@@ -88,6 +89,12 @@ void main() {
     FogLights lights = fogLightsAlong(direction, g);
     // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
     bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
+    vec3 sigmaT = sigma_s + sigma_a;
+    // With the sun's light dimmed on its way in, its path to a point of the ray shortens
+    // by direction.y / L_y per unit of the ray (L_y: the sun direction's vertical part),
+    // so both depths change at extinction x (1 - lean) (lib/step_integral_dimmed.glsl).
+    // A sun at or below the horizon reaches no point of the layer: its depth is 1e30.
+    float lean = lights.toSun.y > 1e-6 ? direction.y / lights.toSun.y : 0.0;
 
     // Transmittance from the summed optical depth, not a running product: a product of
     // `steps` factors near 1 gathers steps ulps of error (6e-5 at 1024 steps), while
@@ -100,16 +107,31 @@ void main() {
         if (max(transmittance.r, max(transmittance.g, transmittance.b)) < transmittance_cutoff) {
             break;  // nothing further along can be seen
         }
-        vec3 p = cameraPosition + (segment.x + (float(i) + offset) * dt) * direction;
+        float start = segment.x + float(i) * dt;
+        vec3 p = cameraPosition + (start + offset * dt) * direction;
         float density = fogDensity(p, fog_top, height_falloff, noise_amount, noise_scale);
         vec3 scattering = sigma_s * density;
-        vec3 extinction = (sigma_s + sigma_a) * density;
+        vec3 extinction = sigmaT * density;
 
-        vec3 light = scatters ? fogLightAt(lights, p) : vec3(0.0);
-        // naive: the light at the sample times the whole step, as if nothing dimmed it
-        // within the step (too bright by about tau / 2n); analytic: Hillaire's integral.
-        vec3 weight = STEP_INTEGRATION == STEP_INTEGRATION_NAIVE ? vec3(dt) : stepIntegral(extinction, dt);
-        inscattered += transmittance * scattering * light * weight;
+        if (scatters) {
+            vec3 sunLight, spotLight;
+            fogLightAt(lights, p, sigmaT, fog_top, height_falloff, sunLight, spotLight);
+            // naive: the light at the sample times the whole step, as if nothing dimmed it
+            // within the step (too bright by about tau / 2n); analytic: Hillaire's integral,
+            // the sun's with its own path's depth changing along the step.
+            vec3 viewWeight, sunWeight;
+            if (STEP_INTEGRATION == STEP_INTEGRATION_NAIVE) {
+                viewWeight = vec3(dt);
+                sunWeight = dt * exp(-fogSunDepth(lights, p, sigmaT, fog_top, height_falloff));
+            } else {
+                viewWeight = stepIntegral(extinction, dt);
+                sunWeight = SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_OFF ? viewWeight
+                    : stepIntegralDimmed(extinction * (1.0 - lean), dt,
+                                         fogSunDepth(lights, cameraPosition + start * direction, sigmaT, fog_top,
+                                                     height_falloff));
+            }
+            inscattered += transmittance * scattering * (sunLight * sunWeight + spotLight * viewWeight);
+        }
         opticalDepth += extinction * dt;
         transmittance = exp(-opticalDepth);
         taken = i + 1;

@@ -37,6 +37,7 @@ CONFIGS = {
         "step_integration": "naive",
         "spot_light": "off",
     },
+    "the lights dimmed on their way in": {"sun_transmittance": "on"},
 }
 
 
@@ -105,6 +106,7 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, case, above_eye, 
         "jitter": "none",
         "max_distance": distance,
         "fog_top": top,
+        "sun_transmittance": "off",  # the view ray's integral alone (the march's tests hold the sun's path)
     }
     width, height = 320, 180
     shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", values).astype(np.float64)

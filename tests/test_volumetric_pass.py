@@ -45,6 +45,8 @@ CONFIGS = {
     "7 steps, frame 3": {"steps": 7, "frame": 3},
     "7 steps, naive step integration": {"steps": 7, "step_integration": "naive", "resolution": "full"},
     "ground fog below the eye": {"fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
+    "lights dimmed on their way in": {"sun_transmittance": "on"},
+    "lights dimmed, 7 naive steps": {"sun_transmittance": "on", "steps": 7, "step_integration": "naive"},
 }
 FULL = {"resolution": "full"}  # for the tests of the march itself
 
@@ -95,6 +97,7 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
         "transmittance_cutoff": 0.0,
         "max_distance": distance,
         "fog_top": fog_top,
+        "sun_transmittance": "off",  # the view ray's integral alone; the sun's path: the test below
     }
     width, height = 48, 27
     shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
@@ -116,6 +119,79 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     np.testing.assert_allclose(shader[..., 3], transmittance, rtol=CLOSED_FORM_RELATIVE)
 
 
+@pytest.mark.parametrize("steps", [1, 3, 64])
+def test_the_suns_dimmed_light_matches_the_closed_form_at_any_step_count(gl, open_sky, steps):
+    """sun_transmittance on, a uniform layer with its top above the eye: the sun's light
+    reaching a point at height y has crossed sigma_t (top - y) / L_y of fog, and along a
+    ray of vertical part d_y that depth falls by sigma_t d_y / L_y per metre, so the ray
+    gathers sigma_s phase E T_sun(eye) (1 - exp(-sigma_t l (1 - d_y / L_y))) /
+    (sigma_t (1 - d_y / L_y)) over its length l in the layer. The march's step integral
+    uses that rate (lib/step_integral_dimmed.glsl), so even one step is exact: the
+    article's light arriving (index.html#eq-light-in, with T_sun), within the same 0.1 %."""
+    sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
+    fog_top = open_sky.camera_position[1] + 3.0
+    overrides = {
+        **FULL,
+        "steps": steps,
+        "sigma_s": sigma_s.tolist(),
+        "sigma_a": sigma_a.tolist(),
+        "height_falloff": 0.0,
+        "noise_amount": 0.0,
+        "jitter": "none",
+        "transmittance_cutoff": 0.0,
+        "max_distance": distance,
+        "fog_top": fog_top,
+        "sun_transmittance": "on",
+    }
+    width, height = 48, 27
+    shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
+    from py_reference.reference.raycast import view_directions
+
+    directions = view_directions(open_sky, width, height)
+    params = volumetric_params(gl, overrides)
+    to_sun = open_sky.sun_direction / np.linalg.norm(open_sky.sun_direction)
+    assert 0.05 < to_sun[1] < 0.9, "the test needs a sun well above the horizon"
+    phase = henyey_greenstein(params["g"], to_sun, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
+    climb = directions[..., 1]
+    with np.errstate(divide="ignore"):
+        length = np.where(climb > 0, np.minimum(distance, 3.0 / climb), distance)[..., None]
+    sigma_t = sigma_s + sigma_a
+    rate = sigma_t * (1 - climb / to_sun[1])[..., None]
+    through_sun_at_eye = np.exp(-sigma_t * 3.0 / to_sun[1])
+    closed = open_sky.sun_color * phase * sigma_s * through_sun_at_eye * -np.expm1(-rate * length) / rate
+    undimmed = frame_loop.render(gl, open_sky, (width, height), "volumetric", dict(overrides, sun_transmittance="off"))
+    assert (shader[..., :3] < 0.9 * undimmed[..., :3]).all(), "the sun's light should arrive dimmed"
+    np.testing.assert_allclose(shader[..., :3], closed, rtol=CLOSED_FORM_RELATIVE, atol=0)
+    np.testing.assert_array_equal(shader[..., 3], undimmed[..., 3])  # what lies behind is dimmed the same
+
+
+def test_the_spots_light_is_dimmed_along_its_segment(gl):
+    """sun_transmittance on dims the spot's light by its segment's optical depth. In a
+    uniform layer every point the spot lights is within D = |eye - spot| + max_distance
+    of it, so its share of the light (spot on less spot off) is between exp(-sigma_t D)
+    and 1 of the undimmed share, and below it wherever the spot lights the fog. (The
+    segment's depth itself is held to a quadrature in test_fog_optical_depth.py.)"""
+    lit = next(s for s in map(load_scene, SCENE_FILES) if s.spot is not None)
+    sigma, distance = 0.08, 60.0
+    overrides = dict(
+        FULL, sigma_s=[sigma] * 3, sigma_a=[0.0] * 3, height_falloff=0.0, fog_top=500.0, jitter="none", steps=128
+    )
+    overrides["max_distance"] = distance
+
+    def spot_share(transmittance):
+        values = dict(overrides, sun_transmittance=transmittance)
+        on = frame_loop.render(gl, lit, SIZE, "volumetric", values)[..., :3].astype(np.float64)
+        return on - frame_loop.render(gl, lit, SIZE, "volumetric", dict(values, spot_light="off"))[..., :3]
+
+    dimmed, undimmed = spot_share("on"), spot_share("off")
+    lit_by_spot = undimmed.max(axis=-1) > 0.05 * peak(undimmed)
+    assert lit_by_spot.mean() > 0.01, "the spot should light some of the view"
+    ratio = dimmed[lit_by_spot] / undimmed[lit_by_spot]
+    farthest = np.linalg.norm(np.asarray(lit.camera_position) - np.asarray(lit.spot.position)) + distance
+    assert ratio.max() < 1 - 1e-3, f"the spot's light arrives undimmed somewhere (ratio {ratio.max():.6f})"
+    assert ratio.min() > np.exp(-sigma * farthest), f"dimmed past any segment in view (ratio {ratio.min():.3g})"
+
+
 def test_naive_step_integration_overestimates_as_predicted(gl, open_sky):
     """Light at the sample times the step, dimmed by the transmittance at the step's
     start: each step adds S T(t0) dt where the exact integral is S T(t0) (1 - e^-x) / sigma.
@@ -133,6 +209,7 @@ def test_naive_step_integration_overestimates_as_predicted(gl, open_sky):
         "transmittance_cutoff": 0.0,
         "max_distance": distance,
         "fog_top": 500.0,
+        "sun_transmittance": "off",  # the prediction is the view ray's alone
     }
     analytic = frame_loop.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     naive = frame_loop.render(gl, open_sky, (16, 9), "volumetric", dict(overrides, step_integration="naive"))
@@ -155,6 +232,7 @@ def test_thin_fog_keeps_its_digits(gl, open_sky, sigma):
         "jitter": "none",
         "max_distance": 50.0,
         "fog_top": 500.0,
+        "sun_transmittance": "off",  # first order in the view ray's path alone
     }  # no ray leaves the layer
     shader = frame_loop.render(gl, open_sky, (16, 9), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions

@@ -9,6 +9,7 @@ import numpy as np
 
 from ..froxel_grid import atlas_size, grid_of
 from .lib.fog_density import fog_density
+from .lib.fog_lights import fog_spot_transmittance, fog_sun_depth
 from .lib.froxel_grid import boundary_coordinate, boundary_depth, from_atlas, to_atlas
 from .lib.froxel_sample import froxel_bilinear, froxel_trilinear
 from .lib.henyey_greenstein import henyey_greenstein
@@ -146,8 +147,12 @@ def integrate(pass_grid: dict, inputs: dict, params: dict, bindings: dict, const
         to_spot = np.asarray(bindings["spotPosition"], float) - centres
         to_spot /= np.linalg.norm(to_spot, axis=-1, keepdims=True)
         spot_phase = henyey_greenstein(params["g"], to_spot, directions, anisotropy)[..., None]
-        scattered = sun * medium[k, ..., 0:1] + np.where(
-            medium[k, ..., 1:2] > 0, spot * medium[k, ..., 1:2] * spot_phase, 0
+        # With sun_transmittance on, each light's light dimmed on its way in at the centre.
+        centres_flat = centres.reshape(-1, 3)
+        sun_through = np.exp(-fog_sun_depth(params, to_sun, centres_flat)).reshape(centres.shape)
+        spot_through = fog_spot_transmittance(params, bindings["spotPosition"], centres_flat).reshape(centres.shape)
+        scattered = sun * medium[k, ..., 0:1] * sun_through + np.where(
+            medium[k, ..., 1:2] > 0, spot * medium[k, ..., 1:2] * spot_phase * spot_through, 0
         )
         inscattered = total[..., :3] + np.exp(-sigma_t * total[..., 3:4]) * scattered * weight
         total = np.concatenate([inscattered, total[..., 3:4] + medium[k, ..., 3:4] * dt], axis=-1)

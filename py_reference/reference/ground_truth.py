@@ -34,7 +34,7 @@ def ground_truth(
     )
     offsets = np.full(len(directions), 0.5)
     inscattered, transmittance, _ = march(
-        scene.camera_position, directions, ray_end, offsets, params, light_at, steps=steps, cutoff=0.0
+        scene.camera_position, directions, ray_end, offsets, params, light_at, to_sun, steps=steps, cutoff=0.0
     )
     out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
     return out.reshape(height, width, 4)

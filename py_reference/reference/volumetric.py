@@ -13,11 +13,12 @@ from ..sizes import ceil_div
 from .depth_weighted import depth_weighted
 from .froxel import lookup
 from .lib.fog_density import fog_density
-from .lib.fog_lights import lights
+from .lib.fog_lights import fog_sun_depth, lights
 from .lib.fog_segment import fog_segment
 from .lib.march_depth import march_depth
 from .lib.shadow_lookup import shadow_visibility
 from .lib.step_integral import step_integral
+from .lib.step_integral_dimmed import step_integral_dimmed
 from .lib.view_ray import view_directions_from
 
 
@@ -28,6 +29,7 @@ def march(
     offsets,
     params,
     light_at: Callable,
+    to_sun,
     steps: int | None = None,
     cutoff: float | None = None,
     clip_to_fog: bool = True,
@@ -36,7 +38,9 @@ def march(
     the steps each ray took (n,), for the steps view. t runs over [enter, exit], sampled
     at enter + (i + offset) dt; [enter, exit] is the part of [0, ray_end] inside the fog
     layer (as the shader marches), or all of it when clip_to_fog is False (the same
-    integral, for checking the clip). light_at(points, active) -> (n, 3)."""
+    integral, for checking the clip). light_at(points, active) -> (sun, spot), each (n, 3)
+    (lib/fog_lights.py); to_sun, the unit direction to the sun, dims the sun's light
+    over each step with sun_transmittance on."""
     steps = params["steps"] if steps is None else steps
     cutoff = params["transmittance_cutoff"] if cutoff is None else cutoff
     sigma_s, sigma_a = np.asarray(params["sigma_s"], float), np.asarray(params["sigma_a"], float)
@@ -51,17 +55,30 @@ def march(
     optical_depth = np.zeros((len(directions), 3))
     inscattered = np.zeros((len(directions), 3))
     taken = np.zeros(len(directions))
+    # The sun's path to a point of the ray shortens by d_y / L_y per unit of the ray, so
+    # the two depths change together at extinction x (1 - lean) (step_integral_dimmed).
+    # (Off, the sun's light arrives undimmed: its weight is the view ray's own.)
+    dimmed = params["sun_transmittance"] == "on" and to_sun[1] > 1e-6
+    lean = directions[:, 1] / to_sun[1] if dimmed else np.zeros(len(directions))
     for i in range(steps):
         active = (transmittance.max(axis=1) >= cutoff) & ~missed
         if not active.any():
             break
         taken += active
+        starts = origin + (enter + i * dt)[:, None] * directions
         points = origin + (enter + (i + offsets) * dt)[:, None] * directions
         density = fog_density(points, params)[:, None]
         extinction = (sigma_s + sigma_a) * density
-        light = light_at(points, active)
-        weight = dt[:, None] if params["step_integration"] == "naive" else step_integral(extinction, dt[:, None])
-        add = transmittance * (sigma_s * density) * light * weight
+        sun_light, spot_light = light_at(points, active)
+        if params["step_integration"] == "naive":
+            view_weight = np.repeat(dt[:, None], 3, axis=1)
+            sun_weight = dt[:, None] * np.exp(-fog_sun_depth(params, to_sun, points))
+        else:
+            view_weight = step_integral(extinction, dt[:, None])
+            sun_weight = step_integral_dimmed(
+                extinction * (1 - lean)[:, None], dt[:, None], fog_sun_depth(params, to_sun, starts)
+            )
+        add = transmittance * (sigma_s * density) * (sun_light * sun_weight + spot_light * view_weight)
         inscattered += np.where(active[:, None], add, 0.0)
         optical_depth = np.where(active[:, None], optical_depth + extinction * dt[:, None], optical_depth)
         transmittance = np.exp(-optical_depth)
@@ -123,8 +140,9 @@ def volumetric(
             inputs["spot_shadow"], bindings["spotShadowViewMatrix"], bindings["spotShadowProjectionMatrix"], p, bias
         ),
     )
+    to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
     inscattered, transmittance, taken = march(
-        bindings["cameraPosition"], directions, ray_end, offsets, params, light_at, clip_to_fog=clip_to_fog
+        bindings["cameraPosition"], directions, ray_end, offsets, params, light_at, to_sun, clip_to_fog=clip_to_fog
     )
     if params["march_view"] == "steps":
         fraction = (taken / params["steps"])[:, None]

@@ -3,17 +3,25 @@
 // Henyey-Greenstein phase of the angle between it and the view ray. Shared by the
 // per-pixel march (volumetric.frag) and the froxel grid (froxel_scatter.frag stores what
 // arrives, froxel_integrate.frag applies the phase), which read these scene bindings;
-// the option SPOT_LIGHT is the fog's.
-// Needs: henyey_greenstein.glsl, shadow_lookup.glsl, constant SHADOW_BIAS.
-// Options: SPOT_LIGHT (volumetric's spot_light).
+// the options SPOT_LIGHT and SUN_TRANSMITTANCE are the fog's. With SUN_TRANSMITTANCE on,
+// each light's light is dimmed on its way in, as the article's lighting equation has it:
+// the sun's through the column of fog above the point (lib/fog_optical_depth.glsl, in
+// closed form for the height profile), the spot's along the segment from it; off, it
+// arrives undimmed (the article's first model, kept to compare with).
+// Needs: henyey_greenstein.glsl, shadow_lookup.glsl, fog_optical_depth.glsl, constant SHADOW_BIAS.
+// Options: SPOT_LIGHT (volumetric's spot_light), SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's defaults.
 #ifndef SPOT_LIGHT
 #define SPOT_LIGHT SPOT_LIGHT_DEFAULT
 #endif
+#ifndef SUN_TRANSMITTANCE
+#define SUN_TRANSMITTANCE SUN_TRANSMITTANCE_DEFAULT
+#endif
 
 #include "henyey_greenstein.glsl"
 #include "shadow_lookup.glsl"
+#include "fog_optical_depth.glsl"
 
 uniform sampler2D sun_shadow;
 uniform sampler2D spot_shadow;
@@ -32,6 +40,7 @@ uniform mat4 spotShadowProjectionMatrix;
 // What stays the same along one view ray, worked out once for it.
 struct FogLights {
     vec3 direction;  // of the view ray, unit
+    vec3 toSun;  // unit
     float g;
     float sunPhase;
     vec3 spotAxis;
@@ -41,8 +50,9 @@ struct FogLights {
 
 FogLights fogLightsAlong(vec3 direction, float g) {
     bool spotOn = SPOT_LIGHT == SPOT_LIGHT_ON && spotIntensity > 0.0;
-    return FogLights(direction, g, henyeyGreenstein(g, normalize(sunDirection), direction),
-                     normalize(spotDirection), cos(radians(spotConeAngle)), spotOn);
+    vec3 toSun = normalize(sunDirection);
+    return FogLights(direction, toSun, g, henyeyGreenstein(g, toSun, direction), normalize(spotDirection),
+                     cos(radians(spotConeAngle)), spotOn);
 }
 
 // What the lights deliver to a point, before the phase function (the part that depends
@@ -65,14 +75,36 @@ vec2 fogLightsArriving(FogLights lights, vec3 p, out vec3 toSpot) {
     return vec2(sun, spot);
 }
 
-// The light scattered toward the eye at p, per unit of sigma_s: what arrives, times each
-// light's phase toward the view ray.
-vec3 fogLightAt(FogLights lights, vec3 p) {
+// The optical depth, per channel, of the fog the sun's light crosses down to p (0 with
+// SUN_TRANSMITTANCE off).
+vec3 fogSunDepth(FogLights lights, vec3 p, vec3 sigmaT, float fogTop, float heightFalloff) {
+    if (SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_OFF) {
+        return vec3(0.0);
+    }
+    return sigmaT * sunPathDepth(p, lights.toSun, fogTop, heightFalloff);
+}
+
+// The transmittance, per channel, of the segment from the spot to p (1 with
+// SUN_TRANSMITTANCE off).
+vec3 fogSpotTransmittance(vec3 p, vec3 sigmaT, float fogTop, float heightFalloff) {
+    if (SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_OFF) {
+        return vec3(1.0);
+    }
+    return exp(-sigmaT * fogSegmentDepth(p, spotPosition, fogTop, heightFalloff));
+}
+
+// The light scattered toward the eye at p, per unit of sigma_s, each light apart (the
+// march dims the sun's over its step at a rate of its own): sun, what arrives times its
+// phase, before its transmittance; spot, what arrives times its phase and its segment's
+// transmittance. sigmaT and the profile (fogTop, heightFalloff) dim the spot's light.
+void fogLightAt(FogLights lights, vec3 p, vec3 sigmaT, float fogTop, float heightFalloff, out vec3 sun,
+                out vec3 spot) {
     vec3 toSpot;
     vec2 arriving = fogLightsArriving(lights, p, toSpot);
-    vec3 light = sunColor * (lights.sunPhase * arriving.x);
+    sun = sunColor * (lights.sunPhase * arriving.x);
+    spot = vec3(0.0);
     if (arriving.y > 0.0) {
-        light += spotColor * (arriving.y * henyeyGreenstein(lights.g, toSpot, lights.direction));
+        spot = spotColor * (arriving.y * henyeyGreenstein(lights.g, toSpot, lights.direction))
+            * fogSpotTransmittance(p, sigmaT, fogTop, heightFalloff);
     }
-    return light;
 }

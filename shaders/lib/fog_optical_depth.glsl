@@ -63,14 +63,21 @@ float fogSegmentDepth(vec3 a, vec3 b, float fogTop, float heightFalloff) {
     return below + exp(-heightFalloff * yLow) * inside * fogPhi(heightFalloff * abs(m) * inside);
 }
 
-// Transmittance of the sun's light from the layer's top down to p, per channel, for a
-// sun in direction toSun (unit). A channel that does not attenuate (sigmaT 0) passes all.
-vec3 sunTransmittance(vec3 p, vec3 toSun, vec3 sigmaT, float fogTop, float heightFalloff) {
+// The fog the sun's light crosses from the layer's top down to p, per unit of
+// extinction: the column above p over the sun direction's vertical component (toSun
+// unit). At or below the horizon the path through the infinitely wide layer has no end:
+// 1e30, which any extinction turns into no light at all.
+float sunPathDepth(vec3 p, vec3 toSun, float fogTop, float heightFalloff) {
     float column = fogColumn(p.y, fogTop, heightFalloff);
     if (column <= 0.0) {
-        return vec3(1.0);
+        return 0.0;
     }
-    // At or below the horizon the path through the (infinitely wide) layer has no end.
-    float path = toSun.y > 1e-6 ? column / toSun.y : 1e30;
-    return exp(-sigmaT * path);
+    return toSun.y > 1e-6 ? column / toSun.y : 1e30;
+}
+
+// Transmittance of the sun's light from the layer's top down to p, per channel. A
+// channel that does not attenuate (sigmaT 0) passes all.
+vec3 sunTransmittance(vec3 p, vec3 toSun, vec3 sigmaT, float fogTop, float heightFalloff) {
+    float path = sunPathDepth(p, toSun, fogTop, heightFalloff);
+    return path <= 0.0 ? vec3(1.0) : exp(-sigmaT * path);
 }

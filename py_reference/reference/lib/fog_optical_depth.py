@@ -49,13 +49,23 @@ def fog_optical_depth(a, b, fog_top: float, height_falloff: float):
     return np.where(length > 0, below + inside, 0.0)
 
 
+def sun_path_depth(points, to_sun, fog_top: float, height_falloff: float):
+    """The fog the sun's light crosses down to points (..., 3), per unit of extinction:
+    the column above over to_sun.y; inf where a sun at or below the horizon would cross
+    the infinitely wide layer (0 where the column is empty)."""
+    column = fog_column(np.asarray(points)[..., 1], fog_top, height_falloff)
+    if to_sun[1] > 0:
+        return column / to_sun[1]
+    return np.where(column > 0, np.inf, 0.0)
+
+
 def sun_transmittance(points, to_sun, sigma_t, fog_top: float, height_falloff: float):
     """exp(-sigma_t tau_sun) at points (..., 3) for a sun in unit direction to_sun, per
     channel of sigma_t (3,): tau_sun = column above / to_sun.y; no light reaches a point
     inside the layer from a sun at or below the horizon (a channel with sigma_t 0 passes
     all)."""
-    column = fog_column(np.asarray(points)[..., 1], fog_top, height_falloff)[..., None]
+    path = sun_path_depth(points, to_sun, fog_top, height_falloff)[..., None]
     sigma_t = np.asarray(sigma_t, np.float64)
-    if to_sun[1] > 0:
-        return np.exp(-sigma_t * column / to_sun[1])
-    return np.where((column > 0) & (sigma_t > 0), 0.0, 1.0)
+    with np.errstate(invalid="ignore"):
+        depth = np.where(sigma_t > 0, sigma_t * path, 0.0)
+    return np.exp(-depth)

@@ -33,6 +33,7 @@ const CONTROLLED = {
     "jitter",
     "resolution",
     "spot_light",
+    "sun_transmittance",
     "march_view",
     "froxel_width",
     "froxel_height",
