@@ -20,6 +20,7 @@ from thresholds import (
     CLOSED_FORM_RELATIVE,
     GROUND_TRUTH_RMSE,
     PHASE_NORMALISATION,
+    STEP_INTEGRAL_DIMMED_RELATIVE,
     STEP_INTEGRAL_RELATIVE,
     VOLUMETRIC_OUTLIER_PERCENT,
     VOLUMETRIC_OUTLIER_STEPS,
@@ -30,6 +31,7 @@ from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
 from py_reference.reference.lib.henyey_greenstein import henyey_greenstein
 from py_reference.reference.lib.step_integral import step_integral
+from py_reference.reference.lib.step_integral_dimmed import step_integral_dimmed
 from py_reference.scene_file import load_scene
 
 SIZE = (96, 54)
@@ -270,6 +272,26 @@ def test_step_integral_keeps_its_digits_for_any_optical_depth(gl):
     exact = step_integral(sigma, float(dt))
     relative = np.abs(shader / exact - 1)
     assert relative.max() <= STEP_INTEGRAL_RELATIVE, f"{relative.max():.3g} at x = {x[relative.argmax()]:.3g}"
+
+
+@pytest.mark.parametrize("tau0", [0.0, 0.5, 3.0])
+def test_dimmed_step_integral_keeps_its_digits_for_either_sign(gl, tau0):
+    """lib/step_integral_dimmed.glsl against its float64 twin, for rates of either sign
+    (a ray climbing toward the sun faster than its light descends gains light along the
+    step) and sun depths where the step starts: the series below |x| = 0.1, one exponent
+    each above it. Its error is stepIntegral's plus exp(-tau0)'s, a few ulps of tau0."""
+    magnitude = np.geomspace(1e-9, 20.0, 2000)
+    x = np.concatenate([-magnitude[::-1], magnitude]).astype(np.float32)
+    dt = np.float32(0.25)
+    data = np.zeros((1, len(x), 4), np.float32)
+    data[..., 0], data[..., 1], data[..., 2] = x / dt, dt, tau0
+    shader = evaluate_glsl(
+        gl, "lib/step_integral_dimmed.glsl", "stepIntegralDimmed(vec3(q.x), q.y, vec3(q.z)).r", data
+    )[0].astype(np.float64)
+    rate = data[0, :, 0].astype(np.float64)
+    exact = step_integral_dimmed(rate, float(dt), np.float64(np.float32(tau0)))
+    relative = np.abs(shader / exact - 1)
+    assert relative.max() <= STEP_INTEGRAL_DIMMED_RELATIVE, f"{relative.max():.3g} at x = {x[relative.argmax()]:.3g}"
 
 
 def test_phase_function_integrates_to_one(gl):

@@ -117,6 +117,11 @@ FOG_CLIP_TRANSMITTANCE = 1e-4
 # measured 1.2e-6 at x = 0.10. With the old switch at x = 1e-3 it was 7.5e-5 (at x =
 # 1.5e-3), which the ground-fog comparison found.
 STEP_INTEGRAL_RELATIVE = 2e-6
+# lib/step_integral_dimmed.glsl against its float64 twin, x = rate dt of either sign over
+# 1e-9..20, sun depths 0, 0.5 and 3 where the step starts: the same switch at |x| = 0.1,
+# but on the negative side the closed form subtracts exp(0.12) from 1 with one more exp
+# in it: measured 2.5e-6 at x = -0.12.
+STEP_INTEGRAL_DIMMED_RELATIVE = 4e-6
 
 # Rays at half or quarter resolution upsampled in the composite, shader against the
 # NumPy reference, as a fraction of the rays' peak (157x91, the three scenes): measured
