@@ -145,7 +145,9 @@ def render_frame(
             continue
         p = with_scene_values(p, step["from_scene"], scene, size, manifest.constants)
         screen = size if pass_.grid is not None else None
-        slots[out] = targets[step["target"]] = run_image_pass(executor, pass_.name, inputs, p, scene, extra, screen)
+        # The frame's previous matrices, and whether this pass reads its history (frames.py).
+        bindings = dict(extra, historyValid=int(step["history_valid"])) if extra else extra
+        slots[out] = targets[step["target"]] = run_image_pass(executor, pass_.name, inputs, p, scene, bindings, screen)
     for slot, location in record["slots"].items():
         slots.setdefault(slot, image(location, size))
     return FrameState(record, scene, tuple(size), targets, slots)

@@ -111,7 +111,8 @@ def frame_record(
     sources = set(histories.values())
     continues = previous is not None and same_shot  # the history of the frame before is read
     carried = previous["history"] if continues else {}
-    held = continues and previous["view"]["camera"] == view["camera"] and previous["view"]["sun"] == view["sun"]
+    lights_held = continues and all(previous["view"][light] == view[light] for light in LIGHT_CAMERAS)
+    held = lights_held and previous["view"]["camera"] == view["camera"]
     taken = {loc["target"] for loc in carried.values() if "target" in loc}
     kept = dict(previous["kept"]) if previous is not None else {}
     drawn = dict(previous["drawn"]) if previous is not None else {}
@@ -159,7 +160,8 @@ def frame_record(
             elif slot in manifest.data:
                 step["inputs"][slot] = {"data": slot}
             elif slot in histories:
-                location = None if pass_.held_view_history and not held else carried.get(histories[slot])
+                restarted = (pass_.held_view_history and not held) or (pass_.light_history and not lights_held)
+                location = None if restarted else carried.get(histories[slot])
                 if location is not None and "constant" not in location:
                     location = {"history": location["target"]}
                 step["inputs"][slot] = location or {"empty": True}
@@ -167,6 +169,11 @@ def frame_record(
                 step["inputs"][slot] = constant(slot)
             else:
                 step["inputs"][slot] = at[slot]
+        # Whether this pass reads a history this frame (its shader's historyValid): not on a
+        # new shot, nor where a rule above started its history again.
+        step["history_valid"] = continues and not any(
+            "empty" in loc for slot, loc in step["inputs"].items() if slot in histories
+        )
         step["from_scene"] = sorted(n for n, param in pass_.all_params.items() if param.from_scene)
         step["bindings"] = bool(pass_.needs_scene or pass_.grid)
         if pass_.black_when_black:

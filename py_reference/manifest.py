@@ -187,6 +187,7 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         divisor_only_when=_condition(divisor.get("only_when")) or None if divisor else None,
         history=spec.get("history"),
         held_view_history="held_view_history" in spec,
+        light_history="light_history" in spec,
         skip_when=tuple(spec.get("skip_when", {}).get("any", ())),
         skip_output=tuple(spec.get("skip_when", {}).get("output", (0.0, 0.0, 0.0, 1.0))),
         passes_constant=spec.get("passes_constant"),

@@ -37,6 +37,7 @@ class Pass:
     divisor_only_when: dict[str, tuple[str, ...]] | None = None  # output_divisor's only_when: else 1
     history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
     held_view_history: bool = False  # its history is of the same view: carried only while camera and sun hold
+    light_history: bool = False  # its history is of the same lights: carried only while sun and spot hold
     skip_when: tuple[dict, ...] = ()  # any of these parameter values: the output is skip_output
     skip_output: tuple[float, ...] = (0.0, 0.0, 0.0, 1.0)
     passes_constant: str | None = None  # an input whose constant value this pass passes on

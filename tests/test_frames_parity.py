@@ -28,6 +28,7 @@ SIZE = (160, 90)
 FOG = {"method": "both", "temporal": "on", "accumulate": "on"}
 GRID = {"integration": "froxel", "froxel_history": "off", "jitter": "none"}  # no jitter: nothing moves it
 BLENDED = {"integration": "froxel", "froxel_history": "on"}
+HISTORIES = MANIFEST.history_slots
 
 
 def moved(scene, dx):
@@ -62,6 +63,11 @@ SEQUENCES = {
         "window_wall",
         "composite",
         [(0, 0.05 * (i >= 2), dict(FOG, integration=i_), True) for i, i_ in enumerate(("froxel",) * 4)],
+    ),
+    "the sun moves under the per-pixel history": (
+        "colonnade",
+        "volumetric",
+        [(0, 0.05 * (i >= 2), {"temporal": "on"}, True) for i in range(4)],
     ),
     "half resolution then full": (
         "forest",
@@ -192,3 +198,23 @@ def test_kept_maps_and_grids_only_while_what_they_depend_on_holds():
     assert doing("the sun moves at frame 2", "sun_shadow") == ["draw", "keep", "draw", "keep"]
     assert doing("the sun moves at frame 2", "spot_shadow") == ["draw", "keep", "draw", "keep"]
     assert doing("half resolution then full", "spot_shadow") == ["absent"] * 4  # the forest has no spot light
+
+
+def test_a_history_of_the_lights_starts_again_when_a_light_moves():
+    """The fog's histories (the manifest's light_history: the temporal pass's, the froxel
+    grid's) hold the light of one sun: the frame after the sun moved reads neither, the
+    frames around it do, and the held view's mean (held_view_history) starts again with
+    them. Decided in frames.* alone: the ray-marching demo no longer cuts on a sun move."""
+
+    def history_inputs(name, pass_name):
+        out = []
+        for record in python_records(name):
+            step = next(s for s in record["steps"] if s["pass"] == pass_name)
+            out.append(next(("empty" not in loc) for slot, loc in step["inputs"].items() if slot in HISTORIES))
+        return out
+
+    assert history_inputs("the sun moves under the per-pixel history", "temporal") == [False, True, False, True]
+    assert history_inputs("the sun moves at frame 2", "froxel_scatter") == [False, True, False, True]
+    assert history_inputs("camera moving every frame", "temporal") == [False, True, True, True]  # reprojected
+    assert history_inputs("held view, fog and rays with histories", "composite") == [False, True, True, True]
+    assert history_inputs("camera moving every frame", "composite") == [False, False, False, False]

@@ -82,6 +82,18 @@ def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
     np.testing.assert_array_equal(frames[-1]["volumetric"], fresh)
 
 
+def test_a_moving_sun_starts_the_history_again(gl, colonnade):
+    """The history holds the light of one sun (the manifest's light_history): on the frame
+    after the sun moved, the temporal pass reads none, and its output is that frame alone,
+    as after a cut; the next frame blends again."""
+    turned = dataclasses.replace(colonnade, sun_direction=colonnade.sun_direction + np.array([0.05, 0.0, 0.0]))
+    frames = frame_loop.render_sequence(gl, [colonnade] * 3 + [turned] * 2, SIZE, "volumetric", FEW_STEPS)
+    fresh = frame_loop.render(gl, turned, SIZE, "volumetric", dict(FEW_STEPS, frame=3))
+    assert_informative(fresh, "after the sun moved")
+    np.testing.assert_array_equal(frames[3]["volumetric"], fresh)
+    assert np.abs(frames[4]["volumetric"] - frames[4]["volumetric_frame"]).max() > 1e-3 * peak(fresh)
+
+
 def test_temporal_off_passes_the_frame_through(gl, colonnade):
     """The shader's own pass-through, drawn (the planner makes the pass an identity and
     never draws it, so a sequence with the blend off cannot show it): with a valid

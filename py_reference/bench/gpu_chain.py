@@ -185,7 +185,15 @@ def graph_steps(
         name = out if slot == stage and out and slot not in sources else step["target"]
         names[step["target"]] = name
         steps.append(
-            PassStep(pass_.name, p, inputs, name, pass_.output_size(p, size), bindings if step["bindings"] else None)
+            PassStep(
+                pass_.name,
+                p,
+                inputs,
+                name,
+                pass_.output_size(p, size),
+                # whether this pass reads its history (frames.py) over the frame's bindings
+                dict(bindings, historyValid=int(step["history_valid"])) if step["bindings"] else None,
+            )
         )
     final = texture(record["stage"]) if record["stage"] is not None else None
     if not steps or steps[-1].output != final:

@@ -86,7 +86,8 @@ export function frameRecord(
   const { order, constants } = planned;
   const continues = previous !== null && sameShot; // the history of the frame before is read
   const carried = continues ? previous.history : {};
-  const held = continues && previous.view.camera === view.camera && previous.view.sun === view.sun;
+  const lightsHeld = continues && LIGHT_CAMERAS.every((light) => previous.view[light] === view[light]);
+  const held = lightsHeld && previous.view.camera === view.camera;
   const taken = new Set(Object.values(carried).flatMap((at) => ("target" in at ? [at.target] : [])));
   const kept = { ...(previous?.kept ?? {}) };
   const drawn = { ...(previous?.drawn ?? {}) };
@@ -136,7 +137,8 @@ export function frameRecord(
       } else if (manifest.data?.[slot]) {
         step.inputs[slot] = { data: slot };
       } else if (slot in histories) {
-        let location = pass.held_view_history && !held ? null : (carried[histories[slot]] ?? null);
+        const restarted = (pass.held_view_history && !held) || (pass.light_history && !lightsHeld);
+        let location = restarted ? null : (carried[histories[slot]] ?? null);
         if (location !== null && !("constant" in location)) location = { history: location.target };
         step.inputs[slot] = location ?? { empty: true };
       } else if (slot in constants) {
@@ -145,6 +147,10 @@ export function frameRecord(
         step.inputs[slot] = at[slot];
       }
     }
+    // Whether this pass reads a history this frame (its shader's historyValid): not on a
+    // new shot, nor where a rule above started its history again.
+    step.history_valid =
+      continues && !Object.entries(step.inputs).some(([slot, loc]) => slot in histories && "empty" in loc);
     step.from_scene = Object.entries(passParams(manifest, name))
       .filter(([, p]) => p.from_scene)
       .map(([n]) => n)

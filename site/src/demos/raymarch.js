@@ -214,7 +214,8 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   );
   function setSun(a) {
     demo.scenePasses.sun.direction.copy(sunDirection(a, elevation));
-    demo.pipeline.cut(); // shadows moved: old history is of another light
+    // No cut here: the fog's histories are of one light (the manifest's light_history),
+    // and the frame loop (core/frames.js) starts them again when the sun moves.
     changed();
   }
   const defaultValues = { ...values };

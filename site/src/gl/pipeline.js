@@ -205,7 +205,8 @@ export class Pipeline {
             ...Object.fromEntries(step.from_scene.map((n) => [n, frame.scenePasses.fromScene(n, frame.camera)])),
           }
         : frame.values;
-      const bindings = step.bindings ? frame.bindings : null;
+      // The frame's bindings, and whether this pass reads its history (core/frames.js).
+      const bindings = step.bindings ? { ...frame.bindings, historyValid: step.history_valid ? 1 : 0 } : null;
       if (pass.slice_sweep) {
         const carries = [0, 1].map((n) => this.target(`${slot}:carry ${n}`, size, false));
         this.images.runSweep(step.pass, inputs, values, out, carries, bindings);
