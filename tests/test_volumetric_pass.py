@@ -82,12 +82,10 @@ def test_spot_light_adds_light(gl):
         assert (on[..., :3] >= off[..., :3] - 1e-6).all()
 
 
-@pytest.mark.parametrize("steps", [1, 3, 64, 1000])
-def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
-    """A uniform fog layer with its top a few metres above the eye: rays that climb leave
-    it early, so the closed form's path length is each ray's own (the layer clip)."""
+def uniform_layer(open_sky, steps: int, sun_transmittance: str):
+    """Coloured uniform fog whose top is 3 m over the eye, 40 m of it, nothing cut short
+    but by the top: (sigma_s, sigma_a, distance, the volumetric values)."""
     sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
-    fog_top = open_sky.camera_position[1] + 3.0
     overrides = {
         **FULL,
         "steps": steps,
@@ -98,9 +96,18 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
         "jitter": "none",
         "transmittance_cutoff": 0.0,
         "max_distance": distance,
-        "fog_top": fog_top,
-        "sun_transmittance": "off",  # the view ray's integral alone; the sun's path: the test below
+        "fog_top": open_sky.camera_position[1] + 3.0,
+        "sun_transmittance": sun_transmittance,
     }
+    return sigma_s, sigma_a, distance, overrides
+
+
+@pytest.mark.parametrize("steps", [1, 3, 64, 1000])
+def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
+    """A uniform fog layer with its top a few metres above the eye: rays that climb leave
+    it early, so the closed form's path length is each ray's own (the layer clip)."""
+    # the view ray's integral alone; the sun's path: the test below
+    sigma_s, sigma_a, distance, overrides = uniform_layer(open_sky, steps, "off")
     width, height = 48, 27
     shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
@@ -130,21 +137,7 @@ def test_the_suns_dimmed_light_matches_the_closed_form_at_any_step_count(gl, ope
     (sigma_t (1 - d_y / L_y)) over its length l in the layer. The march's step integral
     uses that rate (lib/step_integral_dimmed.glsl), so even one step is exact: the
     article's light arriving (index.html#eq-light-in, with T_sun), within the same 0.1 %."""
-    sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
-    fog_top = open_sky.camera_position[1] + 3.0
-    overrides = {
-        **FULL,
-        "steps": steps,
-        "sigma_s": sigma_s.tolist(),
-        "sigma_a": sigma_a.tolist(),
-        "height_falloff": 0.0,
-        "noise_amount": 0.0,
-        "jitter": "none",
-        "transmittance_cutoff": 0.0,
-        "max_distance": distance,
-        "fog_top": fog_top,
-        "sun_transmittance": "on",
-    }
+    sigma_s, sigma_a, distance, overrides = uniform_layer(open_sky, steps, "on")
     width, height = 48, 27
     shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
     from py_reference.reference.raycast import view_directions
