@@ -3,6 +3,9 @@ and NumPy executors, the shipped scenes, and a GL error check after every test."
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import pytest
 from support.scenes import SCENE_FILES, shipped_scene
 
@@ -107,29 +110,38 @@ def launch(playwright_instance):
 
 # -- markers, from what a test uses (registered in pyproject.toml) --------------------------
 # A test is `browser` when it needs the built site or a browser, `gl` when it needs a GL
-# context, by its fixtures: the marks cannot drift from what the tests do. `slow` is
-# marked by hand where a measured run takes long (README: `make test-fast` leaves them out).
+# context, by its fixtures: the marks cannot drift from what the tests do. `slow` by what a
+# whole run measured (README: `make test-fast` leaves them out).
 BROWSER_FIXTURES = {"site_origin", "playwright_instance", "chromium", "launch"}
 GL_FIXTURES = {"gl_ctx", "gl"}
-# Slow: seconds each took on a quiet 2-core machine (pytest --durations, 2026-12-18).
-SLOW = {
-    "tests/test_bench.py::test_every_output_is_written": 39.2,  # a small whole run, in its fixture
-    "tests/test_bench.py::test_the_froxel_study_at_a_small_scale": 13.7,
-    "tests/test_froxel_pass.py::test_a_held_view_approaches_the_ground_truth": 14.4,
-    "tests/test_froxel_pass.py::test_a_held_view_converges_with_the_history": 11.0,
-    "tests/test_froxel_pass.py::test_history_follows_a_moving_camera": 8.7,
-    "tests/test_skipping.py::test_rays_that_miss_the_fog_layer_are_not_marched": 7.9,
-    "tests/test_temporal_pass.py::test_accumulation_on_a_short_camera_path": 5.6,
-    "tests/test_temporal_pass.py::test_accumulated_jitter_approaches_the_ground_truth": 5.6,
-}
+# Slow: what a whole run measured, in tests/slow_tests.json (written by tools/slow_tests.py
+# from that run's durations; README: how to measure again). A test whose setup was slow
+# takes with it every test of its module that uses the same fixture of that module, so
+# that leaving one out does not move the cost to the next.
+SLOW_TESTS = json.loads((Path(__file__).parent / "slow_tests.json").read_text())
+
+
+def _slow(items) -> set[str]:
+    slow = set(SLOW_TESTS["calls"]) | set(SLOW_TESTS["setups"])
+    heavy: dict[str, set[str]] = {}  # module -> its own fixtures a slow setup used
+    for item in items:
+        if item.nodeid in SLOW_TESTS["setups"]:
+            module = item.nodeid.split("::")[0]
+            defs = getattr(item, "_fixtureinfo").name2fixturedefs
+            heavy.setdefault(module, set()).update(n for n, d in defs.items() if d and d[-1].baseid == module)
+    for item in items:
+        if heavy.get(item.nodeid.split("::")[0], set()) & set(getattr(item, "fixturenames", ())):
+            slow.add(item.nodeid)
+    return slow
 
 
 def pytest_collection_modifyitems(config, items):
+    slow = _slow(items)
     for item in items:
         used = set(getattr(item, "fixturenames", ()))
         if used & BROWSER_FIXTURES:
             item.add_marker(pytest.mark.browser)
         if used & GL_FIXTURES:
             item.add_marker(pytest.mark.gl)
-        if item.nodeid.split("[")[0] in SLOW:
+        if item.nodeid in slow:
             item.add_marker(pytest.mark.slow)
