@@ -60,6 +60,13 @@ def test_the_temporal_variance_figure_is_the_blends():
     assert f"\\alpha = {alpha:g}" in ARTICLE and round(1 / (alpha / (2 - alpha))) == 19 and "a nineteenth" in ARTICLE
 
 
+def test_the_per_pixel_history_is_off_as_the_article_says():
+    """#production says the demo starts with the per-pixel history off, since it loses
+    under motion: the manifest's default."""
+    assert MANIFEST.defaults("temporal")["temporal"] == "off"
+    assert re.search(r'starts with it off\s+\(<code id="temporal-default">temporal</code> off\)', ARTICLE)
+
+
 def test_no_sentence_of_the_step_integral_loses_a_digit_it_keeps():
     """#step-integral: 6e-8 / 1e-3 = 6e-5: three digits lost, about four kept (issue 23, item 4)."""
     assert re.search(

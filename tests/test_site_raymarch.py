@@ -41,9 +41,12 @@ def test_draws_with_its_frame_time(demo):
 
 
 def test_each_optimisation_changes_the_picture(demo):
-    # Temporal first: with it off, every later change draws one frame, not a settling run.
+    # The history is off by default, so each change draws one frame, not a settling run.
+    # It goes on last, over jittered frames (a history of identical frames blends to the
+    # same picture), and off again, so that the views below draw one frame each.
     before = demo.canvas("#raymarch canvas")
-    for name, value in (("temporal", "off"), ("jitter", "none"), ("upsample", "bilinear"), ("resolution", "full")):
+    changes = (("jitter", "none"), ("upsample", "bilinear"), ("resolution", "full"), ("jitter", "blue_noise"))
+    for name, value in changes + (("temporal", "on"), ("temporal", "off")):
         after = change(demo, name, value)
         assert np.abs(after - before).max() > 1 / 255, f"{name}={value} changed nothing"
         before = after
@@ -90,13 +93,13 @@ def test_its_settings_live_in_the_address(chromium, site_origin):
     opened = OpenedPage(chromium, f"{site_origin}/index.html#raymarch", viewport=(560, 1200))
     opened.page.locator(RAYMARCH).scroll_into_view_if_needed()
     opened.wait_frames(RAYMARCH)
-    change(opened, "temporal", "off")
-    opened.page.wait_for_function("location.search.includes('temporal=off') && location.hash === '#raymarch'")
+    change(opened, "temporal", "on")
+    opened.page.wait_for_function("location.search.includes('temporal=on') && location.hash === '#raymarch'")
     link = opened.page.url
     opened.page.goto(link)
     opened.page.locator(RAYMARCH).scroll_into_view_if_needed()
     opened.wait_frames(RAYMARCH)
-    assert opened.page.eval_on_selector("#raymarch [name=temporal]", "e => e.value") == "off"
+    assert opened.page.eval_on_selector("#raymarch [name=temporal]", "e => e.value") == "on"
     assert opened.page.locator("#raymarch .notice").is_hidden()
     assert opened.page.locator("#sandbox .notice").is_hidden()
     opened.close()

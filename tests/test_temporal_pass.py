@@ -14,7 +14,8 @@ from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
 
 SIZE = (64, 36)
-FEW_STEPS = {"steps": 8, "resolution": "full"}
+# The history is off by default (it loses under motion); these tests are of the history.
+FEW_STEPS = {"steps": 8, "resolution": "full", "temporal": "on"}
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +37,9 @@ def test_shader_matches_reference(gl, ref, colonnade):
         "historyValid": 1,
     }
     inputs = {"volumetric_frame": last["volumetric_frame"], "history": before["volumetric"], "depth": last["depth"]}
-    expected = image_pass.run_image_pass(ref, "temporal", inputs, gl.manifest.defaults("temporal"), shots[1], bindings)
+    expected = image_pass.run_image_pass(
+        ref, "temporal", inputs, dict(gl.manifest.defaults("temporal"), temporal="on"), shots[1], bindings
+    )
     assert_informative(expected, "temporal reference")
     # Reprojection, a bilinear history tap, clamp and blend in float32: measured 2.6e-6.
     assert np.abs(last["volumetric"] - expected).max() <= 1e-5 * peak(expected)
