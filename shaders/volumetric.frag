@@ -4,7 +4,10 @@
 // adds the light that the sun and the spot light scatter into the ray, integrated over
 // the step against Beer-Lambert, and dims the running transmittance. INTEGRATION froxel
 // reads the froxel grid, integrated already (froxel_integrate.frag), at the ray's end:
-// one lookup per pixel. Output: in-scattered radiance (rgb) and the channel-mean
+// one lookup per pixel. INTEGRATION spans takes the sun's light exactly, span by span of
+// constant visibility found by walking the sun's shadow map (lib/sun_spans.glsl), and
+// marches only the spot in `steps` steps (the whole light, as per_pixel, where the
+// density has noise: the spans' closed form holds for the height profile alone). Output: in-scattered radiance (rgb) and the channel-mean
 // transmittance (a), which dims the scene in the composite.
 #include "lib/view_ray.glsl"
 #include "lib/step_integral.glsl"
@@ -12,6 +15,7 @@
 #include "lib/fog_density.glsl"
 #include "lib/fog_segment.glsl"
 #include "lib/fog_lights.glsl"
+#include "lib/sun_spans.glsl"
 #include "lib/froxel_sample.glsl"
 #include "lib/march_depth.glsl"
 
@@ -77,6 +81,33 @@ void main() {
         return;
     }
     float dt = (segment.y - segment.x) / float(steps);
+    vec3 sigmaT = sigma_s + sigma_a;
+    // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
+    bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
+    FogLights lights = fogLightsAlong(direction, g);
+
+    // The sun in spans: its light exact, and what lies behind the fog dimmed by the
+    // segment's optical depth in closed form. The march below is then the spot's alone,
+    // and none at all without a spot.
+    bool sunInSpans = INTEGRATION == INTEGRATION_SPANS && noise_amount <= 0.0;
+    vec3 sunSpans = vec3(0.0);
+    vec4 spansOutput = vec4(0.0);  // with the sun in spans: (the steps view, the alpha)
+    if (sunInSpans) {
+        int walked = 0;
+        if (scatters) {
+            sunSpans = sigma_s * sunSpansLight(lights, cameraPosition, direction, segment, sigmaT, fog_top,
+                                               height_falloff, walked);
+        }
+        vec3 behind = exp(-sigmaT * fogSegmentDepth(cameraPosition + segment.x * direction,
+                                                    cameraPosition + segment.y * direction, fog_top, height_falloff));
+        // The steps view: the texels walked, over the map's width.
+        spansOutput = vec4(min(float(walked) / float(textureSize(sun_shadow, 0).x), 1.0),
+                           (behind.r + behind.g + behind.b) / 3.0, 0.0, 0.0);
+        if (!scatters || !lights.spotOn) {
+            fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(spansOutput.x), 1.0) : vec4(sunSpans, spansOutput.y);
+            return;
+        }
+    }
 
     // Where in each step the medium is sampled: its middle, or a blue-noise offset that
     // moves on by the golden ratio each frame (banding becomes fine, shifting noise).
@@ -86,10 +117,6 @@ void main() {
         offset = fract(texelFetch(blue_noise, cell, 0).r + float(frame) * GOLDEN_RATIO_FRACTION);
     }
 
-    FogLights lights = fogLightsAlong(direction, g);
-    // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
-    bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
-    vec3 sigmaT = sigma_s + sigma_a;
     // With the sun's light dimmed on its way in, its path to a point of the ray shortens
     // by direction.y / L_y per unit of the ray (L_y: the sun direction's vertical part),
     // so both depths change at extinction x (1 - lean) (lib/step_integral_dimmed.glsl).
@@ -114,8 +141,12 @@ void main() {
         vec3 extinction = sigmaT * density;
 
         if (scatters) {
-            vec3 sunLight, spotLight;
-            fogLightAt(lights, p, sigmaT, fog_top, height_falloff, sunLight, spotLight);
+            vec3 sunLight = vec3(0.0), spotLight;
+            if (sunInSpans) {
+                spotLight = fogSpotLightAt(lights, p, sigmaT, fog_top, height_falloff);
+            } else {
+                fogLightAt(lights, p, sigmaT, fog_top, height_falloff, sunLight, spotLight);
+            }
             // naive: the light at the sample times the whole step, as if nothing dimmed it
             // within the step (too bright by about tau / 2n); analytic: Hillaire's integral,
             // the sun's with its own path's depth changing along the step.
@@ -137,8 +168,11 @@ void main() {
         taken = i + 1;
     }
     if (MARCH_VIEW == MARCH_VIEW_STEPS) {
-        fragColor = vec4(vec3(float(taken) / float(steps)), 1.0);
+        fragColor = vec4(vec3(sunInSpans ? spansOutput.x : float(taken) / float(steps)), 1.0);
         return;
     }
-    fragColor = vec4(inscattered, (transmittance.r + transmittance.g + transmittance.b) / 3.0);
+    // With the sun in spans, the spot's march adds to it, and the closed form dims what
+    // lies behind (the march's steps stop at transmittance_cutoff; the span does not).
+    float behind = sunInSpans ? spansOutput.y : (transmittance.r + transmittance.g + transmittance.b) / 3.0;
+    fragColor = vec4(sunSpans + inscattered, behind);
 }

@@ -16,6 +16,7 @@ import pytest
 from glsl_eval import evaluate_glsl
 from image_checks import assert_informative, peak
 from support.scenes import SCENE_FILES, scene_file, shipped_scene
+from support.uniform_fog import closed_form, uniform_layer
 from thresholds import (
     CLOSED_FORM_RELATIVE,
     GROUND_TRUTH_RMSE,
@@ -49,6 +50,9 @@ CONFIGS = {
     "ground fog below the eye": {"fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
     "lights dimmed on their way in": {"sun_transmittance": "on"},
     "lights dimmed, 7 naive steps": {"sun_transmittance": "on", "steps": 7, "step_integration": "naive"},
+    # The spans' march (test_volumetric_spans.py holds the sun's exact part closer).
+    "sun in spans, spot marched": {"integration": "spans"},
+    "spans with noise: all marched": {"integration": "spans", "noise_amount": 0.8, "spot_light": "off"},
 }
 FULL = {"resolution": "full"}  # for the tests of the march itself
 
@@ -82,81 +86,37 @@ def test_spot_light_adds_light(gl):
         assert (on[..., :3] >= off[..., :3] - 1e-6).all()
 
 
-def uniform_layer(open_sky, steps: int, sun_transmittance: str):
-    """Coloured uniform fog whose top is 3 m over the eye, 40 m of it, nothing cut short
-    but by the top: (sigma_s, sigma_a, distance, the volumetric values)."""
-    sigma_s, sigma_a, distance = np.array([0.02, 0.05, 0.1]), np.array([0.01, 0.0, 0.03]), 40.0
-    overrides = {
-        **FULL,
-        "steps": steps,
-        "sigma_s": sigma_s.tolist(),
-        "sigma_a": sigma_a.tolist(),
-        "height_falloff": 0.0,
-        "noise_amount": 0.0,
-        "jitter": "none",
-        "transmittance_cutoff": 0.0,
-        "max_distance": distance,
-        "fog_top": open_sky.camera_position[1] + 3.0,
-        "sun_transmittance": sun_transmittance,
-    }
-    return sigma_s, sigma_a, distance, overrides
-
-
 @pytest.mark.parametrize("steps", [1, 3, 64, 1000])
 def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     """A uniform fog layer with its top a few metres above the eye: rays that climb leave
     it early, so the closed form's path length is each ray's own (the layer clip)."""
     # the view ray's integral alone; the sun's path: the test below
-    sigma_s, sigma_a, distance, overrides = uniform_layer(open_sky, steps, "off")
-    width, height = 48, 27
-    shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
-    from py_reference.reference.raycast import view_directions
-
-    directions = view_directions(open_sky, width, height)
+    size = (48, 27)
+    overrides = uniform_layer(open_sky, steps, "off")
+    shader = frame_loop.render(gl, open_sky, size, "volumetric", overrides).astype(np.float64)
     params = volumetric_params(gl, overrides)
-    phase = henyey_greenstein(
-        params["g"], open_sky.sun_direction, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"]
-    )[..., None]
-    climb = directions[..., 1]
-    with np.errstate(divide="ignore"):
-        length = np.where(climb > 0, np.minimum(distance, 3.0 / climb), distance)[..., None]
-    assert (length < distance).mean() > 0.2, "the layer's top should cut some rays short"
-    sigma_t = sigma_s + sigma_a
-    closed = open_sky.sun_color * phase * sigma_s / sigma_t * (1 - np.exp(-sigma_t * length))
-    transmittance = np.exp(-sigma_t * length).mean(axis=-1)
-    np.testing.assert_allclose(shader[..., :3], closed, rtol=CLOSED_FORM_RELATIVE, atol=0)
-    np.testing.assert_allclose(shader[..., 3], transmittance, rtol=CLOSED_FORM_RELATIVE)
+    closed = closed_form(open_sky, size, params["g"], gl.manifest.constants["HG_MAX_ANISOTROPY"], dimmed=False)
+    assert closed.cut_short > 0.2, "the layer's top should cut some rays short"
+    np.testing.assert_allclose(shader[..., :3], closed.inscattered, rtol=CLOSED_FORM_RELATIVE, atol=0)
+    np.testing.assert_allclose(shader[..., 3], closed.transmittance, rtol=CLOSED_FORM_RELATIVE)
 
 
 @pytest.mark.parametrize("steps", [1, 3, 64])
 def test_the_suns_dimmed_light_matches_the_closed_form_at_any_step_count(gl, open_sky, steps):
-    """sun_transmittance on, a uniform layer with its top above the eye: the sun's light
-    reaching a point at height y has crossed sigma_t (top - y) / L_y of fog, and along a
-    ray of vertical part d_y that depth falls by sigma_t d_y / L_y per metre, so the ray
-    gathers sigma_s phase E T_sun(eye) (1 - exp(-sigma_t l (1 - d_y / L_y))) /
-    (sigma_t (1 - d_y / L_y)) over its length l in the layer. The march's step integral
-    uses that rate (lib/step_integral_dimmed.glsl), so even one step is exact: the
-    article's light arriving (index.html#eq-light-in, with T_sun), within the same 0.1 %."""
-    sigma_s, sigma_a, distance, overrides = uniform_layer(open_sky, steps, "on")
-    width, height = 48, 27
-    shader = frame_loop.render(gl, open_sky, (width, height), "volumetric", overrides).astype(np.float64)
-    from py_reference.reference.raycast import view_directions
-
-    directions = view_directions(open_sky, width, height)
+    """sun_transmittance on, a uniform layer with its top above the eye (support/uniform_fog.py
+    has the closed form). The march's step integral uses the depths' joint rate
+    (lib/step_integral_dimmed.glsl), so even one step is exact: the article's light
+    arriving (index.html#eq-light-in, with T_sun), within the same 0.1 %."""
+    size = (48, 27)
+    overrides = uniform_layer(open_sky, steps, "on")
+    shader = frame_loop.render(gl, open_sky, size, "volumetric", overrides).astype(np.float64)
     params = volumetric_params(gl, overrides)
     to_sun = open_sky.sun_direction / np.linalg.norm(open_sky.sun_direction)
     assert 0.05 < to_sun[1] < 0.9, "the test needs a sun well above the horizon"
-    phase = henyey_greenstein(params["g"], to_sun, directions, gl.manifest.constants["HG_MAX_ANISOTROPY"])[..., None]
-    climb = directions[..., 1]
-    with np.errstate(divide="ignore"):
-        length = np.where(climb > 0, np.minimum(distance, 3.0 / climb), distance)[..., None]
-    sigma_t = sigma_s + sigma_a
-    rate = sigma_t * (1 - climb / to_sun[1])[..., None]
-    through_sun_at_eye = np.exp(-sigma_t * 3.0 / to_sun[1])
-    closed = open_sky.sun_color * phase * sigma_s * through_sun_at_eye * -np.expm1(-rate * length) / rate
-    undimmed = frame_loop.render(gl, open_sky, (width, height), "volumetric", dict(overrides, sun_transmittance="off"))
+    closed = closed_form(open_sky, size, params["g"], gl.manifest.constants["HG_MAX_ANISOTROPY"], dimmed=True)
+    undimmed = frame_loop.render(gl, open_sky, size, "volumetric", dict(overrides, sun_transmittance="off"))
     assert (shader[..., :3] < 0.9 * undimmed[..., :3]).all(), "the sun's light should arrive dimmed"
-    np.testing.assert_allclose(shader[..., :3], closed, rtol=CLOSED_FORM_RELATIVE, atol=0)
+    np.testing.assert_allclose(shader[..., :3], closed.inscattered, rtol=CLOSED_FORM_RELATIVE, atol=0)
     np.testing.assert_array_equal(shader[..., 3], undimmed[..., 3])  # what lies behind is dimmed the same
 
 

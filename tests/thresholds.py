@@ -97,6 +97,19 @@ VOLUMETRIC_RELATIVE = 1e-5
 VOLUMETRIC_OUTLIER_PERCENT = 0.2
 VOLUMETRIC_OUTLIER_STEPS = 1.0  # outliers within this many steps' share of the peak
 
+# The sun in spans (integration spans) against its same-inputs reference, as fractions of
+# the peak: each lit span is one closed form in float32 and the walk places every shadow
+# edge where the float64 walk does to float32 rounding of t, so no pixel is an outlier.
+# Measured worst 5.1e-6 (the forest's ground fog, whose peak is the lowest), 1.5e-6 with
+# the sun dimmed, 9.5e-7 undimmed, over the three scenes.
+SPANS_RELATIVE = 1e-5
+# The steps view shows the texels walked over the map's width: a walk may count a texel
+# that float64 passes at a corner (measured: one texel, 1/1024, on window_wall).
+SPANS_WALKED_TEXELS = 2
+# The same against homogeneous fog's closed form, p99 of the peak: the issue's 1e-5 (a
+# span is exact up to float32). Measured p99 1.7e-7 undimmed, 3.9e-7 dimmed (worst 5.4e-7).
+SPANS_CLOSED_FORM_P99 = 1e-5
+
 # Homogeneous fog without occluders against the closed form: the issue's 0.1 %, for any
 # step count (the analytic step integral is exact for a uniform medium). Measured: 4e-6.
 CLOSED_FORM_RELATIVE = 1e-3

@@ -14,11 +14,14 @@ from .depth_weighted import depth_weighted
 from .froxel import lookup
 from .lib.fog_density import fog_density
 from .lib.fog_lights import fog_sun_depth, lights
+from .lib.fog_optical_depth import fog_optical_depth
 from .lib.fog_segment import fog_segment
+from .lib.henyey_greenstein import henyey_greenstein
 from .lib.march_depth import march_depth
 from .lib.shadow_lookup import shadow_visibility
 from .lib.step_integral import step_integral
 from .lib.step_integral_dimmed import step_integral_dimmed
+from .lib.sun_spans import sun_spans
 from .lib.view_ray import view_directions_from
 
 
@@ -85,6 +88,36 @@ def march(
     return inscattered, transmittance, taken
 
 
+def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, ray_end, to_sun):
+    """The sun's light along each ray, exact span by span (lib/sun_spans.py), phase and
+    colour applied; the transmittance of the ray's part in the fog, in closed form; and
+    the shadow-map texels each walk visited."""
+    origin = np.asarray(bindings["cameraPosition"], float)
+    enter, exit_ = fog_segment(origin, directions, ray_end, params["fog_top"])
+    exit_ = np.maximum(exit_, enter)  # a ray that misses the layer: an empty segment
+    sigma_s = np.asarray(params["sigma_s"], float)
+    sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
+    light, walked = np.zeros((len(directions), 3)), np.zeros(len(directions))
+    if np.any(sigma_s > 0):
+        sums, walked = sun_spans(
+            inputs["sun_shadow"],
+            bindings["sunShadowViewMatrix"],
+            bindings["sunShadowProjectionMatrix"],
+            constants["SHADOW_BIAS"],
+            params,
+            to_sun,
+            origin,
+            directions,
+            enter,
+            exit_,
+        )
+        phase = henyey_greenstein(params["g"], to_sun, directions, constants["HG_MAX_ANISOTROPY"])[:, None]
+        light = sigma_s * np.asarray(bindings["sunColor"], float) * phase * sums
+    ends = [origin + t[:, None] * directions for t in (enter, exit_)]
+    depth = fog_optical_depth(*ends, params["fog_top"], params["height_falloff"])
+    return light, np.exp(-sigma_t * depth[:, None]), walked
+
+
 def jitter_offsets(params: dict, noise: np.ndarray, width: int, height: int, golden: float) -> np.ndarray:
     """Per-pixel step offset, rows top-down, flattened."""
     if params["jitter"] == "none":
@@ -141,11 +174,19 @@ def volumetric(
         ),
     )
     to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
+    if params["integration"] == "spans" and params["noise_amount"] <= 0:
+        sun_in_spans = spans(inputs, params, bindings, constants, directions, ray_end, to_sun)
+        sun_march = light_at
+        light_at = lambda points, active: (np.zeros((len(points), 3)), sun_march(points, active)[1])  # noqa: E731
     inscattered, transmittance, taken = march(
         bindings["cameraPosition"], directions, ray_end, offsets, params, light_at, to_sun, clip_to_fog=clip_to_fog
     )
+    if params["integration"] == "spans" and params["noise_amount"] <= 0:
+        sun_light, transmittance, walked = sun_in_spans
+        inscattered = inscattered + sun_light
+        taken = walked * params["steps"] / inputs["sun_shadow"].shape[1]  # the steps view: texels over the width
     if params["march_view"] == "steps":
-        fraction = (taken / params["steps"])[:, None]
+        fraction = np.minimum(taken / params["steps"], 1.0)[:, None]
         return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(
             height, width, 4
         )

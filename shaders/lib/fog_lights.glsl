@@ -55,24 +55,30 @@ FogLights fogLightsAlong(vec3 direction, float g) {
                      cos(radians(spotConeAngle)), spotOn);
 }
 
+// The spot's radiant intensity over distance squared where its light reaches p (0
+// outside its cone and in its shadow); toSpot: the unit vector from p to the spot.
+float fogSpotArriving(FogLights lights, vec3 p, out vec3 toSpot) {
+    toSpot = vec3(0.0, 1.0, 0.0);
+    if (!lights.spotOn) {
+        return 0.0;
+    }
+    vec3 offset = spotPosition - p;
+    float distance2 = dot(offset, offset);
+    toSpot = offset * inversesqrt(distance2);
+    if (dot(-toSpot, lights.spotAxis) < lights.spotCosCone) {
+        return 0.0;
+    }
+    return spotIntensity / distance2
+        * shadowVisibility(spot_shadow, spotShadowViewMatrix, spotShadowProjectionMatrix, p, SHADOW_BIAS);
+}
+
 // What the lights deliver to a point, before the phase function (the part that depends
 // on where the eye is): x, the sun's visibility (its colour is the same everywhere); y,
 // the spot's radiant intensity over distance squared where its light reaches (0 outside
 // its cone and in its shadow). toSpot: the unit vector from the point to the spot.
 vec2 fogLightsArriving(FogLights lights, vec3 p, out vec3 toSpot) {
     float sun = shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS);
-    float spot = 0.0;
-    toSpot = vec3(0.0, 1.0, 0.0);
-    if (lights.spotOn) {
-        vec3 offset = spotPosition - p;
-        float distance2 = dot(offset, offset);
-        toSpot = offset * inversesqrt(distance2);
-        if (dot(-toSpot, lights.spotAxis) >= lights.spotCosCone) {
-            spot = spotIntensity / distance2
-                * shadowVisibility(spot_shadow, spotShadowViewMatrix, spotShadowProjectionMatrix, p, SHADOW_BIAS);
-        }
-    }
-    return vec2(sun, spot);
+    return vec2(sun, fogSpotArriving(lights, p, toSpot));
 }
 
 // The optical depth, per channel, of the fog the sun's light crosses down to p (0 with
@@ -93,18 +99,25 @@ vec3 fogSpotTransmittance(vec3 p, vec3 sigmaT, float fogTop, float heightFalloff
     return exp(-sigmaT * fogSegmentDepth(p, spotPosition, fogTop, heightFalloff));
 }
 
+// The spot's light scattered toward the eye at p, per unit of sigma_s: what arrives
+// times its phase and its segment's transmittance (sigmaT and the profile, fogTop and
+// heightFalloff, dim it).
+vec3 fogSpotLightAt(FogLights lights, vec3 p, vec3 sigmaT, float fogTop, float heightFalloff) {
+    vec3 toSpot;
+    float arriving = fogSpotArriving(lights, p, toSpot);
+    if (arriving <= 0.0) {
+        return vec3(0.0);
+    }
+    return spotColor * (arriving * henyeyGreenstein(lights.g, toSpot, lights.direction))
+        * fogSpotTransmittance(p, sigmaT, fogTop, heightFalloff);
+}
+
 // The light scattered toward the eye at p, per unit of sigma_s, each light apart (the
 // march dims the sun's over its step at a rate of its own): sun, what arrives times its
-// phase, before its transmittance; spot, what arrives times its phase and its segment's
-// transmittance. sigmaT and the profile (fogTop, heightFalloff) dim the spot's light.
+// phase, before its transmittance; spot, as fogSpotLightAt.
 void fogLightAt(FogLights lights, vec3 p, vec3 sigmaT, float fogTop, float heightFalloff, out vec3 sun,
                 out vec3 spot) {
-    vec3 toSpot;
-    vec2 arriving = fogLightsArriving(lights, p, toSpot);
-    sun = sunColor * (lights.sunPhase * arriving.x);
-    spot = vec3(0.0);
-    if (arriving.y > 0.0) {
-        spot = spotColor * (arriving.y * henyeyGreenstein(lights.g, toSpot, lights.direction))
-            * fogSpotTransmittance(p, sigmaT, fogTop, heightFalloff);
-    }
+    float visible = shadowVisibility(sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, p, SHADOW_BIAS);
+    sun = sunColor * (lights.sunPhase * visible);
+    spot = fogSpotLightAt(lights, p, sigmaT, fogTop, heightFalloff);
 }

@@ -58,11 +58,24 @@ const ESSENTIAL = new Set([
   "froxel_history",
   "method",
 ]);
-// Controls that mean something under one integration only: the march's, and the grid's
-// (its own history replaces the per-pixel one). The others are hidden meanwhile.
+// Controls that mean something under some integrations only: the march's (which the
+// spans keep, for the spot light and for fog with noise), and the grid's (its own history
+// replaces the per-pixel one). The others are hidden meanwhile.
+const MARCHED = ["per_pixel", "spans"];
+const GRID = ["froxel"];
 const ONLY_UNDER = {
-  per_pixel: ["steps", "transmittance_cutoff", "resolution", "upsample", "temporal", "temporal_blend"],
-  froxel: ["froxel_width", "froxel_height", "froxel_slices", "froxel_near", "froxel_history", "froxel_blend"],
+  steps: MARCHED,
+  transmittance_cutoff: MARCHED,
+  resolution: MARCHED,
+  upsample: MARCHED,
+  temporal: MARCHED,
+  temporal_blend: MARCHED,
+  froxel_width: GRID,
+  froxel_height: GRID,
+  froxel_slices: GRID,
+  froxel_near: GRID,
+  froxel_history: GRID,
+  froxel_blend: GRID,
 };
 /** Whether the frames after a change should go on drawing: a history is accumulating. */
 const accumulates = (v) => (v.integration === "froxel" ? v.froxel_history === "on" : v.temporal === "on");
@@ -76,6 +89,7 @@ const PRESETS = [
     label: "Cheap: 16 steps at half resolution, averaged over frames",
     values: { steps: 16, resolution: "half", temporal: "on" },
   },
+  { label: "Exact sun: spans of its shadow map, no steps", values: { integration: "spans" } },
   { label: "Froxel grid: 160x90 columns, 64 slices, history in the grid", values: { integration: "froxel" } },
   {
     label: "Coarse froxel grid: 80x45x32 (16 px columns at 1280x720)",
@@ -193,8 +207,8 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     { form, essential: ESSENTIAL },
   );
   function showRelevant() {
-    for (const [integration, names] of Object.entries(ONLY_UNDER)) {
-      for (const name of names) if (rows[name]) rows[name].hidden = values.integration !== integration;
+    for (const [name, under] of Object.entries(ONLY_UNDER)) {
+      if (rows[name]) rows[name].hidden = !under.includes(values.integration);
     }
   }
 

@@ -1,0 +1,96 @@
+// The sun's single scattering along a view ray, exactly: no steps. Along the ray the
+// sun's phase is one value, and scattering and extinction share one height profile, so
+// over a span [a, b] on which the sun is seen (or not) throughout, the light scattered
+// toward the eye is sigma_s * phase * E_sun times the integral of rho(t) T_view(t) T_sun(t)
+// dt. In u, the view ray's optical depth per unit of extinction (du = rho dt), the view
+// depth grows as sigma_t u and the sun's path depth falls as sigma_t u (d_y / L_y) (the
+// column above the point, over L_y), whatever the profile: the integrand is
+// exp(-(tau0 + sigma_t (1 - d_y / L_y) (u - u_a))), integrated over u from u_a to u_b in
+// closed form by stepIntegralDimmed (with its series where the span is thin), tau0 the
+// two depths at a. Off (SUN_TRANSMITTANCE), the sun's depth is 0 and the rate sigma_t.
+// The spans come from a walk through the sun's shadow map (shadow_walk.glsl), which gives
+// where on the ray the visibility changes; runs of lit texels are one span. Exact for
+// the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
+// sun instead when it has noise.
+// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS.
+// Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
+
+// Without a pass's #defines (compiled by itself), the manifest's default.
+#ifndef SUN_TRANSMITTANCE
+#define SUN_TRANSMITTANCE SUN_TRANSMITTANCE_DEFAULT
+#endif
+
+#include "shadow_walk.glsl"
+#include "fog_lights.glsl"
+#include "fog_optical_depth.glsl"
+#include "step_integral_dimmed.glsl"
+
+// What stays the same over a ray's spans.
+struct SpanMedium {
+    vec3 origin;
+    vec3 direction;
+    vec3 sigmaT;
+    vec3 rate;  // sigma_t (1 - d_y / L_y): the summed depths' growth per unit of u
+    float fogTop;
+    float heightFalloff;
+};
+
+// The integral of rho T_view T_sun over the lit span [a, b] of the ray.
+vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
+    if (b <= a) {
+        return vec3(0.0);
+    }
+    vec3 pa = m.origin + a * m.direction;
+    float viewDepth = fogSegmentDepth(m.origin, pa, m.fogTop, m.heightFalloff);
+    float spanDepth = fogSegmentDepth(pa, m.origin + b * m.direction, m.fogTop, m.heightFalloff);
+    vec3 tau0 = m.sigmaT * viewDepth + fogSunDepth(lights, pa, m.sigmaT, m.fogTop, m.heightFalloff);
+    return stepIntegralDimmed(m.rate, spanDepth, tau0);
+}
+
+// Where a lit run of the ray began (or -1 in shadow), and the light of the runs ended.
+struct SpanRun {
+    float litFrom;
+    vec3 sum;
+};
+
+// The next stretch [a, ...) of the ray, lit or not: a run that ends at a adds its span.
+void spanRunAt(inout SpanRun run, FogLights lights, SpanMedium m, float a, bool lit) {
+    if (lit && run.litFrom < 0.0) {
+        run.litFrom = a;
+    } else if (!lit && run.litFrom >= 0.0) {
+        run.sum += sunSpan(lights, m, run.litFrom, a);
+        run.litFrom = -1.0;
+    }
+}
+
+// The sun's light scattered toward the eye along origin + t direction over t in
+// segment (the part inside the fog layer), per unit of sigma_s: phase and colour
+// applied. walked: the shadow-map texels the walk visited.
+vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, vec3 sigmaT, float fogTop,
+                   float heightFalloff, out int walked) {
+    // A sun at or below the horizon reaches no point of the layer (with its light dimmed;
+    // fogSunDepth is 1e30 there); the depths' rate is then the view ray's alone.
+    float lean = SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_ON && lights.toSun.y > 1e-6 ? direction.y / lights.toSun.y
+                                                                                      : 0.0;
+    SpanMedium m = SpanMedium(origin, direction, sigmaT, sigmaT * (1.0 - lean), fogTop, heightFalloff);
+    ShadowWalk walk;
+    vec2 inMap = shadowWalkBegin(walk, sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, origin, direction,
+                                 segment.x, segment.y);
+    SpanRun run = SpanRun(segment.x, vec3(0.0));  // lit up to where the map begins
+    walked = 0;
+    // A line crosses at most width + height texels: the bound is never what ends the walk.
+    int bound = walk.size.x + walk.size.y + 2;
+    for (int i = 0; i < bound; ++i) {
+        float tStart, tSplit, tNext;
+        bool litFirst, litSecond;
+        if (!shadowWalkNext(walk, sun_shadow, SHADOW_BIAS, tStart, tSplit, tNext, litFirst, litSecond)) {
+            break;
+        }
+        spanRunAt(run, lights, m, tStart, litFirst);
+        spanRunAt(run, lights, m, tSplit, litSecond);
+        walked = i + 1;
+    }
+    spanRunAt(run, lights, m, inMap.y, true);  // past the map, lit
+    spanRunAt(run, lights, m, segment.y, false);  // the end closes the last run
+    return sunColor * lights.sunPhase * run.sum;
+}
