@@ -16,7 +16,13 @@ import pytest
 from site_page import goto_pass_lab
 from support.scenes import SCENE_FILES, scene_file, shipped_scene
 from synthetic import ODD_SIZE, hdr_noise
-from thresholds import SITE_FRAME_RAYS_RELATIVE, SITE_FROXEL_RELATIVE, SITE_RAYS_UPSAMPLE_RELATIVE, SITE_STAGE_RELATIVE
+from thresholds import (
+    SITE_FRAME_RAYS_RELATIVE,
+    SITE_FROXEL_RELATIVE,
+    SITE_RAYS_UPSAMPLE_RELATIVE,
+    SITE_SPANS_RELATIVE,
+    SITE_STAGE_RELATIVE,
+)
 
 from py_reference import frame_loop, image_pass
 from py_reference.scene_file import load_scene
@@ -304,6 +310,27 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
     page.close()
 
 
+SPANS = {"integration": "spans"}
+
+
+def test_the_pipeline_draws_the_sun_in_spans_as_the_harness(launch, site_origin, gl):
+    """The site's pipeline draws the fog with the sun in spans (the walk through the sun's
+    shadow map, the spot marched) with the harness's passes and the harness's picture."""
+    from test_skipping import Recording
+
+    page = goto_pass_lab(launch("mesa").new_page(), site_origin)
+    wall = scene_file("window_wall")
+    recording = Recording(gl)
+    slots = frame_loop.render_slots(recording, load_scene(wall), ODD_SIZE, "volumetric", SPANS)
+    ran, fog = site_frame(page, json.loads(wall.read_text()), "volumetric", SPANS)
+    assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
+    assert "sun_shadow" in ran and "froxel_integrate" not in ran
+    error = float(np.abs(fog - slots["volumetric"]).max()) / float(slots["volumetric"][..., :3].max())
+    print(f"spans fog: the pipeline's {error:.3g} of the peak from the harness's")
+    assert error <= SITE_SPANS_RELATIVE, f"{error:.3g} of the peak apart"
+    page.close()
+
+
 def test_a_grid_larger_than_the_device_allows_is_refused_with_what_fits(chromium, site_origin):
     """Planned as for a device whose largest texture is 2048 (WebGL2's minimum), a grid
     whose atlas needs 4096 is not drawn: one message, naming the grids that fit."""
@@ -344,8 +371,9 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
     raw = json.loads(wall.read_text())
     scene = load_scene(wall)
     measured = {}
-    settings = {}
     for stage in STAGES:
+        # The history is off by default; on, the second frame blends one.
+        settings = {"temporal": "on"} if stage == "volumetric" else {}
         recording = Recording(gl)
         frames = frame_loop.render_sequence(recording, [scene, scene], ODD_SIZE, stage, settings)
         page.evaluate("([s, o]) => passLab.open(s, o)", [raw, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])

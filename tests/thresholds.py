@@ -238,6 +238,10 @@ FROXEL_CLOSED_FORM_LAYER = 1e-2
 # matrices come from three.js's float64 arithmetic and the harness's NumPy, a few ulps
 # apart, which the grid's shadow lookups and filtered reads carry into the fog.
 SITE_FROXEL_RELATIVE = 1e-5
+# The same for the fog with the sun in spans (window_wall at 157x91, its spot marched in
+# 64 steps): measured 1.8e-6; the same bound as the grid's, for the same few ulps of the
+# camera's matrices, which may move a shadow edge of the walk by a rounding of t.
+SITE_SPANS_RELATIVE = 1e-5
 
 # Every other stage of the site's pipeline (passLab.open/step, ANGLE on Mesa: the
 # harness's rasteriser) against render_sequence, window_wall at 317x191, the second of
