@@ -2,7 +2,8 @@
 each span of a ray that the sun's shadow map lights or shadows throughout
 (lib/sun_spans.glsl, the walk of lib/shadow_walk.glsl). Against its same-inputs reference
 on every scene, against homogeneous fog's closed form with the sun's light undimmed and
-dimmed, and the march converging on it as its steps grow."""
+dimmed, and the march converging on it as its steps grow. The article's equation these
+tests hold the shader to: index.html#eq-sun-span."""
 
 from __future__ import annotations
 

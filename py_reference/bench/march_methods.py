@@ -23,6 +23,7 @@ TEMPORAL = ((4, 32), (8, 32), (8, 8), (16, 16))  # (steps, frames accumulated)
 FROXEL_GRIDS = ((80, 45, 32), (80, 45, 64), (160, 90, 32), (160, 90, 64), (160, 90, 128), (240, 135, 64))
 # A held view: the grid's history blends jittered frames ((columns, up, slices), frames).
 FROXEL_HISTORY = (((80, 45, 64), 32), ((120, 68, 64), 32), ((160, 90, 64), 8), ((160, 90, 64), 32))
+SPANS_SPOT_STEPS = (16, 64)  # the spot light's steps with the sun in spans
 CONVERGED_STEPS = 1024
 BASELINE_STEPS = 64
 # The timed frame starts from the scene's maps, drawn before it (and again only when a
@@ -76,12 +77,31 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
                     frames=frames,
                 )
             )
+    # The sun in spans: its light exact, no steps; a spot is marched in `steps` (jittered:
+    # without a history, grain in place of bands).
+    for resolution in ("full", "half", "quarter"):
+        for steps in SPANS_SPOT_STEPS:
+            cases.append(spans_case(gl, scene, size, base, resolution, steps))
     for grid in FROXEL_GRIDS:
         cases.append(froxel_case(gl, scene, size, base, grid, frames=1))
     for grid, frames in FROXEL_HISTORY:
         cases.append(froxel_case(gl, scene, size, base, grid, frames=frames))
     converged = case("reference", "march look", {"steps": CONVERGED_STEPS, "transmittance_cutoff": 0.0})
     return cases, {"march look": converged}
+
+
+def spans_case(gl, scene, size, base, resolution: str, spot_steps: int) -> Case:
+    """The sun in spans at one resolution, the spot (where the scene has one) marched in
+    spot_steps jittered steps; a single frame. A scene without a spot takes no steps, so
+    its two cases are the same passes."""
+    values = dict(base, integration="spans", resolution=resolution, steps=spot_steps, jitter="blue_noise")
+    divisor = gl.manifest.get_pass("volumetric").divisor(values)
+    # Per pixel: the walk's texels (about 200-700 per ray, by the scene) are not known
+    # before it runs; the spot's steps are.
+    per_pixel = (spot_steps if scene.spot is not None else 0) / divisor**2
+    extra = {"spot_steps": spot_steps, "resolution": resolution}
+    setting = f"{resolution}, spot {spot_steps} steps" if scene.spot is not None else f"{resolution}, no spot"
+    return _march_case(gl, scene, size, "sun in spans", setting, per_pixel, values, 1, extra)
 
 
 def froxel_values(base: dict, grid, history: bool) -> dict:

@@ -12,7 +12,7 @@
 // where on the ray the visibility changes; runs of lit texels are one span. Exact for
 // the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
 // sun instead when it has noise.
-// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS.
+// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SUN_SPANS_BATCH.
 // Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's default.
@@ -47,25 +47,14 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
     return stepIntegralDimmed(m.rate, spanDepth, tau0);
 }
 
-// Where a lit run of the ray began (or -1 in shadow), and the light of the runs ended.
-struct SpanRun {
-    float litFrom;
-    vec3 sum;
-};
-
-// The next stretch [a, ...) of the ray, lit or not: a run that ends at a adds its span.
-void spanRunAt(inout SpanRun run, FogLights lights, SpanMedium m, float a, bool lit) {
-    if (lit && run.litFrom < 0.0) {
-        run.litFrom = a;
-    } else if (!lit && run.litFrom >= 0.0) {
-        run.sum += sunSpan(lights, m, run.litFrom, a);
-        run.litFrom = -1.0;
-    }
-}
-
 // The sun's light scattered toward the eye along origin + t direction over t in
 // segment (the part inside the fog layer), per unit of sigma_s: phase and colour
 // applied. walked: the shadow-map texels the walk visited.
+// The walk only notes where each lit run begins and ends; the runs are integrated in
+// batches of SUN_SPANS_BATCH after it. Integrating a run where it ends, inside the walk,
+// cost four times the walk itself on a CPU rasteriser (llvmpipe: 2.4 s against 0.5 s at
+// 640x360 on the colonnade): its lanes run in lockstep, so every texel at which any
+// lane's run ended made all of them wait for that lane's closed form.
 vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, vec3 sigmaT, float fogTop,
                    float heightFalloff, out int walked) {
     // A sun at or below the horizon reaches no point of the layer (with its light dimmed;
@@ -76,7 +65,11 @@ vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, 
     ShadowWalk walk;
     vec2 inMap = shadowWalkBegin(walk, sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, origin, direction,
                                  segment.x, segment.y);
-    SpanRun run = SpanRun(segment.x, vec3(0.0));  // lit up to where the map begins
+    float litFrom = segment.x;  // where the lit run began, or -1 in shadow: lit up to the map
+    float runStart[SUN_SPANS_BATCH + 1];  // one more for the run that the segment's end closes
+    float runEnd[SUN_SPANS_BATCH + 1];
+    int runs = 0;
+    vec3 sum = vec3(0.0);
     walked = 0;
     // A line crosses at most width + height texels: the bound is never what ends the walk.
     int bound = walk.size.x + walk.size.y + 2;
@@ -86,11 +79,37 @@ vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, 
         if (!shadowWalkNext(walk, sun_shadow, SHADOW_BIAS, tStart, tSplit, tNext, litFirst, litSecond)) {
             break;
         }
-        spanRunAt(run, lights, m, tStart, litFirst);
-        spanRunAt(run, lights, m, tSplit, litSecond);
         walked = i + 1;
+        for (int piece = 0; piece < 2; ++piece) {
+            float at = piece == 0 ? tStart : tSplit;
+            bool lit = piece == 0 ? litFirst : litSecond;
+            if (lit && litFrom < 0.0) {
+                litFrom = at;
+            } else if (!lit && litFrom >= 0.0) {
+                runStart[runs] = litFrom;
+                runEnd[runs] = at;
+                ++runs;
+                litFrom = -1.0;
+            }
+        }
+        if (runs == SUN_SPANS_BATCH) {
+            for (int k = 0; k < SUN_SPANS_BATCH; ++k) {
+                sum += sunSpan(lights, m, runStart[k], runEnd[k]);
+            }
+            runs = 0;
+        }
     }
-    spanRunAt(run, lights, m, inMap.y, true);  // past the map, lit
-    spanRunAt(run, lights, m, segment.y, false);  // the end closes the last run
-    return sunColor * lights.sunPhase * run.sum;
+    // Past the map the ray is lit; the segment's end closes the last run. The rest of
+    // the runs are integrated here, after every lane's walk has ended (not where each
+    // one's did).
+    if (litFrom < 0.0) {
+        litFrom = inMap.y;
+    }
+    runStart[runs] = litFrom;
+    runEnd[runs] = segment.y;
+    ++runs;
+    for (int k = 0; k < runs; ++k) {
+        sum += sunSpan(lights, m, runStart[k], runEnd[k]);
+    }
+    return sunColor * lights.sunPhase * sum;
 }
