@@ -6,7 +6,7 @@
 // reads the froxel grid, integrated already (froxel_integrate.frag), at the ray's end:
 // one lookup per pixel. INTEGRATION spans takes the sun's light exactly, span by span of
 // constant visibility found by walking the sun's shadow map (lib/sun_spans.glsl), and
-// marches only the spot in `steps` steps (the whole light, as per_pixel, where the
+// marches only the spot in `steps` steps over the ray's part in its cone (the whole light, as per_pixel, where the
 // density has noise: the spans' closed form holds for the height profile alone). Output: in-scattered radiance (rgb) and the channel-mean
 // transmittance (a), which dims the scene in the composite.
 #include "lib/view_ray.glsl"
@@ -16,6 +16,7 @@
 #include "lib/fog_segment.glsl"
 #include "lib/fog_lights.glsl"
 #include "lib/sun_spans.glsl"
+#include "lib/cone_segment.glsl"
 #include "lib/froxel_sample.glsl"
 #include "lib/march_depth.glsl"
 
@@ -80,7 +81,6 @@ void main() {
         fragColor = vec4(vec3(0.0), 1.0);
         return;
     }
-    float dt = (segment.y - segment.x) / float(steps);
     vec3 sigmaT = sigma_s + sigma_a;
     // A medium that only absorbs scatters no light in: skip every light and shadow lookup.
     bool scatters = any(greaterThan(sigma_s, vec3(0.0)));
@@ -90,6 +90,7 @@ void main() {
     // segment's optical depth in closed form. The march below is then the spot's alone,
     // and none at all without a spot.
     bool sunInSpans = INTEGRATION == INTEGRATION_SPANS && noise_amount <= 0.0;
+    vec2 marched = segment;  // the part of the ray the steps below cover
     vec3 sunSpans = vec3(0.0);
     vec4 spansOutput = vec4(0.0);  // with the sun in spans: (the steps view, the alpha)
     if (sunInSpans) {
@@ -103,11 +104,17 @@ void main() {
         // The steps view: the texels walked, over the map's width.
         spansOutput = vec4(min(float(walked) / float(textureSize(sun_shadow, 0).x), 1.0),
                            (behind.r + behind.g + behind.b) / 3.0, 0.0, 0.0);
-        if (!scatters || !lights.spotOn) {
+        // The spot's light is marched only where the ray is inside its cone (none outside).
+        if (scatters && lights.spotOn) {
+            marched = coneSegment(cameraPosition, direction, spotPosition, lights.spotAxis, lights.spotCosCone,
+                                  segment);
+        }
+        if (!scatters || !lights.spotOn || marched.x >= marched.y) {
             fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(spansOutput.x), 1.0) : vec4(sunSpans, spansOutput.y);
             return;
         }
     }
+    float dt = (marched.y - marched.x) / float(steps);
 
     // Where in each step the medium is sampled: its middle, or a blue-noise offset that
     // moves on by the golden ratio each frame (banding becomes fine, shifting noise).
@@ -126,15 +133,19 @@ void main() {
     // Transmittance from the summed optical depth, not a running product: a product of
     // `steps` factors near 1 gathers steps ulps of error (6e-5 at 1024 steps), while
     // exp(-depth) of the sum stays within a few ulps however many steps there are.
-    vec3 opticalDepth = vec3(0.0);
-    vec3 transmittance = vec3(1.0);
+    // (From the fog's start to where the steps start, when that is the spot's cone.)
+    vec3 opticalDepth = marched.x > segment.x
+        ? sigmaT * fogSegmentDepth(cameraPosition + segment.x * direction, cameraPosition + marched.x * direction,
+                                   fog_top, height_falloff)
+        : vec3(0.0);
+    vec3 transmittance = exp(-opticalDepth);
     vec3 inscattered = vec3(0.0);
     int taken = 0;
     for (int i = 0; i < steps; ++i) {
         if (max(transmittance.r, max(transmittance.g, transmittance.b)) < transmittance_cutoff) {
             break;  // nothing further along can be seen
         }
-        float start = segment.x + float(i) * dt;
+        float start = marched.x + float(i) * dt;
         vec3 p = cameraPosition + (start + offset * dt) * direction;
         float density = fogDensity(p, fog_top, height_falloff, noise_amount, noise_scale);
         vec3 scattering = sigma_s * density;

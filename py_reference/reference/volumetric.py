@@ -12,6 +12,7 @@ import numpy as np
 from ..sizes import ceil_div
 from .depth_weighted import depth_weighted
 from .froxel import lookup
+from .lib.cone_segment import cone_segment
 from .lib.fog_density import fog_density
 from .lib.fog_lights import fog_sun_depth, lights
 from .lib.fog_optical_depth import fog_optical_depth
@@ -36,6 +37,7 @@ def march(
     steps: int | None = None,
     cutoff: float | None = None,
     clip_to_fog: bool = True,
+    part=None,
 ):
     """In-scattered radiance and transmittance (n, 3) of rays origin + t directions, and
     the steps each ray took (n,), for the steps view. t runs over [enter, exit], sampled
@@ -43,7 +45,9 @@ def march(
     layer (as the shader marches), or all of it when clip_to_fog is False (the same
     integral, for checking the clip). light_at(points, active) -> (sun, spot), each (n, 3)
     (lib/fog_lights.py); to_sun, the unit direction to the sun, dims the sun's light
-    over each step with sun_transmittance on."""
+    over each step with sun_transmittance on. part: (start, end) per ray, the stretch of
+    [enter, exit] the steps cover (the spot's cone, under spans), the fog before it
+    dimming what they gather."""
     steps = params["steps"] if steps is None else steps
     cutoff = params["transmittance_cutoff"] if cutoff is None else cutoff
     sigma_s, sigma_a = np.asarray(params["sigma_s"], float), np.asarray(params["sigma_a"], float)
@@ -52,10 +56,15 @@ def march(
         enter, exit_ = fog_segment(origin, directions, ray_end, params["fog_top"])
     else:
         enter, exit_ = np.zeros_like(ray_end), ray_end
+    sigma_t = sigma_s + sigma_a
+    optical_depth = np.zeros((len(directions), 3))
+    if part is not None:
+        before = [origin + t[:, None] * directions for t in (enter, part[0])]
+        optical_depth = sigma_t * fog_optical_depth(*before, params["fog_top"], params["height_falloff"])[:, None]
+        enter, exit_ = part
     missed = enter >= exit_  # the shader returns before its loop
     dt = np.where(missed, 0.0, exit_ - enter) / steps
-    transmittance = np.ones((len(directions), 3))
-    optical_depth = np.zeros((len(directions), 3))
+    transmittance = np.exp(-optical_depth)
     inscattered = np.zeros((len(directions), 3))
     taken = np.zeros(len(directions))
     # The sun's path to a point of the ray shortens by d_y / L_y per unit of the ray, so
@@ -118,6 +127,19 @@ def spans(inputs: dict, params: dict, bindings: dict, constants: dict, direction
     return light, np.exp(-sigma_t * depth[:, None]), walked
 
 
+def spot_cone_part(bindings: dict, params: dict, directions, ray_end):
+    """Under spans the steps march the spot alone, so only over the part of each ray's
+    fog segment inside its cone (lib/cone_segment.py); none where the spot is off."""
+    origin = np.asarray(bindings["cameraPosition"], float)
+    enter, exit_ = fog_segment(origin, directions, ray_end, params["fog_top"])
+    scatters = np.any(np.asarray(params["sigma_s"], float) > 0)
+    if not (scatters and params["spot_light"] == "on" and bindings["spotIntensity"] > 0):
+        return exit_.copy(), exit_.copy()
+    axis = np.asarray(bindings["spotDirection"], float) / np.linalg.norm(bindings["spotDirection"])
+    cos_cone = float(np.cos(np.radians(bindings["spotConeAngle"])))
+    return cone_segment(origin, directions, bindings["spotPosition"], axis, cos_cone, enter, exit_)
+
+
 def jitter_offsets(params: dict, noise: np.ndarray, width: int, height: int, golden: float) -> np.ndarray:
     """Per-pixel step offset, rows top-down, flattened."""
     if params["jitter"] == "none":
@@ -174,12 +196,22 @@ def volumetric(
         ),
     )
     to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
+    part = None
     if params["integration"] == "spans" and params["noise_amount"] <= 0:
         sun_in_spans = spans(inputs, params, bindings, constants, directions, ray_end, to_sun)
         sun_march = light_at
         light_at = lambda points, active: (np.zeros((len(points), 3)), sun_march(points, active)[1])  # noqa: E731
+        part = spot_cone_part(bindings, params, directions, ray_end)
     inscattered, transmittance, taken = march(
-        bindings["cameraPosition"], directions, ray_end, offsets, params, light_at, to_sun, clip_to_fog=clip_to_fog
+        bindings["cameraPosition"],
+        directions,
+        ray_end,
+        offsets,
+        params,
+        light_at,
+        to_sun,
+        clip_to_fog=clip_to_fog,
+        part=part,
     )
     if params["integration"] == "spans" and params["noise_amount"] <= 0:
         sun_light, transmittance, walked = sun_in_spans

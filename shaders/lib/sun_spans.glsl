@@ -12,7 +12,7 @@
 // where on the ray the visibility changes; runs of lit texels are one span. Exact for
 // the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
 // sun instead when it has noise.
-// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SUN_SPANS_BATCH.
+// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, expm1.glsl, constant SHADOW_BIAS, constant SUN_SPANS_BATCH.
 // Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's default.
@@ -24,6 +24,7 @@
 #include "fog_lights.glsl"
 #include "fog_optical_depth.glsl"
 #include "step_integral_dimmed.glsl"
+#include "expm1.glsl"
 
 // What stays the same over a ray's spans.
 struct SpanMedium {
@@ -33,7 +34,18 @@ struct SpanMedium {
     vec3 rate;  // sigma_t (1 - d_y / L_y): the summed depths' growth per unit of u
     float fogTop;
     float heightFalloff;
+    // Where the segment in the fog lies above the ground throughout (the usual case: rays
+    // end on the ground), the density along it is rho0 exp(-k s), s from its start:
+    bool aboveGround;
+    float enter;  // the segment's start (before it, above the layer, there is no fog)
+    float rho0;  // the density there
+    float k;  // heightFalloff d_y
 };
+
+// (1 - exp(-x)) / x for x of either sign; 1 at 0 (series below |x| = 1e-4: error x^2 / 6).
+float spanPhi(float x) {
+    return abs(x) < 1e-4 ? 1.0 - 0.5 * x : -expm1(-x) / x;
+}
 
 // The integral of rho T_view T_sun over the lit span [a, b] of the ray.
 vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
@@ -41,8 +53,17 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
         return vec3(0.0);
     }
     vec3 pa = m.origin + a * m.direction;
-    float viewDepth = fogSegmentDepth(m.origin, pa, m.fogTop, m.heightFalloff);
-    float spanDepth = fogSegmentDepth(pa, m.origin + b * m.direction, m.fogTop, m.heightFalloff);
+    float viewDepth, spanDepth;
+    if (m.aboveGround) {
+        // One exponential for the density at a; the depths as integrals of rho0 exp(-k s).
+        float s = a - m.enter;
+        float rhoA = m.rho0 * exp(-m.k * s);
+        viewDepth = m.rho0 * s * spanPhi(m.k * s);
+        spanDepth = rhoA * (b - a) * spanPhi(m.k * (b - a));
+    } else {
+        viewDepth = fogSegmentDepth(m.origin, pa, m.fogTop, m.heightFalloff);
+        spanDepth = fogSegmentDepth(pa, m.origin + b * m.direction, m.fogTop, m.heightFalloff);
+    }
     vec3 tau0 = m.sigmaT * viewDepth + fogSunDepth(lights, pa, m.sigmaT, m.fogTop, m.heightFalloff);
     return stepIntegralDimmed(m.rate, spanDepth, tau0);
 }
@@ -61,7 +82,10 @@ vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, 
     // fogSunDepth is 1e30 there); the depths' rate is then the view ray's alone.
     float lean = SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_ON && lights.toSun.y > 1e-6 ? direction.y / lights.toSun.y
                                                                                       : 0.0;
-    SpanMedium m = SpanMedium(origin, direction, sigmaT, sigmaT * (1.0 - lean), fogTop, heightFalloff);
+    float yEnter = origin.y + segment.x * direction.y;
+    bool aboveGround = min(yEnter, origin.y + segment.y * direction.y) >= 0.0;
+    SpanMedium m = SpanMedium(origin, direction, sigmaT, sigmaT * (1.0 - lean), fogTop, heightFalloff, aboveGround,
+                              segment.x, exp(-heightFalloff * max(yEnter, 0.0)), heightFalloff * direction.y);
     ShadowWalk walk;
     vec2 inMap = shadowWalkBegin(walk, sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, origin, direction,
                                  segment.x, segment.y);

@@ -133,10 +133,34 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     }
   }
 
+  // The frame time and where the sun is, for the last view drawn. A frame's time comes
+  // after it (FrameTimer), so a frame drawn alone is reported again once it is measured.
+  let shown = null;
+  function report() {
+    if (!shown) return;
+    const ms = timer.ms;
+    root.dataset.frameMs = ms === null ? "" : ms.toFixed(1);
+    root.dataset.frameClock = timer.kind;
+    const light = shown.scenePasses.lightUv(shown.camera);
+    const where =
+      light.w <= 0 ? "behind the camera" : light.uv.some((x) => x < 0 || x > 1) ? "off screen" : "on screen";
+    shown.canvas.setAttribute(
+      "aria-label",
+      `${
+        compare ? "Left, screen-space rays; right, ray-marched fog" : "Ray-marched fog"
+      } in the window wall scene, the sun ${where}. Drag to orbit, click then scroll or pinch to zoom.`,
+    );
+    say(
+      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}); the sun is ${where}.${
+        compare ? " Left: screen-space rays. Right: ray-marched fog." : ""
+      }`,
+    );
+  }
+
   const demo = new DemoView(view, {
     label: "Ray-marched fog in the window wall scene, lit by the sun through the windows and by a spot light.",
     draw: (v, width, height) => {
-      timer ??= new FrameTimer(v.renderer.getContext());
+      timer ??= new FrameTimer(v.renderer.getContext(), report);
       const end = timer.begin();
       try {
         drawViews(v, width, height);
@@ -149,23 +173,8 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       }
       delete root.dataset.gridProblem;
       end();
-      const ms = timer.ms;
-      root.dataset.frameMs = ms === null ? "" : ms.toFixed(1);
-      root.dataset.frameClock = timer.kind;
-      const light = v.scenePasses.lightUv(v.camera);
-      const where =
-        light.w <= 0 ? "behind the camera" : light.uv.some((x) => x < 0 || x > 1) ? "off screen" : "on screen";
-      v.canvas.setAttribute(
-        "aria-label",
-        `${
-          compare ? "Left, screen-space rays; right, ray-marched fog" : "Ray-marched fog"
-        } in the window wall scene, the sun ${where}. Drag to orbit, click then scroll or pinch to zoom.`,
-      );
-      say(
-        `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}); the sun is ${where}.${
-          compare ? " Left: screen-space rays. Right: ray-marched fog." : ""
-        }`,
-      );
+      shown = v;
+      report();
       if (accumulates(values) && settle > 0) {
         settle -= 1;
         v.requestRender(); // let the jittered frames accumulate, then stop

@@ -3,10 +3,14 @@
 // JavaScript. Where the browser has EXT_disjoint_timer_query_webgl2 a timer query gives
 // the GPU's own time, a frame or more later; otherwise the time from one presented frame
 // to the next: between consecutive frames while the demo draws continuously, or, for a
-// frame drawn alone, from its start to the next animation frame.
+// frame drawn alone, from its start to the next animation frame. Either way the time
+// of a frame is known only after it: onMeasured(ms), when given, hears of each, so that a
+// frame drawn alone (nothing accumulating after it) still gets its time shown.
 export class FrameTimer {
-  constructor(gl) {
+  constructor(gl, onMeasured = null) {
     this.gl = gl;
+    this.onMeasured = onMeasured;
+    this.watching = false;
     this.ext = gl.getExtension("EXT_disjoint_timer_query_webgl2");
     this.kind = this.ext ? "GPU time (timer query)" : "time between presented frames";
     this.pending = [];
@@ -33,11 +37,28 @@ export class FrameTimer {
         this.pending.push(query);
       } else if (!this.ext) {
         requestAnimationFrame((now) => {
-          if (this.lastStart === start) this.lastMs = now - start; // no later frame has measured it
+          if (this.lastStart !== start) return; // a later frame has measured it
+          this.lastMs = now - start;
+          this.onMeasured?.(this.lastMs);
         });
       }
       this.poll();
+      if (query) this.watch();
     };
+  }
+
+  /** Polls the pending queries once an animation frame until none is left. */
+  watch() {
+    if (this.watching) return;
+    this.watching = true;
+    const tick = () => {
+      const before = this.lastMs;
+      this.poll();
+      if (this.lastMs !== before) this.onMeasured?.(this.lastMs);
+      if (this.pending.length) requestAnimationFrame(tick);
+      else this.watching = false;
+    };
+    requestAnimationFrame(tick);
   }
 
   poll() {
