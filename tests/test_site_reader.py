@@ -155,19 +155,22 @@ def test_the_picture_stays_in_view_while_a_control_has_focus(chromium, site_orig
 def test_frame_time_shown_is_the_interval_between_presented_frames(chromium, site_origin):
     """With no GPU timer in this browser the demo shows the time between presented frames;
     either way it is within a factor of two of what a reader waits, measured here while the
-    demo draws its first settling frames."""
-    opened = OpenedPage(chromium, f"{site_origin}/index.html#raymarch", viewport=(560, 1200))
+    demo draws its first settling frames (with its history on: off, the default, it draws
+    one frame and stops)."""
+    opened = OpenedPage(chromium, f"{site_origin}/index.html?temporal=on#raymarch", viewport=(560, 1200))
     page = opened.page
     page.locator("#raymarch .demo-view").scroll_into_view_if_needed()
     opened.wait_frames("#raymarch .demo-view")
     intervals = page.evaluate("""() => new Promise((done) => {
         const view = document.querySelector('#raymarch .demo-view');
         const times = [];
+        setTimeout(() => done(null), 120000);  // never wait for ever: no frames is an answer
         new MutationObserver(() => {
             times.push(performance.now());
             if (times.length === 6) done(times.slice(1).map((t, i) => t - times[i]));
         }).observe(view, { attributes: true, attributeFilter: ['data-frames'] });
     })""")
+    assert intervals is not None, "the demo drew fewer than 6 frames in 2 minutes while its history settled"
     waited = float(np.median(intervals))
     shown = float(page.eval_on_selector("#raymarch", "e => e.dataset.frameMs"))
     clock = page.eval_on_selector("#raymarch", "e => e.dataset.frameClock")
