@@ -6,8 +6,9 @@
 // reads the froxel grid, integrated already (froxel_integrate.frag), at the ray's end:
 // one lookup per pixel. INTEGRATION spans takes the sun's light exactly, span by span of
 // constant visibility found by walking the sun's shadow map (lib/sun_spans.glsl), and
-// marches only the spot in `steps` steps over the ray's part in its cone (the whole light, as per_pixel, where the
-// density has noise: the spans' closed form holds for the height profile alone). Output: in-scattered radiance (rgb) and the channel-mean
+// marches only the spot, in `steps` steps over the ray's part inside its cone (all the
+// light, as per_pixel, where the density has noise: the spans' closed form holds for the
+// height profile alone). Output: in-scattered radiance (rgb) and the channel-mean
 // transmittance (a), which dims the scene in the composite.
 #include "lib/view_ray.glsl"
 #include "lib/step_integral.glsl"
@@ -92,7 +93,8 @@ void main() {
     bool sunInSpans = INTEGRATION == INTEGRATION_SPANS && noise_amount <= 0.0;
     vec2 marched = segment;  // the part of the ray the steps below cover
     vec3 sunSpans = vec3(0.0);
-    vec4 spansOutput = vec4(0.0);  // with the sun in spans: (the steps view, the alpha)
+    float spansWalked = 0.0;  // the steps view under spans: the texels walked, over the map's width
+    float spansBehind = 1.0;  // and the transmittance of the fog, in closed form
     if (sunInSpans) {
         int walked = 0;
         if (scatters) {
@@ -101,16 +103,15 @@ void main() {
         }
         vec3 behind = exp(-sigmaT * fogSegmentDepth(cameraPosition + segment.x * direction,
                                                     cameraPosition + segment.y * direction, fog_top, height_falloff));
-        // The steps view: the texels walked, over the map's width.
-        spansOutput = vec4(min(float(walked) / float(textureSize(sun_shadow, 0).x), 1.0),
-                           (behind.r + behind.g + behind.b) / 3.0, 0.0, 0.0);
+        spansWalked = min(float(walked) / float(textureSize(sun_shadow, 0).x), 1.0);
+        spansBehind = (behind.r + behind.g + behind.b) / 3.0;
         // The spot's light is marched only where the ray is inside its cone (none outside).
         if (scatters && lights.spotOn) {
             marched = coneSegment(cameraPosition, direction, spotPosition, lights.spotAxis, lights.spotCosCone,
                                   segment);
         }
         if (!scatters || !lights.spotOn || marched.x >= marched.y) {
-            fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(spansOutput.x), 1.0) : vec4(sunSpans, spansOutput.y);
+            fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(spansWalked), 1.0) : vec4(sunSpans, spansBehind);
             return;
         }
     }
@@ -161,13 +162,17 @@ void main() {
             // naive: the light at the sample times the whole step, as if nothing dimmed it
             // within the step (too bright by about tau / 2n); analytic: Hillaire's integral,
             // the sun's with its own path's depth changing along the step.
-            vec3 viewWeight, sunWeight;
+            // (With the sun in spans the march is the spot's: the sun's weight is not needed.)
+            vec3 viewWeight, sunWeight = vec3(0.0);
             if (STEP_INTEGRATION == STEP_INTEGRATION_NAIVE) {
                 viewWeight = vec3(dt);
-                sunWeight = dt * exp(-fogSunDepth(lights, p, sigmaT, fog_top, height_falloff));
+                if (!sunInSpans) {
+                    sunWeight = dt * exp(-fogSunDepth(lights, p, sigmaT, fog_top, height_falloff));
+                }
             } else {
                 viewWeight = stepIntegral(extinction, dt);
-                sunWeight = SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_OFF ? viewWeight
+                sunWeight = sunInSpans ? vec3(0.0)
+                    : SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_OFF ? viewWeight
                     : stepIntegralDimmed(extinction * (1.0 - lean), dt,
                                          fogSunDepth(lights, cameraPosition + start * direction, sigmaT, fog_top,
                                                      height_falloff));
@@ -179,11 +184,11 @@ void main() {
         taken = i + 1;
     }
     if (MARCH_VIEW == MARCH_VIEW_STEPS) {
-        fragColor = vec4(vec3(sunInSpans ? spansOutput.x : float(taken) / float(steps)), 1.0);
+        fragColor = vec4(vec3(sunInSpans ? spansWalked : float(taken) / float(steps)), 1.0);
         return;
     }
     // With the sun in spans, the spot's march adds to it, and the closed form dims what
     // lies behind (the march's steps stop at transmittance_cutoff; the span does not).
-    float behind = sunInSpans ? spansOutput.y : (transmittance.r + transmittance.g + transmittance.b) / 3.0;
+    float behind = sunInSpans ? spansBehind : (transmittance.r + transmittance.g + transmittance.b) / 3.0;
     fragColor = vec4(sunSpans + inscattered, behind);
 }

@@ -88,10 +88,10 @@ def test_records_hold_what_the_issue_asks(bench_run):
         if target["best"]:
             best = next(r for r in group if f"{r['method']}, {r['setting']}" == target["best"])
             assert best["look"] == look and best["looks_converged"] and best["frames"] == 1
+            # Faster by the rule the targets use, the paired ratio to the baseline (medians
+            # of unpaired times disagree with it on a noisy machine).
             faster = [
-                r
-                for r in group
-                if r["time_ms_median"] < best["time_ms_median"] and r["look"] == look and r["frames"] == 1
+                r for r in group if r["time_ratio"] < best["time_ratio"] and r["look"] == look and r["frames"] == 1
             ]
             assert not any(r["looks_converged"] for r in faster), "a faster case looks converged too"
     methods = {r["method"] for r in results["records"]}

@@ -51,10 +51,12 @@ def test_the_segment_is_where_the_cone_test_holds(seed):
 
 
 def test_a_cone_wider_than_a_half_space_returns_the_whole_range():
+    """Past 90 degrees the cone is no longer convex: nothing is clipped (never too little)."""
     origin, directions = np.zeros(3), np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
-    t0, t1 = cone_segment(origin, directions, np.zeros(3), np.array([0.0, 1.0, 0.0]), -0.2, *np.array([[0, 0], [5, 5]]))
-    np.testing.assert_array_equal(t0, [0, 0])
-    np.testing.assert_array_equal(t1, [5, 5])
+    start, end = np.array([0.0, 0.0]), np.array([5.0, 5.0])
+    t0, t1 = cone_segment(origin, directions, np.zeros(3), np.array([0.0, 1.0, 0.0]), -0.2, start, end)
+    np.testing.assert_array_equal(t0, start)
+    np.testing.assert_array_equal(t1, end)
 
 
 @pytest.mark.parametrize("seed", range(3))

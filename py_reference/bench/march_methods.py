@@ -80,7 +80,7 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
     # The sun in spans: its light exact, no steps; a spot is marched in `steps` (jittered:
     # without a history, grain in place of bands).
     for resolution in ("full", "half", "quarter"):
-        for steps in SPANS_SPOT_STEPS:
+        for steps in SPANS_SPOT_STEPS if scene.spot is not None else SPANS_SPOT_STEPS[:1]:
             cases.append(spans_case(gl, scene, size, base, resolution, steps))
     for grid in FROXEL_GRIDS:
         cases.append(froxel_case(gl, scene, size, base, grid, frames=1))
@@ -92,8 +92,8 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
 
 def spans_case(gl, scene, size, base, resolution: str, spot_steps: int) -> Case:
     """The sun in spans at one resolution, the spot (where the scene has one) marched in
-    spot_steps jittered steps; a single frame. A scene without a spot takes no steps, so
-    its two cases are the same passes."""
+    spot_steps jittered steps; a single frame. A scene without a spot takes no steps (one
+    case per resolution)."""
     values = dict(base, integration="spans", resolution=resolution, steps=spot_steps, jitter="blue_noise")
     divisor = gl.manifest.get_pass("volumetric").divisor(values)
     # Per pixel: the walk's texels (about 200-700 per ray, by the scene) are not known

@@ -97,13 +97,11 @@ def march(
     return inscattered, transmittance, taken
 
 
-def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, ray_end, to_sun):
-    """The sun's light along each ray, exact span by span (lib/sun_spans.py), phase and
-    colour applied; the transmittance of the ray's part in the fog, in closed form; and
-    the shadow-map texels each walk visited."""
+def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, enter, exit_, to_sun):
+    """The sun's light along each ray's part in the fog, [enter, exit], exact span by span
+    (lib/sun_spans.py), phase and colour applied; that part's transmittance, in closed
+    form; and the shadow-map texels each walk visited."""
     origin = np.asarray(bindings["cameraPosition"], float)
-    enter, exit_ = fog_segment(origin, directions, ray_end, params["fog_top"])
-    exit_ = np.maximum(exit_, enter)  # a ray that misses the layer: an empty segment
     sigma_s = np.asarray(params["sigma_s"], float)
     sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
     light, walked = np.zeros((len(directions), 3)), np.zeros(len(directions))
@@ -127,11 +125,11 @@ def spans(inputs: dict, params: dict, bindings: dict, constants: dict, direction
     return light, np.exp(-sigma_t * depth[:, None]), walked
 
 
-def spot_cone_part(bindings: dict, params: dict, directions, ray_end):
+def spot_cone_part(bindings: dict, params: dict, directions, enter, exit_):
     """Under spans the steps march the spot alone, so only over the part of each ray's
-    fog segment inside its cone (lib/cone_segment.py); none where the spot is off."""
+    fog segment [enter, exit] inside its cone (lib/cone_segment.py); none where the spot
+    is off."""
     origin = np.asarray(bindings["cameraPosition"], float)
-    enter, exit_ = fog_segment(origin, directions, ray_end, params["fog_top"])
     scatters = np.any(np.asarray(params["sigma_s"], float) > 0)
     if not (scatters and params["spot_light"] == "on" and bindings["spotIntensity"] > 0):
         return exit_.copy(), exit_.copy()
@@ -197,11 +195,14 @@ def volumetric(
     )
     to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
     part = None
-    if params["integration"] == "spans" and params["noise_amount"] <= 0:
-        sun_in_spans = spans(inputs, params, bindings, constants, directions, ray_end, to_sun)
+    sun_in_spans = params["integration"] == "spans" and params["noise_amount"] <= 0
+    if sun_in_spans:
+        enter, exit_ = fog_segment(bindings["cameraPosition"], directions, ray_end, params["fog_top"])
+        exit_ = np.maximum(exit_, enter)  # a ray that misses the layer: an empty segment
+        exact = spans(inputs, params, bindings, constants, directions, enter, exit_, to_sun)
         sun_march = light_at
         light_at = lambda points, active: (np.zeros((len(points), 3)), sun_march(points, active)[1])  # noqa: E731
-        part = spot_cone_part(bindings, params, directions, ray_end)
+        part = spot_cone_part(bindings, params, directions, enter, exit_)
     inscattered, transmittance, taken = march(
         bindings["cameraPosition"],
         directions,
@@ -213,12 +214,15 @@ def volumetric(
         clip_to_fog=clip_to_fog,
         part=part,
     )
-    if params["integration"] == "spans" and params["noise_amount"] <= 0:
-        sun_light, transmittance, walked = sun_in_spans
+    # The steps view: the share of the steps taken, or under spans the texels walked over
+    # the map's width.
+    fraction = taken / params["steps"]
+    if sun_in_spans:
+        sun_light, transmittance, walked = exact
         inscattered = inscattered + sun_light
-        taken = walked * params["steps"] / inputs["sun_shadow"].shape[1]  # the steps view: texels over the width
+        fraction = np.minimum(walked / inputs["sun_shadow"].shape[1], 1.0)
     if params["march_view"] == "steps":
-        fraction = np.minimum(taken / params["steps"], 1.0)[:, None]
+        fraction = fraction[:, None]
         return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(
             height, width, 4
         )

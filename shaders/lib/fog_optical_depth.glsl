@@ -13,9 +13,10 @@
 // Options: none.
 #include "expm1.glsl"
 
-// (1 - exp(-x)) / x for x >= 0; 1 at 0.
+// (1 - exp(-x)) / x for x of either sign (a ray that descends sees the density grow); 1
+// at 0. Below |x| = 1e-4 the series 1 - x/2, its error x^2 / 6.
 float fogPhi(float x) {
-    return x < 1e-4 ? 1.0 - 0.5 * x : -expm1(-x) / x;
+    return abs(x) < 1e-4 ? 1.0 - 0.5 * x : -expm1(-x) / x;
 }
 
 // Integral of rho over heights [y, fogTop]: the column above a point (0 at or above the top).

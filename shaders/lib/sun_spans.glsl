@@ -12,7 +12,7 @@
 // where on the ray the visibility changes; runs of lit texels are one span. Exact for
 // the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
 // sun instead when it has noise.
-// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, expm1.glsl, constant SHADOW_BIAS, constant SUN_SPANS_BATCH.
+// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SUN_SPANS_BATCH.
 // Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's default.
@@ -24,7 +24,6 @@
 #include "fog_lights.glsl"
 #include "fog_optical_depth.glsl"
 #include "step_integral_dimmed.glsl"
-#include "expm1.glsl"
 
 // What stays the same over a ray's spans.
 struct SpanMedium {
@@ -42,11 +41,6 @@ struct SpanMedium {
     float k;  // heightFalloff d_y
 };
 
-// (1 - exp(-x)) / x for x of either sign; 1 at 0 (series below |x| = 1e-4: error x^2 / 6).
-float spanPhi(float x) {
-    return abs(x) < 1e-4 ? 1.0 - 0.5 * x : -expm1(-x) / x;
-}
-
 // The integral of rho T_view T_sun over the lit span [a, b] of the ray.
 vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
     if (b <= a) {
@@ -58,8 +52,8 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
         // One exponential for the density at a; the depths as integrals of rho0 exp(-k s).
         float s = a - m.enter;
         float rhoA = m.rho0 * exp(-m.k * s);
-        viewDepth = m.rho0 * s * spanPhi(m.k * s);
-        spanDepth = rhoA * (b - a) * spanPhi(m.k * (b - a));
+        viewDepth = m.rho0 * s * fogPhi(m.k * s);
+        spanDepth = rhoA * (b - a) * fogPhi(m.k * (b - a));
     } else {
         viewDepth = fogSegmentDepth(m.origin, pa, m.fogTop, m.heightFalloff);
         spanDepth = fogSegmentDepth(pa, m.origin + b * m.direction, m.fogTop, m.heightFalloff);
