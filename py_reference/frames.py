@@ -4,7 +4,7 @@ site/src/core/frames.js, held to it under Node (tests/test_frames_parity.py).
 plan() says which passes a stage needs; `frame_record` says, for each of them, what the
 executor does this frame and with what:
 
-- `do`: "draw"; "keep" (a shadow map or froxel grid of an earlier frame is still what
+- `do`: "draw"; "keep" (a shadow map, its tiles or a froxel grid of an earlier frame is still what
   this frame would draw: nothing it depends on changed); "identity" (the output is one
   of its inputs, handed on); "absent" (a light the scene does not have: its map is black
   and nothing reads it).
@@ -178,8 +178,10 @@ def frame_record(
         step["bindings"] = bool(pass_.needs_scene or pass_.grid)
         if pass_.black_when_black:
             step["black_when_black"] = pass_.black_when_black
-        if pass_.grid is not None:
-            key = _grid_key(pass_, p, view)
+        if pass_.grid is not None or pass_.tiles_of is not None:
+            # A grid, or a shadow map's tiles (a function of the map alone): kept while what
+            # it was drawn from holds.
+            key = _grid_key(pass_, p, view) if pass_.grid is not None else []
             signature = _signature(step["inputs"], drawn)
             blends = continues and any(slot in histories and "empty" not in loc for slot, loc in step["inputs"].items())
             held_grid = kept.get(out)

@@ -52,6 +52,10 @@ GOLDEN_RUNS = (
             "composite": "composite_froxel",
         },
     ),
+    (
+        dict(GOLDEN_SETTINGS, integration="spans"),
+        {"volumetric": "volumetric_spans", "composite": "composite_spans"},
+    ),
 )
 
 

@@ -25,12 +25,13 @@ def _divided(manifest: Manifest, slot: str, width: int, height: int) -> list[tup
 
 def _free_size(manifest: Manifest, slot: str) -> bool:
     """Inputs of their own size: shadow maps, data textures, reduced-resolution results,
-    froxel grids (and their histories)."""
+    froxel grids (and their histories), a shadow map's tiles."""
     if slot in manifest.data:
         return True
     slot = manifest.history_slots.get(slot, slot)
     return any(
-        slot in p.outputs and (p.size is not None or p.output_divisor or p.grid) for p in manifest.passes.values()
+        slot in p.outputs and (p.size is not None or p.output_divisor or p.grid or p.tiles_of)
+        for p in manifest.passes.values()
     )
 
 
@@ -72,6 +73,9 @@ def run_image_pass(
     ]
     if missing:
         raise HarnessError(f"pass {pass_name} needs input slot {missing[0]!r} (--in {missing[0]}=IMAGE)")
+    _check_tiles(manifest, pass_, inputs)
+    if pass_.tiles_of is not None:
+        return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, None, pass_.tiles_size)
     if pass_.grid is not None:
         if screen is None:
             raise HarnessError(
@@ -135,6 +139,30 @@ def run_image_pass(
     divisor = pass_.divisor(params)
     size = reduced((width, height), divisor)
     return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings, size)
+
+
+def _check_tiles(manifest: Manifest, pass_, inputs: dict[str, np.ndarray]) -> None:
+    """A HarnessError where a shadow map is not the size its tiles are laid out for
+    (SHADOW_MAP_SIZE), or where tiles given beside their map are not that map's: the walk
+    would read the wrong tiles, with no error of its own."""
+    for maker in manifest.passes.values():
+        if maker.tiles_of is None or maker.tiles_of not in inputs:
+            continue
+        (tiles,) = maker.outputs
+        w, h = inputs[maker.tiles_of].shape[1::-1]
+        if pass_ is maker or tiles in inputs:
+            expected = manifest.fixed_size(manifest.producer_of(maker.tiles_of))
+            if (w, h) != expected:
+                raise HarnessError(
+                    f"pass {pass_.name}: {maker.tiles_of} is {w}x{h}; its tiles ({tiles}) are laid out for the "
+                    f"{expected[0]}x{expected[1]} map of SHADOW_MAP_SIZE"
+                )
+        if tiles in inputs and inputs[tiles].shape[1::-1] != maker.tiles_size:
+            tw, th = inputs[tiles].shape[1::-1]
+            raise HarnessError(
+                f"pass {pass_.name}: {tiles} is {tw}x{th}, not the {maker.tiles_size[0]}x{maker.tiles_size[1]} "
+                f"atlas of a {w}x{h} {maker.tiles_of} (SHADOW_TILE_LEVELS levels)"
+            )
 
 
 EMPTY = (0.0, 0.0, 0.0, 0.0)  # a history with no frames in it

@@ -16,6 +16,7 @@ from typing import Any
 
 import jsonschema
 
+from . import shadow_tiles
 from .errors import HarnessError
 from .froxel_grid import GRID_ROLES
 from .json_file import read_json
@@ -169,6 +170,7 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         )
     if spec.get("size") is not None and spec["size"] not in constants:
         raise HarnessError(f"{where}: size {spec['size']!r} is not a constant")
+    tiles_size = _tiles_size(where, spec, raw, constants)
     divisor = spec.get("output_divisor")
     frame_when = spec.get("reads_frame_when")  # absent: always; false: never; {param: values}
     return Pass(
@@ -197,10 +199,24 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         reads_params_of=(spec.get("reads_params_of") or {}).get("pass"),
         input_with=_without_about(spec.get("input_with")) or None,
         grid=grid,
+        tiles_of=(spec.get("tiles_of") or {}).get("input"),
+        tiles_size=tiles_size,
         reference=spec.get("reference"),
         slice_sweep=sweep,
         reads_frame_when=_condition(frame_when or {}) if "reads_frame_when" in spec else None,
     )
+
+
+def _tiles_size(where: str, spec: dict, raw: dict, constants: dict) -> tuple[int, int] | None:
+    """The size of a pass's tiles' atlas (its tiles_of), from the size of the map it tiles."""
+    slot = (spec.get("tiles_of") or {}).get("input")
+    if slot is None:
+        return None
+    maps = [p for p in raw["passes"].values() if slot in p["outputs"] and p.get("size") in constants]
+    if slot not in spec["inputs"] or not maps or "SHADOW_TILE_LEVELS" not in constants:
+        raise HarnessError(f"{where}: tiles_of names {slot!r}, not an input made by a pass of a fixed size")
+    n = int(constants[maps[0]["size"]])
+    return shadow_tiles.atlas_size((n, n), int(constants["SHADOW_TILE_LEVELS"]))
 
 
 def _linked(passes: dict[str, Pass], sequence: dict[str, Param]) -> dict[str, Pass]:

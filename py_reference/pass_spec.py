@@ -61,6 +61,9 @@ class Pass:
     # (the manifest's slice_sweep: uniform names of the slice, the carry atlas, even and odd, the merge role)
     grid: dict[str, str] | None = None  # role (width, height, slices, near, far) -> parameter: the output is that
     # froxel grid's atlas (froxel_grid.py), sized by those values, not by the image
+    tiles_of: str | None = None  # the manifest's tiles_of: the output is the tiles' atlas of this input's map
+    # (shadow_tiles.py), not sized by the image
+    tiles_size: tuple[int, int] | None = None  # that atlas's size (from the map's, by load_manifest)
     reference: str | None = None  # "module.function" of py_reference/reference/ that computes the output in
     # NumPy; None only for a geometry pass whose map is taken from GL (depth, shadow maps: rasterised only)
 
@@ -94,6 +97,8 @@ class Pass:
         """The output's size for a full-resolution screen of this size."""
         if self.grid is not None:
             return atlas_size(*grid_of(self.grid, params))
+        if self.tiles_size is not None:
+            return self.tiles_size
         return reduced(screen, self.divisor(params))
 
     def identity_by_values(self, values: dict) -> bool:

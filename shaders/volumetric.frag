@@ -93,7 +93,7 @@ void main() {
     bool sunInSpans = INTEGRATION == INTEGRATION_SPANS && noise_amount <= 0.0;
     vec2 marched = segment;  // the part of the ray the steps below cover
     vec3 sunSpans = vec3(0.0);
-    float spansWalked = 0.0;  // the steps view under spans: the texels walked, over the map's width
+    float spansWalked = 0.0;  // the steps view under spans: the walk's fetches (texels and tiles), over the map's width
     float spansBehind = 1.0;  // and the transmittance of the fog, in closed form
     if (sunInSpans) {
         int walked = 0;

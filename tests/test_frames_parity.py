@@ -64,6 +64,11 @@ SEQUENCES = {
         "composite",
         [(0, 0.05 * (i >= 2), dict(FOG, integration=i_), True) for i, i_ in enumerate(("froxel",) * 4)],
     ),
+    "spans, the sun moves at frame 2": (
+        "colonnade",
+        "volumetric",
+        [(0, 0.05 * (i >= 2), {"integration": "spans"}, True) for i in range(4)],
+    ),
     "the sun moves under the per-pixel history": (
         "colonnade",
         "volumetric",
@@ -185,7 +190,7 @@ def test_a_history_is_the_previous_frames_output(name):
 
 
 def test_kept_maps_and_grids_only_while_what_they_depend_on_holds():
-    """The shadow map is drawn once over a held view and again when the sun moves; the
+    """The shadow map (and its tiles) is drawn once over a held view and again when the sun moves; the
     grid without a blend is kept over a held view, drawn again when the camera moves,
     and never kept while it blends a history."""
 
@@ -197,6 +202,8 @@ def test_kept_maps_and_grids_only_while_what_they_depend_on_holds():
     assert doing("grid blend off and on", "froxel_scatter") == ["draw", "draw", "draw", "keep", "draw", "draw"]
     assert doing("the sun moves at frame 2", "sun_shadow") == ["draw", "keep", "draw", "keep"]
     assert doing("the sun moves at frame 2", "spot_shadow") == ["draw", "keep", "draw", "keep"]
+    # The sun's tiles, a function of its map alone, follow the map.
+    assert doing("spans, the sun moves at frame 2", "sun_shadow_tiles") == ["draw", "keep", "draw", "keep"]
     assert doing("half resolution then full", "spot_shadow") == ["absent"] * 4  # the forest has no spot light
 
 

@@ -42,8 +42,11 @@ def test_matches_golden(rendered, scene_name, stage):
 def test_every_stage_is_covered(gl):
     from py_reference import pass_graph
 
-    # Checked through the fog that reads them: the fixed-size shadow maps.
-    fixed = {slot for p in gl.manifest.passes.values() if p.size is not None for slot in p.outputs}
+    # Checked through the fog that reads them: the fixed-size shadow maps and the sun's
+    # tiles (which the spans' goldens read).
+    fixed = {
+        slot for p in gl.manifest.passes.values() if p.size is not None or p.tiles_of is not None for slot in p.outputs
+    }
     kept = {slot for _, slots in goldens.golden_runs(gl.manifest) for slot in slots}
     assert kept | fixed == set(pass_graph.stages(gl.manifest))
     assert len(STAGES) == len(set(STAGES))  # no two goldens of one name

@@ -67,6 +67,16 @@ def edited(tmp_path, edit):
     return path
 
 
+def test_more_tile_levels_than_the_shadow_map_has_is_one_message(tmp_path):
+    """Levels past the one a single tile across would tile nothing (shadow_tiles.py)."""
+
+    def edit(raw):
+        raw["constants"]["SHADOW_TILE_LEVELS"]["value"] = 11
+
+    with pytest.raises(HarnessError, match="SHADOW_TILE_LEVELS is 11: a map of 1024x1024 texels has levels 1 to 10"):
+        load_manifest(edited(tmp_path, edit))
+
+
 def test_duplicate_parameter_name_is_refused(tmp_path):
     def edit(raw):
         raw["passes"]["composite"]["params"]["decay"] = raw["passes"]["radial_blur"]["params"]["decay"]

@@ -20,6 +20,7 @@ INSIDE_A_PASS_REFERENCE = {
     "radial_blur_graded_sum": "reference/radial_blur.py (_graded_taps, _graded_tau, tap_layout)",
     "radial_blur_values": "reference/radial_blur.py (tap_weight_and_decay, taps_to_take, cutoff_s)",
     "polar_grid": "reference/polar_integral.py (moment_weight, plan)",
+    "shadow_tiles": "py_reference/shadow_tiles.py (level_size, level_offsets): the layout, which also sizes the atlas",
 }
 
 

@@ -351,6 +351,7 @@ STAGES = [
     "occlusion",
     "depth",
     "sun_shadow",
+    "sun_shadow_tiles",
     "spot_shadow",
     "volumetric_raw",
     "volumetric_frame",

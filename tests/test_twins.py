@@ -23,6 +23,14 @@ DECLARED = {
     "frames": {
         "js": {"readsFrame": "Python's Pass.reads_frame (pass_spec.py): the JS reads raw passes"},
     },
+    "shadow_tiles": {
+        "python": {
+            "levelOffsets": "where each level starts, for the reference that reads the atlas; the site only sizes it",
+        },
+        "js": {
+            "tilesOutputSize": "the atlas of a tiles_of pass; Python's loader fills Pass.tiles_size with it",
+        },
+    },
     "froxel_grid": {
         "python": {
             "GRID_ROLES": "the roles the Python loader checks a grid's parameters against",

@@ -36,7 +36,7 @@ from py_reference.reference.lib.step_integral_dimmed import step_integral_dimmed
 from py_reference.scene_file import load_scene
 
 SIZE = (96, 54)
-SLOTS = ("depth", "sun_shadow", "spot_shadow")
+SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
 CONFIGS = {
     "sun+spot, half resolution": {},
     "sun only, noisy, no jitter, full resolution": {

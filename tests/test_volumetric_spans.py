@@ -17,7 +17,7 @@ from thresholds import SPANS_CLOSED_FORM_P99, SPANS_RELATIVE, SPANS_WALKED_TEXEL
 from py_reference import frame_loop, image_pass
 
 SIZE = (96, 54)
-SLOTS = ("depth", "sun_shadow", "spot_shadow")
+SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
 SUN_ONLY = {"integration": "spans", "spot_light": "off"}
 CONFIGS = {
     "half resolution": SUN_ONLY,

@@ -271,6 +271,7 @@ SITE_STAGE_RELATIVE = {
     "spot_shadow": F32_EPS,
     "depth": 2e-6,
     "sun_shadow": 4e-6,
+    "sun_shadow_tiles": 4e-6,  # the nearest and farthest of sun_shadow's own values: its bound
     "volumetric_raw": 1e-5,
     "volumetric_frame": 1e-5,
     "volumetric": 1e-4,

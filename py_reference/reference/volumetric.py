@@ -100,7 +100,7 @@ def march(
 def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, enter, exit_, to_sun):
     """The sun's light along each ray's part in the fog, [enter, exit], exact span by span
     (lib/sun_spans.py), phase and colour applied; that part's transmittance, in closed
-    form; and the shadow-map texels each walk visited."""
+    form; and the fetches each walk made (texels and tiles)."""
     origin = np.asarray(bindings["cameraPosition"], float)
     sigma_s = np.asarray(params["sigma_s"], float)
     sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
@@ -108,6 +108,9 @@ def spans(inputs: dict, params: dict, bindings: dict, constants: dict, direction
     if np.any(sigma_s > 0):
         sums, walked = sun_spans(
             inputs["sun_shadow"],
+            inputs["sun_shadow_tiles"],
+            int(constants["SHADOW_TILE_LEVELS"]),
+            float(constants["SHADOW_TILE_EMPTY"]),
             bindings["sunShadowViewMatrix"],
             bindings["sunShadowProjectionMatrix"],
             constants["SHADOW_BIAS"],
@@ -214,7 +217,7 @@ def volumetric(
         clip_to_fog=clip_to_fog,
         part=part,
     )
-    # The steps view: the share of the steps taken, or under spans the texels walked over
+    # The steps view: the share of the steps taken, or under spans the walk's fetches over
     # the map's width.
     fraction = taken / params["steps"]
     if sun_in_spans:

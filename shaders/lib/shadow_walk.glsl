@@ -1,12 +1,7 @@
-// A walk along a ray's projection through an orthographic (directional light's) depth
-// shadow map, texel by texel, that says exactly where on the ray the light is seen: in
-// each texel the occluder's depth is one value (nearest texel, as shadow_lookup.glsl
-// reads it) and the ray's depth along the light's axis is linear in t, so a texel's part
-// of the ray is lit, shadowed, or lit on one side of a single point and shadowed on the
-// other. Outside the map the ray is lit (no occluder known), as shadow_lookup.glsl has it.
-// The texel indices step by one and every crossing is computed from them afresh, not
-// accumulated, so rounding never drifts; a line crosses at most width + height texels, so
-// the walk ends within that many calls whatever the ray (the loop bound a caller uses).
+// Where a ray's walk through an orthographic (directional light's) depth shadow map
+// begins: the ray's position and depth in the map as affine functions of t, and the part
+// of the ray whose projection lies inside the map (outside it the ray is lit: no occluder
+// known, as shadow_lookup.glsl has it). shadow_walk_tiles.glsl walks from here.
 // Needs: nothing.
 // Options: none.
 
@@ -15,7 +10,7 @@ struct ShadowWalk {
     vec2 texelRate;  // and its change per unit of t
     float depth0;  // the ray's distance along the light's view axis at t = 0
     float depthRate;
-    ivec2 texel;  // the texel the walk is in
+    ivec2 texel;  // the texel the walk is in (a tile's index, in shadow_walk_tiles.glsl)
     ivec2 direction;  // the way it steps in x and y (+1 or -1)
     float t;  // where on the ray the walk is
     float tEnd;  // where it stops
@@ -66,43 +61,4 @@ vec2 shadowWalkBegin(out ShadowWalk walk, sampler2D shadowMap, mat4 lightView, m
     vec2 first = walk.texel0 + walk.texelRate * mix(enter, leave, 1e-6);
     walk.texel = clamp(ivec2(floor(first)), ivec2(0), walk.size - 1);
     return vec2(enter, leave);
-}
-
-// One texel of the walk: its part of the ray, [t, tNext], lit where litFirst says up to
-// tSplit and where litSecond says after it (tSplit = tNext when the texel does not split
-// it). False when the walk has passed its end.
-bool shadowWalkNext(inout ShadowWalk walk, sampler2D shadowMap, float bias, out float tStart, out float tSplit,
-                    out float tNext, out bool litFirst, out bool litSecond) {
-    if (walk.t >= walk.tEnd || any(lessThan(walk.texel, ivec2(0))) || any(greaterThanEqual(walk.texel, walk.size))) {
-        return false;
-    }
-    // Where the ray leaves this texel across x and across y.
-    vec2 boundary = vec2(walk.texel + max(walk.direction, ivec2(0)));
-    vec2 leaveAt = vec2(1e30);
-    for (int axis = 0; axis < 2; ++axis) {
-        if (abs(walk.texelRate[axis]) >= 1e-20) {
-            leaveAt[axis] = (boundary[axis] - walk.texel0[axis]) / walk.texelRate[axis];
-        }
-    }
-    tStart = walk.t;
-    tNext = clamp(min(leaveAt.x, leaveAt.y), walk.t, walk.tEnd);
-    float occluder = texelFetch(shadowMap, walk.texel, 0).r;
-    if (occluder <= 0.0) {
-        litFirst = litSecond = true;  // nothing in this texel casts a shadow
-        tSplit = tNext;
-    } else {
-        // Lit where the ray is no further from the light than the occluder (plus bias).
-        float limit = occluder + bias;
-        litFirst = walk.depth0 + walk.depthRate * tStart <= limit;
-        litSecond = walk.depth0 + walk.depthRate * tNext <= limit;
-        tSplit = litFirst == litSecond ? tNext
-            : clamp((limit - walk.depth0) / walk.depthRate, tStart, tNext);
-    }
-    if (leaveAt.x <= leaveAt.y) {
-        walk.texel.x += walk.direction.x;
-    } else {
-        walk.texel.y += walk.direction.y;
-    }
-    walk.t = tNext;
-    return true;
 }

@@ -8,11 +8,12 @@
 // exp(-(tau0 + sigma_t (1 - d_y / L_y) (u - u_a))), integrated over u from u_a to u_b in
 // closed form by stepIntegralDimmed (with its series where the span is thin), tau0 the
 // two depths at a. Off (SUN_TRANSMITTANCE), the sun's depth is 0 and the rate sigma_t.
-// The spans come from a walk through the sun's shadow map (shadow_walk.glsl), which gives
-// where on the ray the visibility changes; runs of lit texels are one span. Exact for
+// The spans come from a walk through the sun's shadow map and its tiles
+// (shadow_walk_tiles.glsl), which gives where on the ray the visibility changes; runs of
+// lit texels are one span. Exact for
 // the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
 // sun instead when it has noise.
-// Needs: shadow_walk.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SUN_SPANS_BATCH.
+// Needs: shadow_walk_tiles.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SHADOW_TILE_LEVELS, constant SUN_SPANS_BATCH.
 // Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's default.
@@ -20,10 +21,12 @@
 #define SUN_TRANSMITTANCE SUN_TRANSMITTANCE_DEFAULT
 #endif
 
-#include "shadow_walk.glsl"
+#include "shadow_walk_tiles.glsl"
 #include "fog_lights.glsl"
 #include "fog_optical_depth.glsl"
 #include "step_integral_dimmed.glsl"
+
+uniform sampler2D sun_shadow_tiles;
 
 // What stays the same over a ray's spans.
 struct SpanMedium {
@@ -64,7 +67,7 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
 
 // The sun's light scattered toward the eye along origin + t direction over t in
 // segment (the part inside the fog layer), per unit of sigma_s: phase and colour
-// applied. walked: the shadow-map texels the walk visited.
+// applied. walked: the fetches the walk made (texels and tiles).
 // The walk only notes where each lit run begins and ends; the runs are integrated in
 // batches of SUN_SPANS_BATCH after it. Integrating a run where it ends, inside the walk,
 // cost four times the walk itself on a CPU rasteriser (llvmpipe: 2.4 s against 0.5 s at
@@ -80,24 +83,29 @@ vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, 
     bool aboveGround = min(yEnter, origin.y + segment.y * direction.y) >= 0.0;
     SpanMedium m = SpanMedium(origin, direction, sigmaT, sigmaT * (1.0 - lean), fogTop, heightFalloff, aboveGround,
                               segment.x, exp(-heightFalloff * max(yEnter, 0.0)), heightFalloff * direction.y);
-    ShadowWalk walk;
-    vec2 inMap = shadowWalkBegin(walk, sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, origin, direction,
+    ShadowWalk texels;
+    vec2 inMap = shadowWalkBegin(texels, sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, origin, direction,
                                  segment.x, segment.y);
+    TileWalk walk = tileWalkBegin(texels);
     float litFrom = segment.x;  // where the lit run began, or -1 in shadow: lit up to the map
     float runStart[SUN_SPANS_BATCH + 1];  // one more for the run that the segment's end closes
     float runEnd[SUN_SPANS_BATCH + 1];
     int runs = 0;
     vec3 sum = vec3(0.0);
     walked = 0;
-    // A line crosses at most width + height texels: the bound is never what ends the walk.
-    int bound = walk.size.x + walk.size.y + 2;
+    // The walk's own bound (shadow_walk_tiles.glsl): never what ends it.
+    int bound = 2 * (texels.size.x + texels.size.y + 2) + SHADOW_TILE_LEVELS;
     for (int i = 0; i < bound; ++i) {
         float tStart, tSplit, tNext;
-        bool litFirst, litSecond;
-        if (!shadowWalkNext(walk, sun_shadow, SHADOW_BIAS, tStart, tSplit, tNext, litFirst, litSecond)) {
+        bool moved, litFirst, litSecond;
+        if (!tileWalkNext(walk, sun_shadow, sun_shadow_tiles, SHADOW_BIAS, moved, tStart, tSplit, tNext, litFirst,
+                          litSecond)) {
             break;
         }
         walked = i + 1;
+        if (!moved) {
+            continue;
+        }
         for (int piece = 0; piece < 2; ++piece) {
             float at = piece == 0 ? tStart : tSplit;
             bool lit = piece == 0 ? litFirst : litSecond;

@@ -1,6 +1,5 @@
-"""NumPy twin of shaders/lib/shadow_walk.glsl, float64, vectorised over rays: the walk of
-each ray's projection through an orthographic depth shadow map, texel by texel, and
-where on the ray the light is seen."""
+"""NumPy twin of shaders/lib/shadow_walk.glsl, float64, vectorised over rays: where each
+ray's walk through an orthographic depth shadow map begins (shadow_walk_tiles.py walks)."""
 
 from __future__ import annotations
 
@@ -59,31 +58,3 @@ def shadow_walk_begin(shadow_map, view, projection, origin, directions, t_start,
         texel0, texel_rate, np.full(n, -view0[2]), -view_rate[:, 2], texel, step, enter.copy(), leave, (width, height)
     )
     return walk, enter, leave
-
-
-def shadow_walk_next(walk: ShadowWalk, shadow_map, bias: float):
-    """One texel of every walk still going (shadowWalkNext): (going, t_start, t_split,
-    t_next, lit_first, lit_second), each (n,); a ray not going has nothing to add."""
-    width, height = walk.size
-    inside = np.all((walk.texel >= 0) & (walk.texel < np.array([width, height])), axis=1)
-    going = (walk.t < walk.t_end) & inside
-    boundary = (walk.texel + np.maximum(walk.step, 0)).astype(float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        leave_at = np.where(np.abs(walk.texel_rate) >= _FLAT, (boundary - walk.texel0) / walk.texel_rate, 1e30)
-    t_start = walk.t.copy()
-    t_next = np.clip(leave_at.min(axis=1), walk.t, walk.t_end)
-    ix = np.clip(walk.texel[:, 0], 0, width - 1)
-    iy = np.clip(walk.texel[:, 1], 0, height - 1)
-    occluder = shadow_map[height - 1 - iy, ix, 0].astype(np.float64)
-    limit = occluder + bias
-    empty = occluder <= 0
-    lit_first = empty | (walk.depth0 + walk.depth_rate * t_start <= limit)
-    lit_second = empty | (walk.depth0 + walk.depth_rate * t_next <= limit)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        crossing = np.clip((limit - walk.depth0) / walk.depth_rate, t_start, t_next)
-    t_split = np.where(lit_first == lit_second, t_next, crossing)
-    across_x = leave_at[:, 0] <= leave_at[:, 1]
-    moved = going[:, None] & np.stack([across_x, ~across_x], axis=1)
-    walk.texel = walk.texel + np.where(moved, walk.step, 0)
-    walk.t = np.where(going, t_next, walk.t)
-    return going, t_start, t_split, t_next, lit_first, lit_second

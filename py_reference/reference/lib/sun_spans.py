@@ -1,6 +1,6 @@
 """NumPy twin of shaders/lib/sun_spans.glsl, float64, vectorised over rays: the sun's
 single scattering along each view ray, exact span by span of constant visibility, the
-spans from the walk through the sun's shadow map (shadow_walk.py)."""
+spans from the walk through the sun's shadow map and its tiles (shadow_walk_tiles.py)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ import numpy as np
 
 from .fog_lights import fog_sun_depth
 from .fog_optical_depth import fog_optical_depth
-from .shadow_walk import shadow_walk_begin, shadow_walk_next
+from .shadow_walk import shadow_walk_begin
+from .shadow_walk_tiles import tile_walk_begin, tile_walk_next
 from .step_integral_dimmed import step_integral_dimmed
 
 
@@ -47,20 +48,24 @@ class _Runs:
         self.lit_from = np.where(starts, a, self.lit_from)
 
 
-def sun_spans(shadow_map, view, projection, bias, params, to_sun, origin, directions, enter, exit_):
+def sun_spans(
+    shadow_map, tiles, levels, empty, view, projection, bias, params, to_sun, origin, directions, enter, exit_
+):
     """The integral of rho T_view T_sun over the lit parts of each ray's [enter, exit]
-    (n, 3), before sigma_s, phase and colour; and the texels each walk visited (n,)."""
+    (n, 3), before sigma_s, phase and colour; and the fetches each walk made (n,).
+    tiles: the map's tiles (shadow_tiles.frag's atlas) of `levels` levels, `empty` SHADOW_TILE_EMPTY."""
     walk, _, leave = shadow_walk_begin(shadow_map, view, projection, origin, directions, enter, exit_)
+    width, height = walk.size
+    walk = tile_walk_begin(walk, levels, empty)
     runs = _Runs(params, to_sun, origin, directions, enter)
     everyone = np.ones(len(directions), bool)
     walked = np.zeros(len(directions), np.int64)
-    width, height = walk.size
-    for _ in range(width + height + 2):  # a line crosses at most width + height texels
-        going, t_start, t_split, t_next, lit_first, lit_second = shadow_walk_next(walk, shadow_map, bias)
+    for _ in range(2 * (width + height + 2) + levels):  # the walk's bound (shadow_walk_tiles.glsl)
+        going, moved, t_start, t_split, t_next, lit_first, lit_second = tile_walk_next(walk, shadow_map, tiles, bias)
         if not going.any():
             break
-        runs.at(going, t_start, lit_first)
-        runs.at(going, t_split, lit_second)
+        runs.at(going & moved, t_start, lit_first)
+        runs.at(going & moved, t_split, lit_second)
         walked += going
     runs.at(everyone, leave, everyone)  # past the map, lit
     runs.at(everyone, np.asarray(exit_, float), ~everyone)  # the end closes the last run

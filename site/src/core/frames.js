@@ -157,8 +157,10 @@ export function frameRecord(
       .sort();
     step.bindings = !!(pass.needs_scene || pass.grid);
     if (pass.black_when_black) step.black_when_black = pass.black_when_black.input;
-    if (pass.grid) {
-      const key = gridKey(manifest, name, values, view);
+    if (pass.grid || pass.tiles_of) {
+      // A grid, or a shadow map's tiles (a function of the map alone): kept while what
+      // it was drawn from holds.
+      const key = pass.grid ? gridKey(manifest, name, values, view) : "[]";
       const inputs = signature(step.inputs, drawn);
       const blends = continues && Object.entries(step.inputs).some(([s, loc]) => s in histories && !("empty" in loc));
       const heldGrid = kept[out];

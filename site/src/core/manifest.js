@@ -24,7 +24,7 @@ export function shapeProblem(raw, schema) {
 
 /** The manifest, its shape checked (an Error with shapeProblem's message otherwise) and
  * the prose taken out of its maps: the sections of constants, bindings, data and
- * parameters, and each pass's conditions, input_with, grid and slice_sweep. A rule's own
+ * parameters, and each pass's conditions, input_with, grid, slice_sweep and tiles_of. A rule's own
  * prose (skip_when.about, the planner's reason) stays. */
 export function loadManifest(raw, schema) {
   const problem = shapeProblem(raw, schema);
@@ -32,7 +32,7 @@ export function loadManifest(raw, schema) {
   const pass = (spec) => {
     const out = { ...spec, params: withoutAbout(spec.params) };
     if (spec.input_when) out.input_when = mapEach(spec.input_when, withoutAbout);
-    for (const key of ["input_with", "grid", "slice_sweep"]) if (spec[key]) out[key] = withoutAbout(spec[key]);
+    for (const key of ["input_with", "grid", "slice_sweep", "tiles_of"]) if (spec[key]) out[key] = withoutAbout(spec[key]);
     if (spec.output_divisor?.only_when)
       out.output_divisor = { ...spec.output_divisor, only_when: withoutAbout(spec.output_divisor.only_when) };
     if (spec.reads_frame_when) out.reads_frame_when = withoutAbout(spec.reads_frame_when);

@@ -5,6 +5,7 @@
 import { historySlots, outputDivisor, producerOf } from "./manifest.js";
 import { holds } from "./params.js";
 import { atlasSize, gridOf } from "./froxel_grid.js";
+import { tilesOutputSize } from "./shadow_tiles.js";
 
 /** Slots a viewer can look at: every pass output but the display step's (display_pass). */
 export function stages(manifest) {
@@ -19,7 +20,7 @@ export function needs(manifest, passName, slot, values) {
 }
 
 /** A pass's output size for full-resolution size [width, height]: its fixed size (the
- * shadow maps), its froxel grid's atlas, else ceil(n / divisor) with the divisor its
+ * shadow maps), its froxel grid's atlas, a shadow map's tiles' atlas (tiles_of), else ceil(n / divisor) with the divisor its
  * output_divisor names, as Pass.output_size (pass_spec.py) sizes them (e.g. rays at quarter resolution,
  * 157x91 -> 40x23). */
 export function outputSize(manifest, pass, values, [width, height]) {
@@ -28,6 +29,7 @@ export function outputSize(manifest, pass, values, [width, height]) {
     return [n, n];
   }
   if (pass.grid) return atlasSize(...gridOf(pass.grid, values));
+  if (pass.tiles_of) return tilesOutputSize(manifest, pass);
   const divisor = outputDivisor(pass, values);
   if (!divisor)
     throw new Error(`no output divisor for ${pass.output_divisor.param} = ${values[pass.output_divisor.param]}`);
@@ -35,11 +37,14 @@ export function outputSize(manifest, pass, values, [width, height]) {
 }
 
 /** Input slots of their own size, not the output's (_free_size in image_pass.py): data
- * textures, shadow maps, reduced-resolution results and froxel grids (and their histories). */
+ * textures, shadow maps, reduced-resolution results, froxel grids (and their histories)
+ * and a shadow map's tiles. */
 export function freeSize(manifest, slot) {
   if (manifest.data?.[slot]) return true;
   const made = historySlots(manifest)[slot] ?? slot;
-  return Object.values(manifest.passes).some((p) => p.outputs.includes(made) && (p.size || p.output_divisor || p.grid));
+  return Object.values(manifest.passes).some(
+    (p) => p.outputs.includes(made) && (p.size || p.output_divisor || p.grid || p.tiles_of),
+  );
 }
 
 const same = (a, b) => (Array.isArray(a) ? a.length === b.length && a.every((x, i) => x === b[i]) : a === b);

@@ -33,7 +33,7 @@ const NOT_DRAWN = {
   absent: () => "no such light",
   identity: (step) => `its output is its ${step.input}`,
   keep: (step) =>
-    manifest.passes[step.pass].grid
+    manifest.passes[step.pass].grid || manifest.passes[step.pass].tiles_of
       ? "kept from an earlier frame: nothing it depends on changed"
       : "kept from an earlier frame",
 };
