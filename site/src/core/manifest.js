@@ -32,7 +32,8 @@ export function loadManifest(raw, schema) {
   const pass = (spec) => {
     const out = { ...spec, params: withoutAbout(spec.params) };
     if (spec.input_when) out.input_when = mapEach(spec.input_when, withoutAbout);
-    for (const key of ["input_with", "grid", "slice_sweep", "tiles_of"]) if (spec[key]) out[key] = withoutAbout(spec[key]);
+    for (const key of ["input_with", "grid", "slice_sweep", "tiles_of"])
+      if (spec[key]) out[key] = withoutAbout(spec[key]);
     if (spec.output_divisor?.only_when)
       out.output_divisor = { ...spec.output_divisor, only_when: withoutAbout(spec.output_divisor.only_when) };
     if (spec.reads_frame_when) out.reads_frame_when = withoutAbout(spec.reads_frame_when);
