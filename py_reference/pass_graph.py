@@ -8,6 +8,7 @@ does this frame, and frame_loop.py draws it. The twin of site/src/core/pass_grap
     occlusion --> radial_blur (rays) --------------------------------------+
     sun_shadow, spot_shadow, blue_noise (+ history) --> froxel_scatter     +--> composite
         --> froxel_integrate --+                                           |   (+ history)
+    sun_shadow --> sun_shadow_tiles --+ (integration spans)
     depth, sun_shadow, spot_shadow, blue_noise --> volumetric --> volumetric_upsample
         --> temporal (+ history) ------------------------------------------+
     composite --> (display)

@@ -12,7 +12,7 @@ import pytest
 from image_checks import assert_close_to_peak
 from support.scenes import SCENE_FILES
 from synthetic import hdr_noise
-from thresholds import RADIAL_BLUR_RELATIVE, VOLUMETRIC_RELATIVE
+from thresholds import RADIAL_BLUR_RELATIVE, SPANS_GRAZING_RELATIVE, SPANS_RELATIVE, VOLUMETRIC_RELATIVE
 
 from py_reference import frame_loop, image_pass
 from py_reference.reference.radial_blur import tap_weight_and_decay
@@ -146,3 +146,58 @@ def test_sun_in_the_camera_plane(gl):
     for slot, image in slots.items():
         assert np.isfinite(image).all(), slot
     assert not slots["rays"][..., :3].any()
+
+
+SPANS_SUNS = {
+    "overhead": [0.0, 1.0, 0.0],  # the map looks straight down: view rays cross it slowly
+    "along the map's axes": [1.0, 1.0, 0.0],
+    "grazing the horizon": [1.0, 1e-4, -1.0],
+    "on the horizon": [1.0, 0.0, -1.0],  # its light dimmed through an endless layer: none
+}
+
+
+@pytest.mark.parametrize("sun", list(SPANS_SUNS))
+@pytest.mark.parametrize("sun_transmittance", ["off", "on"])
+def test_the_sun_in_spans_at_extreme_suns(gl, ref, sun, sun_transmittance):
+    """The span walk where its rates are near zero (a ray that crosses the map slowly, or
+    along a row of its texels) and the closed form where the sun's path has no end: every
+    pixel finite and non-negative, the walk within its bound (it ends: the pass returns),
+    and the light the reference's, whose walk is the same in float64."""
+    scene = load_scene(SCENE_FILES[0])
+    scene = dataclasses.replace(scene, sun_direction=np.array(SPANS_SUNS[sun]) / np.linalg.norm(SPANS_SUNS[sun]))
+    overrides = {"integration": "spans", "spot_light": "off", "resolution": "full", "sun_transmittance": sun_transmittance}
+    slots = frame_loop.render_slots(gl, scene, (48, 27), "volumetric", overrides)
+    shader = slots["volumetric_raw"]
+    assert np.isfinite(shader).all() and (shader >= 0).all()
+    params = dict(gl.manifest.defaults("volumetric"), **overrides)
+    inputs = {k: slots[k] for k in ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow") if k in slots}
+    expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, scene)
+    peak = float(np.abs(expected[..., :3]).max())
+    if peak == 0:
+        assert not shader[..., :3].any()
+    else:
+        grazing = sun == "grazing the horizon" and sun_transmittance == "on"  # tau0 + rate du cancels
+        bound = SPANS_GRAZING_RELATIVE if grazing else SPANS_RELATIVE
+        assert np.abs(shader - expected)[..., :3].max() <= bound * peak
+    assert np.abs(shader - expected)[..., 3].max() <= 1e-5  # exp of a closed form, as test_volumetric_spans
+
+
+def test_the_sun_in_spans_with_a_channel_of_no_fog(gl, ref):
+    """sigma_t zero in one channel (green: neither scattered nor dimmed): the closed form's
+    rate is 0 there, where it takes its series, never 0/0."""
+    scene = load_scene(SCENE_FILES[0])
+    overrides = {
+        "integration": "spans",
+        "resolution": "full",
+        "sigma_s": [0.02, 0.0, 0.05],
+        "sigma_a": [0.01, 0.0, 0.0],
+        "sun_transmittance": "on",
+    }
+    slots = frame_loop.render_slots(gl, scene, (48, 27), "volumetric", overrides)
+    shader = slots["volumetric_raw"]
+    assert np.isfinite(shader).all() and (shader >= 0).all()
+    assert not shader[..., 1].any() and shader[..., 0].max() > 0
+    params = dict(gl.manifest.defaults("volumetric"), **overrides)
+    inputs = {k: slots[k] for k in ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow") if k in slots}
+    expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, scene)
+    assert np.abs(shader - expected)[..., :3].max() <= SPANS_RELATIVE * float(expected[..., :3].max())

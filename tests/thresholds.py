@@ -103,6 +103,12 @@ VOLUMETRIC_OUTLIER_STEPS = 1.0  # outliers within this many steps' share of the 
 # Measured worst 5.1e-6 (the forest's ground fog, whose peak is the lowest), 1.5e-6 with
 # the sun dimmed, 9.5e-7 undimmed, over the three scenes.
 SPANS_RELATIVE = 1e-5
+# A sun 0.006 degrees over the horizon with its light dimmed: the column's depth over L_y
+# reaches about 1e4 (tau0) and the rate sigma_t (1 - d_y / L_y) about -1e4 per unit u, so
+# the exponent at a span's end, tau0 + rate du, is a float32 difference of two numbers
+# near 1e4 (an ulp there is 1e-3): its exp is good to about 1e-3. Measured 8.1e-4 of the
+# peak (colonnade, 48x27); the light there is 1e-6 of the usual sun's.
+SPANS_GRAZING_RELATIVE = 2e-3
 # The steps view shows the texels walked over the map's width: a walk may count a texel
 # that float64 passes at a corner (measured: one texel, 1/1024, on window_wall).
 SPANS_WALKED_TEXELS = 2
