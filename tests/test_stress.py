@@ -165,7 +165,7 @@ def test_the_sun_in_spans_at_extreme_suns(gl, ref, sun, sun_transmittance):
     and the light the reference's, whose walk is the same in float64."""
     scene = load_scene(SCENE_FILES[0])
     scene = dataclasses.replace(scene, sun_direction=np.array(SPANS_SUNS[sun]) / np.linalg.norm(SPANS_SUNS[sun]))
-    overrides = {"integration": "spans", "spot_light": "off", "resolution": "full", "sun_transmittance": sun_transmittance}
+    overrides = dict(integration="spans", spot_light="off", resolution="full", sun_transmittance=sun_transmittance)
     slots = frame_loop.render_slots(gl, scene, (48, 27), "volumetric", overrides)
     shader = slots["volumetric_raw"]
     assert np.isfinite(shader).all() and (shader >= 0).all()
