@@ -15,13 +15,17 @@ serve: build
 build: node_modules/.installed site/public/stills/.made
 	npx vite build --config site/vite.config.mjs
 
-# Still images for browsers without WebGL2, rendered by the harness from the same shaders.
+# Still images for browsers without WebGL2, rendered by the harness from the same shaders,
+# and the article's figure of one ray's spans (the shaders' shadow map, the walk's twin).
 STILL_SCENES := $(basename $(notdir $(wildcard scenes/*.json)))
-site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*.* shaders/lib/* scenes/*.json)
+SPANS_FIGURE_CODE := py_reference/spans_figure.py $(wildcard py_reference/reference/lib/shadow_walk*.py)
+site/public/stills/.made: .stamps/system $(VENV)/.installed $(wildcard shaders/*.* shaders/lib/* scenes/*.json) \
+		$(SPANS_FIGURE_CODE)
 	@mkdir -p site/public/stills
 	for s in $(STILL_SCENES); do $(PY) -m py_reference render scenes/$$s.json --size 960x540 --out site/public/stills/$$s.png; done
 	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --stage occlusion --out site/public/stills/window_wall_occlusion.png
 	$(PY) -m py_reference render scenes/window_wall.json --size 960x540 --set method=both --out site/public/stills/window_wall_fog.png
+	$(PY) -m py_reference figure-spans scenes/window_wall.json --out site/public/stills/spans_ray.svg
 	@touch $@
 
 test: setup node_modules/.installed site/public/stills/.made lint

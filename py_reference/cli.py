@@ -37,7 +37,7 @@ def _split_display(manifest, overrides: dict[str, str]) -> tuple[dict, dict]:
 
 
 def _executor(args):
-    if args.reference:
+    if getattr(args, "reference", False):
         from .reference import ReferencePasses
 
         return ReferencePasses(args.shaders)
@@ -74,6 +74,18 @@ def cmd_render(args) -> None:
         )
         image = frames[-1][args.stage]
     _finish(executor, image, out, display)
+
+
+def cmd_figure_spans(args) -> None:
+    from .pass_graph import passes_for, resolve_params
+    from .spans_figure import write_spans_figure
+
+    executor = _executor(args)
+    manifest = executor.manifest
+    overrides = _pairs(args.set, "--set")
+    params = resolve_params(manifest, passes_for(manifest, "volumetric"), overrides, from_scene_allowed=False)
+    walk = write_spans_figure(executor, load_scene(args.scene), params["volumetric"], Path(args.out))
+    print(f"wrote {args.out}: {len(walk.fetches)} fetches, {len(walk.runs)} lit spans")
 
 
 def cmd_pass(args) -> None:
@@ -196,6 +208,15 @@ def parser() -> argparse.ArgumentParser:
     params.set_defaults(run=cmd_params)
 
     add_bench_commands(sub)
+
+    figure = sub.add_parser(
+        "figure-spans", help="the article's figure of one ray's spans over the sun's shadow map (an .svg)"
+    )
+    figure.add_argument("scene", help="scene JSON file (see scenes/)")
+    figure.add_argument("--out", required=True, help="the .svg to write")
+    figure.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a fog parameter; repeatable")
+    shaders_option(figure)
+    figure.set_defaults(run=cmd_figure_spans)
 
     noise = sub.add_parser("blue-noise", help="rewrite shaders/data/blue_noise.json (void and cluster)")
     noise.set_defaults(run=cmd_blue_noise)

@@ -40,7 +40,7 @@ GOLDEN_SIZE = (160, 90)
 # without a line here. Its settings add everything the composite can: the fog beside the
 # rays. The second draws the fog through the froxel grid and keeps what differs (its
 # atlases, and the fog and composite under other names).
-GOLDEN_SETTINGS = {"method": "both"}
+GOLDEN_SETTINGS = {"method": "both", "integration": "per_pixel"}
 GOLDEN_RUNS = (
     (GOLDEN_SETTINGS, None),
     (

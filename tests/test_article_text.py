@@ -67,6 +67,12 @@ def test_the_per_pixel_history_is_off_as_the_article_says():
     assert re.search(r'starts with it off\s+\(<code id="temporal-default">temporal</code> off\)', ARTICLE)
 
 
+def test_the_ray_marching_demo_opens_with_the_integration_the_article_says():
+    """The demo's hint says it opens with the sun in spans: the manifest's default."""
+    assert MANIFEST.defaults("volumetric")["integration"] == "spans"
+    assert re.search(r'<code id="integration-default">integration</code> <code>spans</code>', ARTICLE)
+
+
 def test_no_sentence_of_the_step_integral_loses_a_digit_it_keeps():
     """#step-integral: 6e-8 / 1e-3 = 6e-5: three digits lost, about four kept (issue 23, item 4)."""
     assert re.search(

@@ -132,6 +132,7 @@ def test_set_changes_the_output(tmp_path, capsys):
 def test_frames_accumulate_the_jittered_march(tmp_path, capsys):
     one, many = tmp_path / "one.exr", tmp_path / "many.exr"
     common = ["render", SCENE, "--size", "48x27", "--stage", "volumetric", "--set", "steps=4"]
+    common += ["--set", "integration=per_pixel"]  # the default, the sun in spans, has no jitter to average
     run_ok(common + ["--out", str(one)], capsys)
     run_ok(common + ["--frames", "6", "--out", str(many)], capsys)
     assert_informative(read_image(many), "accumulated fog")

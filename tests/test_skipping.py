@@ -147,7 +147,7 @@ def test_tap_cutoff_costs_at_most_its_share(gl, window_wall):
 
 
 def test_no_march_without_a_medium(gl, window_wall):
-    clear = {"sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3, "resolution": "full"}
+    clear = {"sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3, "resolution": "full", "integration": "per_pixel"}
     recording = Recording(gl)
     slots = frame_loop.render_slots(recording, window_wall, SIZE, "volumetric", clear)
     assert recording.ran == [], "no march, no shadow maps, no depth, no upsample, no history"
@@ -223,7 +223,7 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
 
 
 def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, window_wall):
-    absorbing = {"sigma_s": [0.0] * 3, "sigma_a": [0.05, 0.1, 0.2], "resolution": "full"}
+    absorbing = {"sigma_s": [0.0] * 3, "sigma_a": [0.05, 0.1, 0.2], "resolution": "full", "integration": "per_pixel"}
     slots = frame_loop.render_slots(gl, window_wall, SIZE, "volumetric", absorbing)
     raw = slots["volumetric_raw"]
     assert (raw[..., :3] == 0).all() and raw[..., 3].min() < 0.5

@@ -92,6 +92,7 @@ def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
     steps: light finite, non-negative, never above sigma_s / sigma_t * E * p_max;
     transmittance in [0, 1]; the reference agrees."""
     overrides = {
+        "integration": "per_pixel",
         "sigma_s": [sigma] * 3,
         "sigma_a": [sigma / 2] * 3,
         "steps": steps,

@@ -14,8 +14,9 @@ from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
 
 SIZE = (64, 36)
-# The history is off by default (it loses under motion); these tests are of the history.
-FEW_STEPS = {"steps": 8, "resolution": "full", "temporal": "on"}
+# The history is off by default (it loses under motion); these tests are of the history,
+# over the jittered march (the default fog is the sun in spans, which has no noise).
+FEW_STEPS = {"integration": "per_pixel", "steps": 8, "resolution": "full", "temporal": "on"}
 
 
 @pytest.fixture(scope="module")
@@ -56,7 +57,7 @@ def test_accumulated_jitter_approaches_the_ground_truth(gl, colonnade):
     frames = frame_loop.render_sequence(gl, [colonnade] * 32, SIZE, "volumetric", FEW_STEPS)
     single = error(frames[-1]["volumetric_frame"])
     dense = error(
-        frame_loop.render(gl, colonnade, SIZE, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
+        frame_loop.render(gl, colonnade, SIZE, "volumetric", dict(FEW_STEPS, steps=64, jitter="none", temporal="off"))
     )
     accumulated = error(frames[-1]["volumetric"])
     assert accumulated < 0.25 * single and accumulated < dense, (single, dense, accumulated)

@@ -37,24 +37,26 @@ from py_reference.scene_file import load_scene
 
 SIZE = (96, 54)
 SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
+MARCH = {"integration": "per_pixel"}  # the default is the sun in spans
 CONFIGS = {
-    "sun+spot, half resolution": {},
+    "sun+spot, half resolution": {**MARCH},
     "sun only, noisy, no jitter, full resolution": {
+        **MARCH,
         "spot_light": "off",
         "noise_amount": 0.8,
         "jitter": "none",
         "resolution": "full",
     },
-    "7 steps, frame 3": {"steps": 7, "frame": 3},
-    "7 steps, naive step integration": {"steps": 7, "step_integration": "naive", "resolution": "full"},
-    "ground fog below the eye": {"fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
-    "lights dimmed on their way in": {"sun_transmittance": "on"},
-    "lights dimmed, 7 naive steps": {"sun_transmittance": "on", "steps": 7, "step_integration": "naive"},
+    "7 steps, frame 3": {**MARCH, "steps": 7, "frame": 3},
+    "7 steps, naive step integration": {**MARCH, "steps": 7, "step_integration": "naive", "resolution": "full"},
+    "ground fog below the eye": {**MARCH, "fog_top": 1.0, "resolution": "full"},  # rays that climb are not marched
+    "lights dimmed on their way in": {**MARCH, "sun_transmittance": "on"},
+    "lights dimmed, 7 naive steps": {**MARCH, "sun_transmittance": "on", "steps": 7, "step_integration": "naive"},
     # The spans' march (test_volumetric_spans.py holds the sun's exact part closer).
     "sun in spans, spot marched": {"integration": "spans"},
     "spans with noise: all marched": {"integration": "spans", "noise_amount": 0.8, "spot_light": "off"},
 }
-FULL = {"resolution": "full"}  # for the tests of the march itself
+FULL = {**MARCH, "resolution": "full"}  # for the tests of the march itself
 
 
 def volumetric_params(gl, overrides):

@@ -87,9 +87,9 @@ const PRESETS = [
   { label: "Thick fog", values: { sigma_s: [0.25, 0.25, 0.25], sigma_a: [0.02, 0.02, 0.02], g: 0.4 } },
   {
     label: "Cheap: 16 steps at half resolution, averaged over frames",
-    values: { steps: 16, resolution: "half", temporal: "on" },
+    values: { integration: "per_pixel", steps: 16, resolution: "half", temporal: "on" },
   },
-  { label: "Exact sun: spans of its shadow map, no steps", values: { integration: "spans" } },
+  { label: "Marched: the sun sampled at each of the steps", values: { integration: "per_pixel" } },
   { label: "Froxel grid: 160x90 columns, 64 slices, history in the grid", values: { integration: "froxel" } },
   {
     label: "Coarse froxel grid: 80x45x32 (16 px columns at 1280x720)",
