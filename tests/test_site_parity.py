@@ -373,8 +373,10 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
     scene = load_scene(wall)
     measured = {}
     for stage in STAGES:
-        # The history is off by default; on, the second frame blends one.
-        settings = {"temporal": "on"} if stage == "volumetric" else {}
+        # The march (the spans' parity is the test above's); the history is off by default,
+        # on, the second frame blends one.
+        fog = stage.startswith("volumetric")
+        settings = {**({"integration": "per_pixel"} if fog else {}), **({"temporal": "on"} if stage == "volumetric" else {})}
         recording = Recording(gl)
         frames = frame_loop.render_sequence(recording, [scene, scene], ODD_SIZE, stage, settings)
         page.evaluate("([s, o]) => passLab.open(s, o)", [raw, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
@@ -383,6 +385,12 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
         page.evaluate("passLab.close()")
         harness, site = frames[1][stage], decode(second["image"])
         assert site.shape == harness.shape, f"{stage}: {site.shape} against {harness.shape}"
+        if stage == "sun_shadow_tiles":
+            # A tile with nothing in it holds SHADOW_TILE_EMPTY (1e30), in both or neither;
+            # the rest are depths, measured against the farthest of them.
+            empty = harness == gl.manifest.constants["SHADOW_TILE_EMPTY"]
+            np.testing.assert_array_equal(site == gl.manifest.constants["SHADOW_TILE_EMPTY"], empty)
+            harness, site = np.where(empty, 0.0, harness), np.where(empty, 0.0, site)
         peak = float(np.abs(harness).max())
         assert peak > 0, f"{stage}: the harness's image is black"
         measured[stage] = float(np.abs(site - harness).max()) / peak

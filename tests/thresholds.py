@@ -261,6 +261,8 @@ SITE_SPANS_RELATIVE = 1e-5
 #   triangles; bound one ulp, F32_EPS.
 # - depth 3.5e-7 (3 ulps); bound 2e-6 (16 ulps).
 # - sun_shadow 1.1e-6 (9 ulps of a distance along the sun's axis); bound 4e-6.
+# - sun_shadow_tiles 1.1e-6: the nearest and farthest of sun_shadow's own values, its
+#   error (the empty tiles, SHADOW_TILE_EMPTY, the same in both); bound sun_shadow's.
 # - volumetric_raw 2.8e-7, volumetric_frame 2.8e-7 (the per-pixel march at half
 #   resolution and its upsample): the march's depths as above; its shadow lookups take
 #   the nearest texel, so a sample on a texel's edge could flip (none measured); bound
