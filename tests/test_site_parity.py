@@ -375,8 +375,9 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
     for stage in STAGES:
         # The march (the spans' parity is the test above's); the history is off by default,
         # on, the second frame blends one.
-        fog = stage.startswith("volumetric")
-        settings = {**({"integration": "per_pixel"} if fog else {}), **({"temporal": "on"} if stage == "volumetric" else {})}
+        settings = {"integration": "per_pixel"} if stage.startswith("volumetric") else {}
+        if stage == "volumetric":
+            settings["temporal"] = "on"
         recording = Recording(gl)
         frames = frame_loop.render_sequence(recording, [scene, scene], ODD_SIZE, stage, settings)
         page.evaluate("([s, o]) => passLab.open(s, o)", [raw, {"width": ODD_SIZE[0], "height": ODD_SIZE[1]}])
