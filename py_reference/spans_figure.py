@@ -170,8 +170,8 @@ def _svg(walk: RayWalk, crop: tuple[int, int, int, int], png: bytes) -> str:
             'fill="#f2b134"/>'
         )
     parts += [
-        f'<text x="8" y="{h + 42}" font-size="11" fill="currentColor">{t_a:.1f} m</text>',
-        f'<text x="{w - 8}" y="{h + 42}" font-size="11" fill="currentColor" text-anchor="end">{t_b:.1f} m</text>',
+        f'<text x="8" y="{h + 42}" font-size="11" fill="#9aa4b2">{t_a:.1f} m</text>',
+        f'<text x="{w - 8}" y="{h + 42}" font-size="11" fill="#9aa4b2" text-anchor="end">{t_b:.1f} m</text>',
         "</svg>",
     ]
     return "\n".join(parts) + "\n"
