@@ -369,3 +369,19 @@ def test_the_benchmark_renders_what_the_pass_graph_does(gl, family, method, sett
         expected = image_pass.run_image_pass(gl, "composite", images, params)
     assert from_chain[..., :3].max() > 0
     np.testing.assert_array_equal(from_chain, expected)
+
+
+def test_each_fog_case_draws_the_integration_its_method_names(gl):
+    """The march's cases and its converged look are marches whatever the fog's default
+    (the sun in spans since it won): when the default moved, the baseline and the
+    reference silently became spans, and every ratio was to a spans frame."""
+    from py_reference.bench.march_methods import march_cases
+    from py_reference.paths import SCENES_DIR
+    from py_reference.scene_file import load_scene
+
+    cases, looks = march_cases(gl, load_scene(SCENES_DIR / "window_wall.json"), (96, 54))
+    expected = {"sun in spans": "spans", "froxel grid": "froxel", "froxel grid + history": "froxel"}
+    for case in cases:
+        assert case.values["integration"] == expected.get(case.method, "per_pixel"), (case.method, case.setting)
+    assert looks["march look"].values["integration"] == "per_pixel"
+    assert {c.method for c in cases} >= set(expected)

@@ -34,7 +34,7 @@ MOVING_FRAMES = 16
 MOVING_SCORED = range(8, 16)  # frames whose error is averaged: the histories have had 8 frames
 TRUTH_STEPS = 512  # per frame: the march of the same shadow maps, full resolution, midpoints
 # The per-pixel march the targets are set against.
-PER_PIXEL = {"steps": BASELINE_STEPS, "resolution": "half"}
+PER_PIXEL = {"integration": "per_pixel", "steps": BASELINE_STEPS, "resolution": "half"}
 
 
 def closed_form(gl: GLPasses, scene_file: Path) -> list[dict]:
@@ -146,6 +146,7 @@ def moving_camera(
         "per-pixel march + its history (surface reprojection)": {**PER_PIXEL},
     }
     truth_values = {
+        "integration": "per_pixel",
         "steps": TRUTH_STEPS,
         "resolution": "full",
         "jitter": "none",

@@ -39,7 +39,8 @@ def march_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict,
 
 
 def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
-    base = dict(gl.manifest.defaults("volumetric"), jitter="none", resolution="full")
+    # The march: the fog's default integration is the sun in spans, a case of its own below.
+    base = dict(gl.manifest.defaults("volumetric"), integration="per_pixel", jitter="none", resolution="full")
     cases: list[Case] = []
 
     def case(method, setting, values, frames=1, upsample="bilateral"):

@@ -19,6 +19,9 @@ from ..scene_file import load_scene, scene_files
 from .pairing import time_pairs
 
 
+MARCH = {"integration": "per_pixel"}  # the table's fog is the march (the default is the sun in spans)
+
+
 def cases(scene):
     behind = dataclasses.replace(scene, camera_target=2 * scene.camera_position - scene.camera_target)
     pillar = np.array([0.6, 0.3, -1.0])
@@ -29,24 +32,24 @@ def cases(scene):
         ("screen space, sun behind the camera", behind, "composite", {"method": "screen"}),
         ("screen space, exposure 0", scene, "composite", {"method": "screen", "exposure": 0.0}),
         ("screen space, sun hidden, no sky", hidden, "composite", {"method": "screen", "sky": 0.0}),
-        ("ray marching, nothing skipped", scene, "composite", {"method": "volumetric"}),
+        ("ray marching, nothing skipped", scene, "composite", {"method": "volumetric", **MARCH}),
         (
             "ray marching at full resolution, no blend (no upsample, no temporal copy)",
             scene,
             "composite",
-            {"method": "volumetric", "resolution": "full", "temporal": "off"},
+            {"method": "volumetric", **MARCH, "resolution": "full", "temporal": "off"},
         ),
         (
             "ray marching, ground fog below the eye (rays that climb skip)",
             scene,
             "composite",
-            {"method": "volumetric", "fog_top": 1.0},
+            {"method": "volumetric", **MARCH, "fog_top": 1.0},
         ),
         (
             "ray marching, no medium",
             scene,
             "composite",
-            {"method": "volumetric", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3},
+            {"method": "volumetric", **MARCH, "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3},
         ),
     ]
 
