@@ -18,7 +18,6 @@ from ..gl_passes import GLPasses
 from ..scene_file import load_scene, scene_files
 from .pairing import time_pairs
 
-
 MARCH = {"integration": "per_pixel"}  # the table's fog is the march (the default is the sun in spans)
 
 
