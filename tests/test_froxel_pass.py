@@ -251,6 +251,8 @@ def test_a_held_view_approaches_the_ground_truth(gl):
         frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
     )
     march = error(
-        frame_loop.render(gl, scene, size, "volumetric", {"steps": 64, "resolution": "full", "jitter": "none"})
+        frame_loop.render(
+            gl, scene, size, "volumetric", dict(integration="per_pixel", steps=64, resolution="full", jitter="none")
+        )
     )
     assert grid < 0.8 * march, f"grid {grid:.3g}, march {march:.3g} of peak from the ground truth"

@@ -14,7 +14,10 @@ RAYMARCH = "#raymarch .demo-view"
 
 @pytest.fixture(scope="module")
 def demo(chromium, site_origin):
-    opened = OpenedPage(chromium, f"{site_origin}/index.html", viewport=(560, 1200))
+    # The march: the optimisations below are its controls (the default, the sun in spans,
+    # keeps only the spot's), and its frames are the quicker on SwiftShader, whose long
+    # frames block the page (a locator's scroll timed out under the spans default).
+    opened = OpenedPage(chromium, f"{site_origin}/index.html?integration=per_pixel#raymarch", viewport=(560, 1200))
     opened.page.locator(RAYMARCH).scroll_into_view_if_needed()
     opened.wait_frames(RAYMARCH)
     opened.unfold("#raymarch")

@@ -163,7 +163,7 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     temporal pass would copy the frame (identity_when): neither is drawn, and the fog is
     what those two passes, run anyway, make of the march; with the blend on and a history
     the temporal pass runs."""
-    values = {"resolution": "full", "temporal": "off"}
+    values = {"integration": "per_pixel", "resolution": "full", "temporal": "off"}
     recording = Recording(gl)
     slots = frame_loop.render_slots(recording, window_wall, SIZE, "volumetric", values)
     assert recording.ran == ["depth", "sun_shadow", "spot_shadow", "volumetric"]
@@ -193,7 +193,7 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     clipping each ray to the layer gives the integral of the unclipped march."""
     from py_reference.reference.volumetric import volumetric
 
-    low = {"fog_top": 1.0, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0}
+    low = dict(integration="per_pixel", fog_top=1.0, resolution="full", jitter="none", transmittance_cutoff=0.0)
     steps_view = frame_loop.render(gl, window_wall, SIZE, "volumetric", dict(low, march_view="steps"))
     missed = steps_view[..., 0] == 0
     assert 0.3 < missed.mean() < 0.9, f"{missed.mean():.0%} of rays missed the layer"
