@@ -118,3 +118,54 @@ def test_a_bad_setting_in_its_address_gets_its_notice(chromium, site_origin):
     assert "steps" in notice and '"tap_spacing" is not a setting of this demo' in notice
     assert opened.page.eval_on_selector("#raymarch [name=steps]", "e => e.dataset.value ?? e.value") == "64"
     opened.close()
+
+
+def test_a_drag_draws_fewer_pixels_then_the_held_view_at_full_size(chromium, site_origin):
+    """Issue 23, item 15: while the camera moves, a frame that would pass the motion budget
+    is drawn with fewer pixels (ui/motion_scale.js), stretched to the canvas, every pointer
+    move is handled, and once the view is held it is drawn again at full size. SwiftShader's
+    frames here take more than the budget, so the drag must draw smaller ones. A page of
+    its own: the module's page has its method and comparison changed by the tests above."""
+    opened = OpenedPage(chromium, f"{site_origin}/index.html?integration=per_pixel#raymarch", viewport=(560, 1200))
+    page = opened.page
+    page.locator(RAYMARCH).scroll_into_view_if_needed()
+    page.wait_for_function("Number(document.querySelector('#raymarch').dataset.frameMs) > 0", timeout=120_000)
+    page.wait_for_timeout(1500)  # a second measured frame: the scale is chosen from measured frames
+    full_width = page.eval_on_selector("#raymarch canvas", "c => c.width")
+    # Every frame's scale and status as drawn, and the pointer moves the canvas received.
+    page.evaluate(
+        """() => {
+      const root = document.querySelector('#raymarch'), canvas = root.querySelector('canvas');
+      window.dragLog = [];
+      canvas.dataset.moves = '0';
+      canvas.addEventListener('pointermove', (e) => {
+        if (e.buttons) canvas.dataset.moves = String(Number(canvas.dataset.moves) + 1);
+      });
+      const said = () => window.dragLog.push([canvas.width, root.querySelector('.status').innerText]);
+      const watched = { attributes: true, attributeFilter: ['data-frame-ms', 'data-draw-scale'] };
+      new MutationObserver(said).observe(root, watched);
+    }"""
+    )
+    box = page.locator(RAYMARCH).bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    moves = 40  # each waits until the page has handled it
+    for i in range(1, moves + 1):
+        page.mouse.move(x + 150 * i / moves, y + 30 * i / moves)
+    page.mouse.up()
+    handled = int(page.eval_on_selector("#raymarch canvas", "c => c.dataset.moves"))
+    log = page.evaluate("window.dragLog")
+    assert handled == moves
+    assert min(width for width, _ in log) < full_width, f"the drag was drawn at full size: {log}"
+    assert any("while the view moves" in said for _, said in log), log  # the frame time says at what size
+    # Held: drawn again at full size, within a few of SwiftShader's frames.
+    page.wait_for_function(
+        "(w) => document.querySelector('#raymarch canvas').width === w"
+        " && document.querySelector('#raymarch').dataset.drawScale === '1'",
+        arg=full_width,
+        timeout=60_000,
+    )
+    assert_informative(opened.canvas("#raymarch canvas"), "the held view after a drag")
+    assert opened.own_messages() == []
+    opened.close()

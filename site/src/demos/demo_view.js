@@ -25,6 +25,7 @@ export class DemoView {
     this.dirty = true;
     this.frames = 0;
     this.contextLost = false;
+    this.drawScale = 1; // of the drawing buffer against the canvas's size on the page
     this.createRenderer();
     this.canvas.addEventListener("webglcontextlost", (event) => {
       event.preventDefault(); // lets the browser restore it
@@ -93,7 +94,8 @@ export class DemoView {
   frame() {
     if (!this.dirty || !this.visible || this.contextLost) return;
     this.dirty = false;
-    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO);
+    // drawScale < 1 while a demo's view moves (ui/motion_scale.js): fewer pixels, stretched.
+    const ratio = Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO) * this.drawScale;
     const width = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
     const height = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
     if (this.canvas.width !== width || this.canvas.height !== height) {

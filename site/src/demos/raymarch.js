@@ -11,6 +11,7 @@ import { GridError, Pipeline } from "../gl/pipeline.js";
 import { FrameTimer } from "../gl/frame_timer.js";
 import { announcer } from "../ui/announcer.js";
 import { orbitControls } from "../ui/orbit_controls.js";
+import { MotionScale } from "../ui/motion_scale.js";
 import { wheelZoom } from "../ui/wheel_zoom.js";
 import { scenes } from "./scenes.js";
 import { claimAddressOnUse, ownSearch, readUrl, writeUrl } from "../ui/url_state.js";
@@ -136,9 +137,13 @@ export function mountRaymarch(root, sceneName = "window_wall") {
   // The frame time and where the sun is, for the last view drawn. A frame's time comes
   // after it (FrameTimer), so a frame drawn alone is reported again once it is measured.
   let shown = null;
+  let drawnScale = 1; // the drawing scale of the last frame drawn (MotionScale)
   function report() {
     if (!shown) return;
     const ms = timer.ms;
+    const measuredScale = timer.tag ?? 1; // the scale of the frame that `ms` timed
+    if (ms !== null) motion.measured(ms, measuredScale);
+    root.dataset.drawScale = String(drawnScale);
     root.dataset.frameMs = ms === null ? "" : ms.toFixed(1);
     root.dataset.frameClock = timer.kind;
     const light = shown.scenePasses.lightUv(shown.camera);
@@ -150,8 +155,12 @@ export function mountRaymarch(root, sceneName = "window_wall") {
         compare ? "Left, screen-space rays; right, ray-marched fog" : "Ray-marched fog"
       } in the window wall scene, the sun ${where}. Drag to orbit, click then scroll or pinch to zoom.`,
     );
+    const scaled =
+      ms !== null && measuredScale < 1
+        ? `, at ${Math.round(100 * measuredScale)} % of the width while the view moves`
+        : "";
     say(
-      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}); the sun is ${where}.${
+      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}${scaled}); the sun is ${where}.${
         compare ? " Left: screen-space rays. Right: ray-marched fog." : ""
       }`,
     );
@@ -161,7 +170,7 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     label: "Ray-marched fog in the window wall scene, lit by the sun through the windows and by a spot light.",
     draw: (v, width, height) => {
       timer ??= new FrameTimer(v.renderer.getContext(), report);
-      const end = timer.begin();
+      const end = timer.begin(v.drawScale);
       try {
         drawViews(v, width, height);
       } catch (error) {
@@ -174,6 +183,7 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       delete root.dataset.gridProblem;
       end();
       shown = v;
+      drawnScale = v.drawScale;
       report();
       if (accumulates(values) && settle > 0) {
         settle -= 1;
@@ -182,8 +192,19 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     },
   });
 
+  // While the camera moves, fewer pixels if a frame would not fit the budget; the held view
+  // is then drawn at full size (issue 23, item 15: a drag that the picture follows).
+  const motion = new MotionScale(() => {
+    demo.drawScale = 1;
+    demo.requestRender();
+  });
   let saveTimer = 0;
-  const changed = ({ cut = false } = {}) => {
+  const changed = ({ cut = false, moving = false } = {}) => {
+    if (moving) demo.drawScale = motion.moved();
+    else {
+      motion.reset();
+      demo.drawScale = 1;
+    }
     if (cut) demo.pipeline.cut();
     settle = SETTLE_FRAMES;
     demo.requestRender();
@@ -310,7 +331,7 @@ export function mountRaymarch(root, sceneName = "window_wall") {
 
   demo.setScene(json);
   // The history is reprojected when the camera moves, not cut.
-  const controls = orbitControls(demo, json, () => changed(), { place: state.camera, keys: true });
+  const controls = orbitControls(demo, json, () => changed({ moving: true }), { place: state.camera, keys: true });
   if (state.sun) {
     azimuth.set(state.sun[0]);
     setSun(state.sun[0]);

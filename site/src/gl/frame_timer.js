@@ -5,7 +5,9 @@
 // to the next: between consecutive frames while the demo draws continuously, or, for a
 // frame drawn alone, from its start to the next animation frame. Either way the time
 // of a frame is known only after it: onMeasured(ms), when given, hears of each, so that a
-// frame drawn alone (nothing accumulating after it) still gets its time shown.
+// frame drawn alone (nothing accumulating after it) still gets its time shown. A frame
+// may carry a tag (what it was drawn with); `tag` is the measured frame's, since the time
+// that arrives is often an earlier frame's than the one just drawn.
 export class FrameTimer {
   constructor(gl, onMeasured = null) {
     this.gl = gl;
@@ -16,16 +18,22 @@ export class FrameTimer {
     this.pending = [];
     this.lastStart = 0;
     this.lastMs = null;
+    this.lastTag = null; // the tag of the frame lastMs measured
+    this.startTag = null; // the tag of the frame started at lastStart
   }
 
   /** Call as a frame's drawing starts; returns end(), to call when it is issued. */
-  begin() {
+  begin(tag = null) {
     const start = performance.now();
-    // A frame that follows the last within ~1.5 of its interval is drawn continuously.
+    // A frame that follows the last within ~1.5 of its interval is drawn continuously:
+    // the interval is the last frame's time.
     const interval = start - this.lastStart;
-    if (!this.ext && this.lastStart && this.lastMs !== null && interval < 1.5 * this.lastMs + 50)
+    if (!this.ext && this.lastStart && this.lastMs !== null && interval < 1.5 * this.lastMs + 50) {
       this.lastMs = interval;
+      this.lastTag = this.startTag;
+    }
     this.lastStart = start;
+    this.startTag = tag;
     let query = null;
     if (this.ext) {
       query = this.gl.createQuery();
@@ -34,11 +42,12 @@ export class FrameTimer {
     return () => {
       if (query) {
         this.gl.endQuery(this.ext.TIME_ELAPSED_EXT);
-        this.pending.push(query);
+        this.pending.push({ query, tag });
       } else if (!this.ext) {
         requestAnimationFrame((now) => {
           if (this.lastStart !== start) return; // a later frame has measured it
           this.lastMs = now - start;
+          this.lastTag = tag;
           this.onMeasured?.(this.lastMs);
         });
       }
@@ -65,9 +74,12 @@ export class FrameTimer {
     if (!this.ext) return;
     const gl = this.gl;
     const disjoint = gl.getParameter(this.ext.GPU_DISJOINT_EXT);
-    this.pending = this.pending.filter((query) => {
+    this.pending = this.pending.filter(({ query, tag }) => {
       if (!gl.getQueryParameter(query, gl.QUERY_RESULT_AVAILABLE)) return true;
-      if (!disjoint) this.lastMs = gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6;
+      if (!disjoint) {
+        this.lastMs = gl.getQueryParameter(query, gl.QUERY_RESULT) / 1e6;
+        this.lastTag = tag;
+      }
       gl.deleteQuery(query);
       return false;
     });
@@ -76,5 +88,10 @@ export class FrameTimer {
   /** The latest measured frame time in ms, or null before the first has come. */
   get ms() {
     return this.lastMs;
+  }
+
+  /** The tag given to begin() by the frame that `ms` measured. */
+  get tag() {
+    return this.lastTag;
   }
 }
