@@ -316,6 +316,9 @@ def test_a_phone_sees_the_figures_legend_and_that_equations_scroll(chromium, sit
     shows a glow at the edge where it runs on."""
     opened = OpenedPage(chromium, f"{site_origin}/index.html", viewport=VIEWPORTS["phone"])
     page = opened.page
+    # The figure is mounted as the reader comes near it (ui/lazy_mount.js).
+    page.locator("#transmittance-figure").scroll_into_view_if_needed()
+    page.locator("#transmittance-figure[data-mounted]").wait_for()
     canvas = page.locator("#transmittance-figure canvas").bounding_box()
     legend = page.locator("#transmittance-figure .legend")
     assert legend.locator("li").count() == 3

@@ -1,32 +1,20 @@
-// The article page: mounts each live demo where the text has room for it. The WebGL demos
-// and the performance figure load their code (three.js, the shaders, the benchmark's
-// results) only as the reader comes near them, so the page itself stays light.
+// The article page: mounts each live demo where the text has room for it. The WebGL demos,
+// the figures and the performance figure are mounted, and load their code (three.js, the
+// shaders, the benchmark's results), only as the reader comes near them (ui/lazy_mount.js),
+// so the page itself stays light and a demo the page opens at is drawn first.
 import "katex/dist/katex.min.css";
 import "./style.css";
 import { mountPhase } from "./demos/phase_figure.js";
 import { mountTransmittance } from "./demos/transmittance_figure.js";
 import { mountFroxels } from "./demos/froxel_figure.js";
 import { showStill, webgl2Available } from "./ui/fallback.js";
+import { mountWhenNear } from "./ui/lazy_mount.js";
 
 const stills = {
   sandbox: "stills/window_wall.png",
   taps: "stills/window_wall_occlusion.png",
   raymarch: "stills/window_wall_fog.png",
 };
-const NEAR = "100% 0px"; // a screen's height ahead
-
-function whenNear(root, load) {
-  const watch = new IntersectionObserver(
-    (entries) => {
-      if (!entries.some((e) => e.isIntersecting)) return;
-      watch.disconnect();
-      load();
-    },
-    { rootMargin: NEAR },
-  );
-  watch.observe(root);
-}
-
 function mountGl(id, load, alt) {
   const root = document.getElementById(id);
   if (!root) return;
@@ -35,7 +23,7 @@ function mountGl(id, load, alt) {
     root.querySelector(".controls")?.setAttribute("hidden", "");
     return;
   }
-  whenNear(root, () => load().then((mount) => mount(root)));
+  mountWhenNear(root, () => load().then((mount) => mount(root)), { demo: true });
 }
 
 mountGl(
@@ -57,8 +45,13 @@ mountGl(
 if (new URLSearchParams(location.search).has("scene") && !location.hash) {
   document.getElementById("sandbox")?.scrollIntoView();
 }
-mountTransmittance(document.getElementById("transmittance-figure"));
-mountPhase(document.getElementById("phase-figure"));
-mountFroxels(document.getElementById("froxel-figure"));
+for (const [id, mount] of [
+  ["transmittance-figure", mountTransmittance],
+  ["phase-figure", mountPhase],
+  ["froxel-figure", mountFroxels],
+]) {
+  const figure = document.getElementById(id);
+  mountWhenNear(figure, () => mount(figure));
+}
 const performance = document.getElementById("performance");
-whenNear(performance, () => import("./demos/benchmark_figure.js").then((m) => m.mountBenchmark(performance)));
+mountWhenNear(performance, () => import("./demos/benchmark_figure.js").then((m) => m.mountBenchmark(performance)));

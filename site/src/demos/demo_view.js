@@ -1,6 +1,7 @@
 // A WebGL2 view of the god-ray pipeline inside a page: it renders only on demand and
 // only while on screen, caps the pixel ratio, follows its size, survives a lost context,
 // (the still image where WebGL2 is missing is ui/fallback.js's).
+import { FIRST_FRAME_EVENT } from "../ui/lazy_mount.js";
 import { LinearSRGBColorSpace, WebGLRenderer } from "three";
 import { Pipeline } from "../gl/pipeline.js";
 import { ScenePasses, makeCamera } from "../gl/scene_passes.js";
@@ -111,6 +112,9 @@ export class DemoView {
     this.drawFrame(this, width, height);
     this.frames += 1;
     this.container.dataset.frames = String(this.frames);
-    if (this.frames === 1) this.container.dataset.firstFrameMs = performance.now().toFixed(0);
+    if (this.frames === 1) {
+      this.container.dataset.firstFrameMs = performance.now().toFixed(0);
+      this.container.dispatchEvent(new Event(FIRST_FRAME_EVENT, { bubbles: true })); // ui/lazy_mount.js waits for it
+    }
   }
 }
