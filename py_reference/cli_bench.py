@@ -1,5 +1,5 @@
-"""The benchmark's commands: bench (run, --verify, --rewrite), bench-compare and
-bench-skips; their options and what each checks before any work is done."""
+"""The benchmark's commands: bench (run, --verify, --rewrite), bench-compare, bench-skips
+and bench-orbit; their options and what each checks before any work is done."""
 
 from __future__ import annotations
 
@@ -18,6 +18,30 @@ def cmd_bench_skips(args) -> None:
     if args.repeats < 1:
         raise HarnessError("--repeats: at least 1")
     bench_skips.main(parse_size(args.size), args.repeats)
+
+
+def cmd_bench_orbit(args) -> int:
+    """bench-orbit: each fog method under a dragged camera, against each frame converged."""
+    import json
+
+    from .bench.orbit_study import orbit, table
+    from .bench.report import atomic_write
+    from .gl_context import create_context
+    from .gl_passes import GLPasses
+    from .scene_file import load_scene, scene_files
+
+    size = parse_size(args.size, "--size")
+    files = scene_files(list(dict.fromkeys(args.scenes.split(","))) if args.scenes else None)
+    out = Path(args.out) if args.out else None
+    if out is not None and (out.is_dir() or not os.access(out.parent if out.parent.exists() else Path("."), os.W_OK)):
+        raise HarnessError(f"--out {out}: not a writable file path")  # found now, not after the run
+    gl = GLPasses(create_context())
+    rows = [row for path in files for row in orbit(gl, load_scene(path), size=size, progress=sys.stderr)]
+    print(table(rows))
+    if out is not None:
+        atomic_write(out, (json.dumps(rows, indent=1) + "\n").encode())
+        print(f"wrote {out}")
+    return 0
 
 
 def cmd_bench(args) -> int:
@@ -113,6 +137,14 @@ def add_bench_commands(sub) -> None:
     skips.add_argument("--size", default="640x360", help="WIDTHxHEIGHT")
     skips.add_argument("--repeats", type=int, default=5)
     skips.set_defaults(run=cmd_bench_skips)
+
+    orbit = sub.add_parser(
+        "bench-orbit", help="each fog method while the camera orbits 1 degree a frame, against each frame converged"
+    )
+    orbit.add_argument("--size", default="320x180", help="WIDTHxHEIGHT")
+    orbit.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
+    orbit.add_argument("--out", default="", help="also write the rows to this JSON file")
+    orbit.set_defaults(run=cmd_bench_orbit)
 
     bench = sub.add_parser("bench", help="time every method against its error; tables, plot and results JSON")
     bench.add_argument("--sizes", default="1280x720,640x360", help="comma-separated WIDTHxHEIGHT list")

@@ -68,7 +68,7 @@ def ends(manifest) -> list[str]:
 def _run_values(manifest, settings: dict, stage: str) -> dict:
     """The run's settings that belong to a pass on the way to `stage` (or to the sequence)."""
     names = {p.name for p in pass_graph.passes_for(manifest, stage)}
-    names |= {p.reads_params_of for p in pass_graph.passes_for(manifest, stage) if p.reads_params_of}
+    names |= {other for p in pass_graph.passes_for(manifest, stage) for other, _ in p.reads_params_of}
     return {k: v for k, v in settings.items() if manifest.param(k).pass_name in names | {SEQUENCE}}
 
 

@@ -141,7 +141,12 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         if not (folder / file).is_file():
             raise HarnessError(f"{where}: no shader file {file}")
     input_when = {slot: _condition(condition) for slot, condition in spec.get("input_when", {}).items()}
-    shared = raw["passes"].get((spec.get("reads_params_of") or {}).get("pass"), {}).get("params", {})
+    shared = {
+        name: param
+        for read in spec.get("reads_params_of", [])
+        for name, param in raw["passes"].get(read["pass"], {}).get("params", {}).items()
+        if name in read.get("params", [name])
+    }
     for slot, condition in input_when.items():
         if slot not in spec["inputs"] or not set(condition) <= set(params) | set(shared):
             raise HarnessError(f"{where}: input_when names an unknown slot or parameter")
@@ -196,7 +201,10 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         identity_when=spec.get("identity_when"),
         black_when_black=black_when_black,
         needs_light_on_screen=light_param,
-        reads_params_of=(spec.get("reads_params_of") or {}).get("pass"),
+        reads_params_of=tuple(
+            (read["pass"], tuple(read["params"]) if "params" in read else None)
+            for read in spec.get("reads_params_of", [])
+        ),
         input_with=_without_about(spec.get("input_with")) or None,
         grid=grid,
         tiles_of=(spec.get("tiles_of") or {}).get("input"),
@@ -224,12 +232,22 @@ def _linked(passes: dict[str, Pass], sequence: dict[str, Param]) -> dict[str, Pa
     divisors of its outputs), the sequence's; input_with's order checked."""
     linked = {}
     for name, pass_ in passes.items():
-        if pass_.reads_params_of is not None:
-            other = passes.get(pass_.reads_params_of)
-            if other is None or other.reads_params_of is not None:
+        shared, divisors = {}, {}
+        for other_name, names in pass_.reads_params_of:
+            other = passes.get(other_name)
+            if other is None or other.reads_params_of:
                 raise HarnessError(f"manifest: pass {name}: reads_params_of names no pass with parameters of its own")
-            divisors = {s: other.output_divisor for s in other.outputs if other.output_divisor and s in pass_.inputs}
-            pass_ = dataclasses.replace(pass_, shared_params=dict(other.params), input_divisors=divisors or None)
+            if names is not None and not set(names) <= set(other.params):
+                raise HarnessError(
+                    f"manifest: pass {name}: reads_params_of names parameters pass {other_name} does not have"
+                )
+            picked = {n: p for n, p in other.params.items() if names is None or n in names}
+            if set(picked) & set(shared):
+                raise HarnessError(f"manifest: pass {name}: reads_params_of reads one parameter twice")
+            shared.update(picked)
+            divisors |= {s: other.output_divisor for s in other.outputs if other.output_divisor and s in pass_.inputs}
+        if pass_.reads_params_of:
+            pass_ = dataclasses.replace(pass_, shared_params=shared, input_divisors=divisors or None)
         linked[name] = dataclasses.replace(pass_, sequence_params=sequence)
         for slot, needed in (pass_.input_with or {}).items():
             if slot not in pass_.inputs or needed not in pass_.inputs[: pass_.inputs.index(slot)]:

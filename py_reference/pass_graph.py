@@ -53,7 +53,7 @@ def resolve_params(
     """Manifest defaults of each pass with the user's checked overrides on top. A pass
     that reads another's parameters (reads_params_of) gets that pass's values too, and
     every pass gets the sequence's (frame)."""
-    shared = {p.reads_params_of for p in passes if p.reads_params_of}
+    shared = {other for p in passes for other, _ in p.reads_params_of}
     own = [p.name for p in passes] + sorted(shared)
     resolved = {name: {n: p.default for n, p in manifest.passes[name].params.items()} for name in own}
     sequence = {n: p.default for n, p in manifest.sequence_params.items()}
@@ -70,7 +70,11 @@ def resolve_params(
         checked = param.parse(value) if isinstance(value, str) else param.check(value)
         (sequence if param.pass_name == SEQUENCE else resolved[param.pass_name])[name] = checked
     return {
-        p.name: {**sequence, **(resolved[p.reads_params_of] if p.reads_params_of else {}), **resolved[p.name]}
+        p.name: {
+            **sequence,
+            **{n: v for other, _ in p.reads_params_of for n, v in resolved[other].items() if n in p.shared_params},
+            **resolved[p.name],
+        }
         for p in passes
     }
 

@@ -44,8 +44,9 @@ class Pass:
     identity_when: dict | None = None  # {"input": slot, "constants": {slot: rgba}}: output = input
     black_when_black: str | None = None  # an input slot: black everywhere, this pass's output is black
     needs_light_on_screen: str | None = None  # a parameter holding the sun's projection: unusable, output black
-    reads_params_of: str | None = None  # another pass whose parameter values this one also reads
-    shared_params: dict[str, Param] | None = None  # that pass's parameters (filled in by load_manifest)
+    # other passes whose parameter values this one also reads: (pass, names or None for all)
+    reads_params_of: tuple[tuple[str, tuple[str, ...] | None], ...] = ()
+    shared_params: dict[str, Param] | None = None  # those parameters (filled in by load_manifest)
     input_with: dict[str, str] | None = None  # slot -> the slot that must be computed for it to be read
     input_divisors: dict[str, tuple[str, dict[str, int]]] | None = None  # slot -> output_divisor of its
     # producer, for inputs made by reads_params_of (whose values this pass knows): e.g. rays

@@ -19,13 +19,15 @@ uniform sampler2D composite_history;
 uniform int accumulate_frames;
 uniform int denoise_taps;
 uniform vec2 light_uv;  // the blur's (reads_params_of), for the radial upsample
+uniform vec3 sigma_s;  // the fog's (reads_params_of): what lies behind it, dimmed per channel
+uniform vec3 sigma_a;
 // Options, compiled in (see shaders/README.md): METHOD, RAYS_UPSAMPLE, ACCUMULATE, and
 // RAYS_DIVISOR, the divisor of the rays (the manifest's for the blur's rays_resolution).
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
-    vec3 color = sceneThroughFog(scene, volumetric, ivec2(gl_FragCoord.xy));
+    vec3 color = sceneThroughFog(scene, volumetric, ivec2(gl_FragCoord.xy), sigma_s + sigma_a);
     if (METHOD != METHOD_VOLUMETRIC) {
         if (RAYS_UPSAMPLE == RAYS_UPSAMPLE_RADIAL && RAYS_DIVISOR > 1) {
             color += radialDenoiseRays(rays, gl_FragCoord.xy, vec2(textureSize(scene, 0)), light_uv, RAYS_DIVISOR, denoise_taps);

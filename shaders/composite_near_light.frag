@@ -13,13 +13,15 @@ uniform sampler2D volumetric;
 uniform sampler2D occlusion;
 uniform sampler2D composite_history;
 uniform int accumulate_frames;
+uniform vec3 sigma_s;  // the fog's (reads_params_of): what lies behind it, dimmed per channel
+uniform vec3 sigma_a;
 // Options, compiled in (see shaders/README.md): METHOD, MODE, TAP_PLACEMENT, TAP_SPACING,
 // ACCUMULATE.
 
 layout(location = 0) out vec4 fragColor;
 
 void main() {
-    vec3 color = sceneThroughFog(scene, volumetric, ivec2(gl_FragCoord.xy));
+    vec3 color = sceneThroughFog(scene, volumetric, ivec2(gl_FragCoord.xy), sigma_s + sigma_a);
     vec2 uv = gl_FragCoord.xy / vec2(textureSize(occlusion, 0));  // radial_blur.frag at full resolution
     color += radialBlurRays(occlusion, uv, gl_FragCoord.xy);
     fragColor = ACCUMULATE == ACCUMULATE_ON ? accumulate(color, composite_history, ivec2(gl_FragCoord.xy), accumulate_frames)

@@ -8,8 +8,10 @@
 // constant visibility found by walking the sun's shadow map (lib/sun_spans.glsl), and
 // marches only the spot, in `steps` steps over the ray's part inside its cone (all the
 // light, as per_pixel, where the density has noise: the spans' closed form holds for the
-// height profile alone). Output: in-scattered radiance (rgb) and the channel-mean
-// transmittance (a), which dims the scene in the composite.
+// height profile alone). Output: in-scattered radiance (rgb) and the density integrated
+// along the ray, D (a, in metres at ground density), which the composite turns into each
+// channel's transmittance, exp(-(sigma_s + sigma_a) D): one float carries all three,
+// since every channel's extinction has the one height profile.
 #include "lib/view_ray.glsl"
 #include "lib/step_integral.glsl"
 #include "lib/step_integral_dimmed.glsl"
@@ -59,6 +61,13 @@ void main() {
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
     float surface = marchDepth(depth, pixel, divisor);
     float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
+    if (all(equal(sigma_s + sigma_a, vec3(0.0)))) {
+        // No medium: nothing scattered and nothing in the way, the manifest's skip_when
+        // output, so that a runtime which draws the pass anyway draws what skipping gives
+        // (the density integral would otherwise be the layer's geometry, times nothing).
+        fragColor = vec4(0.0);
+        return;
+    }
     if (INTEGRATION == INTEGRATION_FROXEL) {
         // The grid holds, at each slice's far boundary, the light scattered in and the
         // density integrated from the eye (froxel_integrate.frag); boundary 0, the eye,
@@ -68,18 +77,17 @@ void main() {
                                            froxel_slices, froxel_near, max_distance);
         vec4 integrated = b <= 1.0 ? b * froxelBilinear(froxel_integrated, uv, 0, grid)
                                    : froxelTrilinear(froxel_integrated, uv, b - 1.0, grid);
-        vec3 transmitted = exp(-(sigma_s + sigma_a) * integrated.a);
         // The steps view: the fraction of the grid's slices in front of the pixel.
         fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(min(b / float(froxel_slices), 1.0)), 1.0)
-            : vec4(integrated.rgb, (transmitted.r + transmitted.g + transmitted.b) / 3.0);
+            : integrated;
         return;
     }
     // March only the part of the ray inside the fog layer: the steps are shorter where
     // the ray leaves it early, and a ray that never enters it takes none.
     vec2 segment = fogSegment(cameraPosition, direction, rayEnd, fog_top);
     if (segment.x >= segment.y) {
-        // Nothing scattered, all transmitted; in the steps view, no steps taken.
-        fragColor = vec4(vec3(0.0), 1.0);
+        // Nothing scattered, no fog in the way; in the steps view, no steps taken.
+        fragColor = MARCH_VIEW == MARCH_VIEW_STEPS ? vec4(vec3(0.0), 1.0) : vec4(0.0);
         return;
     }
     vec3 sigmaT = sigma_s + sigma_a;
@@ -94,17 +102,16 @@ void main() {
     vec2 marched = segment;  // the part of the ray the steps below cover
     vec3 sunSpans = vec3(0.0);
     float spansWalked = 0.0;  // the steps view under spans: the walk's fetches (texels and tiles), over the map's width
-    float spansBehind = 1.0;  // and the transmittance of the fog, in closed form
+    float spansBehind = 0.0;  // and the segment's density integral, in closed form
     if (sunInSpans) {
         int walked = 0;
         if (scatters) {
             sunSpans = sigma_s * sunSpansLight(lights, cameraPosition, direction, segment, sigmaT, fog_top,
                                                height_falloff, walked);
         }
-        vec3 behind = exp(-sigmaT * fogSegmentDepth(cameraPosition + segment.x * direction,
-                                                    cameraPosition + segment.y * direction, fog_top, height_falloff));
+        spansBehind = fogSegmentDepth(cameraPosition + segment.x * direction, cameraPosition + segment.y * direction,
+                                      fog_top, height_falloff);
         spansWalked = min(float(walked) / float(textureSize(sun_shadow, 0).x), 1.0);
-        spansBehind = (behind.r + behind.g + behind.b) / 3.0;
         // The spot's light is marched only where the ray is inside its cone (none outside).
         if (scatters && lights.spotOn) {
             marched = coneSegment(cameraPosition, direction, spotPosition, lights.spotAxis, lights.spotCosCone,
@@ -134,12 +141,13 @@ void main() {
     // Transmittance from the summed optical depth, not a running product: a product of
     // `steps` factors near 1 gathers steps ulps of error (6e-5 at 1024 steps), while
     // exp(-depth) of the sum stays within a few ulps however many steps there are.
-    // (From the fog's start to where the steps start, when that is the spot's cone.)
-    vec3 opticalDepth = marched.x > segment.x
-        ? sigmaT * fogSegmentDepth(cameraPosition + segment.x * direction, cameraPosition + marched.x * direction,
-                                   fog_top, height_falloff)
-        : vec3(0.0);
-    vec3 transmittance = exp(-opticalDepth);
+    // It is kept as the density integral D, every channel's depth being sigmaT D (from the
+    // fog's start to where the steps start, when that is the spot's cone).
+    float densityDepth = marched.x > segment.x
+        ? fogSegmentDepth(cameraPosition + segment.x * direction, cameraPosition + marched.x * direction, fog_top,
+                          height_falloff)
+        : 0.0;
+    vec3 transmittance = exp(-sigmaT * densityDepth);
     vec3 inscattered = vec3(0.0);
     int taken = 0;
     for (int i = 0; i < steps; ++i) {
@@ -179,8 +187,8 @@ void main() {
             }
             inscattered += transmittance * scattering * (sunLight * sunWeight + spotLight * viewWeight);
         }
-        opticalDepth += extinction * dt;
-        transmittance = exp(-opticalDepth);
+        densityDepth += density * dt;
+        transmittance = exp(-sigmaT * densityDepth);
         taken = i + 1;
     }
     if (MARCH_VIEW == MARCH_VIEW_STEPS) {
@@ -189,6 +197,5 @@ void main() {
     }
     // With the sun in spans, the spot's march adds to it, and the closed form dims what
     // lies behind (the march's steps stop at transmittance_cutoff; the span does not).
-    float behind = sunInSpans ? spansBehind : (transmittance.r + transmittance.g + transmittance.b) / 3.0;
-    fragColor = vec4(sunSpans + inscattered, behind);
+    fragColor = vec4(sunSpans + inscattered, sunInSpans ? spansBehind : densityDepth);
 }

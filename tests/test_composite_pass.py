@@ -7,8 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 from image_checks import assert_informative
-from synthetic import hdr_noise
-from thresholds import COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
+from synthetic import ODD_SIZE, hdr_noise
+from thresholds import COMPOSITE_FOG_RELATIVE, COMPOSITE_RELATIVE, RADIAL_BLUR_RELATIVE, RAYS_UPSAMPLE_RELATIVE
 
 from py_reference import frame_loop, image_pass
 from py_reference.reference.composite import near_light_mask
@@ -21,17 +21,51 @@ def params_of(gl, **overrides):
     return dict(gl.manifest.defaults("composite"), **dict({"rays_resolution": "full"}, **overrides))
 
 
+COLOURED_FOG = {"sigma_s": [0.02, 0.05, 0.1], "sigma_a": [0.01, 0.0, 0.03]}  # 1/m, bluer with depth
+
+
+def fog_of_depths(seed: int, size=ODD_SIZE, most: float = 60.0) -> np.ndarray:
+    """A fog image: HDR noise in-scattered, and in alpha the density integrated along each
+    ray, D, spread over [0, most] metres at ground density."""
+    fog = hdr_noise(seed, size, peak=1.0)
+    fog[..., 3] = np.random.default_rng(seed + 100).random(fog.shape[:2]) * most
+    return fog
+
+
 def test_shader_adds_exactly_on_hdr_noise(gl, ref):
-    fog = hdr_noise(4, peak=1.0)  # alpha: a transmittance in [0, 1]
+    fog = fog_of_depths(4)
     for method in ("screen", "volumetric", "both"):
         inputs = {"scene": hdr_noise(1), "rays": hdr_noise(2), "volumetric": fog}
-        params = params_of(gl, method=method)
+        params = params_of(gl, method=method, **COLOURED_FOG)
         shader = image_pass.run_image_pass(gl, "composite", inputs, params)
         expected = image_pass.run_image_pass(ref, "composite", inputs, params)
         assert_informative(expected, "composite")
-        # One multiply-add and one add: a few ulps of the result.
+        # One exp (of up to |x| = 8), one multiply-add and one add.
         relative = np.abs(shader[..., :3] - expected[..., :3]) / np.maximum(np.abs(expected[..., :3]), 1e-30)
-        assert relative.max() <= 3 * COMPOSITE_RELATIVE, (method, relative.max())
+        assert relative.max() <= COMPOSITE_FOG_RELATIVE, (method, relative.max())
+
+
+def test_coloured_fog_tints_what_lies_behind_it(gl, ref):
+    """Issue 22, Done-when "coloured fog": a white scene behind fog whose extinction differs
+    per channel, nothing scattered in. Each channel keeps exp(-(sigma_s + sigma_a) D) of the
+    white (index.html#eq-behind: the fog pass's alpha is D, the density integrated along the
+    ray, the article's M), so the scene
+    behind turns the colour of the least extinguished channel, here red, as the reference
+    and the closed form say; the channel mean the composite used before dimmed it grey."""
+    width, height = 64, 32
+    fog = np.zeros((height, width, 4), np.float32)
+    fog[..., 3] = np.linspace(0.0, 60.0, width)[None, :]  # D from 0 to 60 m across the image
+    white = np.ones((height, width, 4), np.float32)
+    params = params_of(gl, method="volumetric", **COLOURED_FOG)
+    inputs = {"scene": white, "rays": np.zeros_like(white), "volumetric": fog}
+    shader = image_pass.run_image_pass(gl, "composite", inputs, params)[..., :3].astype(np.float64)
+    expected = image_pass.run_image_pass(ref, "composite", inputs, params)[..., :3]
+    closed = np.exp(-np.add(COLOURED_FOG["sigma_s"], COLOURED_FOG["sigma_a"]) * fog[..., 3:4].astype(np.float64))
+    np.testing.assert_allclose(shader, expected, rtol=COMPOSITE_FOG_RELATIVE, atol=1e-30)
+    np.testing.assert_allclose(shader, closed, rtol=COMPOSITE_FOG_RELATIVE, atol=1e-30)
+    far = shader[:, -1]  # 60 m of it: red 0.17, green 0.05, blue 0.0007
+    assert (far[:, 0] > 3 * far[:, 1]).all() and (far[:, 1] > 3 * far[:, 2]).all(), far[0]
+    assert np.allclose(shader[:, 0], 1.0), "no fog, nothing dimmed"
 
 
 def test_screen_method_adds_exactly(gl, ref):

@@ -25,6 +25,7 @@ from py_reference import frame_loop, image_pass
 from py_reference.errors import HarnessError
 from py_reference.froxel_grid import atlas_size, check_grid
 from py_reference.reference.lib.henyey_greenstein import henyey_greenstein
+from py_reference.reference.lib.scene_through_fog import fog_transmittance
 from py_reference.reference.raycast import view_directions
 
 SIZE = (96, 54)
@@ -122,8 +123,8 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, case, above_eye, 
     closed = open_sky.sun_color * phase * sigma_s / sigma_t * -np.expm1(-sigma_t * length[..., None])
     error = np.abs(shader[..., :3] - closed) / closed.max()
     assert np.percentile(error, 99) <= bound, f"{case}: 99th percentile {np.percentile(error, 99):.3g} of peak"
-    transmitted = np.exp(-sigma_t * length[..., None]).mean(axis=-1)
-    assert np.percentile(np.abs(shader[..., 3] - transmitted), 99) <= bound
+    transmitted = np.exp(-sigma_t * length[..., None])  # per channel
+    assert np.percentile(np.abs(fog_transmittance(shader, sigma_t) - transmitted), 99) <= bound
 
 
 def test_history_follows_a_moving_camera(gl):
@@ -203,7 +204,7 @@ def test_no_medium_runs_no_grid_pass(gl, scene):
         recording, scene, (32, 18), "volumetric", {"integration": "froxel", "sigma_s": [0.0] * 3, "sigma_a": [0.0] * 3}
     )
     assert not {"froxel_scatter", "froxel_integrate", "volumetric"} & set(recording.ran), recording.ran
-    assert (out == np.float32([0, 0, 0, 1])).all()
+    assert (out == np.float32([0, 0, 0, 0])).all()  # no light, no fog in the way
 
 
 def test_the_per_pixel_history_and_upsample_stand_aside(gl, scene):

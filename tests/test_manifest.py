@@ -77,6 +77,33 @@ def test_more_tile_levels_than_the_shadow_map_has_is_one_message(tmp_path):
         load_manifest(edited(tmp_path, edit))
 
 
+@pytest.mark.parametrize(
+    "read, message",
+    [
+        ({"pass": "volumetric", "params": ["sigma_t"]}, "names parameters pass volumetric does not have"),
+        ({"pass": "froxel_scatter"}, "reads_params_of names no pass with parameters of its own"),
+        ({"pass": "radial_blur", "params": ["decay"]}, "reads_params_of reads one parameter twice"),
+    ],
+    ids=["a parameter the pass lacks", "a pass that reads another's", "one parameter twice"],
+)
+def test_a_bad_reads_params_of_is_one_message(tmp_path, read, message):
+    """The composite reads the blur's values and the fog's extinction (reads_params_of,
+    a list); each way of naming them wrongly gets its own message."""
+
+    def edit(raw):
+        raw["passes"]["composite"]["reads_params_of"].append(read)
+
+    with pytest.raises(HarnessError, match=message):
+        load_manifest(edited(tmp_path, edit))
+
+
+def test_the_composite_reads_the_fogs_extinction_alone():
+    """Of the fog's parameters the composite reads sigma_s and sigma_a (to dim what lies
+    behind per channel), not its options, which would recompile it with every fog change."""
+    fog = set(MANIFEST.passes["volumetric"].params)
+    assert set(MANIFEST.passes["composite"].all_params) & fog == {"sigma_s", "sigma_a"}
+
+
 def test_duplicate_parameter_name_is_refused(tmp_path):
     def edit(raw):
         raw["passes"]["composite"]["params"]["decay"] = raw["passes"]["radial_blur"]["params"]["decay"]

@@ -105,7 +105,7 @@ def test_every_parameter_reaches_a_shader(gl, pass_name):
     no file reads would too. The programs of the passes that read this one's values
     (reads_params_of: the froxel grid's passes read the fog's) count."""
     pass_ = MANIFEST.passes[pass_name]
-    readers = [pass_] + [p for p in MANIFEST.passes.values() if p.reads_params_of == pass_name]
+    readers = [pass_] + [p for p in MANIFEST.passes.values() if pass_name in dict(p.reads_params_of)]
     defaults = MANIFEST.defaults(pass_name)
     # A uniform may serve one option only (accumulate_frames, with accumulate on): the
     # programs at the defaults and with each option alone.

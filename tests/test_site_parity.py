@@ -66,6 +66,16 @@ CASES = [
 ]
 
 
+def fog_apart(site: np.ndarray, harness: np.ndarray) -> float:
+    """How far the site's fog is from the harness's: its light against the light's peak and
+    its alpha, the density integrated along the ray (metres), against the alpha's peak."""
+    parts = (slice(0, 3), slice(3, 4))
+    return max(
+        float(np.abs(site[..., p] - harness[..., p]).max()) / max(float(np.abs(harness[..., p]).max()), 1e-30)
+        for p in parts
+    )
+
+
 def encode(image: np.ndarray) -> dict:
     rows_up = np.ascontiguousarray(np.flipud(image), dtype="<f4")  # GL order, bottom row first
     return {"width": image.shape[1], "height": image.shape[0], "data": base64.b64encode(rows_up.tobytes()).decode()}
@@ -303,7 +313,7 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
     assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
     assert "froxel_integrate" in ran and "temporal" not in ran and "volumetric_upsample" not in ran
     _, fog = site_frame(page, raw, "volumetric", FROXEL)
-    error = float(np.abs(fog - slots["volumetric"]).max()) / float(slots["volumetric"][..., :3].max())
+    error = fog_apart(fog, slots["volumetric"])
     print(f"froxel fog: the pipeline's {error:.3g} of the peak from the harness's")
     assert error <= SITE_FROXEL_RELATIVE, f"{error:.3g} of the peak apart"
     assert np.abs(composite - slots["composite"]).max() <= SITE_FROXEL_RELATIVE * float(slots["composite"].max())
@@ -325,7 +335,7 @@ def test_the_pipeline_draws_the_sun_in_spans_as_the_harness(launch, site_origin,
     ran, fog = site_frame(page, json.loads(wall.read_text()), "volumetric", SPANS)
     assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
     assert "sun_shadow" in ran and "froxel_integrate" not in ran
-    error = float(np.abs(fog - slots["volumetric"]).max()) / float(slots["volumetric"][..., :3].max())
+    error = fog_apart(fog, slots["volumetric"])
     print(f"spans fog: the pipeline's {error:.3g} of the peak from the harness's")
     assert error <= SITE_SPANS_RELATIVE, f"{error:.3g} of the peak apart"
     page.close()
@@ -394,7 +404,8 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
             harness, site = np.where(empty, 0.0, harness), np.where(empty, 0.0, site)
         peak = float(np.abs(harness).max())
         assert peak > 0, f"{stage}: the harness's image is black"
-        measured[stage] = float(np.abs(site - harness).max()) / peak
+        fog = stage.startswith("volumetric")  # light and density integral, each against its own peak
+        measured[stage] = fog_apart(site, harness) if fog else float(np.abs(site - harness).max()) / peak
         if stage == "volumetric":
             assert not np.array_equal(frames[0][stage], harness), "the second frame blended no history"
     # The display step (each tone map, sRGB) on the harness's HDR composite.
@@ -434,5 +445,5 @@ def test_a_history_handed_on_by_an_identity_survives_the_next_frame(launch, site
     page.close()
     harness = second["volumetric"]
     assert not np.array_equal(harness, second["volumetric_frame"]), "the harness blended no history"
-    error = float(np.abs(site - harness).max()) / float(np.abs(harness).max())
+    error = fog_apart(site, harness)
     assert error <= SITE_STAGE_RELATIVE["volumetric"], f"{error:.3g} of the peak apart"

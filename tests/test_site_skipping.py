@@ -90,7 +90,10 @@ def test_a_skip_leaves_the_picture_as_it_was(lab, case):
     assert set(ran) < set(all_ran), f"{case}: nothing was skipped ({ran})"
     if stage == "composite":
         assert_informative(unskipped, f"{case}: unskipped {stage}")
-    error = float(np.abs(skipped.astype(np.float64) - unskipped).max()) / float(np.abs(unskipped).max())
+    # A fog of no medium, drawn, is all zero as the skip's output is (nothing scattered,
+    # nothing in the way): its difference is then absolute.
+    difference = float(np.abs(skipped.astype(np.float64) - unskipped).max())
+    error = difference / (float(np.abs(unskipped).max()) or 1.0)
     print(f"{case}: ran {ran} instead of {all_ran}; max difference {error:.3g} of peak")
     assert error <= SITE_SKIP_RELATIVE, f"{case}: skipped and unskipped {stage} differ by {error:.3g} of peak"
 

@@ -12,6 +12,7 @@ from support.scenes import shipped_scene
 from thresholds import FOG_CLIP_CONVERGED_STEPS, FOG_CLIP_GAIN, FOG_CLIP_TRANSMITTANCE
 
 from py_reference import frame_loop, image_pass, pass_graph
+from py_reference.reference.lib.scene_through_fog import fog_transmittance
 from py_reference.reference.radial_blur import tap_weight_and_decay
 
 SIZE = (64, 36)
@@ -199,7 +200,7 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     assert 0.3 < missed.mean() < 0.9, f"{missed.mean():.0%} of rays missed the layer"
     slots = frame_loop.render_slots(gl, window_wall, SIZE, "volumetric", low)
     clipped = slots["volumetric_raw"].astype(np.float64)
-    assert (clipped[missed] == [0, 0, 0, 1]).all()
+    assert (clipped[missed] == [0, 0, 0, 0]).all()  # no light, no fog in the way
     assert_informative(clipped[~missed], "ground fog")
     # The clip only moves the steps: against the converged unclipped march, the clipped
     # march is closer than the unclipped one of the same step count.
@@ -219,14 +220,17 @@ def test_rays_that_miss_the_fog_layer_are_not_marched(gl, window_wall):
     assert rmse(clipped) <= FOG_CLIP_GAIN * rmse(unclipped), (
         f"clipped {rmse(clipped):.3g}, unclipped {rmse(unclipped):.3g}"
     )
-    assert np.abs(clipped[..., 3] - converged[..., 3]).max() <= FOG_CLIP_TRANSMITTANCE
+    extinction = np.add(params["sigma_s"], params["sigma_a"])
+    behind = fog_transmittance(clipped, extinction) - fog_transmittance(converged, extinction)
+    assert np.abs(behind).max() <= FOG_CLIP_TRANSMITTANCE
 
 
 def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, window_wall):
     absorbing = {"sigma_s": [0.0] * 3, "sigma_a": [0.05, 0.1, 0.2], "resolution": "full", "integration": "per_pixel"}
     slots = frame_loop.render_slots(gl, window_wall, SIZE, "volumetric", absorbing)
     raw = slots["volumetric_raw"]
-    assert (raw[..., :3] == 0).all() and raw[..., 3].min() < 0.5
+    extinction = absorbing["sigma_a"]
+    assert (raw[..., :3] == 0).all() and fog_transmittance(raw, extinction).min() < 0.5
     expected = image_pass.run_image_pass(
         ref,
         "volumetric",
@@ -234,7 +238,7 @@ def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, 
         dict(gl.manifest.defaults("volumetric"), **absorbing),
         window_wall,
     )
-    assert np.abs(raw[..., 3] - expected[..., 3]).max() <= 1e-6
+    assert np.abs(fog_transmittance(raw, extinction) - fog_transmittance(expected, extinction)).max() <= 1e-6
 
 
 def test_shadow_maps_are_drawn_again_only_when_a_light_moves(gl, window_wall):

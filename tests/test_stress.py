@@ -15,6 +15,7 @@ from synthetic import hdr_noise
 from thresholds import RADIAL_BLUR_RELATIVE, SPANS_GRAZING_RELATIVE, SPANS_RELATIVE, VOLUMETRIC_RELATIVE
 
 from py_reference import frame_loop, image_pass
+from py_reference.reference.lib.scene_through_fog import fog_transmittance
 from py_reference.reference.radial_blur import tap_weight_and_decay
 from py_reference.scene_file import load_scene
 
@@ -107,7 +108,9 @@ def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
     shader = image_pass.run_image_pass(gl, "volumetric", inputs, params, open_sky)
     expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, open_sky)
     assert np.isfinite(shader).all() and (shader >= 0).all()
-    assert (shader[..., 3] <= 1).all()
+    extinction = np.add(params["sigma_s"], params["sigma_a"])
+    behind, expected_behind = fog_transmittance(shader, extinction), fog_transmittance(expected, extinction)
+    assert (behind <= 1).all()
     g = params["g"]
     p_max = (1 - g * g) / (4 * np.pi * (1 - abs(g)) ** 3)
     if sigma > 0:
@@ -117,9 +120,11 @@ def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
     # value at 1024 steps and sigma 1e-9).
     relative = max(VOLUMETRIC_RELATIVE, 2 * steps * 2.0**-24)
     assert np.abs(shader - expected)[..., :3].max() <= relative * scale
-    # Transmittance as exp(-summed optical depth): a few ulps at any step count. (As a
-    # running product it was 6e-5 off at 1024 steps; the stress suite found that.)
-    assert np.abs(shader - expected)[..., 3].max() <= 1e-6
+    # The density integral (alpha) is the same float32 running sum, and the transmittance
+    # exp(-extinction x that sum): a few ulps at any step count. (As a running product it
+    # was 6e-5 off at 1024 steps; the stress suite found that.)
+    assert np.abs(shader - expected)[..., 3].max() <= relative * max(float(expected[..., 3].max()), 1e-30)
+    assert np.abs(behind - expected_behind).max() <= 1e-6
 
 
 def test_sun_behind_the_camera_throws_no_rays(gl, tmp_path):
@@ -180,7 +185,9 @@ def test_the_sun_in_spans_at_extreme_suns(gl, ref, sun, sun_transmittance):
         grazing = sun == "grazing the horizon" and sun_transmittance == "on"  # tau0 + rate du cancels
         bound = SPANS_GRAZING_RELATIVE if grazing else SPANS_RELATIVE
         assert np.abs(shader - expected)[..., :3].max() <= bound * peak
-    assert np.abs(shader - expected)[..., 3].max() <= 1e-5  # exp of a closed form, as test_volumetric_spans
+    extinction = np.add(params["sigma_s"], params["sigma_a"])
+    behind = fog_transmittance(shader, extinction) - fog_transmittance(expected, extinction)
+    assert np.abs(behind).max() <= 1e-5  # exp of a closed form, as test_volumetric_spans
 
 
 def test_the_sun_in_spans_with_a_channel_of_no_fog(gl, ref):

@@ -42,8 +42,11 @@ def test_shader_matches_reference(gl, ref, colonnade):
         ref, "temporal", inputs, dict(gl.manifest.defaults("temporal"), temporal="on"), shots[1], bindings
     )
     assert_informative(expected, "temporal reference")
-    # Reprojection, a bilinear history tap, clamp and blend in float32: measured 2.6e-6.
-    assert np.abs(last["volumetric"] - expected).max() <= 1e-5 * peak(expected)
+    # Reprojection, a bilinear history tap, clamp and blend in float32: measured 2.6e-6 of
+    # the light's peak; the density integral in alpha against its own peak (metres).
+    error = np.abs(last["volumetric"] - expected)
+    assert error[..., :3].max() <= 1e-5 * peak(expected)
+    assert error[..., 3].max() <= 1e-5 * np.abs(expected[..., 3]).max()
     assert np.abs(last["volumetric"] - last["volumetric_frame"]).max() > 1e-3 * peak(expected), "history had no effect"
 
 

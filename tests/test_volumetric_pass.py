@@ -16,7 +16,7 @@ import pytest
 from glsl_eval import evaluate_glsl
 from image_checks import assert_informative, peak
 from support.scenes import SCENE_FILES, scene_file, shipped_scene
-from support.uniform_fog import closed_form, uniform_layer
+from support.uniform_fog import SIGMA_A, SIGMA_S, closed_form, uniform_layer
 from thresholds import (
     CLOSED_FORM_RELATIVE,
     GROUND_TRUTH_RMSE,
@@ -31,6 +31,7 @@ from thresholds import (
 from py_reference import frame_loop, image_pass
 from py_reference.reference.ground_truth import ground_truth
 from py_reference.reference.lib.henyey_greenstein import henyey_greenstein
+from py_reference.reference.lib.scene_through_fog import fog_transmittance
 from py_reference.reference.lib.step_integral import step_integral
 from py_reference.reference.lib.step_integral_dimmed import step_integral_dimmed
 from py_reference.scene_file import load_scene
@@ -75,7 +76,11 @@ def test_matches_same_inputs_reference(gl, ref, scene, config):
     outliers = 100 * (error > VOLUMETRIC_RELATIVE).mean()
     assert outliers <= VOLUMETRIC_OUTLIER_PERCENT, f"{outliers:.2f}% of pixels off by more than {VOLUMETRIC_RELATIVE}"
     assert error.max() <= VOLUMETRIC_OUTLIER_STEPS / params["steps"], f"worst {error.max():.3g} of peak"
-    assert np.abs(shader[..., 3] - expected[..., 3]).max() <= 1e-5
+    # What lies behind, per channel, from the density integrals (alpha): float32 sums of
+    # `steps` terms against float64, measured 1e-6 at most.
+    extinction = np.add(params["sigma_s"], params["sigma_a"])
+    behind = np.abs(fog_transmittance(shader, extinction) - fog_transmittance(expected, extinction))
+    assert behind.max() <= 1e-5
 
 
 def test_spot_light_adds_light(gl):
@@ -100,7 +105,11 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, steps):
     closed = closed_form(open_sky, size, params["g"], gl.manifest.constants["HG_MAX_ANISOTROPY"], dimmed=False)
     assert closed.cut_short > 0.2, "the layer's top should cut some rays short"
     np.testing.assert_allclose(shader[..., :3], closed.inscattered, rtol=CLOSED_FORM_RELATIVE, atol=0)
-    np.testing.assert_allclose(shader[..., 3], closed.transmittance, rtol=CLOSED_FORM_RELATIVE)
+    # Coloured fog: each channel dimmed by its own extinction (Done-when: "what lies behind
+    # the fog tinted per channel").
+    behind = fog_transmittance(shader, SIGMA_S + SIGMA_A)
+    np.testing.assert_allclose(behind, closed.transmittance, rtol=CLOSED_FORM_RELATIVE)
+    assert np.ptp(behind, axis=-1).max() > 0.1, "the channels should be dimmed differently"
 
 
 @pytest.mark.parametrize("steps", [1, 3, 64])
@@ -357,9 +366,12 @@ def test_upsample_matches_reference(gl, ref, scene):
         shader = image_pass.run_image_pass(gl, "volumetric_upsample", inputs, {"upsample": mode})
         expected = image_pass.run_image_pass(ref, "volumetric_upsample", inputs, {"upsample": mode})
         assert_informative(expected, "upsampled")
-        error = np.abs(shader - expected).max(axis=-1) / peak(expected)
-        # Weights are float32 exp() of the same depths. Measured: 1.3e-7 of peak.
-        assert error.max() <= 1e-5, f"{mode}: {error.max():.3g}"
+        # Weights are float32 exp() of the same depths: the light (measured 1.3e-7 of its
+        # peak) and the density integral in alpha (its own peak: metres, not a fraction)
+        # each within 1e-5 of their peaks.
+        for part in (slice(0, 3), slice(3, 4)):
+            error = np.abs(shader - expected)[..., part].max(axis=-1) / np.abs(expected[..., part]).max()
+            assert error.max() <= 1e-5, f"{mode}, channels {part}: {error.max():.3g}"
 
 
 def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):

@@ -11,10 +11,11 @@ import numpy as np
 import pytest
 from image_checks import assert_informative, peak
 from support.scenes import shipped_scene
-from support.uniform_fog import closed_form, uniform_layer
+from support.uniform_fog import SIGMA_A, SIGMA_S, closed_form, uniform_layer
 from thresholds import SPANS_CLOSED_FORM_P99, SPANS_RELATIVE, SPANS_WALKED_TEXELS
 
 from py_reference import frame_loop, image_pass
+from py_reference.reference.lib.scene_through_fog import fog_transmittance
 
 SIZE = (96, 54)
 SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
@@ -41,7 +42,9 @@ def test_matches_same_inputs_reference(gl, ref, scene, config):
         assert texels <= SPANS_WALKED_TEXELS + 1e-3, f"walks differ by {texels:.2f} texels"
         return
     assert error.max() <= SPANS_RELATIVE, f"worst {error.max():.3g} of peak"
-    assert np.abs(shader[..., 3] - expected[..., 3]).max() <= 1e-5  # exp of a closed form: measured 1.6e-6
+    extinction = np.add(params["sigma_s"], params["sigma_a"])
+    behind = fog_transmittance(shader, extinction) - fog_transmittance(expected, extinction)
+    assert np.abs(behind).max() <= 1e-5  # exp of a closed form: measured 1.6e-6
 
 
 @pytest.mark.parametrize("sun_transmittance", ["off", "on"])
@@ -56,7 +59,8 @@ def test_homogeneous_fog_matches_the_closed_form(gl, open_sky, sun_transmittance
     assert closed.cut_short > 0.2, "the layer's top should cut some rays short"
     error = np.abs(shader[..., :3] - closed.inscattered).max(axis=-1) / closed.inscattered.max()
     assert np.percentile(error, 99) <= SPANS_CLOSED_FORM_P99, f"p99 {np.percentile(error, 99):.3g} of peak"
-    np.testing.assert_allclose(shader[..., 3], closed.transmittance, rtol=1e-5)  # float32 exp: a few ulps
+    # Each channel dimmed by its own extinction (coloured fog); float32 exp: a few ulps.
+    np.testing.assert_allclose(fog_transmittance(shader, SIGMA_S + SIGMA_A), closed.transmittance, rtol=1e-5)
 
 
 @pytest.fixture(scope="module")

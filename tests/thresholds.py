@@ -20,6 +20,10 @@ OCCLUSION_MAX_DIFFERING_PERCENT = 0.5  # the issue's limit; each must be at an e
 # Composite: one float32 addition of two float32 values, read with texelFetch.
 # Bound: 1 ulp of the sum. Measured: 6.0e-8 relative per pixel.
 COMPOSITE_RELATIVE = 2 * F32_EPS
+# The composite through fog: exp(-x) of the float32 product x = (sigma_s + sigma_a) D moves
+# by |x| ulps from the product's rounding, plus the exp's own few. For |x| up to 8 (60 m of
+# the coloured test fog): bound (8 + 8) ulps. Measured: 7.4e-7 relative.
+COMPOSITE_FOG_RELATIVE = 16 * F32_EPS
 
 # Display: exp2, a rational tone curve and pow(1/2.4) in float32 on values in [0, 1];
 # each is accurate to a few ulps of 1, amplified at most by the slope of the sRGB curve

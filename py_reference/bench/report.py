@@ -48,7 +48,7 @@ COLUMNS = (
 )
 
 
-def _atomic_write(path: Path, data: bytes) -> None:
+def atomic_write(path: Path, data: bytes) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
     try:
@@ -67,7 +67,7 @@ def write_csv(results: dict, path: Path) -> None:
     writer.writeheader()
     for r in results["records"]:
         writer.writerow(r)
-    _atomic_write(path, text.getvalue().encode())
+    atomic_write(path, text.getvalue().encode())
 
 
 def write_json(results: dict, path: Path) -> None:
@@ -75,7 +75,7 @@ def write_json(results: dict, path: Path) -> None:
     if results.get("froxel"):
         data["froxel_targets"] = froxel_targets(results)
     data["figures"] = article_figures(data)  # what the article's text quotes (site/vite.config.mjs)
-    _atomic_write(path, (json.dumps(data, indent=1, allow_nan=False, default=_finite) + "\n").encode())
+    atomic_write(path, (json.dumps(data, indent=1, allow_nan=False, default=_finite) + "\n").encode())
 
 
 def _finite(value):
@@ -83,11 +83,11 @@ def _finite(value):
 
 
 def write_plot(results: dict, path: Path) -> None:
-    _atomic_write(path, error_vs_time_png(results))
+    atomic_write(path, error_vs_time_png(results))
 
 
 def write_markdown(results: dict, path: Path) -> None:
-    _atomic_write(path, markdown(results).encode())
+    atomic_write(path, markdown(results).encode())
 
 
 def write_all(results: dict, out_dir: Path) -> list[Path]:

@@ -31,7 +31,8 @@ def composite(
     method = params["method"]
     color = scene[..., :3].astype(np.float64)
     if method != "screen":
-        color = scene_through_fog(color, volumetric)
+        extinction = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
+        color = scene_through_fog(color, volumetric, extinction)
     if method != "volumetric":
         if params["rays_upsample"] == "radial" and divisor > 1:
             added = radial_denoise_rays(rays, scene.shape[:2], params["light_uv"], divisor, params["denoise_taps"])

@@ -178,13 +178,11 @@ def lookup(pass_grid: dict, inputs: dict, params: dict, bindings: dict, divisor:
     integrated = np.where(
         first[:, None], b[:, None] * froxel_bilinear(grid, uv, np.zeros(len(b), int)), froxel_trilinear(grid, uv, b - 1)
     )
-    sigma_t = np.asarray(params["sigma_s"], float) + np.asarray(params["sigma_a"], float)
-    transmitted = np.exp(-sigma_t * integrated[:, 3:4]).mean(axis=1, keepdims=True)
     if params["march_view"] == "steps":
         shade = np.minimum(b / slices, 1)[:, None]
         out = np.concatenate([np.repeat(shade, 3, axis=1), np.ones_like(shade)], axis=1)
     else:
-        out = np.concatenate([integrated[:, :3], transmitted], axis=1)
+        out = integrated  # the light, and the density integral the composite dims by
     return np.flipud(out.reshape(low_h, low_w, 4))
 
 

@@ -9,7 +9,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..sizes import ceil_div
+from ..sizes import ceil_div, reduced
 from .depth_weighted import depth_weighted
 from .froxel import lookup
 from .lib.cone_segment import cone_segment
@@ -39,8 +39,10 @@ def march(
     clip_to_fog: bool = True,
     part=None,
 ):
-    """In-scattered radiance and transmittance (n, 3) of rays origin + t directions, and
-    the steps each ray took (n,), for the steps view. t runs over [enter, exit], sampled
+    """In-scattered radiance and transmittance (n, 3) of rays origin + t directions, the
+    steps each ray took (n,), for the steps view, and the density integrated along each
+    ray (n,), from which every channel's transmittance is exp(-sigma_t D). t runs over
+    [enter, exit], sampled
     at enter + (i + offset) dt; [enter, exit] is the part of [0, ray_end] inside the fog
     layer (as the shader marches), or all of it when clip_to_fog is False (the same
     integral, for checking the clip). light_at(points, active) -> (sun, spot), each (n, 3)
@@ -57,11 +59,12 @@ def march(
     else:
         enter, exit_ = np.zeros_like(ray_end), ray_end
     sigma_t = sigma_s + sigma_a
-    optical_depth = np.zeros((len(directions), 3))
+    density_depth = np.zeros(len(directions))
     if part is not None:
         before = [origin + t[:, None] * directions for t in (enter, part[0])]
-        optical_depth = sigma_t * fog_optical_depth(*before, params["fog_top"], params["height_falloff"])[:, None]
+        density_depth = fog_optical_depth(*before, params["fog_top"], params["height_falloff"])
         enter, exit_ = part
+    optical_depth = sigma_t * density_depth[:, None]
     missed = enter >= exit_  # the shader returns before its loop
     dt = np.where(missed, 0.0, exit_ - enter) / steps
     transmittance = np.exp(-optical_depth)
@@ -92,18 +95,17 @@ def march(
             )
         add = transmittance * (sigma_s * density) * (sun_light * sun_weight + spot_light * view_weight)
         inscattered += np.where(active[:, None], add, 0.0)
-        optical_depth = np.where(active[:, None], optical_depth + extinction * dt[:, None], optical_depth)
-        transmittance = np.exp(-optical_depth)
-    return inscattered, transmittance, taken
+        density_depth = np.where(active, density_depth + density[:, 0] * dt, density_depth)
+        transmittance = np.exp(-sigma_t * density_depth[:, None])
+    return inscattered, transmittance, taken, density_depth
 
 
 def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, enter, exit_, to_sun):
     """The sun's light along each ray's part in the fog, [enter, exit], exact span by span
-    (lib/sun_spans.py), phase and colour applied; that part's transmittance, in closed
-    form; and the fetches each walk made (texels and tiles)."""
+    (lib/sun_spans.py), phase and colour applied; that part's density integral, in
+    closed form; and the fetches each walk made (texels and tiles)."""
     origin = np.asarray(bindings["cameraPosition"], float)
     sigma_s = np.asarray(params["sigma_s"], float)
-    sigma_t = sigma_s + np.asarray(params["sigma_a"], float)
     light, walked = np.zeros((len(directions), 3)), np.zeros(len(directions))
     if np.any(sigma_s > 0):
         sums, walked = sun_spans(
@@ -125,7 +127,7 @@ def spans(inputs: dict, params: dict, bindings: dict, constants: dict, direction
         light = sigma_s * np.asarray(bindings["sunColor"], float) * phase * sums
     ends = [origin + t[:, None] * directions for t in (enter, exit_)]
     depth = fog_optical_depth(*ends, params["fog_top"], params["height_falloff"])
-    return light, np.exp(-sigma_t * depth[:, None]), walked
+    return light, depth, walked
 
 
 def spot_cone_part(bindings: dict, params: dict, directions, enter, exit_):
@@ -206,7 +208,7 @@ def volumetric(
         sun_march = light_at
         light_at = lambda points, active: (np.zeros((len(points), 3)), sun_march(points, active)[1])  # noqa: E731
         part = spot_cone_part(bindings, params, directions, enter, exit_)
-    inscattered, transmittance, taken = march(
+    inscattered, _, taken, density_depth = march(
         bindings["cameraPosition"],
         directions,
         ray_end,
@@ -221,7 +223,7 @@ def volumetric(
     # the map's width.
     fraction = taken / params["steps"]
     if sun_in_spans:
-        sun_light, transmittance, walked = exact
+        sun_light, density_depth, walked = exact
         inscattered = inscattered + sun_light
         fraction = np.minimum(walked / inputs["sun_shadow"].shape[1], 1.0)
     if params["march_view"] == "steps":
@@ -229,13 +231,17 @@ def volumetric(
         return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(
             height, width, 4
         )
-    out = np.concatenate([inscattered, transmittance.mean(axis=1, keepdims=True)], axis=1)
+    out = np.concatenate([inscattered, density_depth[:, None]], axis=1)
     return out.reshape(height, width, 4)
 
 
 def volumetric_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
     """The fog's reference, in the one signature of every image pass (the manifest's
-    `reference`): the march, or the lookup in the froxel grid that made its input."""
+    `reference`): the march, or the lookup in the froxel grid that made its input. No
+    medium gives the manifest's skip_when output, as the shader does."""
+    if not np.any(np.add(values["sigma_s"], values["sigma_a"])):
+        width, height = reduced(inputs["depth"].shape[1::-1], pass_.divisor(values))
+        return np.zeros((height, width, 4))
     if values["integration"] == "froxel":
         grids = [manifest.producer_of(slot) for slot in pass_.inputs if pass_.needs(slot, values)]
         grid = next(producer.grid for producer in grids if producer is not None and producer.grid)

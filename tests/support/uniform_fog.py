@@ -38,7 +38,7 @@ def uniform_layer(scene, steps: int, sun_transmittance: str) -> dict:
 @dataclass
 class ClosedForm:
     inscattered: np.ndarray  # (height, width, 3)
-    transmittance: np.ndarray  # (height, width): the channels' mean
+    transmittance: np.ndarray  # (height, width, 3): each channel's, which differ (coloured fog)
     cut_short: float  # the share of rays the layer's top ends before DISTANCE
 
 
@@ -60,4 +60,4 @@ def closed_form(scene, size, g: float, max_anisotropy: float, dimmed: bool) -> C
     else:
         rate, at_eye = np.broadcast_to(sigma_t, length.shape[:-1] + (3,)), 1.0
     inscattered = scene.sun_color * phase * SIGMA_S * at_eye * -np.expm1(-rate * length) / rate
-    return ClosedForm(inscattered, np.exp(-sigma_t * length).mean(axis=-1), float((length < DISTANCE).mean()))
+    return ClosedForm(inscattered, np.exp(-sigma_t * length), float((length < DISTANCE).mean()))

@@ -82,7 +82,11 @@ export function param(manifest, name) {
  * it reads the values of (reads_params_of) and its own: Pass.all_params. */
 export function passParams(manifest, passName) {
   const pass = manifest.passes[passName];
-  const shared = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass].params : {};
+  const shared = {};
+  for (const read of pass.reads_params_of ?? []) {
+    for (const [name, param] of Object.entries(manifest.passes[read.pass].params))
+      if (!read.params || read.params.includes(name)) shared[name] = param;
+  }
   return { ...manifest.sequence_params, ...shared, ...pass.params };
 }
 
@@ -139,8 +143,9 @@ export function optionDefines(manifest, passName, values) {
     defines[name.toUpperCase()] = p.options.indexOf(check({ ...p, name }, values[name]));
   }
   if (pass.output_divisor) defines.OUTPUT_DIVISOR = outputDivisor(pass, values);
-  const other = pass.reads_params_of ? manifest.passes[pass.reads_params_of.pass] : null;
-  if (other?.output_divisor) {
+  for (const read of pass.reads_params_of ?? []) {
+    const other = manifest.passes[read.pass];
+    if (!other.output_divisor) continue;
     for (const slot of other.outputs)
       if (pass.inputs.includes(slot)) defines[`${slot.toUpperCase()}_DIVISOR`] = outputDivisor(other, values);
   }

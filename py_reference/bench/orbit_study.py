@@ -1,0 +1,109 @@
+"""A reader dragging the ray-marching demo (issue 22, "moving-camera look cases"): the
+camera orbits its target by ORBIT_DEGREES a frame about the vertical for ORBIT_FRAMES
+frames, and each fog method draws the sequence with its history carried from frame to
+frame (or without one). Each frame from SCORED_FROM on is scored against that frame
+drawn alone and converged: HDR-FLIP mean and 99th percentile of the frame a viewer sees
+(the scene through the fog, method volumetric), averaged over the scored frames. A
+history that only wins on a held view shows here as worse than the same method without
+it."""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+
+import numpy as np
+
+from .. import frame_loop
+from ..gl_passes import GLPasses
+from ..scene import Scene
+from .march_methods import BASELINE_STEPS
+from .metrics import flip_map, looks_converged
+
+ORBIT_DEGREES = 1.0  # a frame: a slow drag of the demo's orbit controls
+ORBIT_FRAMES = 12
+SCORED_FROM = 6  # frames 6-11: every history has had six frames to settle or to lag
+ORBIT_SIZE = (320, 180)
+CONVERGED_STEPS = 1024  # per frame, full resolution, no jitter, no history: each frame's truth
+CONVERGED = {
+    "integration": "per_pixel",
+    "steps": CONVERGED_STEPS,
+    "resolution": "full",
+    "jitter": "none",
+    "transmittance_cutoff": 0.0,
+    "temporal": "off",
+}
+# The demo's default (the manifest's), and each method with a history, with it and without.
+MARCH = {"integration": "per_pixel", "steps": BASELINE_STEPS, "resolution": "half"}
+METHODS = {
+    "the demo's default (the manifest's: sun in spans)": {},
+    "per-pixel march, jittered, no history": {**MARCH, "temporal": "off"},
+    "per-pixel march + its history": {**MARCH, "temporal": "on"},
+    "froxel grid, no history": {"integration": "froxel", "froxel_history": "off"},
+    "froxel grid + its history": {"integration": "froxel", "froxel_history": "on"},
+}
+
+
+def orbit_shots(scene: Scene, frames: int = ORBIT_FRAMES, degrees: float = ORBIT_DEGREES) -> list[Scene]:
+    """The camera turned about the vertical through its target by `degrees` a frame,
+    its distance to the target and its height kept: frame 0 is the scene's own view."""
+    out = []
+    for i in range(frames):
+        angle = np.radians(degrees * i)
+        c, s = np.cos(angle), np.sin(angle)
+        offset = scene.camera_position - scene.camera_target
+        turned = np.array([c * offset[0] + s * offset[2], offset[1], -s * offset[0] + c * offset[2]])
+        out.append(dataclasses.replace(scene, camera_position=scene.camera_target + turned))
+    return out
+
+
+def orbit(
+    gl: GLPasses,
+    scene: Scene,
+    methods: dict[str, dict] = METHODS,
+    size: tuple[int, int] = ORBIT_SIZE,
+    frames: int = ORBIT_FRAMES,
+    scored_from: int = SCORED_FROM,
+    converged: dict = CONVERGED,
+    progress=None,
+) -> list[dict]:
+    """One row per method: FLIP mean and p99 over the scored frames against each frame
+    converged alone, and whether it looks converged by the benchmark's rule."""
+    if not 0 <= scored_from < frames:
+        raise ValueError(f"scored frames start at {scored_from}, past the {frames} frames of the orbit")
+    shots = orbit_shots(scene, frames)
+    scored = range(scored_from, frames)
+    fog_alone = {"method": "volumetric"}
+    truths = {i: frame_loop.render(gl, shots[i], size, "composite", {**converged, **fog_alone}) for i in scored}
+    rows = []
+    for name, values in methods.items():
+        drawn = frame_loop.render_sequence(gl, shots, size, "composite", {**values, **fog_alone})
+        maps = [flip_map(truths[i], drawn[i]["composite"]) for i in scored]
+        row = {
+            "scene": scene.name,
+            "method": name,
+            "flip": statistics.mean(float(m.mean()) for m in maps),
+            "flip_p99": statistics.mean(float(np.percentile(m, 99)) for m in maps),
+            "frames": frames,
+            "scored": f"{scored.start}-{scored.stop - 1}",
+            "degrees_per_frame": ORBIT_DEGREES,
+            "width": size[0],
+            "height": size[1],
+        }
+        row["looks_converged"] = looks_converged(row)
+        rows.append(row)
+        if progress:
+            print(f"[orbit] {scene.name}, {name}: flip {row['flip']:.4f} / p99 {row['flip_p99']:.4f}", file=progress)
+    return rows
+
+
+def table(rows: list[dict]) -> str:
+    """The rows as a markdown table."""
+    lines = [
+        "| scene | method | FLIP mean | FLIP p99 | looks converged |",
+        "|---|---|---:|---:|---|",
+    ]
+    for r in rows:
+        converged = "yes" if r["looks_converged"] else "no"
+        lines.append(f"| {r['scene']} | {r['method']} | {r['flip']:.4f} | {r['flip_p99']:.4f} | {converged} |")
+    return "\n".join(lines)
