@@ -24,19 +24,26 @@ def cmd_bench_orbit(args) -> int:
     """bench-orbit: each fog method under a dragged camera, against each frame converged."""
     import json
 
-    from .bench.orbit_study import orbit, table
+    from .bench.orbit_study import METHODS, orbit, table
     from .bench.report import atomic_write
     from .gl_context import create_context
     from .gl_passes import GLPasses
     from .scene_file import load_scene, scene_files
 
     size = parse_size(args.size, "--size")
+    wanted = [w for w in args.methods.split(",") if w]
+    methods = {name: v for name, v in METHODS.items() if not wanted or any(w in name for w in wanted)}
+    if not methods:
+        raise HarnessError(f"--methods {args.methods!r} names none of: {'; '.join(METHODS)}")
     files = scene_files(list(dict.fromkeys(args.scenes.split(","))) if args.scenes else None)
     out = Path(args.out) if args.out else None
     if out is not None and (out.is_dir() or not os.access(out.parent if out.parent.exists() else Path("."), os.W_OK)):
         raise HarnessError(f"--out {out}: not a writable file path")  # found now, not after the run
     gl = GLPasses(create_context())
-    rows = [row for path in files for row in orbit(gl, load_scene(path), size=size, progress=sys.stderr)]
+    try:
+        rows = [row for path in files for row in orbit(gl, load_scene(path), methods, size, progress=sys.stderr)]
+    finally:
+        gl.ctx.release()  # a command's GL context ends with it
     print(table(rows))
     if out is not None:
         atomic_write(out, (json.dumps(rows, indent=1) + "\n").encode())
@@ -143,6 +150,7 @@ def add_bench_commands(sub) -> None:
     )
     orbit.add_argument("--size", default="320x180", help="WIDTHxHEIGHT")
     orbit.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
+    orbit.add_argument("--methods", default="", help="comma-separated parts of method names (default: all)")
     orbit.add_argument("--out", default="", help="also write the rows to this JSON file")
     orbit.set_defaults(run=cmd_bench_orbit)
 

@@ -9,6 +9,7 @@ import json
 
 import numpy as np
 import pytest
+from support.scenes import shipped_scene
 
 from py_reference.bench.pareto import pareto_front
 from py_reference.bench.targets import front_of, groups
@@ -385,3 +386,46 @@ def test_each_fog_case_draws_the_integration_its_method_names(gl):
         assert case.values["integration"] == expected.get(case.method, "per_pixel"), (case.method, case.setting)
     assert looks["march look"].values["integration"] == "per_pixel"
     assert {c.method for c in cases} >= set(expected)
+
+
+@pytest.fixture
+def window_wall():
+    return shipped_scene("window_wall")
+
+
+def test_the_orbit_turns_the_camera_a_degree_a_frame_about_its_target(window_wall):
+    """bench-orbit's camera path: the scene's own view first, then turned about the
+    vertical through the target by ORBIT_DEGREES a frame, its distance and height kept."""
+    from py_reference.bench.orbit_study import ORBIT_DEGREES, orbit_shots
+
+    shots = orbit_shots(window_wall, 4)
+    np.testing.assert_array_equal(shots[0].camera_position, window_wall.camera_position)
+    offsets = [s.camera_position - s.camera_target for s in shots]
+    for before, after in zip(offsets, offsets[1:]):
+        assert np.linalg.norm(after) == pytest.approx(np.linalg.norm(before))
+        assert after[1] == pytest.approx(before[1])
+        turn = np.degrees(np.arccos(np.dot(before[[0, 2]], after[[0, 2]]) / np.linalg.norm(before[[0, 2]]) ** 2))
+        assert turn == pytest.approx(ORBIT_DEGREES)
+
+
+def test_the_orbit_scores_each_frame_against_that_frame_converged(gl, window_wall):
+    """A method drawn with the converged look's own values scores 0 on every frame (the
+    orbit compares frame i with frame i's truth); the march of few steps, not."""
+    from py_reference.bench.orbit_study import orbit
+
+    converged = {"integration": "per_pixel", "steps": 8, "resolution": "full", "jitter": "none", "temporal": "off"}
+    methods = {"as converged": converged, "two steps": dict(converged, steps=2)}
+    rows = orbit(gl, window_wall, methods, size=(48, 27), frames=3, scored_from=1, converged=converged)
+    assert [r["method"] for r in rows] == list(methods)
+    assert rows[0]["flip"] == 0 and rows[0]["flip_p99"] == 0 and rows[0]["looks_converged"]
+    assert rows[1]["flip"] > 0 and rows[1]["scored"] == "1-2"
+
+
+def test_bench_orbit_refuses_a_bad_size_before_any_work(capsys):
+    assert main(["bench-orbit", "--size", "wide"]) == 2
+    assert "--size" in capsys.readouterr().err
+
+
+def test_bench_orbit_refuses_methods_it_does_not_have(capsys):
+    assert main(["bench-orbit", "--methods", "epipolar"]) == 2
+    assert "names none of" in capsys.readouterr().err

@@ -18,6 +18,7 @@ import numpy as np
 from .. import frame_loop
 from ..gl_passes import GLPasses
 from ..reference.lib.henyey_greenstein import henyey_greenstein
+from ..reference.lib.scene_through_fog import fog_transmittance
 from ..reference.raycast import view_directions
 from ..scene import Scene
 from ..scene_file import load_scene
@@ -77,7 +78,7 @@ def closed_form(gl: GLPasses, scene_file: Path) -> list[dict]:
         sigma_t = sigma_s + sigma_a
         light = sky.sun_color * phase * sigma_s / sigma_t * -np.expm1(-sigma_t * length)
         error = np.abs(shader[..., :3] - light) / light.max()
-        transmitted = np.abs(shader[..., 3] - np.exp(-sigma_t * length).mean(axis=-1))
+        transmitted = np.abs(fog_transmittance(shader, sigma_t) - np.exp(-sigma_t * length))  # per channel
         out.append(
             {
                 "case": label,

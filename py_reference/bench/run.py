@@ -17,6 +17,7 @@ import numpy as np
 from .. import frame_loop, image_pass
 from ..errors import HarnessError
 from ..gl_passes import GLPasses
+from ..reference.lib.scene_through_fog import scene_through_fog
 from ..scene import Scene
 from ..scene_file import load_scene
 from .calibration import calibration_draw, tap_cost, tap_cost_text
@@ -57,11 +58,15 @@ def upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str,
     return inputs
 
 
-def _frame(family: str, scene_colour: np.ndarray, result: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The frame a viewer sees and the effect alone: scene + rays, or scene through fog."""
+def _frame(gl: GLPasses, family: str, scene_colour: np.ndarray, case: Case, result: np.ndarray):
+    """The frame a viewer sees and the effect alone: scene + rays, or scene through fog
+    (each channel dimmed by the case's own extinction times the fog's alpha, the density
+    integrated along the ray, as the composite does)."""
     if family == "screen":
         return scene_colour[..., :3] + result[..., :3], result[..., :3]
-    return scene_colour[..., :3] * result[..., 3:4] + result[..., :3], result[..., :3]
+    values = {**gl.manifest.defaults("volumetric"), **(case.values or {})}
+    extinction = np.add(values["sigma_s"], values["sigma_a"])
+    return scene_through_fog(scene_colour[..., :3], result, extinction), result[..., :3]
 
 
 def render_case(chain: GpuChain, case: Case) -> np.ndarray:
@@ -212,7 +217,7 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
     references = {}
     for key in sorted({c.look for c in cases}):
-        frame, effect = _frame(family, inputs["scene"], render_case(chain, looks[key]))
+        frame, effect = _frame(gl, family, inputs["scene"], looks[key], render_case(chain, looks[key]))
         if not effect.max() > 0:
             raise HarnessError(
                 f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be measured against it"
@@ -225,7 +230,7 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
             ]
     out = []
     for n, case in enumerate(cases, 1):
-        frame, _ = _frame(family, inputs["scene"], render_case(chain, case))
+        frame, _ = _frame(gl, family, inputs["scene"], case, render_case(chain, case))
         reference, peak = references[case.look]
         measured = errors(frame, reference, peak, sweep.with_flip)
         out.append(
