@@ -63,7 +63,7 @@ def test_every_demo_draws_a_real_picture(article):
     article.screenshot("#taps", "taps")
     for figure in ("#transmittance-figure", "#phase-figure", "#froxel-figure"):
         article.page.locator(figure).scroll_into_view_if_needed()
-        article.page.locator(f"{figure}[data-mounted]").wait_for()  # mounted as it comes near
+        article.page.locator(f"{figure}[data-mounted=true]").wait_for()  # mounted as it comes near
         assert_informative(article.canvas(f"{figure} canvas"), figure)
         label = article.page.eval_on_selector(f"{figure} canvas", "c => c.getAttribute('aria-label')")
         assert len(label) > 40, "figure without a text alternative"
@@ -76,7 +76,7 @@ def test_the_froxel_figure_follows_its_slices(article):
     1 m first slice is 60 (1 - 60^(-1/63)) = 3.8 m deep."""
     figure = "#froxel-figure"
     article.page.locator(figure).scroll_into_view_if_needed()
-    article.page.locator(f"{figure}[data-mounted]").wait_for()
+    article.page.locator(f"{figure}[data-mounted=true]").wait_for()
     before = article.canvas(f"{figure} canvas")
     assert "the last 3.8 m" in article.page.locator(f"{figure} .live").inner_text()
     slider = article.page.locator(f"{figure} input[name=froxel_slices]")

@@ -31,12 +31,14 @@ def camera_of(page) -> np.ndarray:
 @pytest.mark.parametrize("name", PAGES)
 def test_no_page_overflows_sideways(chromium, site_origin, name, viewport):
     opened = OpenedPage(chromium, f"{site_origin}/{name}", viewport=VIEWPORTS[viewport])
-    opened.page.wait_for_load_state("networkidle")
-    # Scroll through, so that demos that load as they come near have mounted their controls.
+    # Scroll through, so that what mounts as the reader comes near it (ui/lazy_mount.js:
+    # demos, figures) has mounted its controls; then wait until nothing is pending. (It
+    # waited for the network to be idle first, which once took over 30 s in a whole run.)
     height = opened.page.evaluate("document.documentElement.scrollHeight")
     for y in range(0, height, VIEWPORTS[viewport][1]):
         opened.page.evaluate(f"window.scrollTo(0, {y})")
         opened.page.wait_for_timeout(150)
+    opened.page.wait_for_function("!document.querySelector('[data-mounted=pending]')", timeout=90_000)
     scroll, client = opened.page.evaluate(
         "[document.documentElement.scrollWidth, document.documentElement.clientWidth]"
     )
@@ -318,7 +320,7 @@ def test_a_phone_sees_the_figures_legend_and_that_equations_scroll(chromium, sit
     page = opened.page
     # The figure is mounted as the reader comes near it (ui/lazy_mount.js).
     page.locator("#transmittance-figure").scroll_into_view_if_needed()
-    page.locator("#transmittance-figure[data-mounted]").wait_for()
+    page.locator("#transmittance-figure[data-mounted=true]").wait_for()
     canvas = page.locator("#transmittance-figure canvas").bounding_box()
     legend = page.locator("#transmittance-figure .legend")
     assert legend.locator("li").count() == 3

@@ -52,6 +52,7 @@ function start(element) {
 export function mountWhenNear(element, load, { demo = false } = {}) {
   if (!element) return;
   loads.set(element, { load, demo });
+  element.dataset.mounted = "pending"; // "true" once load() has mounted it
   // The demo the address opens at is in view: start it now rather than at the observer's
   // first report, which comes after a layout of the whole page.
   if (demo && element.id && location.hash === `#${element.id}`) {
