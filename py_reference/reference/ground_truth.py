@@ -33,7 +33,7 @@ def ground_truth(
         lambda p, to_spot, d2: (~occluded(scene, p, to_spot / np.sqrt(d2)[:, None], np.sqrt(d2))).astype(float),
     )
     offsets = np.full(len(directions), 0.5)
-    inscattered, _, _, density_depth = march(
+    inscattered, _, density_depth = march(
         scene.camera_position, directions, ray_end, offsets, params, light_at, to_sun, steps=steps, cutoff=0.0
     )
     out = np.concatenate([inscattered, density_depth[:, None]], axis=1)

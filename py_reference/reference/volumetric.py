@@ -39,10 +39,9 @@ def march(
     clip_to_fog: bool = True,
     part=None,
 ):
-    """In-scattered radiance and transmittance (n, 3) of rays origin + t directions, the
-    steps each ray took (n,), for the steps view, and the density integrated along each
-    ray (n,), from which every channel's transmittance is exp(-sigma_t D). t runs over
-    [enter, exit], sampled
+    """In-scattered radiance (n, 3) of rays origin + t directions, the steps each ray took
+    (n,), for the steps view, and the density integrated along each ray (n,), from which
+    every channel's transmittance is exp(-sigma_t D). t runs over [enter, exit], sampled
     at enter + (i + offset) dt; [enter, exit] is the part of [0, ray_end] inside the fog
     layer (as the shader marches), or all of it when clip_to_fog is False (the same
     integral, for checking the clip). light_at(points, active) -> (sun, spot), each (n, 3)
@@ -97,7 +96,7 @@ def march(
         inscattered += np.where(active[:, None], add, 0.0)
         density_depth = np.where(active, density_depth + density[:, 0] * dt, density_depth)
         transmittance = np.exp(-sigma_t * density_depth[:, None])
-    return inscattered, transmittance, taken, density_depth
+    return inscattered, taken, density_depth
 
 
 def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, enter, exit_, to_sun):
@@ -208,7 +207,7 @@ def volumetric(
         sun_march = light_at
         light_at = lambda points, active: (np.zeros((len(points), 3)), sun_march(points, active)[1])  # noqa: E731
         part = spot_cone_part(bindings, params, directions, enter, exit_)
-    inscattered, _, taken, density_depth = march(
+    inscattered, taken, density_depth = march(
         bindings["cameraPosition"],
         directions,
         ray_end,
