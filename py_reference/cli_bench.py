@@ -22,9 +22,10 @@ def cmd_bench_skips(args) -> None:
 
 def cmd_bench_orbit(args) -> int:
     """bench-orbit: each fog method under a dragged camera, against each frame converged."""
+    import datetime
     import json
 
-    from .bench.orbit_study import METHODS, orbit, table
+    from .bench.orbit_study import METHODS, orbit, results, table
     from .bench.report import atomic_write
     from .gl_context import create_context
     from .gl_passes import GLPasses
@@ -46,7 +47,8 @@ def cmd_bench_orbit(args) -> int:
         gl.ctx.release()  # a command's GL context ends with it
     print(table(rows))
     if out is not None:
-        atomic_write(out, (json.dumps(rows, indent=1) + "\n").encode())
+        generated = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+        atomic_write(out, (json.dumps(results(rows, generated), indent=1) + "\n").encode())
         print(f"wrote {out}")
     return 0
 

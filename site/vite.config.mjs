@@ -49,10 +49,14 @@ function siteNav() {
 }
 
 // The article's benchmark figures: where the text writes {{bench.NAME}}, the build puts
-// results.json's figures[NAME] (py_reference/bench/figures.py derives each from the run),
-// so no sentence quotes a number that the committed results do not hold. A name the
-// results lack fails the build.
-const benchmarkResults = () => JSON.parse(readFileSync(`${repo}/benchmark/results.json`, "utf8"));
+// results.json's figures[NAME], and where it writes {{orbit.NAME}}, orbit.json's (the
+// moving-camera study, `bench-orbit --out benchmark/orbit.json`); py_reference/bench
+// derives each figure from its run (figures.py, orbit_study.py), so no sentence quotes a
+// number that the committed results do not hold. A name the results lack fails the build.
+const FIGURE_SOURCES = {
+  bench: { file: "results.json", remake: "py_reference/bench/figures.py; `bench --rewrite --out benchmark`" },
+  orbit: { file: "orbit.json", remake: "py_reference/bench/orbit_study.py; `bench-orbit --out benchmark/orbit.json`" },
+};
 
 function escapeHtml(text) {
   return text.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
@@ -62,16 +66,17 @@ function benchmarkFiguresInText() {
   return {
     name: "benchmark-figures-in-text",
     transformIndexHtml(html, context) {
-      if (!html.includes("{{bench.")) return html;
-      const figures = benchmarkResults().figures ?? {};
-      return html.replace(/\{\{bench\.([a-z0-9_]+)\}\}/g, (_, name) => {
-        if (!(name in figures)) {
+      const loaded = {};
+      return html.replace(/\{\{(bench|orbit)\.([a-z0-9_]+)\}\}/g, (_, source, name) => {
+        const { file, remake } = FIGURE_SOURCES[source];
+        loaded[source] ??= JSON.parse(readFileSync(`${repo}/benchmark/${file}`, "utf8")).figures ?? {};
+        if (!(name in loaded[source])) {
           throw new Error(
-            `${basename(context.filename)} quotes {{bench.${name}}}, which benchmark/results.json's ` +
-              "figures do not hold (py_reference/bench/figures.py; `bench --rewrite --out benchmark`)",
+            `${basename(context.filename)} quotes {{${source}.${name}}}, which benchmark/${file}'s ` +
+              `figures do not hold (${remake})`,
           );
         }
-        return escapeHtml(String(figures[name]));
+        return escapeHtml(String(loaded[source][name]));
       });
     },
   };

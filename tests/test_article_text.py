@@ -67,6 +67,22 @@ def test_the_per_pixel_history_is_off_as_the_article_says():
     assert re.search(r'starts with it off\s+\(<code id="temporal-default">temporal</code> off\)', ARTICLE)
 
 
+def test_the_froxel_history_default_follows_the_orbit_study():
+    """The grid's history is on by default only where the committed moving-camera study
+    (benchmark/orbit.json, bench-orbit) finds it better on every scene, by FLIP mean and
+    p99 both; #froxels says the default the manifest holds."""
+    from py_reference.bench.orbit_study import FROXEL_PAIR, history_helps
+
+    rows = json.loads((REPO_ROOT / "benchmark" / "orbit.json").read_text())["rows"]
+    helps = history_helps(rows, FROXEL_PAIR)
+    assert len(helps) >= 3, f"the orbit study holds the froxel grid's pair on {sorted(helps)} only"
+    expected = "on" if all(helps.values()) else "off"
+    assert DEFAULTS["froxel_history"] == expected, f"history better on {helps}: the default should be {expected}"
+    assert re.search(
+        rf'starts with it {expected} \(<code id="froxel-history-default">froxel_history</code> {expected}\)', ARTICLE
+    )
+
+
 def test_the_ray_marching_demo_opens_with_the_integration_the_article_says():
     """The demo's hint says it opens with the sun in spans: the manifest's default."""
     assert MANIFEST.defaults("volumetric")["integration"] == "spans"

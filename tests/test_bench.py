@@ -429,3 +429,34 @@ def test_bench_orbit_refuses_a_bad_size_before_any_work(capsys):
 def test_bench_orbit_refuses_methods_it_does_not_have(capsys):
     assert main(["bench-orbit", "--methods", "epipolar"]) == 2
     assert "names none of" in capsys.readouterr().err
+
+
+def _orbit_row(scene, method, flip, p99):
+    return {"scene": scene, "method": method, "flip": flip, "flip_p99": p99, "frames": 12, "width": 320, "height": 180}
+
+
+def test_the_orbit_figures_say_where_a_history_is_better_and_by_how_much():
+    """A history is better on a scene only by mean and p99 both (a lower mean bought with
+    worse blocks is not); the figures list the others with their numbers."""
+    from py_reference.bench.orbit_study import FROXEL_PAIR, PER_PIXEL_PAIR, orbit_figures
+
+    with_it, without = FROXEL_PAIR
+    rows = [
+        _orbit_row("Colonnade", with_it, 0.018, 0.079),
+        _orbit_row("Colonnade", without, 0.019, 0.084),
+        _orbit_row("Forest", with_it, 0.028, 0.140),  # lower mean, worse p99: not better
+        _orbit_row("Forest", without, 0.029, 0.130),
+        _orbit_row("Window wall", with_it, 0.0303, 0.119),
+        _orbit_row("Window wall", without, 0.0282, 0.114),
+        _orbit_row("Window wall", PER_PIXEL_PAIR[0], 0.06, 0.3),
+        _orbit_row("Window wall", PER_PIXEL_PAIR[1], 0.02, 0.1),
+    ]
+    figures = orbit_figures(rows)
+    assert figures["froxel_history_better_on"] == "the colonnade"
+    assert figures["froxel_history_scenes"] == "3"
+    assert figures["froxel_history_worse_on"] == (
+        "the forest (0.028 / 0.14 against 0.029 / 0.13) and the window wall (0.0303 / 0.119 against 0.0282 / 0.114)"
+    )
+    assert figures["per_pixel_history_worse"] == "3"
+    assert (figures["frames"], figures["size"], figures["degrees"]) == ("12", "320x180", "1")
+    assert orbit_figures([])["froxel_history_better_on"] == "not measured"

@@ -62,7 +62,7 @@ SEQUENCES = {
     "the sun moves at frame 2": (
         "window_wall",
         "composite",
-        [(0, 0.05 * (i >= 2), dict(FOG, integration=i_), True) for i, i_ in enumerate(("froxel",) * 4)],
+        [(0, 0.05 * (i >= 2), dict(FOG, **BLENDED), True) for i in range(4)],
     ),
     "spans, the sun moves at frame 2": (
         "colonnade",

@@ -30,8 +30,9 @@ from py_reference.reference.raycast import view_directions
 
 SIZE = (96, 54)
 SMALL_GRID = {"integration": "froxel", "froxel_width": 24, "froxel_height": 14, "froxel_slices": 20}
+HISTORY = {"integration": "froxel", "froxel_history": "on"}  # the grid's history, off by default
 CONFIGS = {
-    "jitter and history across a 30 cm step": {},
+    "jitter and history across a 30 cm step": {"froxel_history": "on"},
     "no jitter, noisy density, naive steps, no spot": {
         "jitter": "none",
         "noise_amount": 0.7,
@@ -155,7 +156,7 @@ def test_history_follows_a_moving_camera(gl):
             )
         )
 
-    with_history, without = error({}), error({"froxel_history": "off"})
+    with_history, without = error(HISTORY), error({"froxel_history": "off"})
     assert with_history < 0.8 * without, f"history {with_history:.3g}, none {without:.3g}"
 
 
@@ -173,7 +174,7 @@ def test_a_held_view_converges_with_the_history(gl):
         {"steps": 256, "resolution": "full", "jitter": "none", "transmittance_cutoff": 0.0},
     )
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
-    held = frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
+    held = frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", HISTORY)[-1]["volumetric"]
     centres = frame_loop.render(gl, scene, size, "volumetric", {"integration": "froxel", "jitter": "none"})
     assert error(held) < 0.7 * error(centres), (error(held), error(centres))
 
@@ -224,7 +225,7 @@ def test_a_grid_nothing_changed_for_is_not_drawn_again(gl):
         ([scene] * 3, still, 1),  # held, nothing moves: drawn once
         ([moved(scene, 0.1 * i) for i in range(3)], still, 3),  # the camera moves: every frame
         ([scene] * 3, dict(SMALL_GRID, froxel_history="off"), 3),  # the jitter moves with the frame
-        ([scene] * 3, dict(SMALL_GRID, jitter="none"), 3),  # a history is blended in: it moves on
+        ([scene] * 3, dict(SMALL_GRID, jitter="none", froxel_history="on"), 3),  # a history is blended in: it moves on
     ):
         recording = Recording(gl)
         frames = frame_loop.render_sequence(recording, shots, (32, 18), "volumetric", values)
@@ -248,9 +249,7 @@ def test_a_held_view_approaches_the_ground_truth(gl):
     params = dict(gl.manifest.defaults("volumetric"), jitter="none")
     truth = ground_truth(scene, size, params, gl.manifest.constants, steps=256)
     error = lambda image: float(np.sqrt(np.mean((image - truth)[..., :3] ** 2))) / peak(truth)  # noqa: E731
-    grid = error(
-        frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", {"integration": "froxel"})[-1]["volumetric"]
-    )
+    grid = error(frame_loop.render_sequence(gl, [scene] * 32, size, "volumetric", HISTORY)[-1]["volumetric"])
     march = error(
         frame_loop.render(
             gl, scene, size, "volumetric", dict(integration="per_pixel", steps=64, resolution="full", jitter="none")

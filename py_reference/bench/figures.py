@@ -185,6 +185,7 @@ def _froxel(results: dict) -> dict:
         "froxel_small_size",
         "froxel_large_size",
         "froxel_mid_size",
+        "moving_scene",
         "moving_steps",
         "froxel_history_wins",
         "froxel_flatness",
@@ -214,6 +215,7 @@ def _froxel(results: dict) -> dict:
         "froxel_small_size": f"{small['width']}x{small['height']}" if small else MISSING,
         "froxel_large_size": f"{large['width']}x{large['height']}" if large else MISSING,
         "froxel_mid_size": f"{at_720['width']}x{at_720['height']}" if at_720 else MISSING,
+        "moving_scene": study["scene"].replace("_", " "),
         "moving_steps": ", ".join(_distance(m) for m in steps[:-1]) + f" or {_distance(steps[-1])}"
         if steps
         else MISSING,

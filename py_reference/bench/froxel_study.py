@@ -142,7 +142,7 @@ def moving_camera(
     methods = {
         "froxel grid, no history": {"integration": "froxel", "froxel_history": "off", "jitter": "none"},
         "froxel grid, jittered, no history": {"integration": "froxel", "froxel_history": "off"},
-        "froxel grid + its history": {"integration": "froxel"},
+        "froxel grid + its history": {"integration": "froxel", "froxel_history": "on"},
         "per-pixel march, no history": {**PER_PIXEL, "temporal": "off", "jitter": "none"},
         "per-pixel march + its history (surface reprojection)": {**PER_PIXEL},
     }

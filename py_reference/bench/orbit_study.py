@@ -107,3 +107,69 @@ def table(rows: list[dict]) -> str:
         converged = "yes" if r["looks_converged"] else "no"
         lines.append(f"| {r['scene']} | {r['method']} | {r['flip']:.4f} | {r['flip_p99']:.4f} | {converged} |")
     return "\n".join(lines)
+
+
+# The pairs whose comparison the article quotes: a method with its history, and without.
+FROXEL_PAIR = ("froxel grid + its history", "froxel grid, no history")
+PER_PIXEL_PAIR = ("per-pixel march + its history", "per-pixel march, jittered, no history")
+
+
+def history_helps(rows: list[dict], pair: tuple[str, str]) -> dict[str, bool]:
+    """Per scene: whether the method with its history is closer to each frame's truth than
+    the same method without it, by FLIP mean and by p99 both (a history that trades a
+    lower mean for worse blocks or trails is not better)."""
+    by_scene: dict[str, dict[str, dict]] = {}
+    for r in rows:
+        by_scene.setdefault(r["scene"], {})[r["method"]] = r
+    out = {}
+    for scene, methods in by_scene.items():
+        if all(name in methods for name in pair):
+            with_it, without = (methods[name] for name in pair)
+            out[scene] = with_it["flip"] < without["flip"] and with_it["flip_p99"] < without["flip_p99"]
+    return out
+
+
+def _listed(scenes: list[str]) -> str:
+    names = [f"the {n.lower()}" for n in scenes]
+    if not names:
+        return "no scene"
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def orbit_figures(rows: list[dict]) -> dict[str, str]:
+    """The figures the article quotes from an orbit run, each derived here (the site's
+    build puts them where the text writes {{orbit.NAME}}); "not measured" where the run
+    lacks the methods."""
+    from .figures import MISSING, _n, _range
+
+    def pairs(pair):
+        by = {(r["scene"], r["method"]): r for r in rows}
+        return [
+            (by[(s, pair[0])], by[(s, pair[1])])
+            for s in dict.fromkeys(r["scene"] for r in rows)
+            if (s, pair[0]) in by and (s, pair[1]) in by
+        ]
+
+    froxel = history_helps(rows, FROXEL_PAIR)
+    worse = [
+        f"{w['scene']} ({_n(w['flip'], 3)} / {_n(w['flip_p99'], 3)} against {_n(o['flip'], 3)} / "
+        f"{_n(o['flip_p99'], 3)})"
+        for w, o in pairs(FROXEL_PAIR)
+        if not froxel[w["scene"]]
+    ]
+    per_pixel = [w["flip"] / o["flip"] for w, o in pairs(PER_PIXEL_PAIR) if o["flip"] > 0]
+    size = {f"{r['width']}x{r['height']}" for r in rows}
+    return {
+        "degrees": _n(ORBIT_DEGREES, 3),
+        "frames": str(rows[0]["frames"]) if rows else MISSING,
+        "size": ", ".join(sorted(size)) or MISSING,
+        "froxel_history_better_on": _listed([s for s, won in froxel.items() if won]) if froxel else MISSING,
+        "froxel_history_scenes": str(len(froxel)) if froxel else MISSING,
+        "froxel_history_worse_on": _listed(worse) if froxel else MISSING,
+        "per_pixel_history_worse": _range(per_pixel, 2) if per_pixel else MISSING,
+    }
+
+
+def results(rows: list[dict], generated: str) -> dict:
+    """What bench-orbit --out writes: the rows, and the article's figures derived from them."""
+    return {"generated": generated, "rows": rows, "figures": orbit_figures(rows)}

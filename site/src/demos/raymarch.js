@@ -81,7 +81,9 @@ const ONLY_UNDER = {
 /** Whether the frames after a change should go on drawing: a history is accumulating. */
 const accumulates = (v) => (v.integration === "froxel" ? v.froxel_history === "on" : v.temporal === "on");
 const SETTLE_FRAMES = 32;
-// Looks to start from: values over the defaults.
+// Looks to start from: values over the defaults (named from the manifest's, not retyped).
+const FROXEL = defaults("volumetric");
+const GRID_SIZE = `${FROXEL.froxel_width}x${FROXEL.froxel_height}x${FROXEL.froxel_slices}`;
 const PRESETS = [
   { label: "Defaults", values: {} },
   { label: "Thin haze, long shafts", values: { sigma_s: [0.02, 0.02, 0.02], sigma_a: [0.002, 0.002, 0.002], g: 0.8 } },
@@ -91,7 +93,12 @@ const PRESETS = [
     values: { integration: "per_pixel", steps: 16, resolution: "half", temporal: "on" },
   },
   { label: "Marched: the sun sampled at each of the steps", values: { integration: "per_pixel" } },
-  { label: "Froxel grid: 160x90 columns, 64 slices, history in the grid", values: { integration: "froxel" } },
+  { label: `Froxel grid: ${GRID_SIZE} cells`, values: { integration: "froxel" } },
+  {
+    // Unreal's volumetric fog blends 0.9 of the last frame (r.VolumetricFog.HistoryWeight).
+    label: `Froxel grid, ${GRID_SIZE}, with its history (${1 - FROXEL.froxel_blend} of the last frame)`,
+    values: { integration: "froxel", froxel_history: "on" },
+  },
   {
     label: "Coarse froxel grid: 80x45x32 (16 px columns at 1280x720)",
     values: { integration: "froxel", froxel_width: 80, froxel_height: 45, froxel_slices: 32 },
