@@ -6,6 +6,7 @@ import { readFileSync } from "node:fs";
 import { basename } from "node:path";
 import { fileURLToPath } from "node:url";
 import katex from "katex";
+import { shapeProblem } from "./src/core/manifest_shape.js";
 
 const root = fileURLToPath(new URL(".", import.meta.url));
 const repo = fileURLToPath(new URL("..", import.meta.url));
@@ -119,10 +120,34 @@ function benchmarkForTheFigure() {
   };
 }
 
+// The bundled manifest's shape, checked here once against shaders/manifest.schema.json
+// (the Python loader's message on failure), so that the pages load it unchecked and ship
+// no schema compiler (src/bundled_manifest.js). In the dev server too: each reload of
+// the manifest passes through here.
+function manifestShapeAtBuildTime() {
+  return {
+    name: "manifest-shape-at-build-time",
+    enforce: "pre",
+    transform(code, id) {
+      if (!id.endsWith("/shaders/manifest.json")) return null;
+      const schema = JSON.parse(readFileSync(`${repo}/shaders/manifest.schema.json`, "utf8"));
+      const problem = shapeProblem(JSON.parse(code), schema);
+      if (problem) this.error(`shaders/manifest.json: ${problem}`);
+      return null;
+    },
+  };
+}
+
 export default defineConfig({
   root,
   base: "./",
-  plugins: [siteNav(), benchmarkFiguresInText(), katexAtBuildTime(), benchmarkForTheFigure()],
+  plugins: [
+    siteNav(),
+    benchmarkFiguresInText(),
+    katexAtBuildTime(),
+    manifestShapeAtBuildTime(),
+    benchmarkForTheFigure(),
+  ],
   build: {
     outDir: `${repo}/dist`,
     emptyOutDir: true,

@@ -193,7 +193,7 @@ def test_plans_match(tmp_path, label, scene):
 
 
 # Packages the core may import: Node runs them as the browser does (no three.js, no Vite).
-CORE_PACKAGES = {"ajv/dist/2020.js"}  # the manifest's schema check (core/manifest.js loadManifest)
+CORE_PACKAGES = {"ajv/dist/2020.js"}  # the manifest's schema check (core/manifest_shape.js)
 
 
 def test_the_core_imports_only_itself():
@@ -208,3 +208,26 @@ def test_the_core_imports_only_itself():
             inside = target.startswith("./") and "/" not in target[2:]
             assert inside or target in CORE_PACKAGES, f"{file.name} imports {target}"
         assert "import.meta" not in text, file.name
+
+
+def test_the_build_refuses_a_manifest_of_the_wrong_shape():
+    """The pages load the bundled manifest unchecked (no schema compiler ships): the
+    build's plugin checks it instead, naming the place as the Python loader does, and
+    passes a good one through untouched."""
+    script = """
+    import config from "./site/vite.config.mjs";
+    import { readFileSync } from "node:fs";
+    const plugin = config.plugins.find((p) => p.name === "manifest-shape-at-build-time");
+    const good = readFileSync("shaders/manifest.json", "utf8");
+    const bad = JSON.parse(good);
+    delete bad.passes.display.reference;
+    const context = { error(message) { throw new Error(message); } };
+    const run = (code) => { try { return { value: plugin.transform.call(context, code, "/x/shaders/manifest.json") }; }
+                            catch (e) { return { error: e.message }; } };
+    console.log(JSON.stringify([run(good), run(JSON.stringify(bad))]));
+    """
+    good, bad = run_node(script, inline=True)
+    assert good == {"value": None}
+    assert bad == {
+        "error": "shaders/manifest.json: manifest: passes/display: must have required property 'reference'"
+    }

@@ -6,13 +6,14 @@
 // {call: "optionDefines", pass, values} | {call: "plan", stage, values, light: {uv, w}} |
 // {call: "frames", stage, frames: [{values, light, view, sameShot}]}: a sequence's records.
 import { readFileSync } from "node:fs";
-import { defaults, loadManifest, optionDefines, param } from "../src/core/manifest.js";
+import { defaults, optionDefines, param } from "../src/core/manifest.js";
+import { checkedManifest } from "../src/core/manifest_shape.js";
 import { check, parse } from "../src/core/params.js";
 import { plan } from "../src/core/pass_graph.js";
 import { frameRecord } from "../src/core/frames.js";
 
 const read = (file) => JSON.parse(readFileSync(new URL(`../../shaders/${file}`, import.meta.url), "utf8"));
-const manifest = loadManifest(read("manifest.json"), read("manifest.schema.json"));
+const manifest = checkedManifest(read("manifest.json"), read("manifest.schema.json"));
 const every = Object.assign({}, ...Object.keys(manifest.passes).map((name) => defaults(manifest, name)));
 
 const calls = {

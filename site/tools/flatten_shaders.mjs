@@ -6,7 +6,8 @@ import { readFileSync, readdirSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
 import { buildSource } from "../src/core/glsl_include.js";
-import { glslDefines, loadManifest, optionDefines, passParams } from "../src/core/manifest.js";
+import { glslDefines, optionDefines, passParams } from "../src/core/manifest.js";
+import { checkedManifest } from "../src/core/manifest_shape.js";
 
 const shaders = fileURLToPath(new URL("../../shaders/", import.meta.url));
 const files = {};
@@ -20,7 +21,7 @@ const files = {};
 })(shaders);
 
 const read = (file) => JSON.parse(readFileSync(join(shaders, file), "utf8"));
-const manifest = loadManifest(read("manifest.json"), read("manifest.schema.json"));
+const manifest = checkedManifest(read("manifest.json"), read("manifest.schema.json"));
 const defines = glslDefines(manifest);
 const flattened = {};
 for (const entry of Object.keys(files).sort()) {

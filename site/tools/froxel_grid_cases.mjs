@@ -2,11 +2,11 @@
 // for the cases given as JSON on standard input ([{values, maxSize}], values by
 // parameter name); tests/test_site_froxel_grid.py holds them to py_reference/froxel_grid.py.
 import { readFileSync } from "node:fs";
-import { loadManifest } from "../src/core/manifest.js";
+import { checkedManifest } from "../src/core/manifest_shape.js";
 import { atlasSize, atlasTiles, gridOf, gridProblem } from "../src/core/froxel_grid.js";
 
 const read = (file) => JSON.parse(readFileSync(new URL(`../../shaders/${file}`, import.meta.url), "utf8"));
-const manifest = loadManifest(read("manifest.json"), read("manifest.schema.json"));
+const manifest = checkedManifest(read("manifest.json"), read("manifest.schema.json"));
 const grid = Object.values(manifest.passes).find((p) => p.grid).grid;
 const cases = JSON.parse(readFileSync(0, "utf8"));
 const out = cases.map(({ values, maxSize }) => {

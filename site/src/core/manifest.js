@@ -1,34 +1,22 @@
 // The manifest (shaders/manifest.json) loaded once in JavaScript, the twin of
-// py_reference/manifest.py: its shape checked against shaders/manifest.schema.json, the
-// prose ("about") taken out of every map that mixes it with entries, and what the
-// runtimes read of it: parameters by name, the #defines of constants and options, output
-// divisors. Pure functions (the schema check is Ajv's), importing neither three.js nor
-// Vite, so Node runs them against the Python (tests/test_site_core.py); nothing here
-// repeats a value from the manifest.
-import Ajv2020 from "ajv/dist/2020.js";
+// py_reference/manifest.py: the prose ("about") taken out of every map that mixes it
+// with entries, and what the runtimes read of it: parameters by name, the #defines of
+// constants and options, output divisors. Its shape against shaders/manifest.schema.json
+// is core/manifest_shape.js's (Ajv, kept out of the pages). Pure functions, importing
+// neither three.js nor Vite, so Node runs them against the Python
+// (tests/test_site_core.py); nothing here repeats a value from the manifest.
 import { SEQUENCE, check, holds, shown } from "./params.js";
 
 const withoutAbout = (object) =>
   object && Object.fromEntries(Object.entries(object).filter(([name]) => name !== "about"));
 const mapEach = (object, f) => Object.fromEntries(Object.entries(object ?? {}).map(([k, v]) => [k, f(v)]));
 
-/** The manifest's first shape problem against its schema, as the Python loader writes
- * one ("manifest: passes/scene/kind: ..."), or null. */
-export function shapeProblem(raw, schema) {
-  const validate = new Ajv2020({ allErrors: false, strict: false }).compile(schema);
-  if (validate(raw)) return null;
-  const [error] = validate.errors;
-  const where = error.instancePath.replace(/^\//, "") || "(top)";
-  return `manifest: ${where}: ${error.message}`;
-}
-
-/** The manifest, its shape checked (an Error with shapeProblem's message otherwise) and
- * the prose taken out of its maps: the sections of constants, bindings, data and
- * parameters, and each pass's conditions, input_with, grid, slice_sweep and tiles_of. A rule's own
- * prose (skip_when.about, the planner's reason) stays. */
-export function loadManifest(raw, schema) {
-  const problem = shapeProblem(raw, schema);
-  if (problem) throw new Error(problem);
+/** The manifest with the prose taken out of its maps: the sections of constants,
+ * bindings, data and parameters, and each pass's conditions, input_with, grid,
+ * slice_sweep and tiles_of. A rule's own prose (skip_when.about, the planner's reason)
+ * stays. Its shape must have been checked (manifest_shape.js checkedManifest; the site's
+ * bundled manifest when the site was built). */
+export function loadManifest(raw) {
   const pass = (spec) => {
     const out = { ...spec, params: withoutAbout(spec.params) };
     if (spec.input_when) out.input_when = mapEach(spec.input_when, withoutAbout);

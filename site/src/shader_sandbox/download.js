@@ -1,7 +1,7 @@
 // The Shader Sandbox's download: every file of shaders/ with the reader's edits, as a zip
 // the harness takes as it is (`--shaders DIR`). A manifest it would refuse is not offered.
 import { zipSync, strToU8 } from "fflate";
-import { shapeProblem } from "../core/manifest.js";
+import { shapeProblem } from "../core/manifest_shape.js";
 import schema from "../../../shaders/manifest.schema.json";
 import { allShaderFiles } from "./shader_folder.js";
 
