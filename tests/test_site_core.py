@@ -228,6 +228,4 @@ def test_the_build_refuses_a_manifest_of_the_wrong_shape():
     """
     good, bad = run_node(script, inline=True)
     assert good == {"value": None}
-    assert bad == {
-        "error": "shaders/manifest.json: manifest: passes/display: must have required property 'reference'"
-    }
+    assert bad == {"error": "shaders/manifest.json: manifest: passes/display: must have required property 'reference'"}
