@@ -21,10 +21,12 @@ class OpenedPage:
     # 1000 px tall: the sandbox and its controls fill it and the ray-marching demo below
     # is out of view, so it draws nothing. At 1700 px both drew, the fog's frames took
     # 2-3 s each on SwiftShader, and the sandbox's refinement took 40 s instead of 7 s.
-    def __init__(self, browser, url: str, reduced_motion: str = "reduce", viewport=(1000, 1000)):
+    def __init__(self, browser, url: str, reduced_motion: str = "reduce", viewport=(1000, 1000), init_script=None):
         self.context = browser.new_context(
             viewport={"width": viewport[0], "height": viewport[1]}, reduced_motion=reduced_motion
         )
+        if init_script:
+            self.context.add_init_script(init_script)  # runs in the page before its own scripts
         self.page = self.context.new_page()
         self.messages: list[str] = []
         self.requests: list[str] = []

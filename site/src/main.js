@@ -9,6 +9,7 @@ import { mountTransmittance } from "./demos/transmittance_figure.js";
 import { mountFroxels } from "./demos/froxel_figure.js";
 import { showStill, webgl2Available } from "./ui/fallback.js";
 import { mountWhenNear } from "./ui/lazy_mount.js";
+import { showMathmlAfterFirstFrame } from "./ui/deferred_mathml.js";
 
 const stills = {
   sandbox: "stills/window_wall.png",
@@ -55,3 +56,4 @@ for (const [id, mount] of [
 }
 const performance = document.getElementById("performance");
 mountWhenNear(performance, () => import("./demos/benchmark_figure.js").then((m) => m.mountBenchmark(performance)));
+showMathmlAfterFirstFrame();

@@ -63,3 +63,12 @@ export function mountWhenNear(element, load, { demo = false } = {}) {
   observer ??= new IntersectionObserver(arrived, { rootMargin: NEAR });
   observer.observe(element);
 }
+
+/** Resolves once the page has painted and the demo in view as it opened (if any) has drawn
+ * its first frame (or the wait for it ended): the time for work the reader does not see. */
+export function afterFirstFrame() {
+  const painted = new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  // By the second animation frame the observer has reported what is in view, so a demo
+  // there has set firstFrame.
+  return painted.then(() => firstFrame);
+}
