@@ -1,12 +1,19 @@
 // Where a browser has no WebGL2: a still image rendered by the harness in place of a
 // demo, with a one-line reason. Kept apart from the demos so that the page can decide
 // without loading three.js.
+let available = null; // asked once per page: each probe made a context of its own
+
 export function webgl2Available() {
-  try {
-    return !!document.createElement("canvas").getContext("webgl2");
-  } catch {
-    return false;
+  if (available === null) {
+    try {
+      const gl = document.createElement("canvas").getContext("webgl2");
+      available = !!gl;
+      gl?.getExtension("WEBGL_lose_context")?.loseContext(); // the demos make their own
+    } catch {
+      available = false;
+    }
   }
+  return available;
 }
 
 export function showStill(container, still, alt) {
