@@ -14,12 +14,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import jsonschema
-
 from . import shadow_tiles
 from .errors import HarnessError
 from .froxel_grid import GRID_ROLES
 from .json_file import read_json
+from .manifest_shape import shape_problem
 from .params import SEQUENCE, VECTOR_SIZES, Param, shown
 from .pass_spec import OUTPUT_DIVISOR_DEFINE, Pass, Program, input_divisor_define
 
@@ -94,17 +93,6 @@ def _without_about(section: dict | None) -> dict:
     return {k: v for k, v in (section or {}).items() if k != "about"}
 
 
-def shape_problem(raw: Any, schema: dict) -> str | None:
-    """The manifest's first shape problem against its JSON Schema (by place in the file),
-    as one message, e.g. "manifest: passes/scene/params/x: 'unit' is a required property";
-    None when it has the schema's shape (shapeProblem in site/src/core/manifest.js)."""
-    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(raw), key=lambda e: [str(p) for p in e.path])
-    if not errors:
-        return None
-    where = "/".join(str(part) for part in errors[0].path) or "(top)"
-    return f"manifest: {where}: {errors[0].message}"
-
-
 def _param(pass_name: str, name: str, spec: dict) -> Param:
     """A parameter of a manifest whose shape is checked: the rules the schema cannot say."""
     param = Param(
@@ -131,6 +119,21 @@ def _param(pass_name: str, name: str, spec: dict) -> Param:
 
 def _condition(section: dict) -> dict[str, tuple]:
     return {name: tuple(values) for name, values in _without_about(section).items()}
+
+
+def _output_divisor(name: str, spec: dict, raw: dict) -> dict | None:
+    """The pass's output_divisor: its own, or with {"as": other} that pass's (a pass whose
+    output matches another's in size, declared once)."""
+    divisor = spec.get("output_divisor")
+    if divisor is None or "as" not in divisor:
+        return divisor
+    other = raw["passes"].get(divisor["as"], {}).get("output_divisor")
+    if other is None or "as" in other:
+        raise HarnessError(
+            f"manifest: pass {name}: output_divisor as {divisor['as']!r} "
+            "names no pass with an output divisor of its own"
+        )
+    return other
 
 
 def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, folder: Path, params: dict) -> Pass:
@@ -176,7 +179,7 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
     if spec.get("size") is not None and spec["size"] not in constants:
         raise HarnessError(f"{where}: size {spec['size']!r} is not a constant")
     tiles_size = _tiles_size(where, spec, raw, constants)
-    divisor = spec.get("output_divisor")
+    divisor = _output_divisor(name, spec, raw)
     frame_when = spec.get("reads_frame_when")  # absent: always; false: never; {param: values}
     return Pass(
         name=name,

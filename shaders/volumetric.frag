@@ -21,9 +21,9 @@
 #include "lib/sun_spans.glsl"
 #include "lib/cone_segment.glsl"
 #include "lib/froxel_sample.glsl"
-#include "lib/march_depth.glsl"
 
 uniform sampler2D depth;
+uniform sampler2D march_depth;  // where this pixel's ray stops: the nearest surface in its block (march_depth.frag)
 uniform sampler2D blue_noise;
 uniform sampler2D froxel_integrated;
 
@@ -59,7 +59,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(depth, 0));
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
-    float surface = marchDepth(depth, pixel, divisor);
+    float surface = texelFetch(march_depth, pixel, 0).r;  // march_depth.frag's, for this block
     float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
     if (all(equal(sigma_s + sigma_a, vec3(0.0)))) {
         // No medium: nothing scattered and nothing in the way, the manifest's skip_when

@@ -3,11 +3,11 @@
 // at a depth far from this pixel's (across a silhouette) counts for little, so the fog
 // of the background does not bleed over a foreground edge as a halo. At full resolution
 // (same sizes) it reads its own texel.
-#include "lib/march_depth.glsl"
 #include "lib/depth_gap.glsl"
 
 uniform sampler2D volumetric_raw;
 uniform sampler2D depth;
+uniform sampler2D march_depth;  // where each low-resolution texel's march stopped (march_depth.frag)
 // Option, compiled in (see shaders/README.md): UPSAMPLE.
 
 layout(location = 0) out vec4 fragColor;
@@ -30,7 +30,7 @@ void main() {
     float bestGap = 1e30;
     for (int k = 0; k < 4; ++k) {
         taps[k] = clamp(base + ivec2(k % 2, k / 2), ivec2(0), lowSize - 1);
-        gaps[k] = depthGap(marchDepth(depth, taps[k], divisor), here);
+        gaps[k] = depthGap(texelFetch(march_depth, taps[k], 0).r, here);
         bestGap = min(bestGap, gaps[k]);
     }
     // Depth weights relative to the best match: where every neighbour lies across an

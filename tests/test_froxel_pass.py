@@ -82,7 +82,7 @@ def test_each_pass_matches_its_reference(gl, ref, scene, config):
     worst = channel_errors(slots["froxel_integrated"], expected).max()
     assert worst <= FROXEL_INTEGRATE_RELATIVE, f"integrate: {worst:.3g} of peak"
 
-    lookup = {"depth": slots["depth"], "froxel_integrated": slots["froxel_integrated"]}
+    lookup = {k: slots[k] for k in ("depth", "march_depth", "froxel_integrated")}
     expected = image_pass.run_image_pass(ref, "volumetric", lookup, params, shots[1])
     assert_informative(expected, "froxel lookup")
     worst = channel_errors(slots["volumetric_raw"], expected).max()

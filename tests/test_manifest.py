@@ -97,6 +97,21 @@ def test_a_bad_reads_params_of_is_one_message(tmp_path, read, message):
         load_manifest(edited(tmp_path, edit))
 
 
+@pytest.mark.parametrize("other", ["nothing", "scene", "march_depth"], ids=["no pass", "no divisor", "itself an as"])
+def test_an_output_divisor_as_another_pass_must_name_one_with_its_own(tmp_path, other):
+    """march_depth's size is the march's (output_divisor {"as": "volumetric"}): declared
+    once; one that names no pass, a pass without a divisor or another "as" is refused."""
+    march, depth = MANIFEST.get_pass("volumetric"), MANIFEST.get_pass("march_depth")
+    assert depth.output_divisor == march.output_divisor and depth.divisor_only_when == march.divisor_only_when
+
+    def edit(raw):
+        raw["passes"]["volumetric_upsample"]["output_divisor"] = {"as": other}
+
+    message = f"output_divisor as '{other}' names no pass with an output divisor of its own"
+    with pytest.raises(HarnessError, match=message):
+        load_manifest(edited(tmp_path, edit))
+
+
 def test_the_composite_reads_the_fogs_extinction_alone():
     """Of the fog's parameters the composite reads sigma_s and sigma_a (to dim what lies
     behind per channel), not its options, which would recompile it with every fog change."""

@@ -66,7 +66,7 @@ def test_tiles_that_do_not_fit_their_map_are_refused(gl):
     small = np.zeros((512, 512, 4), np.float32)
     with pytest.raises(HarnessError, match="sun_shadow is 512x512; its tiles .* are laid out for the 1024x1024 map"):
         image_pass.run_image_pass(gl, "sun_shadow_tiles", {"sun_shadow": small}, {})
-    inputs = {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")}
+    inputs = {k: slots[k] for k in ("depth", "march_depth", "sun_shadow", "spot_shadow")}
     with pytest.raises(HarnessError, match=r"sun_shadow_tiles is 8x8, not the \d+x512 atlas of a 1024x1024"):
         image_pass.run_image_pass(gl, "volumetric", dict(inputs, sun_shadow_tiles=small[:8, :8]), params, scene)
 

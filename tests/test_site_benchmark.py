@@ -15,10 +15,12 @@ from image_checks import assert_informative
 from site_page import OpenedPage
 
 from py_reference.bench.figures import MISSING, article_figures
+from py_reference.bench.orbit_study import orbit_figures
 from py_reference.bench.targets import front_of, groups, targets
 from py_reference.paths import BENCHMARK_DIR, REPO_ROOT
 
 RESULTS = json.loads((BENCHMARK_DIR / "results.json").read_text())
+ORBIT = json.loads((BENCHMARK_DIR / "orbit.json").read_text())  # bench-orbit's run
 
 
 @pytest.fixture
@@ -88,8 +90,8 @@ def _section_source() -> str:
     return " ".join(parser.parts)
 
 
-def _placeholders() -> list[str]:
-    return re.findall(r"\{\{bench\.([a-z0-9_]+)\}\}", _section_source())
+def _placeholders(source: str = "bench") -> list[str]:
+    return re.findall(r"\{\{" + source + r"\.([a-z0-9_]+)\}\}", _section_source())
 
 
 # The one number the section may write itself: the percentile that defines FLIP p99
@@ -99,8 +101,9 @@ DEFINITIONS = re.compile(r"\b99th\b")
 
 def test_the_performance_section_types_no_figure_by_hand():
     """Every number in the section's text comes from the results: a digit outside a
-    {{bench.NAME}} (a figure typed by hand, which a new run would leave behind) fails."""
-    text = DEFINITIONS.sub("", re.sub(r"\{\{bench\.[a-z0-9_]+\}\}", "", _section_source()))
+    {{bench.NAME}} or {{orbit.NAME}} (a figure typed by hand, which a new run would leave
+    behind) fails."""
+    text = DEFINITIONS.sub("", re.sub(r"\{\{(bench|orbit)\.[a-z0-9_]+\}\}", "", _section_source()))
     typed = [m.group(0) for m in re.finditer(r"\S*\d\S*", text)]
     assert typed == [], f"numbers typed into the performance section: {typed}"
     assert len(_placeholders()) > 20
@@ -111,6 +114,9 @@ def test_every_quoted_figure_is_in_the_committed_results():
     assert missing == [], f"the article quotes figures the results do not hold: {missing}"
     unmeasured = sorted(n for n in set(_placeholders()) if RESULTS["figures"][n] == MISSING)
     assert unmeasured == [], f"the committed run did not measure: {unmeasured} (a whole run does)"
+    orbit = set(_placeholders("orbit"))
+    assert orbit and orbit <= set(ORBIT["figures"]), f"orbit.json lacks {sorted(orbit - set(ORBIT['figures']))}"
+    assert not [n for n in orbit if ORBIT["figures"][n] == MISSING], "the committed orbit run lacks a method quoted"
 
 
 def test_the_committed_figures_and_targets_are_the_results_own():
@@ -118,6 +124,7 @@ def test_the_committed_figures_and_targets_are_the_results_own():
     records today (after a change to either: bench --rewrite --out benchmark)."""
     assert RESULTS["targets"] == json.loads(json.dumps(targets(RESULTS)))
     assert RESULTS["figures"] == article_figures(RESULTS)
+    assert ORBIT["figures"] == orbit_figures(ORBIT["rows"])  # bench-orbit derives them
 
 
 def test_a_figure_edited_in_the_results_is_caught(monkeypatch):

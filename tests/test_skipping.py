@@ -154,6 +154,7 @@ def test_no_march_without_a_medium(gl, window_wall):
     assert recording.ran == [], "no march, no shadow maps, no depth, no upsample, no history"
     params = dict(gl.manifest.defaults("volumetric"), **clear)
     maps = {k: frame_loop.render(gl, window_wall, SIZE, k, {}) for k in ("depth", "sun_shadow", "spot_shadow")}
+    maps["march_depth"] = maps["depth"]  # at full resolution a block is one texel
     unskipped = image_pass.run_image_pass(gl, "volumetric", maps, params, window_wall)
     np.testing.assert_array_equal(slots["volumetric_raw"], unskipped)
     np.testing.assert_array_equal(slots["volumetric"], unskipped)  # upsample and temporal pass it on
@@ -170,8 +171,9 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     assert recording.ran == ["depth", "sun_shadow", "spot_shadow", "volumetric"]
     params = pass_graph.resolve_params(gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False)
     raw = slots["volumetric_raw"]
+    maps = {k: slots[k] for k in ("depth", "march_depth")}
     upsampled = image_pass.run_image_pass(
-        gl, "volumetric_upsample", {"depth": slots["depth"], "volumetric_raw": raw}, params["volumetric_upsample"]
+        gl, "volumetric_upsample", dict(maps, volumetric_raw=raw), params["volumetric_upsample"]
     )
     blended = image_pass.run_image_pass(
         gl,
@@ -234,7 +236,7 @@ def test_absorbing_medium_skips_its_lights_and_keeps_its_transmittance(gl, ref, 
     expected = image_pass.run_image_pass(
         ref,
         "volumetric",
-        {k: slots[k] for k in ("depth", "sun_shadow", "spot_shadow")},
+        {k: slots[k] for k in ("depth", "march_depth", "sun_shadow", "spot_shadow")},
         dict(gl.manifest.defaults("volumetric"), **absorbing),
         window_wall,
     )

@@ -86,6 +86,9 @@ def test_every_stage_at_extreme_sizes(gl, size):
     assert slots["composite"].shape[:2] == size[::-1]
 
 
+FOG_INPUTS = ("depth", "march_depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")  # the march's maps
+
+
 @pytest.mark.parametrize("sigma", [0.0, 1e-9, 1e-6, 1.0, 1e3])
 @pytest.mark.parametrize("steps", [1, 7, 1024])
 def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
@@ -104,7 +107,8 @@ def test_march_at_extreme_extinction(gl, ref, open_sky, sigma, steps):
     params = dict(gl.manifest.defaults("volumetric"), **overrides)
     size = (24, 14)
     depth = frame_loop.render(gl, open_sky, size, "depth", {})
-    inputs = {"depth": depth, "sun_shadow": image_pass.black(1, 1), "spot_shadow": image_pass.black(1, 1)}
+    inputs = {"depth": depth, "march_depth": depth, "sun_shadow": image_pass.black(1, 1)}  # full resolution
+    inputs["spot_shadow"] = image_pass.black(1, 1)
     shader = image_pass.run_image_pass(gl, "volumetric", inputs, params, open_sky)
     expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, open_sky)
     assert np.isfinite(shader).all() and (shader >= 0).all()
@@ -176,7 +180,7 @@ def test_the_sun_in_spans_at_extreme_suns(gl, ref, sun, sun_transmittance):
     shader = slots["volumetric_raw"]
     assert np.isfinite(shader).all() and (shader >= 0).all()
     params = dict(gl.manifest.defaults("volumetric"), **overrides)
-    inputs = {k: slots[k] for k in ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow") if k in slots}
+    inputs = {k: slots[k] for k in FOG_INPUTS if k in slots}
     expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, scene)
     peak = float(np.abs(expected[..., :3]).max())
     if peak == 0:
@@ -206,6 +210,6 @@ def test_the_sun_in_spans_with_a_channel_of_no_fog(gl, ref):
     assert np.isfinite(shader).all() and (shader >= 0).all()
     assert not shader[..., 1].any() and shader[..., 0].max() > 0
     params = dict(gl.manifest.defaults("volumetric"), **overrides)
-    inputs = {k: slots[k] for k in ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow") if k in slots}
+    inputs = {k: slots[k] for k in FOG_INPUTS if k in slots}
     expected = image_pass.run_image_pass(ref, "volumetric", inputs, params, scene)
     assert np.abs(shader - expected)[..., :3].max() <= SPANS_RELATIVE * float(expected[..., :3].max())

@@ -83,6 +83,9 @@ DECLARED = {
             "passParams": "Pass.all_params in Python",
         },
     },
+    "manifest_shape": {
+        "js": {"checkedManifest": "Python's load_manifest (manifest.py) checks the shape and loads, as one call"},
+    },
     "params": {
         "python": {
             "PARAM_TYPES": "the types the Python loader knows; the schema says them to both",

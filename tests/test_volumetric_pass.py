@@ -37,7 +37,7 @@ from py_reference.reference.lib.step_integral_dimmed import step_integral_dimmed
 from py_reference.scene_file import load_scene
 
 SIZE = (96, 54)
-SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
+SLOTS = ("depth", "march_depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
 MARCH = {"integration": "per_pixel"}  # the default is the sun in spans
 CONFIGS = {
     "sun+spot, half resolution": {**MARCH},
@@ -362,7 +362,7 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
 def test_upsample_matches_reference(gl, ref, scene):
     slots = frame_loop.render_slots(gl, scene, (97, 55), "volumetric", {})  # odd: edge blocks clamp
     for mode in ("bilateral", "bilinear"):
-        inputs = {"depth": slots["depth"], "volumetric_raw": slots["volumetric_raw"]}
+        inputs = {k: slots[k] for k in ("depth", "march_depth", "volumetric_raw")}
         shader = image_pass.run_image_pass(gl, "volumetric_upsample", inputs, {"upsample": mode})
         expected = image_pass.run_image_pass(ref, "volumetric_upsample", inputs, {"upsample": mode})
         assert_informative(expected, "upsampled")

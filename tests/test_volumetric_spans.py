@@ -18,7 +18,7 @@ from py_reference import frame_loop, image_pass
 from py_reference.reference.lib.scene_through_fog import fog_transmittance
 
 SIZE = (96, 54)
-SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
+SLOTS = ("depth", "march_depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
 SUN_ONLY = {"integration": "spans", "spot_light": "off"}
 CONFIGS = {
     "half resolution": SUN_ONLY,

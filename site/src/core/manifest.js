@@ -22,8 +22,10 @@ export function loadManifest(raw) {
     if (spec.input_when) out.input_when = mapEach(spec.input_when, withoutAbout);
     for (const key of ["input_with", "grid", "slice_sweep", "tiles_of"])
       if (spec[key]) out[key] = withoutAbout(spec[key]);
-    if (spec.output_divisor?.only_when)
-      out.output_divisor = { ...spec.output_divisor, only_when: withoutAbout(spec.output_divisor.only_when) };
+    // {"as": other}: that pass's divisor (the Python loader refuses one that names none).
+    const divisor = spec.output_divisor?.as ? raw.passes[spec.output_divisor.as].output_divisor : spec.output_divisor;
+    if (divisor)
+      out.output_divisor = divisor.only_when ? { ...divisor, only_when: withoutAbout(divisor.only_when) } : divisor;
     if (spec.reads_frame_when) out.reads_frame_when = withoutAbout(spec.reads_frame_when);
     if (spec.identity_when?.values)
       out.identity_when = { ...spec.identity_when, values: spec.identity_when.values.map(withoutAbout) };
