@@ -69,4 +69,4 @@ node_modules/.installed: package.json package-lock.json
 	@touch $@
 
 site-metrics: setup node_modules/.installed site/public/stills/.made
-	$(PY) tools/site_metrics.py
+	$(PY) tools/site_metrics.py $(if $(AGAINST),--against $(AGAINST))

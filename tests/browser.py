@@ -33,7 +33,9 @@ BACKENDS = {
 }
 
 
-def build_site(out_dir: Path) -> Path:
+def build_site(out_dir: Path, root: Path = REPO_ROOT) -> Path:
+    """The site built from the checkout at `root` (another revision's worktree, for a
+    paired timing) into out_dir."""
     npx = shutil.which("npx")
     if npx is None:
         raise HarnessError("npx not found: the site tests need Node.js (make test installs the npm packages)")
@@ -50,7 +52,7 @@ def build_site(out_dir: Path) -> Path:
             "--logLevel",
             "error",
         ],
-        cwd=REPO_ROOT,
+        cwd=root,
         capture_output=True,
         text=True,
     )
