@@ -153,7 +153,7 @@ def add_bench_commands(sub) -> None:
     orbit.add_argument("--size", default="320x180", help="WIDTHxHEIGHT")
     orbit.add_argument("--scenes", default="", help="comma-separated scene names (default: every shipped scene)")
     orbit.add_argument("--methods", default="", help="comma-separated parts of method names (default: all)")
-    orbit.add_argument("--out", default="", help="also write the rows to this JSON file")
+    orbit.add_argument("--out", default="", help="also write the rows and their figures to this JSON file")
     orbit.set_defaults(run=cmd_bench_orbit)
 
     bench = sub.add_parser("bench", help="time every method against its error; tables, plot and results JSON")

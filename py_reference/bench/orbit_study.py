@@ -114,19 +114,18 @@ FROXEL_PAIR = ("froxel grid + its history", "froxel grid, no history")
 PER_PIXEL_PAIR = ("per-pixel march + its history", "per-pixel march, jittered, no history")
 
 
+def _pairs(rows: list[dict], pair: tuple[str, str]) -> list[tuple[dict, dict]]:
+    """(with, without) rows of each scene that has both methods of the pair, in run order."""
+    by = {(r["scene"], r["method"]): r for r in rows}
+    scenes = dict.fromkeys(r["scene"] for r in rows)
+    return [(by[(s, pair[0])], by[(s, pair[1])]) for s in scenes if (s, pair[0]) in by and (s, pair[1]) in by]
+
+
 def history_helps(rows: list[dict], pair: tuple[str, str]) -> dict[str, bool]:
     """Per scene: whether the method with its history is closer to each frame's truth than
     the same method without it, by FLIP mean and by p99 both (a history that trades a
     lower mean for worse blocks or trails is not better)."""
-    by_scene: dict[str, dict[str, dict]] = {}
-    for r in rows:
-        by_scene.setdefault(r["scene"], {})[r["method"]] = r
-    out = {}
-    for scene, methods in by_scene.items():
-        if all(name in methods for name in pair):
-            with_it, without = (methods[name] for name in pair)
-            out[scene] = with_it["flip"] < without["flip"] and with_it["flip_p99"] < without["flip_p99"]
-    return out
+    return {w["scene"]: w["flip"] < o["flip"] and w["flip_p99"] < o["flip_p99"] for w, o in _pairs(rows, pair)}
 
 
 def _listed(scenes: list[str]) -> str:
@@ -142,22 +141,14 @@ def orbit_figures(rows: list[dict]) -> dict[str, str]:
     lacks the methods."""
     from .figures import MISSING, _n, _range
 
-    def pairs(pair):
-        by = {(r["scene"], r["method"]): r for r in rows}
-        return [
-            (by[(s, pair[0])], by[(s, pair[1])])
-            for s in dict.fromkeys(r["scene"] for r in rows)
-            if (s, pair[0]) in by and (s, pair[1]) in by
-        ]
-
     froxel = history_helps(rows, FROXEL_PAIR)
     worse = [
         f"{w['scene']} ({_n(w['flip'], 3)} / {_n(w['flip_p99'], 3)} against {_n(o['flip'], 3)} / "
         f"{_n(o['flip_p99'], 3)})"
-        for w, o in pairs(FROXEL_PAIR)
+        for w, o in _pairs(rows, FROXEL_PAIR)
         if not froxel[w["scene"]]
     ]
-    per_pixel = [w["flip"] / o["flip"] for w, o in pairs(PER_PIXEL_PAIR) if o["flip"] > 0]
+    per_pixel = [w["flip"] / o["flip"] for w, o in _pairs(rows, PER_PIXEL_PAIR) if o["flip"] > 0]
     size = {f"{r['width']}x{r['height']}" for r in rows}
     return {
         "degrees": _n(ORBIT_DEGREES, 3),

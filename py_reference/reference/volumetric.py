@@ -170,6 +170,8 @@ def volumetric(
 ) -> np.ndarray:
     """divisor: the manifest's output_divisor for these params (1 full, 2 half)."""
     full_depth = inputs["depth"][..., 0].astype(np.float64)
+    # The GPU reads this from the march_depth pass; the reference derives it from the depth
+    # map itself, so a comparison also checks that pass and how the march reads it.
     depth = march_depth(full_depth, divisor)
     height, width = depth.shape
     directions = view_directions_from(

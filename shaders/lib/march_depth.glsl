@@ -1,6 +1,7 @@
 // The scene depth a march at 1/divisor resolution stops at: the nearest surface among
 // the full-resolution texels its pixel covers (0 marks sky, which loses to any surface),
-// so fog never runs on through a foreground edge. The upsample reads the same texel.
+// so fog never runs on through a foreground edge. Drawn once per low-resolution pixel by
+// march_depth.frag, whose output the march and the upsample read.
 // Needs: nothing.
 // Options: none.
 float marchDepth(sampler2D depthMap, ivec2 lowPixel, int divisor) {

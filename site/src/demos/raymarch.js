@@ -96,7 +96,7 @@ const PRESETS = [
   { label: `Froxel grid: ${GRID_SIZE} cells`, values: { integration: "froxel" } },
   {
     // Unreal's volumetric fog blends 0.9 of the last frame (r.VolumetricFog.HistoryWeight).
-    label: `Froxel grid, ${GRID_SIZE}, with its history (${1 - FROXEL.froxel_blend} of the last frame)`,
+    label: `Froxel grid, ${GRID_SIZE}, with its history (${+(1 - FROXEL.froxel_blend).toFixed(3)} of the last frame)`,
     values: { integration: "froxel", froxel_history: "on" },
   },
   {
