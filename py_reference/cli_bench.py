@@ -77,10 +77,23 @@ def cmd_bench(args) -> int:
     if not os.access(writable, os.W_OK):
         raise HarnessError(f"--out {out}: {writable} is not writable")  # found now, not after the run
     methods = tuple(m for m in args.methods.split(",") if m)
+    errors_from = None
+    if args.errors_from:
+        from .bench.verify import load_results
+
+        errors_from = (Path(args.errors_from), load_results(Path(args.errors_from), "--errors-from"))
     from .bench.busy_core import busy_core
 
     with busy_core(args.busy_core):
-        results = run(files, sizes, args.repeats, families, with_flip=not args.no_flip, methods=methods)
+        results = run(
+            files,
+            sizes,
+            args.repeats,
+            families,
+            with_flip=not args.no_flip,
+            methods=methods,
+            errors_from=errors_from,
+        )
     results["machine"]["busy_core"] = args.busy_core
     for path in write_all(results, out):
         print(f"wrote {path}")
@@ -185,6 +198,13 @@ def add_bench_commands(sub) -> None:
         action="store_true",
         help="keep one core busy with a spinning process for the whole run or --verify (the check "
         "that paired ratios hold on a loaded machine; not for benchmark/)",
+    )
+    bench.add_argument(
+        "--errors-from",
+        default="",
+        metavar="RESULTS",
+        help="take every case's errors from an earlier run's results.json of this very tree (its fingerprint: "
+        "shaders, scenes, harness code, driver) and only time: the second run of a reproducibility check",
     )
     bench.add_argument(
         "--rewrite",

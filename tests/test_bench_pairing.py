@@ -10,12 +10,12 @@ import math
 
 import pytest
 
-from py_reference.bench.pairing import median_interval, summarise, time_pairs
+from py_reference.bench.pairing import median_interval, summarise, time_interleaved, time_pairs
 from py_reference.cli import main
 
 
-def test_pairs_alternate_abba():
-    """Baseline first in even pairs, the case first in odd ones, after one warm-up of the case."""
+def test_one_case_alternates_with_the_baseline():
+    """After one warm-up of the case: B C B C ... B, each case draw between two of the baseline's."""
     order = []
     draws = {"B": lambda: order.append("B"), "C": lambda: order.append("C")}
 
@@ -24,8 +24,55 @@ def test_pairs_alternate_abba():
         return 2.0 if order[-1] == "C" else 1.0
 
     paired = time_pairs(time_ms, draws["B"], draws["C"], pairs=4)
-    assert "".join(order) == "C" + "BC" + "CB" + "BC" + "CB"
+    assert "".join(order) == "C" + "BCBCBCBCB"
     assert paired.ratios == [2.0] * 4 and paired.ratio == 2.0 and (paired.low, paired.high) == (2.0, 2.0)
+
+
+def test_a_block_shares_its_baseline_draws_and_alternates_direction():
+    """Three cases in two pairs: each warmed once, then B 1 2 3 B 3 2 1 B; every ratio against the baseline."""
+    order = []
+    cost = {"B": 4.0, "1": 1.0, "2": 2.0, "3": 8.0}
+    draws = {name: (lambda name=name: order.append(name)) for name in cost}
+
+    def time_ms(draw):
+        draw()
+        return cost[order[-1]]
+
+    paired = time_interleaved(time_ms, draws["B"], [draws["1"], draws["2"], draws["3"]], pairs=2)
+    assert "".join(order) == "123" + "B123B321B"
+    assert [p.ratio for p in paired] == [0.25, 0.5, 2.0]
+    assert all(len(p.ratios) == 2 and p.baseline_ms == [4.0, 4.0] for p in paired)
+
+
+class TrendingMachine:
+    """A machine that slows steadily: a draw of work w that ends at time t took w (1 + a m),
+    m its middle; so the draws' times are exact for a speed linear in time."""
+
+    def __init__(self, work: dict[str, float], slowing: float):
+        self.work, self.a, self.now, self.order = work, slowing, 0.0, []
+
+    def draw(self, name):
+        return lambda: self.order.append(name)
+
+    def time_ms(self, draw):
+        draw()
+        w = self.work[self.order[-1]]
+        took = w * (1 + self.a * self.now) / (1 - self.a * w / 2)  # d = w (1 + a (now + d / 2))
+        self.now += took
+        return took
+
+
+def test_a_steady_trend_cancels_in_every_pair():
+    """The machine 1 % slower per baseline draw: each pair's ratio is still the work's ratio,
+    as the baseline is interpolated to the middle of the case's draw."""
+    machine = TrendingMachine({"B": 10.0, "x": 3.0, "y": 7.0, "z": 1.0}, slowing=1e-3)
+    cases = [machine.draw(n) for n in "xyz"]
+    paired = time_interleaved(machine.time_ms, machine.draw("B"), cases, pairs=5)
+    for p, work in zip(paired, (3.0, 7.0, 1.0)):
+        assert p.ratios == pytest.approx([work / 10.0] * 5, rel=1e-12)
+        assert max(p.case_ms) / min(p.case_ms) > 1.05  # the machine did slow: the raw times moved
+    single = time_pairs(machine.time_ms, machine.draw("B"), machine.draw("y"), pairs=5)
+    assert single.ratios == pytest.approx([0.7] * 5, rel=1e-12)
 
 
 def test_a_ratio_is_the_median_of_its_pairs_not_of_its_sides():

@@ -97,7 +97,7 @@ def scaling(
     gl: GLPasses, chain: GpuChain, clock, scene: Scene, repeats: int, upload, sizes=SCALING_SIZES
 ) -> list[dict]:
     """Steady-state frame time of the default grid with its history (the frame after one
-    with a valid history), at each size, timed in `repeats` ABBA pairs (pairing.py) with
+    with a valid history), at each size, timed in `repeats` pairs (pairing.py) with
     the per-pixel march (64 steps, half, the bilateral upsample) at the same size: the
     speed-up is the median of the pairs' ratios, with its interval."""
     out = []

@@ -69,6 +69,11 @@ class GpuChain:
         """A program of shaders/peers/ or shaders/polar_integral/ (GLPasses.fullscreen_program)."""
         return self.gl.fullscreen_program(fragment)
 
+    def discard(self, names) -> None:
+        """Let go of these resident textures (and their targets), e.g. a timed block's own."""
+        for name in names:
+            self._forget(name)
+
     def _forget(self, name: str) -> None:
         fbo, texture = self._targets.pop(name, None), self.textures.pop(name, None)
         self.gl.release_all(*(r for r in (fbo, texture) if r is not None))

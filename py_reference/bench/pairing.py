@@ -1,11 +1,18 @@
 """Paired timing. A shared machine has slow minutes: a case timed minutes after its
 baseline divides two moments of the machine, and one slow stretch moved a committed
-ratio by 2.2x. So a case is timed in alternation with its baseline, the two draws of a
-pair one right after the other, in ABBA order (baseline first in even pairs, the case
-first in odd ones, so that a steady trend slows each side alike), and its ratio is the
-median of the pairs' ratios. The interval is distribution-free: order statistics of the
-pair ratios that hold the median with at least INTERVAL_CONFIDENCE (for 5 pairs, their
-least and greatest: 1 - 2/2^5 = 93.75 %)."""
+ratio by 2.2x. So a case is timed in alternation with its baseline, and its ratio is the
+median of its pairs' ratios.
+
+A pair is one draw of the case and the baseline at that moment: the two baseline draws
+that bracket the case's draw, interpolated linearly to the middle of it (so a steady
+trend over the bracket cancels, as ABBA order cancels it for one case). The baseline is
+drawn between rounds of a block of cases (B C1 C2 ... Ck B Ck ... C1 B ...), forward in
+even rounds and backward in odd ones, so that no case always follows the baseline: one
+baseline draw serves every case of the block, where pairing each case alone drew the
+baseline once per pair of each case (on llvmpipe the fog's baseline is most of a whole
+run's time). The interval is distribution-free: order statistics of the pair ratios
+that hold the median with at least INTERVAL_CONFIDENCE (for 5 pairs, their least and
+greatest: 1 - 2/2^5 = 93.75 %)."""
 
 from __future__ import annotations
 
@@ -19,7 +26,7 @@ INTERVAL_CONFIDENCE = 0.90
 
 @dataclass
 class Paired:
-    baseline_ms: list[float]  # per pair, in the order drawn
+    baseline_ms: list[float]  # per pair: the baseline at the case's draw (interpolated), in the order drawn
     case_ms: list[float]
     ratios: list[float]  # case over baseline, per pair
     ratio: float  # the median of the pairs' ratios
@@ -63,6 +70,46 @@ def summarise(baseline_ms: list[float], case_ms: list[float]) -> Paired:
     return Paired(list(baseline_ms), list(case_ms), ratios, statistics.median(ratios), low, high, cover)
 
 
+def time_interleaved(
+    time_ms: Callable[[Callable[[], None]], float],
+    baseline: Callable[[], None],
+    cases: list[Callable[[], None]],
+    pairs: int,
+    warm_cases: bool = True,
+) -> list[Paired]:
+    """Each of `cases` timed in `pairs` pairs with the baseline: `pairs` rounds of the
+    block, a baseline draw before each round and after the last (the block forward in
+    even rounds, backward in odd ones), after one warm-up draw of each case (its first
+    draw compiles; the baseline is kept warm by the group). A case's pair in a round is
+    its draw and the two bracketing baseline draws interpolated to its middle, by the
+    draws' own times. time_ms is a Clock's time_ms: the draw's milliseconds of GPU work."""
+    if pairs < 1:
+        raise ValueError("at least one pair")
+    if not cases:
+        return []
+    if warm_cases:
+        for case in cases:
+            time_ms(case)
+    base = [time_ms(baseline)]
+    case_ms = [[0.0] * pairs for _ in cases]
+    estimates = [[0.0] * pairs for _ in cases]
+    for r in range(pairs):
+        order = list(range(len(cases))) if r % 2 == 0 else list(reversed(range(len(cases))))
+        drawn = []
+        for i in order:
+            case_ms[i][r] = time_ms(cases[i])
+            drawn.append(i)
+        base.append(time_ms(baseline))
+        # From the middle of the baseline draw before the round to the middle of the one after.
+        bracket = base[r] / 2 + sum(case_ms[i][r] for i in drawn) + base[r + 1] / 2
+        at = base[r] / 2
+        for i in drawn:
+            w = (at + case_ms[i][r] / 2) / bracket
+            estimates[i][r] = (1 - w) * base[r] + w * base[r + 1]
+            at += case_ms[i][r]
+    return [summarise(estimates[i], case_ms[i]) for i in range(len(cases))]
+
+
 def time_pairs(
     time_ms: Callable[[Callable[[], None]], float],
     baseline: Callable[[], None],
@@ -70,22 +117,9 @@ def time_pairs(
     pairs: int,
     warm_case: bool = True,
 ) -> Paired:
-    """`pairs` pairs of the baseline's and the case's draws in ABBA order, after one
-    warm-up draw of the case (its first draw compiles; the baseline is kept warm by the
-    group). time_ms is a Clock's time_ms: the draw's milliseconds of GPU work."""
-    if pairs < 1:
-        raise ValueError("at least one pair")
-    if warm_case:
-        time_ms(case)
-    base, mine = [], []
-    for i in range(pairs):
-        if i % 2 == 0:
-            base.append(time_ms(baseline))
-            mine.append(time_ms(case))
-        else:
-            mine.append(time_ms(case))
-            base.append(time_ms(baseline))
-    return summarise(base, mine)
+    """One case in `pairs` pairs with the baseline (time_interleaved with a block of one:
+    B C B C ... B)."""
+    return time_interleaved(time_ms, baseline, [case], pairs, warm_case)[0]
 
 
 def spread(values: list[float]) -> float:

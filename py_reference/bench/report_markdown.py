@@ -110,19 +110,34 @@ def _drift_markdown(results: dict) -> list[str]:
     return lines + [""]
 
 
+def _pairing(results: dict) -> str:
+    """How the run paired its draws (pairing.py): blocks, or (before 2026-12-22) each case alone in ABBA order."""
+    block = results.get("block_cases")
+    if block is None:
+        return "ABBA order, each case alone"
+    return f"blocks of {block} cases between shared baseline draws, the baseline interpolated to each case's draw"
+
+
 def markdown(results: dict) -> str:
     m = results["machine"]
     lines = [
         "# Run time against error\n",
         f"Measured {results['generated']} on {m['cpu']} ({m['cpus']} cores), {m['gl_renderer']}; "
-        f"clock: {m['clock']}; each case timed in {results.get('pairs', results['repeats'])} ABBA pairs with its "
-        f"group's baseline after "
-        f"a warm-up: ms is the case's median (min-max in brackets), the ratio the median of the pairs' ratios "
+        f"clock: {m['clock']}; each case timed in {results.get('pairs', results['repeats'])} pairs with its "
+        f"group's baseline after a warm-up ({_pairing(results)}): ms is the case's median (min-max in "
+        f"brackets), the ratio the median of the pairs' ratios "
         f"with its interval ({_confidence(results)} distribution-free interval of that median). Load average "
         f"{_load(m.get('load_average_start'))} at the start, {_load(m.get('load_average_end'))} at the end. "
         f"Errors against a converged reference of the same look: RMSE and max as fractions of the effect's "
         f"peak, PSNR in dB, mean HDR-FLIP. {tap_cost_text(results['calibration']['ns_per_tap'])}\n",
     ]
+    if results.get("errors_from"):
+        source = results["errors_from"]
+        lines.append(
+            f"This run timed every case; its errors are those of the run of {source['generated']} "
+            f"(`{source['path']}`), measured by the same shaders, scenes, harness code and driver "
+            f"(`bench --errors-from`: the same fingerprint).\n"
+        )
     lines += _drift_markdown(results)
     bounds = ", ".join(f"{k.replace('_', ' ')} <= {v:g}" for k, v in LOOKS_CONVERGED.items())
     lines.append(

@@ -23,11 +23,12 @@ from ..scene_file import load_scene
 from .calibration import calibration_draw, tap_cost, tap_cost_text
 from .cases import Case
 from .clock import Clock, choose_clock, cpu_name
+from .fingerprint import fingerprint
 from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
 from .screen_methods import screen_cases
-from .timing import DRIFT_BOUND, check_across_scenes, time_cases, timed_within_bound
+from .timing import BLOCK_CASES, DRIFT_BOUND, check_across_scenes, time_cases, timed_within_bound
 from .upsample_floor import upsample_floors
 
 BASELINES = {
@@ -36,6 +37,8 @@ BASELINES = {
 }
 FAMILIES = ("screen", "march")
 CLOCK_CHECK_SIZE = (512, 512)
+# What a record's errors are (metrics.errors): what `--errors-from` takes from an earlier run.
+ERROR_FIELDS = ("rmse", "psnr", "max_error", "flip", "flip_p99", "looks_converged")
 
 
 def upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str, np.ndarray]:
@@ -84,7 +87,12 @@ def run(
     with_flip: bool = True,
     progress=sys.stderr,
     methods: tuple[str, ...] = (),
+    errors_from: tuple[Path, dict] | None = None,
 ) -> dict:
+    """The sweep. With errors_from (an earlier run's results file and its contents, of
+    the same fingerprint) every case is timed and its errors are that run's, rendered and
+    measured by identical code (a second run of the reproducibility check then costs its
+    timing only)."""
     from ..gl_context import create_context, renderer
 
     gl = GLPasses(create_context())
@@ -94,11 +102,13 @@ def run(
     groups: list[dict] = []
     load_start = os.getloadavg()
     try:
+        code = fingerprint(renderer(gl.ctx))
+        reuse = _reusable(*errors_from, code, with_flip) if errors_from is not None else None
         # The clock check needs a draw long enough to tell the clocks apart, whatever the sizes.
         clock, evidence = choose_clock(gl.ctx, calibration_draw(chain, CLOCK_CHECK_SIZE))
         calibration = tap_cost(chain, clock, sizes[0], repeats)
         print(f"clock: {clock.kind} ({evidence}); {tap_cost_text(calibration['ns_per_tap'])}", file=progress)
-        sweep = Sweep(gl, chain, clock, repeats, with_flip, calibration, progress, floors, methods)
+        sweep = Sweep(gl, chain, clock, repeats, with_flip, calibration, progress, floors, methods, reuse)
         retimers = {}
         for file in scene_files:
             scene = load_scene(file)
@@ -117,7 +127,7 @@ def run(
         # The froxel grid's own tables are measured at the issue's sizes: only in a whole
         # run that includes 1280x720 (a small exploratory run skips them).
         if "march" in families and not methods and (1280, 720) in sizes:
-            froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress)
+            froxel = _froxel_study(gl, chain, clock, scene_files, repeats, progress, reuse)
         machine = {
             "machine": platform.node(),
             "cpu": cpu_name(),
@@ -132,8 +142,11 @@ def run(
         return {
             "generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
             "machine": machine,
+            "fingerprint": code,
+            **({"errors_from": reuse.source} if reuse is not None else {}),
             "repeats": repeats,
             "pairs": repeats,
+            "block_cases": BLOCK_CASES,
             "calibration": calibration,
             "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
             "drift_bound": DRIFT_BOUND,
@@ -147,8 +160,9 @@ def run(
         gl.ctx.release()
 
 
-def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
-    """The froxel grid's own tables (froxel_study.py), on the colonnade (the issue's scene)."""
+def _froxel_study(gl, chain, clock, scene_files, repeats, progress, reuse=None) -> dict:
+    """The froxel grid's own tables (froxel_study.py), on the colonnade (the issue's scene);
+    with reuse, the tables of errors are the earlier run's and only the cost is timed."""
     from . import froxel_study
 
     colonnade = (
@@ -157,11 +171,17 @@ def _froxel_study(gl, chain, clock, scene_files, repeats, progress) -> dict:
         else scene_files[0]
     )
     scene = load_scene(colonnade)
-    print("[froxel] closed form", file=progress, flush=True)
-    closed = froxel_study.closed_form(gl, scene_files[0])
+    if reuse is not None:
+        if reuse.froxel is None:
+            raise HarnessError(f"--errors-from: {reuse.source['path']} has no froxel tables to take (a partial run)")
+        closed, moving = reuse.froxel["closed_form"], reuse.froxel["moving_camera"]
+    else:
+        print("[froxel] closed form", file=progress, flush=True)
+        closed = froxel_study.closed_form(gl, scene_files[0])
     print("[froxel] cost from 640x360 to 1920x1080", file=progress, flush=True)
     scaling = froxel_study.scaling(gl, chain, clock, scene, repeats, lambda size: upload_scene(gl, chain, scene, size))
-    moving = froxel_study.moving_camera(gl, scene, progress)
+    if reuse is None:
+        moving = froxel_study.moving_camera(gl, scene, progress)
     return {"scene": colonnade.stem, "closed_form": closed, "scaling": scaling, "moving_camera": moving}
 
 
@@ -179,6 +199,51 @@ class Sweep:
     progress: Any
     floors: list
     methods: tuple[str, ...] = ()
+    reuse: Reuse | None = None  # an earlier run's errors, when this run only times
+
+
+@dataclass
+class Reuse:
+    """An earlier run's errors, by case, for a run of the same fingerprint (--errors-from)."""
+
+    records: dict[tuple, dict]
+    floors: list[dict]
+    froxel: dict | None
+    source: dict  # where they came from: path and generated, for the results
+
+    def record(self, key: tuple) -> dict:
+        found = self.records.get(key)
+        if found is None:
+            family, scene, width, height, method, setting = key
+            raise HarnessError(
+                f"--errors-from {self.source['path']}: it has no {family} case {method}, {setting} on {scene} at "
+                f"{width}x{height}; take errors from a run of every case this one times"
+            )
+        return found
+
+
+def _key(record: dict) -> tuple:
+    return tuple(record[k] for k in ("family", "scene", "width", "height", "method", "setting"))
+
+
+def _reusable(path: Path, results: dict, code: str, with_flip: bool) -> Reuse:
+    """The earlier run's errors, if they are this tree's: the same fingerprint (every shader,
+    scene and harness file, the driver, OpenImageIO and NumPy), FLIP measured where asked."""
+    if results.get("fingerprint") != code:
+        raise HarnessError(
+            f"--errors-from {path}: its errors were measured with other shaders, scenes, harness code or "
+            f"driver than this run's (fingerprint {str(results.get('fingerprint'))[:12]}, this tree "
+            f"{code[:12]}); run without --errors-from"
+        )
+    records = {_key(r): r for r in results["records"]}
+    if with_flip and any(r.get("flip") is None for r in records.values()):
+        raise HarnessError(f"--errors-from {path}: it was run with --no-flip; take errors from a run with FLIP")
+    return Reuse(
+        records,
+        results.get("upsample_floors", []),
+        results.get("froxel"),
+        {"path": str(path), "generated": results.get("generated")},
+    )
 
 
 def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[dict], Callable[[], dict]]:
@@ -215,24 +280,13 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
 
         plain = screen_steps(gl, chain, scene, size, dict(PLAIN_COMPOSITE, rays_resolution="full"), rays="occlusion")
         floor_ms = statistics.median(clock.repeat(lambda: chain.draw(plain), repeats))
-    references = {}
-    for key in sorted({c.look for c in cases}):
-        frame, effect = _frame(gl, family, inputs["scene"], looks[key], render_case(chain, looks[key]))
-        if not effect.max() > 0:
-            raise HarnessError(
-                f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be measured against it"
-            )
-        references[key] = (frame, float(effect.max()))
-        if family == "screen" and key == "project look":
-            sweep.floors += [
-                dict(scene=scene_name, width=size[0], height=size[1], **f)
-                for f in _floors(gl, chain, scene, size, effect, float(effect.max()))
-            ]
+    if sweep.reuse is not None:
+        measure = _reused_errors(sweep, scene_name, size, family, cases)
+    else:
+        measure = _measured_errors(sweep, scene, scene_name, size, family, inputs, cases, looks)
     out = []
     for n, case in enumerate(cases, 1):
-        frame, _ = _frame(gl, family, inputs["scene"], case, render_case(chain, case))
-        reference, peak = references[case.look]
-        measured = errors(frame, reference, peak, sweep.with_flip)
+        measured = measure(case)
         out.append(
             {
                 "family": family,
@@ -250,7 +304,7 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
         )
         print(
             f"[{family} {n}/{len(cases)}] {scene_name} {size[0]}x{size[1]} {case.method}, {case.setting}: "
-            f"rmse {measured['rmse']:.3g}",
+            f"rmse {measured['rmse']:.3g}" + (" (the earlier run's)" if sweep.reuse is not None else ""),
             file=progress,
             flush=True,
         )
@@ -270,6 +324,51 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
         return group["drift"]
 
     return out, time_group
+
+
+def _measured_errors(sweep: Sweep, scene, scene_name, size, family, inputs, cases, looks) -> Callable[[Case], dict]:
+    """Render each look's converged reference (and, for the screen-space project look, the
+    upsample floors); then a function that renders a case and measures it against its look."""
+    gl, chain = sweep.gl, sweep.chain
+    references = {}
+    for key in sorted({c.look for c in cases}):
+        frame, effect = _frame(gl, family, inputs["scene"], looks[key], render_case(chain, looks[key]))
+        if not effect.max() > 0:
+            raise HarnessError(
+                f"{scene_name} {size[0]}x{size[1]}: the {key} reference is black; no error can be measured against it"
+            )
+        references[key] = (frame, float(effect.max()))
+        if family == "screen" and key == "project look":
+            sweep.floors += [
+                dict(scene=scene_name, width=size[0], height=size[1], **f)
+                for f in _floors(gl, chain, scene, size, effect, float(effect.max()))
+            ]
+
+    def measure(case: Case) -> dict:
+        frame, _ = _frame(gl, family, inputs["scene"], case, render_case(chain, case))
+        reference, peak = references[case.look]
+        return errors(frame, reference, peak, sweep.with_flip)
+
+    return measure
+
+
+def _reused_errors(sweep: Sweep, scene_name, size, family, cases) -> Callable[[Case], dict]:
+    """The earlier run's errors of each case, and of the group's upsample floors; a case of
+    a held view still draws its frames but the last, so that the timed frame reads a
+    history as the measuring run's did (nothing is read back)."""
+    reuse = sweep.reuse
+    if family == "screen":
+        sweep.floors += [
+            f for f in reuse.floors if (f["scene"], f["width"], f["height"]) == (scene_name, size[0], size[1])
+        ]
+
+    def measure(case: Case) -> dict:
+        earlier = reuse.record((family, scene_name, size[0], size[1], case.method, case.setting))
+        for frame in range(case.frames - 1):
+            sweep.chain.draw(case.build(sweep.chain, frame))
+        return {k: earlier[k] for k in ERROR_FIELDS}
+
+    return measure
 
 
 def _floors(gl, chain, scene, size, effect, peak) -> list[dict]:

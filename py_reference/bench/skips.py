@@ -1,7 +1,7 @@
 """What a skipped case costs: `python -m py_reference bench-skips` renders one scene's
 composite in each case where a pass is skipped, and prints the median wall time of a
 frame (the whole graph in the harness, read-backs included) as a ratio to the frame that
-draws the scene alone, each ratio the median of ABBA pairs with that frame (pairing.py),
+draws the scene alone, each ratio the median of pairs with that frame (pairing.py),
 with its interval: the machines are shared and noisy."""
 
 from __future__ import annotations
@@ -64,7 +64,7 @@ def main(size=(640, 360), repeats=5) -> None:
 def _table(gl, size, repeats) -> None:
     scene = load_scene(next(f for f in scene_files() if f.stem == "window_wall"))
     print(
-        f"window_wall at {size[0]}x{size[1]}, {repeats} ABBA pairs with the scene-only frame after a warm-up, "
+        f"window_wall at {size[0]}x{size[1]}, {repeats} pairs with the scene-only frame after a warm-up, "
         f"on {renderer(gl.ctx)}\n"
     )
     print("| case | passes run | median ms | ratio to scene only | interval |\n|---|---|---:|---:|---|")
@@ -90,7 +90,7 @@ def _table(gl, size, repeats) -> None:
 
         frame_loop.render(Counting(), shot, size, stage, overrides)  # warm-up, and the passes it runs
         draw = _timed_render(gl, (name, shot, stage, overrides), size)
-        # In ABBA pairs with the scene-only frame (pairing.py), so that a slow stretch of the
+        # In pairs with the scene-only frame (pairing.py), so that a slow stretch of the
         # machine slows both sides of a ratio.
         paired = time_pairs(lambda f: f(), draw_baseline, draw, repeats, warm_case=False)
         if name == baseline[0]:  # 1 by definition; its pairs with itself show the noise of a ratio here

@@ -1,4 +1,4 @@
-"""Timing a group of cases: each case in ABBA pairs with the group's baseline
+"""Timing a group of cases: blocks of cases in pairs with the group's baseline
 (pairing.py), then the drift checks: the baseline's spread over the group's cases and
 against the other scenes' at the same size, a group past the bound timed again and, if
 it stays past, marked drifted."""
@@ -10,7 +10,7 @@ import statistics
 
 from .cases import Case
 from .gpu_chain import GpuChain, renamed
-from .pairing import spread, time_pairs
+from .pairing import spread, time_interleaved
 
 # A group's baseline times the same draw for every case: its medians over the cases may
 # spread this far (greatest over least) before the group is timed again (RETIMES at most)
@@ -22,38 +22,51 @@ from .pairing import spread, time_pairs
 # machine's state changes within a group by more than pairing is shown to absorb.
 DRIFT_BOUND = 2.0
 RETIMES = 2
+# Cases drawn between two baseline draws (pairing.py). One baseline draw then serves four
+# cases: a whole run draws the baseline about 1.25 times per case and pair rather than
+# once per case and pair, and the fog's baseline (64 steps at full resolution, 2.9 s a
+# draw at 1280x720 on llvmpipe) was most of the 2026-12-18 run's timing. A round of four
+# lasts at most about as long as five baseline draws (no case costs more than the
+# baseline, but the naive step's and the no-early-exit 64 steps, about as much), so the
+# interpolated baseline is of the same few seconds as the case.
+BLOCK_CASES = 4
 
 
 def time_cases(
     chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs: int, label: str, progress=None
 ) -> dict:
-    """Every case timed in `pairs` ABBA pairs with the baseline (pairing.py), the
-    baseline's steps drawn into textures of their own. Returns each case's timing fields
-    and the group's drift: the spread of the baseline's medians over the group's cases,
-    and the load average before and after."""
+    """Every case timed in `pairs` pairs with the baseline, in blocks of BLOCK_CASES
+    (pairing.py); the baseline's steps, and each case's of a block, drawn into textures
+    of their own (so that no draw resizes another's targets), let go after the block.
+    Returns each case's timing fields and the group's drift: the spread of the baseline's
+    medians over the group's cases, and the load average before and after."""
     base_steps = renamed(baseline.build(chain, baseline.frames - 1), "baseline ")
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
     clock.time_ms(draw_baseline)  # compiled and warm for the group
     load_before = os.getloadavg()
     timed = []
-    for case in cases:
-        steps = case.build(chain, case.frames - 1)  # the steady-state frame
-        paired = time_pairs(clock.time_ms, draw_baseline, lambda: chain.draw(steps), pairs)
-        timed.append(
-            {
-                "time_ms_median": statistics.median(paired.case_ms),
-                "time_ms_min": min(paired.case_ms),
-                "time_ms_max": max(paired.case_ms),
-                **paired.record(),
-            }
-        )
-        if progress:
-            print(
-                f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
-                f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})",
-                file=progress,
-                flush=True,
+    for first in range(0, len(cases), BLOCK_CASES):
+        block = cases[first : first + BLOCK_CASES]
+        # The steady-state frame of each, its targets its own.
+        steps = [renamed(c.build(chain, c.frames - 1), f"block {k} ") for k, c in enumerate(block)]
+        draws = [lambda s=s: chain.draw(s) for s in steps]
+        for case, paired in zip(block, time_interleaved(clock.time_ms, draw_baseline, draws, pairs)):
+            timed.append(
+                {
+                    "time_ms_median": statistics.median(paired.case_ms),
+                    "time_ms_min": min(paired.case_ms),
+                    "time_ms_max": max(paired.case_ms),
+                    **paired.record(),
+                }
             )
+            if progress:
+                print(
+                    f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
+                    f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})",
+                    file=progress,
+                    flush=True,
+                )
+        chain.discard({step.output for s in steps for step in s})
     medians = [t["baseline_ms_median"] for t in timed]
     drift = {
         "baseline_ms_median": statistics.median(medians),

@@ -1,0 +1,74 @@
+"""`bench --errors-from`: a second run of the same tree times every case and takes its
+errors from the first (py_reference/bench/fingerprint.py says what "the same tree" is);
+any other tree, a case the first run lacks, or FLIP asked of a run without it is refused
+with one message before a result is written."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from py_reference.bench.run import ERROR_FIELDS
+from py_reference.cli import main
+
+# A screen-space slice and a march slice whose cases hold a view for several frames (their
+# timed frame reads a history the reusing run must draw itself).
+SLICES = {
+    "screen": ["--sizes", "96x54", "--scenes", "window_wall", "--families", "screen", "--methods", "graded taps"],
+    "march": ["--sizes", "64x36", "--scenes", "colonnade", "--families", "march", "--methods", "temporal"],
+}
+
+
+def _key(r):
+    return (r["family"], r["scene"], r["width"], r["height"], r["method"], r["setting"])
+
+
+@pytest.fixture(scope="module", params=sorted(SLICES))
+def first_run(request, tmp_path_factory):
+    out = tmp_path_factory.mktemp(f"first_{request.param}")
+    assert main(["bench", *SLICES[request.param], "--repeats", "2", "--out", str(out)]) == 0
+    return request.param, out / "results.json", json.loads((out / "results.json").read_text())
+
+
+def test_a_second_run_times_everything_and_keeps_the_first_runs_errors(first_run, tmp_path):
+    family, path, first = first_run
+    out = tmp_path / "second"
+    assert main(["bench", *SLICES[family], "--repeats", "2", "--errors-from", str(path), "--out", str(out)]) == 0
+    second = json.loads((out / "results.json").read_text())
+    assert second["fingerprint"] == first["fingerprint"] and second["errors_from"]["path"] == str(path)
+    earlier = {_key(r): r for r in first["records"]}
+    assert len(second["records"]) == len(first["records"]) and any(r["frames"] > 1 for r in second["records"]) == (
+        family == "march"
+    )
+    for r in second["records"]:
+        assert {k: r[k] for k in ERROR_FIELDS} == {k: earlier[_key(r)][k] for k in ERROR_FIELDS}
+        assert r["pairs"] == 2 and r["time_ms_median"] > 0 and r["time_ratio_low"] <= r["time_ratio_high"]
+    assert "errors are those of the run of" in (out / "results.md").read_text()
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [
+        (lambda r: r.update(fingerprint="0" * 64), "measured with other shaders, scenes, harness code or driver"),
+        (lambda r: r["records"].pop(), "it has no "),
+        (lambda r: [x.update(flip=None, flip_p99=None) for x in r["records"]], "it was run with --no-flip"),
+    ],
+)
+def test_errors_of_another_tree_or_run_are_refused(first_run, tmp_path, capsys, edit, message):
+    family, _, first = first_run
+    copy = json.loads(json.dumps(first))
+    edit(copy)
+    path = tmp_path / "results.json"
+    path.write_text(json.dumps(copy))
+    out = tmp_path / "refused"
+    assert main(["bench", *SLICES[family], "--repeats", "1", "--errors-from", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --errors-from ") and message in err, err
+    assert not out.exists()  # nothing half written
+
+
+def test_a_missing_results_file_is_refused(tmp_path, capsys):
+    missing = tmp_path / "none.json"
+    assert main(["bench", *SLICES["screen"], "--errors-from", str(missing), "--out", str(tmp_path / "o")]) == 2
+    assert "No such file" in capsys.readouterr().err
