@@ -203,8 +203,8 @@ def add_bench_commands(sub) -> None:
         "--errors-from",
         default="",
         metavar="RESULTS",
-        help="take every case's errors from an earlier run's results.json of this very tree (its fingerprint: "
-        "shaders, scenes, harness code, driver) and only time: the second run of a reproducibility check",
+        help="take every case's errors from an earlier run's results.json of the same sources (shaders, scenes, "
+        "the harness code that renders and measures, driver) and only time: a reproducibility check's second run",
     )
     bench.add_argument(
         "--rewrite",

@@ -1,5 +1,6 @@
 """`bench --errors-from`: a second run of the same tree times every case and takes its
-errors from the first (py_reference/bench/fingerprint.py says what "the same tree" is);
+errors from the first (py_reference/bench/fingerprint.py says what "the same tree" is:
+the same sources);
 any other tree, a case the first run lacks, or FLIP asked of a run without it is refused
 with one message before a result is written."""
 
@@ -36,7 +37,8 @@ def test_a_second_run_times_everything_and_keeps_the_first_runs_errors(first_run
     out = tmp_path / "second"
     assert main(["bench", *SLICES[family], "--repeats", "2", "--errors-from", str(path), "--out", str(out)]) == 0
     second = json.loads((out / "results.json").read_text())
-    assert second["fingerprint"] == first["fingerprint"] and second["errors_from"]["path"] == str(path)
+    assert second["sources"] == first["sources"] and second["errors_from"]["path"] == str(path)
+    assert "shaders/volumetric.frag" in first["sources"] and "py_reference/bench/figures.py" not in first["sources"]
     earlier = {_key(r): r for r in first["records"]}
     assert len(second["records"]) == len(first["records"]) and any(r["frames"] > 1 for r in second["records"]) == (
         family == "march"
@@ -50,7 +52,11 @@ def test_a_second_run_times_everything_and_keeps_the_first_runs_errors(first_run
 @pytest.mark.parametrize(
     "edit, message",
     [
-        (lambda r: r.update(fingerprint="0" * 64), "measured with other shaders, scenes, harness code or driver"),
+        (
+            lambda r: r["sources"].update({"shaders/volumetric.frag": "0" * 64}),
+            "measured with other sources than this tree's (shaders/volumetric.frag)",
+        ),
+        (lambda r: r.pop("sources"), "it records no sources"),
         (lambda r: r["records"].pop(), "it has no "),
         (lambda r: [x.update(flip=None, flip_p99=None) for x in r["records"]], "it was run with --no-flip"),
     ],

@@ -16,7 +16,7 @@ converged reference of the same look and writes tables, a plot and the results J
     pairing.py         paired timing: cases between shared baseline draws, the median of the pairs' ratios, its interval
     timing.py          a group's cases timed in pairs, and the drift checks
     busy_core.py       a spinning process beside a run (bench --busy-core: the loaded check)
-    fingerprint.py     what a run's errors depend on, as one hash (bench --errors-from takes them only so)
+    fingerprint.py     what a run's errors depend on, file by file (bench --errors-from takes them only if all agree)
     verify.py          bench --verify: replay committed cases, fail on a ratio outside its widened interval
     compare.py         bench-compare: two runs' targets and ratios side by side
     figures.py         the figures the article's text quotes, derived from the results

@@ -89,6 +89,9 @@ def article_figures(results: dict) -> dict[str, str]:
     out.update(_polar(records))
     march = [t for t in targets if t["family"] == "march"]
     out["march_best_speedup"] = _range([t["speedup"] for t in march if t["speedup"]], 2)
+    out["march_best_cases"] = (
+        "; ".join(sorted({f"{t['best_method']}, {t['best_setting']}" for t in march if t["speedup"]})) or MISSING
+    )
     out["march_drifted"] = str(sum(t["drifted"] for t in march))
     out.update(_froxel(results))
     for key, method in (("threejs", "three.js legacy"), ("unreal", "Unreal light shafts"), ("pmndrs", "pmndrs/")):

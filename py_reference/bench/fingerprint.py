@@ -1,8 +1,11 @@
-"""What a run's errors depend on, as one hash: every shader, scene and harness source
-file, the driver, and the libraries that compute the errors. The errors of a run are
-deterministic (a replay gives the same FLIP to every digit), so a second run of the same
-fingerprint may take them from the first (`bench --errors-from`) and only time; any
-other fingerprint refuses them."""
+"""What a run's errors depend on: every shader and scene file and every harness module
+that renders or measures (by path, a sha256 of each), the driver, and the libraries that
+compute the errors. The errors of a run are deterministic (a replay gives the same FLIP
+to every digit), so a later run whose sources are all the same may take them from it
+(`bench --errors-from`) and only time; a run with any source changed refuses them. The
+modules that only read finished records (the tables, plot, figures, targets, verify and
+compare) cannot change an error and are left out, so that mending a report keeps a run's
+errors usable."""
 
 from __future__ import annotations
 
@@ -14,6 +17,10 @@ import OpenImageIO as oiio
 from ..paths import REPO_ROOT, SCENES_DIR, SHADERS_DIR
 
 HARNESS_DIR = REPO_ROOT / "py_reference"
+REPORT_ONLY = frozenset(
+    f"py_reference/bench/{name}.py"
+    for name in ("report", "report_markdown", "report_plot", "figures", "targets", "pareto", "compare", "verify")
+)
 
 
 def _files():
@@ -22,12 +29,18 @@ def _files():
     yield from sorted(p for p in HARNESS_DIR.rglob("*.py") if "__pycache__" not in p.parts)
 
 
-def fingerprint(gl_renderer: str) -> str:
-    """sha256 of the sources (path and bytes), the GL renderer and version string, and
-    OpenImageIO's and NumPy's versions."""
-    digest = hashlib.sha256()
+def sources(gl_renderer: str) -> dict[str, str]:
+    """Each source's sha256 by its path in the repository, and the driver's and the
+    libraries' versions."""
+    out = {}
     for path in _files():
-        digest.update(str(path.relative_to(REPO_ROOT)).encode() + b"\0" + path.read_bytes() + b"\0")
-    for part in (gl_renderer, oiio.__version__, np.__version__):
-        digest.update(part.encode() + b"\0")
-    return digest.hexdigest()
+        name = path.relative_to(REPO_ROOT).as_posix()
+        if name not in REPORT_ONLY:
+            out[name] = hashlib.sha256(path.read_bytes()).hexdigest()
+    out.update({"(GL renderer)": gl_renderer, "(OpenImageIO)": oiio.__version__, "(NumPy)": np.__version__})
+    return out
+
+
+def differing(earlier: dict[str, str], now: dict[str, str]) -> list[str]:
+    """The sources that differ between two runs (changed, added or removed), sorted."""
+    return sorted(k for k in set(earlier) | set(now) if earlier.get(k) != now.get(k))

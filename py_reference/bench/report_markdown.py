@@ -136,7 +136,7 @@ def markdown(results: dict) -> str:
         lines.append(
             f"This run timed every case; its errors are those of the run of {source['generated']} "
             f"(`{source['path']}`), measured by the same shaders, scenes, harness code and driver "
-            f"(`bench --errors-from`: the same fingerprint).\n"
+            f"(`bench --errors-from`: the same sources).\n"
         )
     lines += _drift_markdown(results)
     bounds = ", ".join(f"{k.replace('_', ' ')} <= {v:g}" for k, v in LOOKS_CONVERGED.items())

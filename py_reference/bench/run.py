@@ -23,7 +23,7 @@ from ..scene_file import load_scene
 from .calibration import calibration_draw, tap_cost, tap_cost_text
 from .cases import Case
 from .clock import Clock, choose_clock, cpu_name
-from .fingerprint import fingerprint
+from .fingerprint import differing, sources
 from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
@@ -90,7 +90,7 @@ def run(
     errors_from: tuple[Path, dict] | None = None,
 ) -> dict:
     """The sweep. With errors_from (an earlier run's results file and its contents, of
-    the same fingerprint) every case is timed and its errors are that run's, rendered and
+    the same sources) every case is timed and its errors are that run's, rendered and
     measured by identical code (a second run of the reproducibility check then costs its
     timing only)."""
     from ..gl_context import create_context, renderer
@@ -102,7 +102,7 @@ def run(
     groups: list[dict] = []
     load_start = os.getloadavg()
     try:
-        code = fingerprint(renderer(gl.ctx))
+        code = sources(renderer(gl.ctx))
         reuse = _reusable(*errors_from, code, with_flip) if errors_from is not None else None
         # The clock check needs a draw long enough to tell the clocks apart, whatever the sizes.
         clock, evidence = choose_clock(gl.ctx, calibration_draw(chain, CLOCK_CHECK_SIZE))
@@ -142,7 +142,7 @@ def run(
         return {
             "generated": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
             "machine": machine,
-            "fingerprint": code,
+            "sources": code,
             **({"errors_from": reuse.source} if reuse is not None else {}),
             "repeats": repeats,
             "pairs": repeats,
@@ -204,7 +204,7 @@ class Sweep:
 
 @dataclass
 class Reuse:
-    """An earlier run's errors, by case, for a run of the same fingerprint (--errors-from)."""
+    """An earlier run's errors, by case, for a run of the same sources (--errors-from)."""
 
     records: dict[tuple, dict]
     floors: list[dict]
@@ -226,14 +226,19 @@ def _key(record: dict) -> tuple:
     return tuple(record[k] for k in ("family", "scene", "width", "height", "method", "setting"))
 
 
-def _reusable(path: Path, results: dict, code: str, with_flip: bool) -> Reuse:
-    """The earlier run's errors, if they are this tree's: the same fingerprint (every shader,
-    scene and harness file, the driver, OpenImageIO and NumPy), FLIP measured where asked."""
-    if results.get("fingerprint") != code:
+def _reusable(path: Path, results: dict, code: dict[str, str], with_flip: bool) -> Reuse:
+    """The earlier run's errors, if they are this tree's: the same sources (every shader,
+    scene and rendering or measuring harness file, the driver, OpenImageIO and NumPy;
+    fingerprint.py), FLIP measured where asked."""
+    earlier = results.get("sources")
+    if not isinstance(earlier, dict):
+        raise HarnessError(f"--errors-from {path}: it records no sources to hold this tree's to; run without it")
+    changed = differing(earlier, code)
+    if changed:
         raise HarnessError(
-            f"--errors-from {path}: its errors were measured with other shaders, scenes, harness code or "
-            f"driver than this run's (fingerprint {str(results.get('fingerprint'))[:12]}, this tree "
-            f"{code[:12]}); run without --errors-from"
+            f"--errors-from {path}: its errors were measured with other sources than this tree's "
+            f"({', '.join(changed[:3])}{f' and {len(changed) - 3} more' if len(changed) > 3 else ''}); "
+            "run without --errors-from"
         )
     records = {_key(r): r for r in results["records"]}
     if with_flip and any(r.get("flip") is None for r in records.values()):
