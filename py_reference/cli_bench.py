@@ -58,6 +58,8 @@ def cmd_bench(args) -> int:
     from .bench.run import FAMILIES, run
     from .scene_file import scene_files
 
+    if args.errors_from and (args.verify or args.rewrite):
+        raise HarnessError("--errors-from is for a run that times; --verify and --rewrite take no errors from a run")
     if args.verify:
         return _verify(args)
     if args.rewrite:
@@ -81,7 +83,9 @@ def cmd_bench(args) -> int:
     if args.errors_from:
         from .bench.verify import load_results
 
-        errors_from = (Path(args.errors_from), load_results(Path(args.errors_from), "--errors-from"))
+        earlier = load_results(Path(args.errors_from), "--errors-from")
+        _covers(args.errors_from, earlier, families, [f.stem for f in files], sizes)
+        errors_from = (Path(args.errors_from), earlier)
     from .bench.busy_core import busy_core
 
     with busy_core(args.busy_core):
@@ -98,6 +102,22 @@ def cmd_bench(args) -> int:
     for path in write_all(results, out):
         print(f"wrote {path}")
     return 0
+
+
+def _covers(path: str, earlier: dict, families, scenes, sizes) -> None:
+    """Refuse, before any timing, errors from a run that lacks a family, scene or size this
+    one times (a case it lacks within them is refused when its group comes up)."""
+    seen = {
+        "family": {r["family"] for r in earlier["records"]},
+        "scene": {r["scene"] for r in earlier["records"]},
+        "size": {(r["width"], r["height"]) for r in earlier["records"]},
+    }
+    wanted = {"family": families, "scene": scenes, "size": sizes}
+    for kind, values in wanted.items():
+        missing = [v for v in values if v not in seen[kind]]
+        if missing:
+            shown = f"{missing[0][0]}x{missing[0][1]}" if kind == "size" else missing[0]
+            raise HarnessError(f"--errors-from {path}: it measured no {kind} {shown}; take errors from a run that did")
 
 
 def cmd_bench_compare(args) -> int:

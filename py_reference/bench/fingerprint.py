@@ -3,9 +3,11 @@ that renders or measures (by path, a sha256 of each), the driver, and the librar
 compute the errors. The errors of a run are deterministic (a replay gives the same FLIP
 to every digit), so a later run whose sources are all the same may take them from it
 (`bench --errors-from`) and only time; a run with any source changed refuses them. The
-modules that only read finished records (the tables, plot, figures, targets, verify and
-compare) cannot change an error and are left out, so that mending a report keeps a run's
-errors usable."""
+modules that cannot change an error are left out: those that only read finished records
+(the tables, plot, figures, targets, verify and compare), those that only time (the
+clock, the pairing, the timing of a group, the tap calibration, the busy core) and this
+bookkeeping (this file, the command line), so that mending a report or the timing keeps
+a run's errors usable, and a run's own timing is what a second run checks."""
 
 from __future__ import annotations
 
@@ -17,9 +19,16 @@ import OpenImageIO as oiio
 from ..paths import REPO_ROOT, SCENES_DIR, SHADERS_DIR
 
 HARNESS_DIR = REPO_ROOT / "py_reference"
-REPORT_ONLY = frozenset(
-    f"py_reference/bench/{name}.py"
-    for name in ("report", "report_markdown", "report_plot", "figures", "targets", "pareto", "compare", "verify")
+CANNOT_CHANGE_AN_ERROR = frozenset(
+    [
+        f"py_reference/bench/{name}.py"
+        for name in (
+            *("report", "report_markdown", "report_plot", "figures", "targets", "pareto", "compare", "verify"),
+            *("clock", "pairing", "timing", "calibration", "busy_core"),
+            "fingerprint",
+        )
+    ]
+    + ["py_reference/cli_bench.py"]
 )
 
 
@@ -35,12 +44,14 @@ def sources(gl_renderer: str) -> dict[str, str]:
     out = {}
     for path in _files():
         name = path.relative_to(REPO_ROOT).as_posix()
-        if name not in REPORT_ONLY:
+        if name not in CANNOT_CHANGE_AN_ERROR:
             out[name] = hashlib.sha256(path.read_bytes()).hexdigest()
     out.update({"(GL renderer)": gl_renderer, "(OpenImageIO)": oiio.__version__, "(NumPy)": np.__version__})
     return out
 
 
 def differing(earlier: dict[str, str], now: dict[str, str]) -> list[str]:
-    """The sources that differ between two runs (changed, added or removed), sorted."""
-    return sorted(k for k in set(earlier) | set(now) if earlier.get(k) != now.get(k))
+    """The sources that differ between two runs (changed, added or removed), sorted; a run
+    that recorded a file since found unable to change an error is not held to it."""
+    names = (set(earlier) | set(now)) - CANNOT_CHANGE_AN_ERROR
+    return sorted(k for k in names if earlier.get(k) != now.get(k))

@@ -12,7 +12,9 @@ baseline draw serves every case of the block, where pairing each case alone drew
 baseline once per pair of each case (on llvmpipe the fog's baseline is most of a whole
 run's time). The interval is distribution-free: order statistics of the pair ratios
 that hold the median with at least INTERVAL_CONFIDENCE (for 5 pairs, their least and
-greatest: 1 - 2/2^5 = 93.75 %)."""
+greatest: 1 - 2/2^5 = 93.75 %). That coverage assumes independent pairs; a case's
+consecutive pairs share the baseline draw between their rounds, so it is nominal, and
+what says whether a ratio holds is a second run (bench-compare) and --verify."""
 
 from __future__ import annotations
 

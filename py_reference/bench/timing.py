@@ -23,12 +23,12 @@ from .pairing import spread, time_interleaved
 DRIFT_BOUND = 2.0
 RETIMES = 2
 # Cases drawn between two baseline draws (pairing.py). One baseline draw then serves four
-# cases: a whole run draws the baseline about 1.25 times per case and pair rather than
-# once per case and pair, and the fog's baseline (64 steps at full resolution, 2.9 s a
-# draw at 1280x720 on llvmpipe) was most of the 2026-12-18 run's timing. A round of four
-# lasts at most about as long as five baseline draws (no case costs more than the
-# baseline, but the naive step's and the no-early-exit 64 steps, about as much), so the
-# interpolated baseline is of the same few seconds as the case.
+# cases: with 5 pairs a case costs 6/20 of a baseline draw per pair, where pairing each
+# case alone cost one (the fog's baseline, 64 steps at full resolution, 2.9 s a draw at
+# 1280x720 on llvmpipe, was most of the 2026-12-18 run's timing). Most rounds of four last
+# two to five baseline draws; the dearest (the march's 128 and 256 steps beside two cheap
+# cases) about eight, some 25 s at 1280x720, still well inside the minutes over which
+# this machine's state was seen to change.
 BLOCK_CASES = 4
 
 
@@ -40,15 +40,14 @@ def time_cases(
     of their own (so that no draw resizes another's targets), let go after the block.
     Returns each case's timing fields and the group's drift: the spread of the baseline's
     medians over the group's cases, and the load average before and after."""
-    base_steps = renamed(baseline.build(chain, baseline.frames - 1), "baseline ")
+    base_steps = timed_frame(chain, baseline, "baseline ")
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
     clock.time_ms(draw_baseline)  # compiled and warm for the group
     load_before = os.getloadavg()
     timed = []
     for first in range(0, len(cases), BLOCK_CASES):
         block = cases[first : first + BLOCK_CASES]
-        # The steady-state frame of each, its targets its own.
-        steps = [renamed(c.build(chain, c.frames - 1), f"block {k} ") for k, c in enumerate(block)]
+        steps = [timed_frame(chain, c, f"block {k} ") for k, c in enumerate(block)]
         draws = [lambda s=s: chain.draw(s) for s in steps]
         for case, paired in zip(block, time_interleaved(clock.time_ms, draw_baseline, draws, pairs)):
             timed.append(
@@ -66,7 +65,7 @@ def time_cases(
                     file=progress,
                     flush=True,
                 )
-        chain.discard({step.output for s in steps for step in s})
+        chain.discard([name for name in chain.textures if name.startswith("block ")])
     medians = [t["baseline_ms_median"] for t in timed]
     drift = {
         "baseline_ms_median": statistics.median(medians),
@@ -75,6 +74,18 @@ def time_cases(
         "load_after": list(os.getloadavg()),
     }
     return {"cases": timed, "drift": drift}
+
+
+def timed_frame(chain: GpuChain, case: Case, prefix: str) -> list:
+    """The steps of the case's steady-state frame (its last), every target its own
+    (`prefix` + name, so that no other draw resizes or overwrites it); for a held view the
+    frames before it are drawn now into the same prefixed targets, so that the timed frame
+    reads its own history, whatever was drawn before."""
+    frames = [case.build(chain, frame) for frame in range(case.frames)]
+    flat = renamed([step for steps in frames for step in steps], prefix)
+    at = len(flat) - len(frames[-1])
+    chain.draw(flat[:at])
+    return flat[at:]
 
 
 def timed_within_bound(key, time_group, progress) -> dict:
