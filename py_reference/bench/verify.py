@@ -19,9 +19,9 @@ from .targets import targets
 from .timing import time_cases
 
 # A replayed ratio may lie this far (as a factor) outside the committed interval. The
-# interval holds a run's own pair-to-pair scatter; between runs on this machine the
-# ratios moved further than that (the machine's state changes over minutes), by up to
-# the factor measured in the closing note of issue 20 (the two whole runs).
+# interval holds a run's own pair-to-pair scatter; between two whole runs on this machine,
+# one right after the other (2026-12-22), the ratios moved further than that: by a median
+# of 2.8 %, 11.8 % at the 90th percentile, the targets' by at most 16 %.
 TOLERANCE = 0.25
 DEFAULT_CASES = 6
 NEEDED = ("family", "scene", "width", "height", "method", "setting", "time_ratio", "time_ratio_low", "time_ratio_high")
