@@ -68,13 +68,12 @@ def test_a_change_to_the_timing_or_the_reports_keeps_the_errors_usable(first_run
     assert differing(dict(older, **{"shaders/volumetric.frag": "old"}), first["sources"]) == ["shaders/volumetric.frag"]
 
 
+@pytest.mark.parametrize("first_run", ["march"], indirect=True)  # the held views are the march slice's
 def test_verify_replays_a_held_view_case(first_run, capsys):
     """A case of a held view is timed on its own history (drawn by the timing into targets of
     its own), whatever ran before it: --verify of every march case ends in a verdict. The
     verdict itself is a timing and is not tested here."""
-    family, path, first = first_run
-    if family != "march":
-        pytest.skip("the held views are the march slice's")
+    _, path, first = first_run
     assert main(["bench", "--verify", "--against", str(path), "--cases", str(len(first["records"]))]) in (0, 1)
     rows = [line for line in capsys.readouterr().out.splitlines() if line.startswith("| march colonnade 64x36 ")]
     held = [r for r in first["records"] if r["frames"] > 1]
