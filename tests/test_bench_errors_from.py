@@ -14,7 +14,7 @@ from py_reference.bench.run import ERROR_FIELDS
 from py_reference.cli import main
 
 # A screen-space slice and a march slice whose cases hold a view for several frames (their
-# timed frame reads a history the reusing run must draw itself).
+# timed frame reads a history that the timing draws, since the reusing run renders nothing).
 SLICES = {
     "screen": ["--sizes", "96x54", "--scenes", "window_wall", "--families", "screen", "--methods", "graded taps"],
     "march": ["--sizes", "64x36", "--scenes", "colonnade", "--families", "march", "--methods", "temporal"],

@@ -358,9 +358,9 @@ def _measured_errors(sweep: Sweep, scene, scene_name, size, family, inputs, case
 
 
 def _reused_errors(sweep: Sweep, scene_name, size, family, cases) -> Callable[[Case], dict]:
-    """The earlier run's errors of each case, and of the group's upsample floors; a case of
-    a held view still draws its frames but the last, so that the timed frame reads a
-    history as the measuring run's did (nothing is read back)."""
+    """The earlier run's errors of each case, and of the group's upsample floors (nothing
+    is drawn: the timing draws a held view's frames before the timed one itself,
+    timing.timed_frame)."""
     reuse = sweep.reuse
     if family == "screen":
         sweep.floors += [
@@ -369,8 +369,6 @@ def _reused_errors(sweep: Sweep, scene_name, size, family, cases) -> Callable[[C
 
     def measure(case: Case) -> dict:
         earlier = reuse.record((family, scene_name, size[0], size[1], case.method, case.setting))
-        for frame in range(case.frames - 1):
-            sweep.chain.draw(case.build(sweep.chain, frame))
         return {k: earlier[k] for k in ERROR_FIELDS}
 
     return measure
