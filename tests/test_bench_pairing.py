@@ -44,6 +44,30 @@ def test_a_block_shares_its_baseline_draws_and_alternates_direction():
     assert all(len(p.ratios) == 2 and p.baseline_ms == [4.0, 4.0] for p in paired)
 
 
+def test_a_short_case_is_timed_in_units_whose_fixed_cost_cancels():
+    """Every timing costs 3 ms besides its draws (a glFinish's wake-up, say). A 10 ms case
+    beside a 40 ms baseline, one draw a unit, reads (10 + 3) / (40 + 3), 21 % off the work's
+    ratio; in units about as long as the baseline's (three draws, as one reads 13 ms) it
+    reads (30 + 3) / 3 / (40 + 3), 2.3 % off: the fixed cost is spread over the unit."""
+    order = []
+    cost = {"B": 40.0, "C": 10.0}
+    draws = {name: (lambda name=name: order.append(name)) for name in cost}
+
+    def time_ms(draw):
+        start = len(order)
+        draw()
+        return 3.0 + sum(cost[name] for name in order[start:])
+
+    (alone,) = time_interleaved(time_ms, draws["B"], [draws["C"]], pairs=3)
+    assert alone.ratio == pytest.approx(13 / 43) and alone.draws_per_unit == 1
+    order.clear()
+    (united,) = time_interleaved(time_ms, draws["B"], [draws["C"]], pairs=3, unit_ms=40.0)
+    # Two warm draws (the first may compile; the second says 13 ms: round(40 / 13) = 3 a unit).
+    assert "".join(order) == "CC" + "B" + "CCCB" * 3
+    assert united.draws_per_unit == 3 and united.ratio == pytest.approx((30 + 3) / 3 / 43)
+    assert abs(united.ratio - 0.25) < abs(alone.ratio - 0.25) / 3
+
+
 class TrendingMachine:
     """A machine that slows steadily: a draw of work w that ends at time t took w (1 + a m),
     m its middle; so the draws' times are exact for a speed linear in time."""

@@ -14,7 +14,13 @@ run's time). The interval is distribution-free: order statistics of the pair rat
 that hold the median with at least INTERVAL_CONFIDENCE (for 5 pairs, their least and
 greatest: 1 - 2/2^5 = 93.75 %). That coverage assumes independent pairs; a case's
 consecutive pairs share the baseline draw between their rounds, so it is nominal, and
-what says whether a ratio holds is a second run (bench-compare) and --verify."""
+what says whether a ratio holds is a second run (bench-compare) and --verify.
+
+A short draw is timed in units of several draws (draws_per_unit): each glFinish-bracketed
+timing carries a fixed cost of its own (on llvmpipe, waking the rasteriser's threads and
+waiting for them), which a case of a few milliseconds divided by a baseline of tens
+would carry in its ratio at a weight the baseline does not. Units of about equal length
+carry it equally, and it cancels in the ratio."""
 
 from __future__ import annotations
 
@@ -24,6 +30,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 INTERVAL_CONFIDENCE = 0.90
+MAX_UNIT_DRAWS = 1024  # on a real GPU a draw can take microseconds: the timer query then counts many
 
 
 @dataclass
@@ -35,6 +42,7 @@ class Paired:
     low: float  # the interval of that median
     high: float
     confidence: float  # the interval's coverage of the median (distribution-free)
+    draws_per_unit: int = 1  # the case's draws in one timed unit (the times above are per draw)
 
     def record(self) -> dict:
         """The fields a benchmark record keeps."""
@@ -45,6 +53,7 @@ class Paired:
             "baseline_ms_median": statistics.median(self.baseline_ms),
             "pairs": len(self.ratios),
             "interval_confidence": self.confidence,
+            "draws_per_unit": self.draws_per_unit,
         }
 
 
@@ -66,10 +75,32 @@ def median_interval(values: list[float], confidence: float = INTERVAL_CONFIDENCE
     return ordered[k - 1], ordered[n - k], max(coverage(k), 0.0)
 
 
-def summarise(baseline_ms: list[float], case_ms: list[float]) -> Paired:
+def summarise(baseline_ms: list[float], case_ms: list[float], draws_per_unit: int = 1) -> Paired:
     ratios = [c / b for b, c in zip(baseline_ms, case_ms)]
     low, high, cover = median_interval(ratios)
-    return Paired(list(baseline_ms), list(case_ms), ratios, statistics.median(ratios), low, high, cover)
+    return Paired(list(baseline_ms), list(case_ms), ratios, statistics.median(ratios), low, high, cover, draws_per_unit)
+
+
+def draws_per_unit(time_ms: Callable[[Callable[[], None]], float], draw: Callable[[], None], unit_ms: float) -> int:
+    """Draw it warm (its first draw may compile) and return how many of its draws one timed
+    unit holds so that the unit lasts about unit_ms (1 for a draw that long or longer)."""
+    ms = time_ms(draw)
+    if ms >= unit_ms:
+        return 1
+    ms = time_ms(draw)  # the first draw may have compiled: judge by a warm one
+    return max(1, min(MAX_UNIT_DRAWS, round(unit_ms / max(ms, 1e-6))))
+
+
+def _per_draw(time_ms: Callable[[Callable[[], None]], float], draw: Callable[[], None], count: int) -> float:
+    """One timed unit of `count` draws, in milliseconds per draw."""
+    if count == 1:
+        return time_ms(draw)
+
+    def unit() -> None:
+        for _ in range(count):
+            draw()
+
+    return time_ms(unit) / count
 
 
 def time_interleaved(
@@ -78,38 +109,40 @@ def time_interleaved(
     cases: list[Callable[[], None]],
     pairs: int,
     warm_cases: bool = True,
+    unit_ms: float = 0.0,
+    baseline_draws: int = 1,
 ) -> list[Paired]:
     """Each of `cases` timed in `pairs` pairs with the baseline: `pairs` rounds of the
-    block, a baseline draw before each round and after the last (the block forward in
-    even rounds, backward in odd ones), after one warm-up draw of each case (its first
-    draw compiles; the baseline is kept warm by the group). A case's pair in a round is
-    its draw and the two bracketing baseline draws interpolated to its middle, by the
-    draws' own times. time_ms is a Clock's time_ms: the draw's milliseconds of GPU work."""
+    block, a baseline unit before each round and after the last (the block forward in
+    even rounds, backward in odd ones), after the cases are drawn warm (their first draws
+    compile; the baseline is kept warm by the caller, who also says how many of its draws
+    a unit holds). A case's unit holds as many of its draws as last about unit_ms
+    (draws_per_unit; one draw when unit_ms is 0 or warm_cases is off). A case's pair in a
+    round is its time per draw and the two bracketing baseline units' interpolated to the
+    middle of its unit, by the units' own lengths. time_ms is a Clock's time_ms: the
+    milliseconds of GPU work of what it is given."""
     if pairs < 1:
         raise ValueError("at least one pair")
     if not cases:
         return []
-    if warm_cases:
-        for case in cases:
-            time_ms(case)
-    base = [time_ms(baseline)]
+    counts = [draws_per_unit(time_ms, case, unit_ms) if warm_cases else 1 for case in cases]
+    base = [_per_draw(time_ms, baseline, baseline_draws)]
     case_ms = [[0.0] * pairs for _ in cases]
     estimates = [[0.0] * pairs for _ in cases]
     for r in range(pairs):
         order = list(range(len(cases))) if r % 2 == 0 else list(reversed(range(len(cases))))
-        drawn = []
         for i in order:
-            case_ms[i][r] = time_ms(cases[i])
-            drawn.append(i)
-        base.append(time_ms(baseline))
-        # From the middle of the baseline draw before the round to the middle of the one after.
-        bracket = base[r] / 2 + sum(case_ms[i][r] for i in drawn) + base[r + 1] / 2
-        at = base[r] / 2
-        for i in drawn:
-            w = (at + case_ms[i][r] / 2) / bracket
+            case_ms[i][r] = _per_draw(time_ms, cases[i], counts[i])
+        base.append(_per_draw(time_ms, baseline, baseline_draws))
+        # From the middle of the baseline unit before the round to the middle of the one after.
+        length = [case_ms[i][r] * counts[i] for i in range(len(cases))]
+        bracket = (base[r] + base[r + 1]) * baseline_draws / 2 + sum(length)
+        at = base[r] * baseline_draws / 2
+        for i in order:
+            w = (at + length[i] / 2) / bracket
             estimates[i][r] = (1 - w) * base[r] + w * base[r + 1]
-            at += case_ms[i][r]
-    return [summarise(estimates[i], case_ms[i]) for i in range(len(cases))]
+            at += length[i]
+    return [summarise(estimates[i], case_ms[i], counts[i]) for i in range(len(cases))]
 
 
 def time_pairs(

@@ -115,7 +115,11 @@ def _pairing(results: dict) -> str:
     block = results.get("block_cases")
     if block is None:
         return "ABBA order, each case alone"
-    return f"blocks of {block} cases between shared baseline draws, the baseline interpolated to each case's draw"
+    text = f"blocks of {block} cases between shared baseline draws, the baseline interpolated to each case's draw"
+    unit = results.get("unit_ms")
+    if unit:  # since 2026-12-22's second session: short draws timed several to a unit
+        text += f"; a draw shorter than {unit:g} ms timed in units of several draws that last about that long"
+    return text
 
 
 def markdown(results: dict) -> str:

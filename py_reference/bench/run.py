@@ -28,7 +28,7 @@ from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
 from .screen_methods import screen_cases
-from .timing import BLOCK_CASES, DRIFT_BOUND, check_across_scenes, time_cases, timed_within_bound
+from .timing import BLOCK_CASES, DRIFT_BOUND, UNIT_MS, check_across_scenes, time_cases, timed_within_bound
 from .upsample_floor import upsample_floors
 
 BASELINES = {
@@ -147,6 +147,7 @@ def run(
             "repeats": repeats,
             "pairs": repeats,
             "block_cases": BLOCK_CASES,
+            "unit_ms": UNIT_MS,
             "calibration": calibration,
             "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
             "drift_bound": DRIFT_BOUND,

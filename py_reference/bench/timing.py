@@ -10,7 +10,7 @@ import statistics
 
 from .cases import Case
 from .gpu_chain import GpuChain, renamed
-from .pairing import spread, time_interleaved
+from .pairing import draws_per_unit, spread, time_interleaved
 
 # A group's baseline times the same draw for every case: its medians over the cases may
 # spread this far (greatest over least) before the group is timed again (RETIMES at most)
@@ -30,6 +30,16 @@ RETIMES = 2
 # cases) about eight, some 25 s at 1280x720, still well inside the minutes over which
 # this machine's state was seen to change.
 BLOCK_CASES = 4
+# A timed unit lasts about this long (pairing.py): a case of a few milliseconds is timed
+# in units of several draws, so that the fixed cost of each glFinish-bracketed timing
+# weighs on it as on the baseline. Measured on this machine (2026-12-22, llvmpipe, 2
+# cores): window_wall's 16 graded taps at half resolution, 640x360, took 8.6 ms a draw
+# timed alone and 5.8 ms a draw timed eight at a time; between two whole runs timed one
+# draw a unit, every draw of that group gained 1.1-1.4 ms (its 6 ms cases 18 %, its 38 ms
+# baseline 5 %), and its target's ratio moved 10.9 %, intervals apart. 40 ms is about
+# that group's baseline draw, the shortest baseline of a run here (the others are 150 ms
+# to 3 s, whose units are one draw).
+UNIT_MS = 40.0
 
 
 def time_cases(
@@ -42,14 +52,17 @@ def time_cases(
     medians over the group's cases, and the load average before and after."""
     base_steps = timed_frame(chain, baseline, "baseline ")
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
-    clock.time_ms(draw_baseline)  # compiled and warm for the group
+    base_draws = draws_per_unit(clock.time_ms, draw_baseline, UNIT_MS)  # compiled and warm for the group
     load_before = os.getloadavg()
     timed = []
     for first in range(0, len(cases), BLOCK_CASES):
         block = cases[first : first + BLOCK_CASES]
         steps = [timed_frame(chain, c, f"block {k} ") for k, c in enumerate(block)]
         draws = [lambda s=s: chain.draw(s) for s in steps]
-        for case, paired in zip(block, time_interleaved(clock.time_ms, draw_baseline, draws, pairs)):
+        for case, paired in zip(
+            block,
+            time_interleaved(clock.time_ms, draw_baseline, draws, pairs, unit_ms=UNIT_MS, baseline_draws=base_draws),
+        ):
             timed.append(
                 {
                     "time_ms_median": statistics.median(paired.case_ms),
@@ -60,7 +73,9 @@ def time_cases(
             )
             if progress:
                 print(
-                    f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms, ratio "
+                    f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms"
+                    + (f" ({paired.draws_per_unit} draws a unit)" if paired.draws_per_unit > 1 else "")
+                    + ", ratio "
                     f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})",
                     file=progress,
                     flush=True,
@@ -70,6 +85,7 @@ def time_cases(
     drift = {
         "baseline_ms_median": statistics.median(medians),
         "baseline_spread": spread(medians),
+        "baseline_draws_per_unit": base_draws,
         "load_before": list(load_before),
         "load_after": list(os.getloadavg()),
     }
