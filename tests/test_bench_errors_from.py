@@ -101,8 +101,10 @@ def test_errors_of_another_tree_or_run_are_refused(first_run, tmp_path, capsys, 
     path.write_text(json.dumps(copy))
     out = tmp_path / "refused"
     assert main(["bench", *SLICES[family], "--repeats", "1", "--errors-from", str(path), "--out", str(out)]) == 2
-    err = capsys.readouterr().err
-    assert err.startswith("error: --errors-from ") and message in err, err
+    err = capsys.readouterr().err.splitlines()
+    # One message, the last line (a case the earlier run lacks is found as the sweep reaches it).
+    assert err[-1].startswith("error: --errors-from ") and message in err[-1], err
+    assert not any(line.startswith("error: ") for line in err[:-1])
     assert not out.exists()  # nothing half written
 
 

@@ -47,8 +47,8 @@ def test_a_block_shares_its_baseline_draws_and_alternates_direction():
 def test_a_short_case_is_timed_in_units_whose_fixed_cost_cancels():
     """Every timing costs 3 ms besides its draws (a glFinish's wake-up, say). A 10 ms case
     beside a 40 ms baseline, one draw a unit, reads (10 + 3) / (40 + 3), 21 % off the work's
-    ratio; in units about as long as the baseline's (three draws, as one reads 13 ms) it
-    reads (30 + 3) / 3 / (40 + 3), 2.3 % off: the fixed cost is spread over the unit."""
+    ratio; in units of at least 40 ms (four draws, as a warm one reads 13 ms) it reads
+    (40 + 3) / 4 / (40 + 3): the work's ratio, the two sides' units being alike."""
     order = []
     cost = {"B": 40.0, "C": 10.0}
     draws = {name: (lambda name=name: order.append(name)) for name in cost}
@@ -62,10 +62,9 @@ def test_a_short_case_is_timed_in_units_whose_fixed_cost_cancels():
     assert alone.ratio == pytest.approx(13 / 43) and alone.draws_per_unit == 1
     order.clear()
     (united,) = time_interleaved(time_ms, draws["B"], [draws["C"]], pairs=3, unit_ms=40.0)
-    # Two warm draws (the first may compile; the second says 13 ms: round(40 / 13) = 3 a unit).
-    assert "".join(order) == "CC" + "B" + "CCCB" * 3
-    assert united.draws_per_unit == 3 and united.ratio == pytest.approx((30 + 3) / 3 / 43)
-    assert abs(united.ratio - 0.25) < abs(alone.ratio - 0.25) / 3
+    # Two warm draws: the first may compile, the second judges the unit.
+    assert "".join(order) == "CC" + "B" + "CCCCB" * 3
+    assert united.draws_per_unit == 4 and united.ratios == pytest.approx([0.25] * 3, rel=1e-12)
 
 
 class TrendingMachine:
@@ -79,10 +78,14 @@ class TrendingMachine:
         return lambda: self.order.append(name)
 
     def time_ms(self, draw):
+        start = len(self.order)
         draw()
-        w = self.work[self.order[-1]]
-        took = w * (1 + self.a * self.now) / (1 - self.a * w / 2)  # d = w (1 + a (now + d / 2))
-        self.now += took
+        took = 0.0
+        for name in self.order[start:]:  # every draw of the unit, one after the other
+            w = self.work[name]
+            d = w * (1 + self.a * self.now) / (1 - self.a * w / 2)  # d = w (1 + a (now + d / 2))
+            self.now += d
+            took += d
         return took
 
 
@@ -97,6 +100,25 @@ def test_a_steady_trend_cancels_in_every_pair():
         assert max(p.case_ms) / min(p.case_ms) > 1.05  # the machine did slow: the raw times moved
     single = time_pairs(machine.time_ms, machine.draw("B"), machine.draw("y"), pairs=5)
     assert single.ratios == pytest.approx([0.7] * 5, rel=1e-12)
+
+
+def test_a_steady_trend_cancels_with_units_of_several_draws():
+    """The same machine, short cases in units of at least 25 ms and the baseline in units of
+    three draws: a unit's time per draw is the speed at its middle and the baseline's units
+    are interpolated to the middle of each case's, to first order in the trend (a unit's
+    draws lengthen as the machine slows). What remains is second order: at most 6.7e-5 of
+    a ratio at this trend, and a quarter of that at half the trend."""
+
+    def worst(slowing):
+        machine = TrendingMachine({"B": 10.0, "x": 3.0, "z": 1.0, "w": 40.0}, slowing=slowing)
+        cases = [machine.draw(n) for n in "xzw"]
+        paired = time_interleaved(machine.time_ms, machine.draw("B"), cases, pairs=5, unit_ms=25.0, baseline_draws=3)
+        assert [p.draws_per_unit for p in paired] == [9, 25, 1]  # ceil(25 / 3.03), ceil(25 / 1.01); one of 40
+        return max(abs(r / (work / 10.0) - 1) for p, work in zip(paired, (3.0, 1.0, 40.0)) for r in p.ratios)
+
+    full, half = worst(1e-3), worst(5e-4)
+    assert full < 1e-4
+    assert 3.5 < full / half < 4.5  # second order in the trend
 
 
 def test_a_ratio_is_the_median_of_its_pairs_not_of_its_sides():

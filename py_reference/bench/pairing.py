@@ -3,8 +3,9 @@ baseline divides two moments of the machine, and one slow stretch moved a commit
 ratio by 2.2x. So a case is timed in alternation with its baseline, and its ratio is the
 median of its pairs' ratios.
 
-A pair is one draw of the case and the baseline at that moment: the two baseline draws
-that bracket the case's draw, interpolated linearly to the middle of it (so a steady
+A pair is one timed unit of the case (one draw, or several of a short one: below) and
+the baseline at that moment: the two baseline units that bracket the case's, each time
+per draw, interpolated linearly to the middle of the case's unit (so a steady
 trend over the bracket cancels, as ABBA order cancels it for one case). The baseline is
 drawn between rounds of a block of cases (B C1 C2 ... Ck B Ck ... C1 B ...), forward in
 even rounds and backward in odd ones, so that no case always follows the baseline: one
@@ -19,8 +20,10 @@ what says whether a ratio holds is a second run (bench-compare) and --verify.
 A short draw is timed in units of several draws (draws_per_unit): each glFinish-bracketed
 timing carries a fixed cost of its own (on llvmpipe, waking the rasteriser's threads and
 waiting for them), which a case of a few milliseconds divided by a baseline of tens
-would carry in its ratio at a weight the baseline does not. Units of about equal length
-carry it equally, and it cancels in the ratio."""
+would carry in its ratio at a weight the baseline does not. In a unit of at least
+UNIT_MS (timing.py) the cost is spread over its draws: where the baseline's draw is
+about that long, the two sides carry it alike and it cancels; beside a longer baseline
+it is reduced to a small fraction of the case."""
 
 from __future__ import annotations
 
@@ -82,13 +85,15 @@ def summarise(baseline_ms: list[float], case_ms: list[float], draws_per_unit: in
 
 
 def draws_per_unit(time_ms: Callable[[Callable[[], None]], float], draw: Callable[[], None], unit_ms: float) -> int:
-    """Draw it warm (its first draw may compile) and return how many of its draws one timed
-    unit holds so that the unit lasts about unit_ms (1 for a draw that long or longer)."""
-    ms = time_ms(draw)
-    if ms >= unit_ms:
+    """Draw it warm and return how many of its draws one timed unit holds so that the unit
+    lasts at least unit_ms, judged by a second draw (the first may compile its programs:
+    a run that takes its errors from another, and --verify, draw a case first here). With
+    unit_ms 0: the warm draw alone, and one draw a unit."""
+    time_ms(draw)
+    if unit_ms <= 0:
         return 1
-    ms = time_ms(draw)  # the first draw may have compiled: judge by a warm one
-    return max(1, min(MAX_UNIT_DRAWS, round(unit_ms / max(ms, 1e-6))))
+    ms = time_ms(draw)
+    return max(1, min(MAX_UNIT_DRAWS, math.ceil(unit_ms / max(ms, 1e-6))))
 
 
 def _per_draw(time_ms: Callable[[Callable[[], None]], float], draw: Callable[[], None], count: int) -> float:

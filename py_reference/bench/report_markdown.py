@@ -118,7 +118,7 @@ def _pairing(results: dict) -> str:
     text = f"blocks of {block} cases between shared baseline draws, the baseline interpolated to each case's draw"
     unit = results.get("unit_ms")
     if unit:  # since 2026-12-22's second session: short draws timed several to a unit
-        text += f"; a draw shorter than {unit:g} ms timed in units of several draws that last about that long"
+        text += f"; a draw timed in units of at least {unit:g} ms (several draws of a short one)"
     return text
 
 

@@ -85,7 +85,7 @@ def run(
     repeats: int,
     families=FAMILIES,
     with_flip: bool = True,
-    progress=sys.stderr,
+    progress=None,
     methods: tuple[str, ...] = (),
     errors_from: tuple[Path, dict] | None = None,
 ) -> dict:
@@ -93,6 +93,7 @@ def run(
     the same sources) every case is timed and its errors are that run's, rendered and
     measured by identical code (a second run of the reproducibility check then costs its
     timing only)."""
+    progress = progress or sys.stderr  # the stream of the call, not of the import
     from ..gl_context import create_context, renderer
 
     gl = GLPasses(create_context())

@@ -30,29 +30,37 @@ RETIMES = 2
 # cases) about eight, some 25 s at 1280x720, still well inside the minutes over which
 # this machine's state was seen to change.
 BLOCK_CASES = 4
-# A timed unit lasts about this long (pairing.py): a case of a few milliseconds is timed
-# in units of several draws, so that the fixed cost of each glFinish-bracketed timing
-# weighs on it as on the baseline. Measured on this machine (2026-12-22, llvmpipe, 2
-# cores): window_wall's 16 graded taps at half resolution, 640x360, took 8.6 ms a draw
-# timed alone and 5.8 ms a draw timed eight at a time; between two whole runs timed one
-# draw a unit, every draw of that group gained 1.1-1.4 ms (its 6 ms cases 18 %, its 38 ms
-# baseline 5 %), and its target's ratio moved 10.9 %, intervals apart. 40 ms is about
-# that group's baseline draw, the shortest baseline of a run here (the others are 150 ms
-# to 3 s, whose units are one draw).
-UNIT_MS = 40.0
+# A timed unit lasts at least this long (pairing.py): a case of a few milliseconds is
+# timed in units of several draws, so that the fixed cost of each glFinish-bracketed
+# timing is spread over them. Measured on this machine (2026-12-22, llvmpipe, 2 cores):
+# window_wall's 16 graded taps at half resolution, 640x360, took 8.6 ms a draw timed
+# alone and 5.8 ms a draw timed eight at a time; between two whole runs timed one draw a
+# unit, every draw of that group gained 1.1-1.4 ms (its 6 ms cases 18 %, its 38 ms
+# baseline 5 %), and its target's ratio moved 10.9 %, intervals apart. 30 ms is a little
+# under that group's baseline draw (38 ms), the shortest baseline of a run here, which
+# stays one draw a unit: there the two sides' units are alike and the cost cancels; beside
+# the others (150 ms to 3 s) it falls to a few per cent of a short case.
+UNIT_MS = 30.0
 
 
 def time_cases(
-    chain: GpuChain, clock, cases: list[Case], baseline: Case, pairs: int, label: str, progress=None
+    chain: GpuChain,
+    clock,
+    cases: list[Case],
+    baseline: Case,
+    pairs: int,
+    label: str,
+    progress=None,
+    unit_ms: float = UNIT_MS,
 ) -> dict:
-    """Every case timed in `pairs` pairs with the baseline, in blocks of BLOCK_CASES
-    (pairing.py); the baseline's steps, and each case's of a block, drawn into textures
+    """Every case timed in `pairs` pairs with the baseline, in blocks of BLOCK_CASES, in
+    units of at least unit_ms (pairing.py); the baseline's steps, and each case's of a block, drawn into textures
     of their own (so that no draw resizes another's targets), let go after the block.
     Returns each case's timing fields and the group's drift: the spread of the baseline's
     medians over the group's cases, and the load average before and after."""
     base_steps = timed_frame(chain, baseline, "baseline ")
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
-    base_draws = draws_per_unit(clock.time_ms, draw_baseline, UNIT_MS)  # compiled and warm for the group
+    base_draws = draws_per_unit(clock.time_ms, draw_baseline, unit_ms)  # compiled and warm for the group
     load_before = os.getloadavg()
     timed = []
     for first in range(0, len(cases), BLOCK_CASES):
@@ -61,7 +69,7 @@ def time_cases(
         draws = [lambda s=s: chain.draw(s) for s in steps]
         for case, paired in zip(
             block,
-            time_interleaved(clock.time_ms, draw_baseline, draws, pairs, unit_ms=UNIT_MS, baseline_draws=base_draws),
+            time_interleaved(clock.time_ms, draw_baseline, draws, pairs, unit_ms=unit_ms, baseline_draws=base_draws),
         ):
             timed.append(
                 {

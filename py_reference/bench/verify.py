@@ -1,5 +1,5 @@
 """`bench --verify`: replay a few cases of committed results, each paired with its
-baseline as the run paired them, and fail, naming them, where a replayed ratio falls
+baseline as the run paired them (in its timed units), and fail, naming them, where a replayed ratio falls
 outside the committed interval widened by TOLERANCE. The cases replayed are the targets'
 (the ratios the article quotes) and then others drawn at random (seeded), so that a
 committed run whose ratios this machine cannot reproduce is found before it is quoted."""
@@ -68,10 +68,11 @@ def chosen(results: dict, count: int, seed: int) -> list[dict]:
 
 
 def verify(
-    path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE, seed: int = 0, progress=sys.stderr
+    path: Path, count: int = DEFAULT_CASES, tolerance: float = TOLERANCE, seed: int = 0, progress=None
 ) -> list[dict]:
     """Each replayed case: committed ratio and interval, replayed ratio and interval, and
     whether it holds. Raises HarnessError for results this machine cannot replay."""
+    progress = progress or sys.stderr  # the stream of the call, not of the import
     from ..gl_context import create_context, renderer
     from ..gl_passes import GLPasses
     from .clock import choose_clock
@@ -124,7 +125,10 @@ def verify(
                         "this benchmark any more"
                     )
                 label = f"{family} {scene_name} {width}x{height} {r['method']}, {r['setting']}"
-                (timed,) = time_cases(chain, clock, [case], baseline, pairs, label)["cases"]
+                # Timed as the run timed it: in units of its unit_ms (none before units).
+                (timed,) = time_cases(
+                    chain, clock, [case], baseline, pairs, label, unit_ms=float(results.get("unit_ms", 0.0))
+                )["cases"]
                 low, high = r["time_ratio_low"] / (1 + tolerance), r["time_ratio_high"] * (1 + tolerance)
                 rows.append(
                     {
