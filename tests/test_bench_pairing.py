@@ -294,3 +294,36 @@ def test_a_busy_core_runs_beside_the_run_and_ends_with_it(tmp_path):
     )
     assert json.loads((out / "results.json").read_text())["machine"]["busy_core"] is True
     assert not [p for p in multiprocessing.active_children() if p.name == "busy-core"]
+
+
+def _block(baseline_ms: float, ratio: float) -> list[dict]:
+    return [{"baseline_ms_median": baseline_ms, "time_ratio": ratio}]
+
+
+def test_a_block_timed_while_the_machine_was_slow_is_timed_again():
+    """Blocks whose baseline ran 40, 41, 40 and 50 ms: the group's usual is 40 (the lower
+    quartile), so the fourth, 25 % slow, is timed again; an attempt at 47 ms is still slow
+    and is kept over 50, a second at 42 ends it. The others are never timed again."""
+    from py_reference.bench.timing import retime_slow_blocks
+
+    blocks = [_block(40, 0.1), _block(41, 0.1), _block(40, 0.1), _block(50, 0.14)]
+    attempts = iter([_block(47, 0.12), _block(42, 0.1)])
+    asked = []
+
+    def time_block(i):
+        asked.append(i)
+        return next(attempts)
+
+    assert retime_slow_blocks(blocks, time_block, bound=1.1, retimes=2) == [3]
+    assert asked == [3, 3] and blocks[3] == _block(42, 0.1)
+
+
+def test_a_block_that_stays_slow_keeps_its_fastest_attempt_and_a_steady_group_is_left_alone():
+    from py_reference.bench.timing import retime_slow_blocks
+
+    blocks = [_block(40, 0.1), _block(40, 0.1), _block(60, 0.2)]
+    attempts = iter([_block(52, 0.15), _block(55, 0.17)])
+    assert retime_slow_blocks(blocks, lambda i: next(attempts), bound=1.1, retimes=2) == [2]
+    assert blocks[2] == _block(52, 0.15)  # both attempts slow: the faster kept
+    steady = [_block(40, 0.1), _block(43, 0.1), _block(41, 0.1)]
+    assert retime_slow_blocks(steady, lambda i: pytest.fail("a steady group timed again"), bound=1.1) == []

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import os
 import statistics
+from typing import Callable
 
 from .cases import Case
 from .gpu_chain import GpuChain, renamed
@@ -41,6 +42,15 @@ BLOCK_CASES = 4
 # stays one draw a unit: there the two sides' units are alike and the cost cancels; beside
 # the others (150 ms to 3 s) it falls to a few per cent of a short case.
 UNIT_MS = 30.0
+# A block of cases whose baseline ran more than 10 % slower than the group's usual is
+# timed again after the group (twice at most, the fastest attempt kept). Measured on
+# this machine (2026-12-22, llvmpipe, 2 cores, timing units on): in one run the screen
+# colonnade group at 640x360 had two blocks whose baseline ran 12-18 % slower than the
+# rest (48.5-51.5 ms against 38.9-44.9); their 5 ms cases ran 50-80 % slower than in
+# the next run, so their ratios were 20-43 % off it, the winner's intervals apart. In
+# the same two runs the other groups' blocks stayed within about 10 % of their usual.
+SLOW_BLOCK_BOUND = 1.10
+BLOCK_RETIMES = 2
 
 
 def time_cases(
@@ -54,50 +64,94 @@ def time_cases(
     unit_ms: float = UNIT_MS,
 ) -> dict:
     """Every case timed in `pairs` pairs with the baseline, in blocks of BLOCK_CASES, in
-    units of at least unit_ms (pairing.py); the baseline's steps, and each case's of a block, drawn into textures
-    of their own (so that no draw resizes another's targets), let go after the block.
-    Returns each case's timing fields and the group's drift: the spread of the baseline's
-    medians over the group's cases, and the load average before and after."""
+    units of at least unit_ms (pairing.py); the baseline's steps, and each case's of a
+    block, drawn into textures of their own (so that no draw resizes another's targets),
+    let go after the block; a block timed while the machine was slow timed again
+    (retime_slow_blocks). Returns each case's timing fields and the group's drift: the
+    spread of the baseline's medians over the group's cases, the blocks timed again, and
+    the load average before and after."""
     base_steps = timed_frame(chain, baseline, "baseline ")
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
     base_draws = draws_per_unit(clock.time_ms, draw_baseline, unit_ms)  # compiled and warm for the group
     load_before = os.getloadavg()
-    timed = []
-    for first in range(0, len(cases), BLOCK_CASES):
-        block = cases[first : first + BLOCK_CASES]
+    blocks = [cases[first : first + BLOCK_CASES] for first in range(0, len(cases), BLOCK_CASES)]
+
+    def time_block(index: int) -> list[dict]:
+        block = blocks[index]
         steps = [timed_frame(chain, c, f"block {k} ") for k, c in enumerate(block)]
         draws = [lambda s=s: chain.draw(s) for s in steps]
-        for case, paired in zip(
-            block,
-            time_interleaved(clock.time_ms, draw_baseline, draws, pairs, unit_ms=unit_ms, baseline_draws=base_draws),
-        ):
-            timed.append(
-                {
-                    "time_ms_median": statistics.median(paired.case_ms),
-                    "time_ms_min": min(paired.case_ms),
-                    "time_ms_max": max(paired.case_ms),
-                    **paired.record(),
-                }
-            )
-            if progress:
-                print(
-                    f"[{label}] {case.method}, {case.setting}: {timed[-1]['time_ms_median']:.2f} ms"
-                    + (f" ({paired.draws_per_unit} draws a unit)" if paired.draws_per_unit > 1 else "")
-                    + ", ratio "
-                    f"{paired.ratio:.3g} ({paired.low:.3g}-{paired.high:.3g})",
-                    file=progress,
-                    flush=True,
-                )
+        paired = time_interleaved(
+            clock.time_ms, draw_baseline, draws, pairs, unit_ms=unit_ms, baseline_draws=base_draws
+        )
         chain.discard([name for name in chain.textures if name.startswith("block ")])
+        return [
+            {
+                "time_ms_median": statistics.median(p.case_ms),
+                "time_ms_min": min(p.case_ms),
+                "time_ms_max": max(p.case_ms),
+                **p.record(),
+            }
+            for p in paired
+        ]
+
+    timed_blocks = [time_block(i) for i in range(len(blocks))]
+    again = retime_slow_blocks(timed_blocks, time_block)
+    timed = [t for block in timed_blocks for t in block]
+    if progress:
+        for case, t in zip(cases, timed):
+            print(
+                f"[{label}] {case.method}, {case.setting}: {t['time_ms_median']:.2f} ms"
+                + (f" ({t['draws_per_unit']} draws a unit)" if t["draws_per_unit"] > 1 else "")
+                + f", ratio {t['time_ratio']:.3g} ({t['time_ratio_low']:.3g}-{t['time_ratio_high']:.3g})",
+                file=progress,
+                flush=True,
+            )
+        if again:
+            slow = ", ".join(str(i + 1) for i in again)
+            print(f"[{label}] timed again, its baseline slow: block {slow} of {len(blocks)}", file=progress, flush=True)
     medians = [t["baseline_ms_median"] for t in timed]
     drift = {
         "baseline_ms_median": statistics.median(medians),
         "baseline_spread": spread(medians),
         "baseline_draws_per_unit": base_draws,
+        "blocks": len(blocks),
+        "blocks_timed_again": len(again),
         "load_before": list(load_before),
         "load_after": list(os.getloadavg()),
     }
     return {"cases": timed, "drift": drift}
+
+
+def _block_baseline(block: list[dict]) -> float:
+    return statistics.median(t["baseline_ms_median"] for t in block)
+
+
+def retime_slow_blocks(
+    blocks: list[list[dict]],
+    time_block: Callable[[int], list[dict]],
+    bound: float = SLOW_BLOCK_BOUND,
+    retimes: int = BLOCK_RETIMES,
+) -> list[int]:
+    """blocks[i] holds block i's timed cases (each with its baseline_ms_median). A block
+    whose baseline ran slower than `bound` times the group's usual (the lower quartile of
+    the blocks' baseline medians) is timed again, time_block(i), up to `retimes` times,
+    keeping the attempt whose baseline ran fastest (in place). Returns the blocks timed
+    again. The baseline does the same work in every block, so its time says how fast the
+    machine was; a slow stretch slows a short draw more than its baseline (a fixed cost of
+    each pass grows with it), which pairing does not cancel."""
+    bases = sorted(_block_baseline(b) for b in blocks)
+    usual = bases[len(bases) // 4]
+    again = []
+    for i in range(len(blocks)):
+        for _ in range(retimes):
+            if _block_baseline(blocks[i]) <= bound * usual:
+                break
+            attempt = time_block(i)
+            if i not in again:
+                again.append(i)
+            if _block_baseline(attempt) < _block_baseline(blocks[i]):
+                blocks[i] = attempt
+    return again
 
 
 def timed_frame(chain: GpuChain, case: Case, prefix: str) -> list:
