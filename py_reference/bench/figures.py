@@ -53,6 +53,8 @@ def article_figures(results: dict) -> dict[str, str]:
         "cpu": machine["cpu"],
         "renderer": machine["gl_renderer"].split(" (")[0],
         "pairs": str(results.get("pairs", results["repeats"])),
+        # A run before units (2026-12-22's first) timed every draw alone.
+        "unit_ms": _n(results["unit_ms"]) if results.get("unit_ms") else MISSING,
         "bound_flip": _n(LOOKS_CONVERGED["flip"]),
         "bound_flip_p99": _n(LOOKS_CONVERGED["flip_p99"]),
     }
