@@ -121,7 +121,7 @@ def time_interleaved(
     block, a baseline unit before each round and after the last (the block forward in
     even rounds, backward in odd ones), after the cases are drawn warm (their first draws
     compile; the baseline is kept warm by the caller, who also says how many of its draws
-    a unit holds). A case's unit holds as many of its draws as last about unit_ms
+    a unit holds). A case's unit holds as many of its draws as last at least unit_ms
     (draws_per_unit; one draw when unit_ms is 0 or warm_cases is off). A case's pair in a
     round is its time per draw and the two bracketing baseline units' interpolated to the
     middle of its unit, by the units' own lengths. time_ms is a Clock's time_ms: the
