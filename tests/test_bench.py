@@ -107,6 +107,11 @@ def test_records_hold_what_the_issue_asks(bench_run):
         "uniform steps",
         "jitter + temporal accumulation",
     } <= methods
+    # Other processes' share of the CPU while each group was timed: read on Linux, and a
+    # share (its bound, not its value, decides: timing.py's SHARED_BOUND).
+    for g in results["groups"]:
+        assert g["others_cpu"] is not None and 0 <= g["others_cpu"] <= 1
+    assert "others' CPU" in (bench_run[0] / "results.md").read_text()
     # A time, so not held to a value here: only never negative (None when out of order).
     assert results["calibration"]["ns_per_tap"] is None or results["calibration"]["ns_per_tap"] > 0
 

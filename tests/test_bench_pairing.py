@@ -327,3 +327,47 @@ def test_a_block_that_stays_slow_keeps_its_fastest_attempt_and_a_steady_group_is
     assert blocks[2] == _block(52, 0.15)  # both attempts slow: the faster kept
     steady = [_block(40, 0.1), _block(43, 0.1), _block(41, 0.1)]
     assert retime_slow_blocks(steady, lambda i: pytest.fail("a steady group timed again"), bound=1.1) == []
+
+
+def test_other_processes_share_of_the_machine_is_measured():
+    """cpu_share.py against a real second process: the busy core's spinner, while this
+    process sleeps, takes at least half a core of the two (measured: one core, 0.5 of the
+    machine; a test worker beside it only adds to others' share). And this process's own
+    ticks are its threads': a second of spinning here counts at least half a second."""
+    import os
+    import time
+
+    from py_reference.bench import cpu_share
+    from py_reference.bench.busy_core import busy_core
+
+    with busy_core():
+        time.sleep(0.5)  # the spinner's interpreter starting
+        start = cpu_share.sample()
+        time.sleep(1.5)
+        share = cpu_share.others_share(start, cpu_share.sample())
+    assert share is not None and share >= 0.25, f"others took {share}"
+    start = cpu_share.sample()
+    until = time.process_time() + 1.0
+    while time.process_time() < until:
+        pass
+    assert cpu_share.sample().own - start.own >= 0.5 * os.sysconf("SC_CLK_TCK")
+
+
+@pytest.mark.parametrize("others, drifted", [(0.4, True), (0.02, False), (None, False)])
+def test_a_group_timed_beside_other_processes_is_marked_drifted_and_not_timed_again(others, drifted, capsys):
+    """A steady baseline (spread 1.1x), timed while others took 40 % of the machine, 2 %, or
+    an unknown share (no /proc): only the first is marked, and none is timed again."""
+    import sys
+
+    from py_reference.bench.timing import SHARED_BOUND, timed_within_bound
+
+    assert 0.02 < SHARED_BOUND < 0.4
+    calls = []
+
+    def time_group():
+        calls.append(1)
+        return {"baseline_ms_median": 40.0, "baseline_spread": 1.1, "others_cpu": others}
+
+    group = timed_within_bound(("screen", "forest", (64, 36)), time_group, sys.stderr)
+    assert group["drifted"] is drifted and len(calls) == 1
+    assert ("other processes took 40%" in capsys.readouterr().err) is drifted

@@ -96,18 +96,29 @@ def _drift_markdown(results: dict) -> list[str]:
         f"## Drift\n\nThe baseline is timed beside every case of its group. Its medians over the group's cases "
         f"may spread (greatest over least) at most {results['drift_bound']:g}x, and a group's baseline median may "
         "lie at most as far from the other scenes' at the same size; a group past either is timed again, and "
-        "marked drifted if it stays past (its speed-ups are then not findings).\n",
+        "marked drifted if it stays past (its speed-ups are then not findings)"
+        + (
+            f"; so is a group timed while other processes took more than {results['shared_bound']:.0%} of the "
+            "machine's CPU time (others' CPU)"
+            if results.get("shared_bound") is not None
+            else ""
+        )
+        + ".\n",
         "| family | scene | size | baseline ms | spread over the cases | against the other scenes | timed | "
-        "load before / after | drifted |\n|---|---|---|---:|---:|---:|---:|---|---|",
+        "load before / after | others' CPU | drifted |\n|---|---|---|---:|---:|---:|---:|---|---:|---|",
     ]
     for g in results["groups"]:
         lines.append(
             f"| {g['family']} | {g['scene']} | {g['width']}x{g['height']} | {g['baseline_ms_median']:.1f} | "
             f"{g['baseline_spread']:.3f}x | {_number(g.get('across_scenes'))}x | {len(g['attempts'])} | "
-            f"{_load(g['load_before'][:1])} / {_load(g['load_after'][:1])} | "
+            f"{_load(g['load_before'][:1])} / {_load(g['load_after'][:1])} | {_share(g.get('others_cpu'))} | "
             f"{'yes' if g['drifted'] else 'no'} |"
         )
     return lines + [""]
+
+
+def _share(others: float | None) -> str:
+    return "-" if others is None else f"{others:.1%}"  # "-": not measured (before 2026-12-24, or no /proc)
 
 
 def _pairing(results: dict) -> str:

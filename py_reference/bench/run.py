@@ -28,7 +28,15 @@ from .gpu_chain import GpuChain
 from .march_methods import BASELINE_STEPS, march_cases
 from .metrics import errors
 from .screen_methods import screen_cases
-from .timing import BLOCK_CASES, DRIFT_BOUND, UNIT_MS, check_across_scenes, time_cases, timed_within_bound
+from .timing import (
+    BLOCK_CASES,
+    DRIFT_BOUND,
+    SHARED_BOUND,
+    UNIT_MS,
+    check_across_scenes,
+    time_cases,
+    timed_within_bound,
+)
 from .upsample_floor import upsample_floors
 
 BASELINES = {
@@ -152,6 +160,7 @@ def run(
             "calibration": calibration,
             "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
             "drift_bound": DRIFT_BOUND,
+            "shared_bound": SHARED_BOUND,
             "groups": groups,
             "records": records,
             "upsample_floors": floors,

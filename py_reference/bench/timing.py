@@ -1,7 +1,8 @@
 """Timing a group of cases: blocks of cases in pairs with the group's baseline
 (pairing.py), then the drift checks: the baseline's spread over the group's cases and
 against the other scenes' at the same size, a group past the bound timed again and, if
-it stays past, marked drifted."""
+it stays past, marked drifted; and a group timed while other processes took a share of
+the machine (cpu_share.py) marked drifted."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import os
 import statistics
 from typing import Callable
 
+from . import cpu_share
 from .cases import Case
 from .gpu_chain import GpuChain, renamed
 from .pairing import draws_per_unit, spread, time_interleaved
@@ -51,6 +53,13 @@ UNIT_MS = 30.0
 # the same two runs the other groups' blocks stayed within about 10 % of their usual.
 SLOW_BLOCK_BOUND = 1.10
 BLOCK_RETIMES = 2
+# A group during whose timing other processes took more than this share of the
+# machine's CPU time (cpu_share.py) is marked drifted: its ratios are not findings. It is
+# not timed again: what shares the machine for a group's minutes (another job, a
+# neighbour) is seldom gone a minute later, and the slow-block rule takes the short
+# stretches. A quiet run's groups and a busy core's are measured in the README's runs of
+# 2026-12-24.
+SHARED_BOUND = 0.10
 
 
 def time_cases(
@@ -74,6 +83,7 @@ def time_cases(
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
     base_draws = draws_per_unit(clock.time_ms, draw_baseline, unit_ms)  # compiled and warm for the group
     load_before = os.getloadavg()
+    cpu_before = cpu_share.sample()
     blocks = [cases[first : first + BLOCK_CASES] for first in range(0, len(cases), BLOCK_CASES)]
 
     def time_block(index: int) -> list[dict]:
@@ -96,6 +106,7 @@ def time_cases(
 
     timed_blocks = [time_block(i) for i in range(len(blocks))]
     again = retime_slow_blocks(timed_blocks, time_block)
+    others = cpu_share.others_share(cpu_before, cpu_share.sample())
     timed = [t for block in timed_blocks for t in block]
     if progress:
         for case, t in zip(cases, timed):
@@ -118,6 +129,7 @@ def time_cases(
         "blocks_timed_again": len(again),
         "load_before": list(load_before),
         "load_after": list(os.getloadavg()),
+        "others_cpu": others,
     }
     return {"cases": timed, "drift": drift}
 
@@ -169,7 +181,8 @@ def timed_frame(chain: GpuChain, case: Case, prefix: str) -> list:
 def timed_within_bound(key, time_group, progress) -> dict:
     """Time a group; while its baseline's medians spread past DRIFT_BOUND over its cases,
     time it again (RETIMES at most), keeping the steadiest attempt; still past the bound,
-    it is marked drifted and its ratios are not quoted as findings."""
+    it is marked drifted and its ratios are not quoted as findings. So is a group timed
+    while other processes took more than SHARED_BOUND of the machine."""
     family, scene, size = key
     attempts = []
     for attempt in range(1 + RETIMES):
@@ -184,6 +197,14 @@ def timed_within_bound(key, time_group, progress) -> dict:
             file=progress,
             flush=True,
         )
+    shared = shared_machine(drift)
+    if shared:
+        print(
+            f"[drift] {family} {scene} {size[0]}x{size[1]}: other processes took {drift['others_cpu']:.0%} of the "
+            f"machine's CPU while it was timed (bound {SHARED_BOUND:.0%}); marked drifted",
+            file=progress,
+            flush=True,
+        )
     return {
         "family": family,
         "scene": scene,
@@ -191,8 +212,15 @@ def timed_within_bound(key, time_group, progress) -> dict:
         "height": size[1],
         **drift,
         "attempts": attempts,
-        "drifted": drift["baseline_spread"] > DRIFT_BOUND,
+        "drifted": drift["baseline_spread"] > DRIFT_BOUND or shared,
     }
+
+
+def shared_machine(drift: dict) -> bool:
+    """Whether other processes took more than SHARED_BOUND of the machine while the group
+    was timed (unknown, as in results from before the check: no)."""
+    others = drift.get("others_cpu")
+    return others is not None and others > SHARED_BOUND
 
 
 def check_across_scenes(groups: list[dict], retimers: dict, upload, progress) -> None:

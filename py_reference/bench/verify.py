@@ -16,7 +16,7 @@ from ..scene_file import load_scene, scene_files
 from .calibration import calibration_draw
 from .run import BASELINES, CLOCK_CHECK_SIZE, upload_scene
 from .targets import targets
-from .timing import time_cases
+from .timing import shared_machine, time_cases
 
 # A replayed ratio may lie this far (as a factor) outside the committed interval. The
 # interval holds a run's own pair-to-pair scatter; between two whole runs on this machine,
@@ -126,9 +126,10 @@ def verify(
                     )
                 label = f"{family} {scene_name} {width}x{height} {r['method']}, {r['setting']}"
                 # Timed as the run timed it: in units of its unit_ms (none before units).
-                (timed,) = time_cases(
+                group = time_cases(
                     chain, clock, [case], baseline, pairs, label, unit_ms=float(results.get("unit_ms", 0.0))
-                )["cases"]
+                )
+                (timed,) = group["cases"]
                 low, high = r["time_ratio_low"] / (1 + tolerance), r["time_ratio_high"] * (1 + tolerance)
                 rows.append(
                     {
@@ -140,12 +141,16 @@ def verify(
                         "replayed_low": timed["time_ratio_low"],
                         "replayed_high": timed["time_ratio_high"],
                         "holds": low <= timed["time_ratio"] <= high,
+                        "others_cpu": group["drift"]["others_cpu"],
                     }
                 )
+                # A replay beside other processes is no finding either way (timing.py's SHARED_BOUND).
+                shared = shared_machine(group["drift"])
                 print(
                     f"[verify] {label}: committed {r['time_ratio']:.3g} ({r['time_ratio_low']:.3g}-"
                     f"{r['time_ratio_high']:.3g}), replayed {timed['time_ratio']:.3g}"
-                    f"{'' if rows[-1]['holds'] else '  OUTSIDE'}",
+                    f"{'' if rows[-1]['holds'] else '  OUTSIDE'}"
+                    + (f"  (other processes took {rows[-1]['others_cpu']:.0%} of the CPU)" if shared else ""),
                     file=progress,
                     flush=True,
                 )
