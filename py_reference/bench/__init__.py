@@ -15,6 +15,7 @@ converged reference of the same look and writes tables, a plot and the results J
     upsample_floor.py  the error reduced-resolution rays keep however many taps they take
     pairing.py         paired timing: cases between shared baseline draws, the median of the pairs' ratios, its interval
     timing.py          a group's cases timed in pairs, and the drift checks
+    cpu_share.py       how much of the machine other processes took while a group was timed
     busy_core.py       a spinning process beside a run (bench --busy-core: the loaded check)
     fingerprint.py     what a run's errors depend on, file by file (bench --errors-from takes them only if all agree)
     verify.py          bench --verify: replay committed cases, fail on a ratio outside its widened interval
