@@ -266,6 +266,20 @@ def test_compare_holds_a_run_to_itself_and_names_a_target_that_moved(small_run, 
     assert "screen window_wall 160 90" in capsys.readouterr().err
 
 
+def test_compare_says_when_two_runs_ran_on_different_hosts(small_run):
+    """A tap twice as dear in the second run (another host, or a loaded one: compare.py's
+    OTHER_HOST) is said; the same run twice is not."""
+    from py_reference.bench.compare import compare, table
+
+    first = json.loads(json.dumps(small_run[1]))
+    first["calibration"]["ns_per_tap"] = 1.2
+    other = json.loads(json.dumps(first))
+    other["calibration"]["ns_per_tap"] = 2.4
+    results = first
+    assert "different hosts" in table(compare(results, other), "A", "B")
+    assert "different hosts" not in table(compare(results, results), "A", "A")
+
+
 def test_a_busy_core_runs_beside_the_run_and_ends_with_it(tmp_path):
     import multiprocessing
 

@@ -12,6 +12,13 @@ import statistics
 from .targets import speedup_of, targets
 
 TARGET_BOUND = 0.20  # issue 20: no target speed-up more than 20 % apart between two quiet runs
+# Two runs whose bilinear tap cost (calibration.py) differs by more than this factor ran on
+# different hosts, or one of them beside other work. Measured: the quiet runs of one host
+# 2.05-2.51 ns (four runs, 2026-12-22: 1.22x); the host of 2026-12-24, the same kind of
+# machine, 1.17 ns, where the march's target speed-ups came out 9-13 % lower than the
+# other host's and the screen's up to 26 % higher; a busy core 1.53x and 1.68x its host's
+# quiet cost. A ratio belongs to its host, so such a pair is said to be no check.
+OTHER_HOST = 1.5
 
 
 def _key(r: dict) -> tuple:
@@ -59,7 +66,9 @@ def compare(first: dict, second: dict, bound: float = TARGET_BOUND) -> dict:
         "p90_abs": sorted(abs(m) for m in moves)[int(0.9 * (len(moves) - 1))] if moves else None,
         "max_abs": max((abs(m) for m in moves), default=None),
     }
-    return {"targets": rows, "cases": spread, "bound": bound}
+    taps = tuple(r.get("calibration", {}).get("ns_per_tap") for r in (first, second))
+    other_host = None not in taps and max(taps) / min(taps) > OTHER_HOST
+    return {"targets": rows, "cases": spread, "bound": bound, "tap_ns": taps, "other_host": other_host}
 
 
 def table(result: dict, first_label: str, second_label: str) -> str:
@@ -85,5 +94,16 @@ def table(result: dict, first_label: str, second_label: str) -> str:
         lines.append(
             f"\nEvery case both runs timed ({c['cases']}): its paired ratio moved by a median of "
             f"{c['median_abs']:.1%}, 90th percentile {c['p90_abs']:.1%}, at most {c['max_abs']:.1%}."
+        )
+    first_ns, second_ns = result.get("tap_ns", (None, None))
+    if first_ns and second_ns:
+        lines.append(
+            f"\nOne bilinear tap cost {first_ns:.2f} ns in {first_label} and {second_ns:.2f} ns in {second_label}"
+            + (
+                f": more than {OTHER_HOST:g}x apart, so they ran on different hosts or one beside other work, "
+                "and a ratio moves with the host: compare quiet runs of one host."
+                if result.get("other_host")
+                else "."
+            )
         )
     return "\n".join(lines)
