@@ -58,7 +58,7 @@ BLOCK_RETIMES = 2
 # not timed again: what shares the machine for a group's minutes (another job, a
 # neighbour) is seldom gone a minute later, and the slow-block rule takes the short
 # stretches. Measured on this machine (2026-12-24, llvmpipe, 2 cores): the groups of two
-# quiet runs 0.0-1.0 %; beside `--busy-core` its spinner took 36-41 % (of the two cores:
+# quiet runs 0.0-1.1 %; beside `--busy-core` its spinner took 36-41 % (of the two cores:
 # llvmpipe's threads keep some of its core), and a run there before this rule had one
 # target speed-up 32 % below the quiet run's (screen space, colonnade, 1280x720: 12.7x
 # against 8.6x) and three more with intervals apart, no group marked.
