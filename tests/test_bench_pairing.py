@@ -347,8 +347,10 @@ def test_other_processes_share_of_the_machine_is_measured():
     """cpu_share.py against a real second process: the busy core's spinner, while this
     process sleeps, takes at least half a core of the two (measured: one core, 0.5 of the
     machine; a test worker beside it only adds to others' share). And this process's own
-    ticks are its threads': a second of spinning here counts at least half a second."""
+    ticks are all its threads': a second of spinning on another thread counts at least half
+    a second (on a loaded machine the thread may get less than a whole core)."""
     import os
+    import threading
     import time
 
     from py_reference.bench import cpu_share
@@ -361,9 +363,15 @@ def test_other_processes_share_of_the_machine_is_measured():
         share = cpu_share.others_share(start, cpu_share.sample())
     assert share is not None and share >= 0.25, f"others took {share}"
     start = cpu_share.sample()
-    until = time.process_time() + 1.0
-    while time.process_time() < until:
-        pass
+
+    def spin():  # on a thread of this process, as the rasteriser's threads are
+        until = time.monotonic() + 1.0
+        while time.monotonic() < until:
+            pass
+
+    spinner = threading.Thread(target=spin)
+    spinner.start()
+    spinner.join()
     assert cpu_share.sample().own - start.own >= 0.5 * os.sysconf("SC_CLK_TCK")
 
 

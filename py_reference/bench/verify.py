@@ -144,7 +144,8 @@ def verify(
                         "others_cpu": group["drift"]["others_cpu"],
                     }
                 )
-                # A replay beside other processes is no finding either way (timing.py's SHARED_BOUND).
+                # A replay beside other processes (timing.py's SHARED_BOUND) is said: the likely
+                # reason a ratio falls outside.
                 shared = shared_machine(group["drift"])
                 print(
                     f"[verify] {label}: committed {r['time_ratio']:.3g} ({r['time_ratio_low']:.3g}-"
