@@ -167,6 +167,7 @@ def test_every_ratio_comes_from_pairs(small_run):
         assert t["speedup"] is None or t["speedup_low"] <= t["speedup"] <= t["speedup_high"]
     (group,) = results["groups"]
     assert group["baseline_spread"] >= 1 and len(group["attempts"]) >= 1 and isinstance(group["drifted"], bool)
+    assert group["visits"] == results["visits"] == 2  # the 5 rounds in two visits: 3 and 2
     assert len(results["machine"]["load_average_start"]) == 3 and len(results["machine"]["load_average_end"]) == 3
 
 
@@ -310,8 +311,8 @@ def test_a_busy_core_runs_beside_the_run_and_ends_with_it(tmp_path):
     assert not [p for p in multiprocessing.active_children() if p.name == "busy-core"]
 
 
-def _block(baseline_ms: float, ratio: float) -> list[dict]:
-    return [{"baseline_ms_median": baseline_ms, "time_ratio": ratio}]
+def _block(baseline_ms: float, ratio: float) -> list:
+    return [summarise([baseline_ms] * 3, [baseline_ms * ratio] * 3)]
 
 
 def test_a_block_timed_while_the_machine_was_slow_is_timed_again():
@@ -393,3 +394,55 @@ def test_a_group_timed_beside_other_processes_is_marked_drifted_and_not_timed_ag
     group = timed_within_bound(("screen", "forest", (64, 36)), time_group, sys.stderr)
     assert group["drifted"] is drifted and len(calls) == 1
     assert ("other processes took 40%" in capsys.readouterr().err) is drifted
+
+
+@pytest.mark.parametrize("pairs, rounds", [(5, [3, 2]), (4, [2, 2]), (1, [1])])
+def test_a_groups_rounds_are_split_into_visits(pairs, rounds):
+    from py_reference.bench.timing import visit_rounds
+
+    assert visit_rounds(pairs, visits=2) == rounds
+
+
+def test_every_group_is_visited_in_turn_then_in_reverse():
+    """Three groups, 5 pairs: a, b, c with 3 rounds each, then c, b, a with 2."""
+    from py_reference.bench.timing import time_in_visits
+
+    order = []
+
+    class Timer:
+        def __init__(self, label):
+            self.label = label
+
+        def visit(self, rounds):
+            order.append((self.label, rounds))
+
+    time_in_visits([Timer("a"), Timer("b"), Timer("c")], 5)
+    assert order == [("a", 3), ("b", 3), ("c", 3), ("c", 2), ("b", 2), ("a", 2)]
+
+
+def _visit(pairs: list[tuple[list[float], list[float]]], others, again=0) -> dict:
+    paired = [summarise(b, c) for b, c in pairs]
+    drift = {"blocks": 1, "blocks_timed_again": again, "load_before": [1, 1, 1], "load_after": [2, 2, 2]}
+    return {"paired": paired, "drift": {**drift, "others_cpu": others}}
+
+
+def test_a_groups_visits_are_summarised_as_one_timing():
+    """Two visits of two cases: each case's ratio is the median of all five of its pairs
+    (a case at 0.5 of the baseline in the first visit and 0.6 in the second: 0.5, with
+    the interval 0.5-0.6 that neither visit had alone); others' share of the CPU is the
+    greater visit's, the blocks timed again add up, the load is from before the first to
+    after the last."""
+    from py_reference.bench.timing import merge_visits
+
+    first = _visit([([10.0] * 3, [5.0] * 3), ([10.0] * 3, [2.0] * 3)], 0.01, again=1)
+    second = _visit([([20.0] * 2, [12.0] * 2), ([20.0] * 2, [4.0] * 2)], 0.3)
+    second["drift"]["load_before"] = [9, 9, 9]
+    merged = merge_visits([first, second])
+    a, b = merged["cases"]
+    assert a["pairs"] == 5 and a["time_ratio"] == 0.5 and (a["time_ratio_low"], a["time_ratio_high"]) == (0.5, 0.6)
+    assert b["time_ratio"] == b["time_ratio_low"] == b["time_ratio_high"] == pytest.approx(0.2)
+    assert a["time_ms_median"] == 5.0 and (a["time_ms_min"], a["time_ms_max"]) == (5.0, 12.0)
+    drift = merged["drift"]
+    assert drift["others_cpu"] == 0.3 and drift["blocks_timed_again"] == 1 and drift["visits"] == 2
+    assert drift["load_before"] == [1, 1, 1] and drift["load_after"] == [2, 2, 2]
+    assert drift["baseline_ms_median"] == 10.0 and drift["baseline_spread"] == 1.0  # both cases' medians: 10

@@ -67,8 +67,9 @@ def test_a_bad_output_is_one_message_and_no_file(tmp_path, capsys, name, message
     assert list(tmp_path.rglob("*")) == []
 
 
-def test_no_ray_in_the_fog_is_one_message(gl, open_sky):
-    """A layer the camera sees none of (its top below the ground): nothing to draw."""
+def test_no_ray_in_the_fog_is_one_message(gl, tmp_path):
+    """A layer the camera sees none of (its top below the ground): nothing to draw, and no file."""
     params = dict(gl.manifest.defaults("volumetric"), fog_top=-1.0)
     with pytest.raises(HarnessError, match="no spans to draw"):
-        write_spans_figure(gl, shipped_scene(SCENE), params, REPO_ROOT / "tests" / "output" / "never.svg")
+        write_spans_figure(gl, shipped_scene(SCENE), params, tmp_path / "never.svg")
+    assert list(tmp_path.iterdir()) == []

@@ -130,6 +130,9 @@ def _pairing(results: dict) -> str:
     unit = results.get("unit_ms")
     if unit:  # since 2026-12-22's second session: short draws timed several to a unit
         text += f"; a draw timed in units of at least {unit:g} ms (several draws of a short one)"
+    visits = results.get("visits", 1)
+    if visits > 1:  # since 2026-12-24's second session: a group's rounds spread over the run
+        text += f"; the rounds in {visits} visits over the run, every group in turn, the second in reverse"
     return text
 
 

@@ -34,8 +34,12 @@ from .timing import (
     SHARED_BOUND,
     UNIT_MS,
     check_across_scenes,
+    merge_visits,
+    report,
     time_cases,
+    time_in_visits,
     timed_within_bound,
+    visit_rounds,
 )
 from .upsample_floor import upsample_floors
 
@@ -118,20 +122,23 @@ def run(
         calibration = tap_cost(chain, clock, sizes[0], repeats)
         print(f"clock: {clock.kind} ({evidence}); {tap_cost_text(calibration['ns_per_tap'])}", file=progress)
         sweep = Sweep(gl, chain, clock, repeats, with_flip, calibration, progress, floors, methods, reuse)
-        retimers = {}
+        # Every group's errors first, then the timing in visits over all the groups (timing.py's
+        # VISITS): a group's pairs then span the run's timing, not the minutes after its errors.
+        timers: list[GroupTimer] = []
         for file in scene_files:
             scene = load_scene(file)
             for size in sizes:
                 inputs = upload_scene(gl, chain, scene, size)
                 for family in families:
-                    found, time_group = _sweep(sweep, scene, file.stem, size, family, inputs)
-                    if not found:
-                        continue
-                    key = (family, file.stem, size)
-                    groups.append(timed_within_bound(key, time_group, progress))
-                    records += found
-                    retimers[key] = (scene, time_group)
-        check_across_scenes(groups, retimers, lambda scene, size: upload_scene(gl, chain, scene, size), progress)
+                    found, timer = _sweep(sweep, scene, file.stem, size, family, inputs)
+                    if found:
+                        records += found
+                        timers.append(timer)
+        time_in_visits(timers, repeats, progress)
+        for timer in timers:
+            first = timer.settle()
+            groups.append(timed_within_bound(timer.key, timer, progress, first=first))
+        check_across_scenes(groups, {t.key: t for t in timers}, progress)
         froxel = None
         # The froxel grid's own tables are measured at the issue's sizes: only in a whole
         # run that includes 1280x720 (a small exploratory run skips them).
@@ -156,6 +163,7 @@ def run(
             "repeats": repeats,
             "pairs": repeats,
             "block_cases": BLOCK_CASES,
+            "visits": len(visit_rounds(repeats)),
             "unit_ms": UNIT_MS,
             "calibration": calibration,
             "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},
@@ -211,6 +219,7 @@ class Sweep:
     floors: list
     methods: tuple[str, ...] = ()
     reuse: Reuse | None = None  # an earlier run's errors, when this run only times
+    resident: tuple | None = None  # the (scene name, size) whose inputs the timing last uploaded
 
 
 @dataclass
@@ -262,9 +271,9 @@ def _reusable(path: Path, results: dict, code: dict[str, str], with_flip: bool) 
     )
 
 
-def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[dict], Callable[[], dict]]:
-    """The group's records (errors measured, then every case timed in pairs with the
-    baseline) and a function that times the group again (pairs only), for the drift checks."""
+def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[dict], GroupTimer | None]:
+    """The group's records, errors measured (or taken from an earlier run), and what times
+    its cases in pairs with the baseline (GroupTimer)."""
     gl, chain, clock, repeats, progress, methods = (
         sweep.gl,
         sweep.chain,
@@ -282,7 +291,7 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
                 f"{scene_name}: the sun is behind the camera or off the light_uv range; no screen-space cases",
                 file=progress,
             )
-            return [], lambda: {}
+            return [], None
         cases, looks = screen_cases(gl, scene, size)
     else:
         cases, looks = march_cases(gl, scene, size)
@@ -328,18 +337,60 @@ def _sweep(sweep: Sweep, scene, scene_name, size, family, inputs) -> tuple[list[
     if baseline is None:
         raise HarnessError(f"{family}: no baseline case ({', '.join(BASELINES[family])}) to pair the cases with")
 
-    def time_group() -> dict:
-        group = time_cases(
-            chain, clock, cases, baseline, repeats, f"{family} {scene_name} {size[0]}x{size[1]}", progress
-        )
-        for record, timed in zip(out, group["cases"]):
+    return out, GroupTimer(sweep, (family, scene_name, size), scene, cases, baseline, out)
+
+
+@dataclass
+class GroupTimer:
+    """Times a group's cases in pairs with its baseline and writes the timing into its
+    records: visit(pairs) times some of the rounds (the scene's inputs uploaded first if
+    another scene's are resident), settle() summarises the visits' pairs together; called,
+    it times every round at once (a group timed again by the drift checks)."""
+
+    sweep: Sweep
+    key: tuple  # (family, scene name, size)
+    scene: Scene
+    cases: list[Case]
+    baseline: Case
+    records: list[dict]
+    visits: list[dict] | None = None
+
+    @property
+    def label(self) -> str:
+        family, scene_name, (width, height) = self.key
+        return f"{family} {scene_name} {width}x{height}"
+
+    def visit(self, pairs: int) -> None:
+        sweep = self.sweep
+        size = self.key[2]
+        if sweep.resident != (self.key[1], size):
+            upload_scene(sweep.gl, sweep.chain, self.scene, size)
+            sweep.resident = (self.key[1], size)
+        group = time_cases(sweep.chain, sweep.clock, self.cases, self.baseline, pairs, self.label)
+        self.visits = (self.visits or []) + [group]
+
+    def settle(self) -> dict:
+        """The visits' pairs summarised together into the records; the group's drift."""
+        group = merge_visits(self.visits)
+        self.visits = None
+        report(self.label, self.cases, group["cases"], [], group["drift"]["blocks"], self.sweep.progress)
+        if group["drift"]["blocks_timed_again"]:
+            print(
+                f"[{self.label}] blocks timed again, their baseline slow: {group['drift']['blocks_timed_again']}",
+                file=self.sweep.progress,
+                flush=True,
+            )
+        family, size, calibration = self.key[0], self.key[2], self.sweep.calibration
+        for record, timed in zip(self.records, group["cases"]):
             record.update(timed)
             tap_rate = record["taps_per_pixel"] * size[0] * size[1] / (record["time_ms_median"] * 1e6)
-            known = family == "screen" and sweep.calibration["ns_per_tap"] is not None
-            record["tap_rate_fraction"] = tap_rate * sweep.calibration["ns_per_tap"] if known else None
+            known = family == "screen" and calibration["ns_per_tap"] is not None
+            record["tap_rate_fraction"] = tap_rate * calibration["ns_per_tap"] if known else None
         return group["drift"]
 
-    return out, time_group
+    def __call__(self) -> dict:
+        self.visit(self.sweep.repeats)
+        return self.settle()
 
 
 def _measured_errors(sweep: Sweep, scene, scene_name, size, family, inputs, cases, looks) -> Callable[[Case], dict]:

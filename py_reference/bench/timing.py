@@ -1,8 +1,9 @@
 """Timing a group of cases: blocks of cases in pairs with the group's baseline
-(pairing.py), then the drift checks: the baseline's spread over the group's cases and
-against the other scenes' at the same size, a group past the bound timed again and, if
-it stays past, marked drifted; and a group timed while other processes took a share of
-the machine (cpu_share.py) marked drifted."""
+(pairing.py), in visits spread over the run (each visit some of the rounds; the pairs of
+all visits summarised together), then the drift checks: the baseline's spread over the
+group's cases and against the other scenes' at the same size, a group past the bound
+timed again and, if it stays past, marked drifted; and a group timed while other
+processes took a share of the machine (cpu_share.py) marked drifted."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from typing import Callable
 from . import cpu_share
 from .cases import Case
 from .gpu_chain import GpuChain, renamed
-from .pairing import draws_per_unit, spread, time_interleaved
+from .pairing import Paired, draws_per_unit, spread, summarise, time_interleaved
 
 # A group's baseline times the same draw for every case: its medians over the cases may
 # spread this far (greatest over least) before the group is timed again (RETIMES at most)
@@ -63,6 +64,17 @@ BLOCK_RETIMES = 2
 # target speed-up 32 % below the quiet run's (screen space, colonnade, 1280x720: 12.7x
 # against 8.6x) and three more with intervals apart, no group marked.
 SHARED_BOUND = 0.10
+# A whole run times every group in this many visits, each some of its rounds (5 pairs:
+# 3 in a first pass over the run's groups, 2 in a second pass over them in reverse), and
+# a case's ratio and interval are over the pairs of all its visits. Why: this machine's
+# state changes over minutes, and a group's rounds timed back to back sample one
+# stretch of it. Measured on this machine (2026-12-24, llvmpipe, 2 cores): in two runs
+# one after the other, the screen-space colonnade at 1280x720 (the first group timed)
+# read 11.1x (11.0-12.4) and 12.7x (12.5-12.8), and the march colonnade at 640x360 2.74x
+# (2.68-2.79) and 2.63x (2.60-2.66): each run's interval held its own minutes and not the
+# other's. With pairs tens of minutes apart an interval says what the run's span of
+# states did to the ratio, which is what a second run meets.
+VISITS = 2
 
 
 def time_cases(
@@ -79,9 +91,9 @@ def time_cases(
     units of at least unit_ms (pairing.py); the baseline's steps, and each case's of a
     block, drawn into textures of their own (so that no draw resizes another's targets),
     let go after the block; a block timed while the machine was slow timed again
-    (retime_slow_blocks). Returns each case's timing fields and the group's drift: the
-    spread of the baseline's medians over the group's cases, the blocks timed again, and
-    the load average before and after."""
+    (retime_slow_blocks). Returns each case's timing fields, its pairs ("paired") and the
+    group's drift: the spread of the baseline's medians over the group's cases, the
+    blocks timed again, the load average before and after and others' share of the CPU."""
     base_steps = timed_frame(chain, baseline, "baseline ")
     draw_baseline = lambda: chain.draw(base_steps)  # noqa: E731
     base_draws = draws_per_unit(clock.time_ms, draw_baseline, unit_ms)  # compiled and warm for the group
@@ -89,7 +101,7 @@ def time_cases(
     cpu_before = cpu_share.sample()
     blocks = [cases[first : first + BLOCK_CASES] for first in range(0, len(cases), BLOCK_CASES)]
 
-    def time_block(index: int) -> list[dict]:
+    def time_block(index: int) -> list[Paired]:
         block = blocks[index]
         steps = [timed_frame(chain, c, f"block {k} ") for k, c in enumerate(block)]
         draws = [lambda s=s: chain.draw(s) for s in steps]
@@ -97,32 +109,13 @@ def time_cases(
             clock.time_ms, draw_baseline, draws, pairs, unit_ms=unit_ms, baseline_draws=base_draws
         )
         chain.discard([name for name in chain.textures if name.startswith("block ")])
-        return [
-            {
-                "time_ms_median": statistics.median(p.case_ms),
-                "time_ms_min": min(p.case_ms),
-                "time_ms_max": max(p.case_ms),
-                **p.record(),
-            }
-            for p in paired
-        ]
+        return paired
 
     timed_blocks = [time_block(i) for i in range(len(blocks))]
     again = retime_slow_blocks(timed_blocks, time_block)
     others = cpu_share.others_share(cpu_before, cpu_share.sample())
-    timed = [t for block in timed_blocks for t in block]
-    if progress:
-        for case, t in zip(cases, timed):
-            print(
-                f"[{label}] {case.method}, {case.setting}: {t['time_ms_median']:.2f} ms"
-                + (f" ({t['draws_per_unit']} draws a unit)" if t["draws_per_unit"] > 1 else "")
-                + f", ratio {t['time_ratio']:.3g} ({t['time_ratio_low']:.3g}-{t['time_ratio_high']:.3g})",
-                file=progress,
-                flush=True,
-            )
-        if again:
-            slow = ", ".join(str(i + 1) for i in again)
-            print(f"[{label}] timed again, its baseline slow: block {slow} of {len(blocks)}", file=progress, flush=True)
+    paired = [p for block in timed_blocks for p in block]
+    timed = [case_record(p) for p in paired]
     medians = [t["baseline_ms_median"] for t in timed]
     drift = {
         "baseline_ms_median": statistics.median(medians),
@@ -134,20 +127,100 @@ def time_cases(
         "load_after": list(os.getloadavg()),
         "others_cpu": others,
     }
-    return {"cases": timed, "drift": drift}
+    if progress:
+        report(label, cases, timed, [f"{i + 1}" for i in again], len(blocks), progress)
+    return {"cases": timed, "paired": paired, "drift": drift}
 
 
-def _block_baseline(block: list[dict]) -> float:
-    return statistics.median(t["baseline_ms_median"] for t in block)
+def case_record(p: Paired) -> dict:
+    """The timing fields of a case's record, from its pairs."""
+    return {
+        "time_ms_median": statistics.median(p.case_ms),
+        "time_ms_min": min(p.case_ms),
+        "time_ms_max": max(p.case_ms),
+        **p.record(),
+    }
+
+
+def visit_rounds(pairs: int, visits: int = VISITS) -> list[int]:
+    """The rounds of each visit: `pairs` split as evenly as it goes, the first visits
+    taking the odd ones (5 in 2: 3 and 2), none empty."""
+    visits = max(1, min(visits, pairs))
+    return [pairs // visits + (1 if v < pairs % visits else 0) for v in range(visits)]
+
+
+def time_in_visits(timers: list, pairs: int, progress=None) -> None:
+    """Each timer (with .visit(rounds) and .label) visited VISITS times with its share of
+    the `pairs` rounds (visit_rounds): every group in turn, then every group in reverse
+    (a trend over the run weighs on the first and last groups' visits alike)."""
+    rounds = visit_rounds(pairs)
+    for v, count in enumerate(rounds):
+        for timer in timers if v % 2 == 0 else timers[::-1]:
+            if progress:
+                print(f"[timing] visit {v + 1} of {len(rounds)}: {timer.label}", file=progress, flush=True)
+            timer.visit(count)
+
+
+def merge_visits(visits: list[dict]) -> dict:
+    """A group's visits (time_cases' results, each some of its rounds) as one timing:
+    each case's pairs from every visit summarised together (its draws a unit the first
+    visit's: the times are per draw), the baseline's spread over the merged medians, the
+    blocks timed again over all visits, the load before the first and after the last, and
+    others' share of the CPU the greatest of any visit's (a visit beside a neighbour
+    shares the group's interval)."""
+    first, last = visits[0], visits[-1]
+    paired = [
+        summarise(
+            [b for v in visits for b in v["paired"][i].baseline_ms],
+            [c for v in visits for c in v["paired"][i].case_ms],
+            first["paired"][i].draws_per_unit,
+        )
+        for i in range(len(first["paired"]))
+    ]
+    timed = [case_record(p) for p in paired]
+    medians = [t["baseline_ms_median"] for t in timed]
+    shares = [v["drift"]["others_cpu"] for v in visits if v["drift"]["others_cpu"] is not None]
+    drift = {
+        **first["drift"],
+        "baseline_ms_median": statistics.median(medians),
+        "baseline_spread": spread(medians),
+        "blocks_timed_again": sum(v["drift"]["blocks_timed_again"] for v in visits),
+        "load_after": last["drift"]["load_after"],
+        "others_cpu": max(shares) if shares else None,
+        "visits": len(visits),
+    }
+    return {"cases": timed, "paired": paired, "drift": drift}
+
+
+def report(label: str, cases: list[Case], timed: list[dict], again: list[str], blocks: int, progress) -> None:
+    """Each case's time and ratio on the progress stream, and the blocks timed again."""
+    for case, t in zip(cases, timed):
+        print(
+            f"[{label}] {case.method}, {case.setting}: {t['time_ms_median']:.2f} ms"
+            + (f" ({t['draws_per_unit']} draws a unit)" if t["draws_per_unit"] > 1 else "")
+            + f", ratio {t['time_ratio']:.3g} ({t['time_ratio_low']:.3g}-{t['time_ratio_high']:.3g})",
+            file=progress,
+            flush=True,
+        )
+    if again:
+        print(
+            f"[{label}] timed again, its baseline slow: block {', '.join(again)} of {blocks}",
+            file=progress,
+            flush=True,
+        )
+
+
+def _block_baseline(block: list[Paired]) -> float:
+    return statistics.median(statistics.median(p.baseline_ms) for p in block)
 
 
 def retime_slow_blocks(
-    blocks: list[list[dict]],
-    time_block: Callable[[int], list[dict]],
+    blocks: list[list[Paired]],
+    time_block: Callable[[int], list[Paired]],
     bound: float = SLOW_BLOCK_BOUND,
     retimes: int = BLOCK_RETIMES,
 ) -> list[int]:
-    """blocks[i] holds block i's timed cases (each with its baseline_ms_median). A block
+    """blocks[i] holds block i's timed cases (their pairs). A block
     whose baseline ran slower than `bound` times the group's usual (the lower quartile of
     the blocks' baseline medians) is timed again, time_block(i), up to `retimes` times,
     keeping the attempt whose baseline ran fastest (in place). Returns the blocks timed
@@ -181,15 +254,16 @@ def timed_frame(chain: GpuChain, case: Case, prefix: str) -> list:
     return flat[at:]
 
 
-def timed_within_bound(key, time_group, progress) -> dict:
-    """Time a group; while its baseline's medians spread past DRIFT_BOUND over its cases,
-    time it again (RETIMES at most), keeping the steadiest attempt; still past the bound,
-    it is marked drifted and its ratios are not quoted as findings. So is a group timed
-    while other processes took more than SHARED_BOUND of the machine."""
+def timed_within_bound(key, time_group, progress, first: dict | None = None) -> dict:
+    """Time a group (or take `first`, its drift as timed already, for its first attempt);
+    while its baseline's medians spread past DRIFT_BOUND over its cases, time it again
+    (RETIMES at most); still past the bound, it is marked drifted and its ratios are not
+    quoted as findings. So is a group timed while other processes took more than
+    SHARED_BOUND of the machine."""
     family, scene, size = key
     attempts = []
     for attempt in range(1 + RETIMES):
-        drift = time_group()
+        drift = first if attempt == 0 and first is not None else time_group()
         attempts.append(drift["baseline_spread"])
         if drift["baseline_spread"] <= DRIFT_BOUND:
             break
@@ -226,11 +300,12 @@ def shared_machine(drift: dict) -> bool:
     return others is not None and others > SHARED_BOUND
 
 
-def check_across_scenes(groups: list[dict], retimers: dict, upload, progress) -> None:
+def check_across_scenes(groups: list[dict], timers: dict, progress) -> None:
     """The baseline does the same work on every scene of one size (the screen-space blur
     exactly; the march nearly: its early exit depends on the fog). A group whose baseline
-    median lies further than DRIFT_BOUND from the others' median is timed again (its
-    scene's inputs uploaded anew); if it still does, it is marked drifted."""
+    median lies further than DRIFT_BOUND from the others' median is timed again
+    (timers[(family, scene, size)](), which uploads its scene's inputs); if it still does,
+    it is marked drifted."""
     by_size: dict[tuple, list[dict]] = {}
     for g in groups:
         by_size.setdefault((g["family"], g["width"], g["height"]), []).append(g)
@@ -248,9 +323,8 @@ def check_across_scenes(groups: list[dict], retimers: dict, upload, progress) ->
                 file=progress,
                 flush=True,
             )
-            scene, time_group = retimers[(family, g["scene"], (width, height))]
-            upload(scene, (width, height))
-            again = timed_within_bound((family, g["scene"], (width, height)), time_group, progress)
+            key = (family, g["scene"], (width, height))
+            again = timed_within_bound(key, timers[key], progress)
             g.update({k: v for k, v in again.items() if k != "attempts"}, attempts=g["attempts"] + again["attempts"])
             g["across_scenes"] = g["baseline_ms_median"] / others
             g["drifted"] = g["drifted"] or spread([g["baseline_ms_median"], others]) > DRIFT_BOUND
