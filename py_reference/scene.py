@@ -184,6 +184,7 @@ class Scene:
             "projectionMatrix": projection,
             "viewMatrix": self.view(),
             "projectionMatrixInverse": np.linalg.inv(projection),
+            "viewProjectionMatrix": projection @ self.view(),
             "cameraMatrixWorld": self.camera_to_world(),
             "sunDirection": self.sun_direction,
             "sunAngularDiameter": self.sun_angular_diameter_deg,

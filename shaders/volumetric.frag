@@ -8,11 +8,14 @@
 // constant visibility found by walking the sun's shadow map (lib/sun_spans.glsl), and
 // marches only the spot, in `steps` steps over the ray's part inside its cone (all the
 // light, as per_pixel, where the density has noise: the spans' closed form holds for the
-// height profile alone). Output: in-scattered radiance (rgb) and the density integrated
+// height profile alone). INTEGRATION epipolar integrates as spans, each texel the ray
+// through a sample of a line from the sun's point on the screen (lib/epipolar_lines.glsl)
+// rather than through its block's centre; volumetric_upsample unwarps them. Output: in-scattered radiance (rgb) and the density integrated
 // along the ray, D (a, in metres at ground density), which the composite turns into each
 // channel's transmittance, exp(-(sigma_s + sigma_a) D): one float carries all three,
 // since every channel's extinction has the one height profile.
 #include "lib/view_ray.glsl"
+#include "lib/epipolar_lines.glsl"
 #include "lib/step_integral.glsl"
 #include "lib/step_integral_dimmed.glsl"
 #include "lib/fog_density.glsl"
@@ -30,6 +33,7 @@ uniform sampler2D froxel_integrated;
 uniform mat4 projectionMatrixInverse;
 uniform mat4 cameraMatrixWorld;
 uniform vec3 cameraPosition;
+uniform mat4 viewProjectionMatrix;  // where the sun's epipolar lines meet on the screen
 
 uniform vec3 sigma_s;
 uniform vec3 sigma_a;
@@ -46,6 +50,7 @@ uniform int froxel_width;
 uniform int froxel_height;
 uniform int froxel_slices;
 uniform float froxel_near;
+uniform float epipolar_slice_gap;
 // Options, compiled in (see shaders/README.md): INTEGRATION, STEP_INTEGRATION, JITTER,
 // SPOT_LIGHT, SUN_TRANSMITTANCE, RESOLUTION, MARCH_VIEW, and OUTPUT_DIVISOR, the manifest's divisor for
 // RESOLUTION.
@@ -57,9 +62,28 @@ void main() {
     // the centre of that block.
     int divisor = OUTPUT_DIVISOR;
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(textureSize(depth, 0));
+    ivec2 screen = textureSize(depth, 0);
+    vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(screen);
+    float surface;
+    if (INTEGRATION == INTEGRATION_EPIPOLAR) {
+        // This texel is a sample of an epipolar line: its ray goes through that point of the
+        // screen and stops at the surface seen there. The target's texels past the last
+        // slice's samples are unused.
+        ivec2 target = (screen + divisor - 1) / divisor;
+        EpipolarLines lines = epipolarLines(viewProjectionMatrix * vec4(normalize(sunDirection), 0.0),
+                                            vec2(screen), epipolarLayout(screen, target, epipolar_slice_gap));
+        int index = pixel.y * target.x + pixel.x;
+        if (index >= lines.slices * lines.samples) {
+            fragColor = vec4(0.0);
+            return;
+        }
+        vec2 position = epipolarSample(lines, index / lines.samples, index % lines.samples);
+        uv = position / vec2(screen);
+        surface = texelFetch(depth, clamp(ivec2(position), ivec2(0), screen - 1), 0).r;
+    } else {
+        surface = texelFetch(march_depth, pixel, 0).r;  // march_depth.frag's, for this block
+    }
     vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
-    float surface = texelFetch(march_depth, pixel, 0).r;  // march_depth.frag's, for this block
     float rayEnd = surface > 0.0 ? min(surface, max_distance) : max_distance;
     if (all(equal(sigma_s + sigma_a, vec3(0.0)))) {
         // No medium: nothing scattered and nothing in the way, the manifest's skip_when
@@ -98,7 +122,8 @@ void main() {
     // The sun in spans: its light exact, and what lies behind the fog dimmed by the
     // segment's optical depth in closed form. The march below is then the spot's alone,
     // and none at all without a spot.
-    bool sunInSpans = INTEGRATION == INTEGRATION_SPANS && noise_amount <= 0.0;
+    bool sunInSpans =
+        (INTEGRATION == INTEGRATION_SPANS || INTEGRATION == INTEGRATION_EPIPOLAR) && noise_amount <= 0.0;
     vec2 marched = segment;  // the part of the ray the steps below cover
     vec3 sunSpans = vec3(0.0);
     float spansWalked = 0.0;  // the steps view under spans: the walk's fetches (texels and tiles), over the map's width

@@ -386,7 +386,12 @@ def test_each_fog_case_draws_the_integration_its_method_names(gl):
     from py_reference.scene_file import load_scene
 
     cases, looks = march_cases(gl, load_scene(SCENES_DIR / "window_wall.json"), (96, 54))
-    expected = {"sun in spans": "spans", "froxel grid": "froxel", "froxel grid + history": "froxel"}
+    expected = {
+        "sun in spans": "spans",
+        "sun in spans, epipolar": "epipolar",
+        "froxel grid": "froxel",
+        "froxel grid + history": "froxel",
+    }
     for case in cases:
         assert case.values["integration"] == expected.get(case.method, "per_pixel"), (case.method, case.setting)
     assert looks["march look"].values["integration"] == "per_pixel"

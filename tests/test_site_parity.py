@@ -17,6 +17,7 @@ from site_page import goto_pass_lab
 from support.scenes import SCENE_FILES, scene_file, shipped_scene
 from synthetic import ODD_SIZE, hdr_noise
 from thresholds import (
+    SITE_EPIPOLAR_RELATIVE,
     SITE_FRAME_RAYS_RELATIVE,
     SITE_FROXEL_RELATIVE,
     SITE_RAYS_UPSAMPLE_RELATIVE,
@@ -320,24 +321,36 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
     page.close()
 
 
-SPANS = {"integration": "spans"}
+SUN_IN_SPANS = {
+    # The walk through the sun's shadow map, the spot marched, on a grid of rays.
+    "spans": ({"integration": "spans"}, ("sun_shadow", "sun_shadow_tiles", "march_depth"), SITE_SPANS_RELATIVE),
+    # The same at samples along the sun's epipolar lines, unwarped (no march_depth).
+    "epipolar": (
+        {"integration": "epipolar", "resolution": "third", "epipolar_slice_gap": 6.0},
+        ("sun_shadow_tiles", "volumetric_upsample"),
+        SITE_EPIPOLAR_RELATIVE,
+    ),
+}
 
 
-def test_the_pipeline_draws_the_sun_in_spans_as_the_harness(launch, site_origin, gl):
-    """The site's pipeline draws the fog with the sun in spans (the walk through the sun's
-    shadow map, the spot marched) with the harness's passes and the harness's picture."""
+@pytest.mark.parametrize("integration", list(SUN_IN_SPANS))
+def test_the_pipeline_draws_the_sun_in_spans_as_the_harness(launch, site_origin, gl, integration):
+    """The site's pipeline draws the fog with the sun in spans, on a grid or at epipolar
+    samples, with the harness's passes and the harness's picture."""
     from test_skipping import Recording
 
+    values, drawn, bound = SUN_IN_SPANS[integration]
     page = goto_pass_lab(launch("mesa").new_page(), site_origin)
     wall = scene_file("window_wall")
     recording = Recording(gl)
-    slots = frame_loop.render_slots(recording, load_scene(wall), ODD_SIZE, "volumetric", SPANS)
-    ran, fog = site_frame(page, json.loads(wall.read_text()), "volumetric", SPANS)
+    slots = frame_loop.render_slots(recording, load_scene(wall), ODD_SIZE, "volumetric", values)
+    ran, fog = site_frame(page, json.loads(wall.read_text()), "volumetric", values)
     assert ran == recording.ran, f"the site ran {ran}, the harness {recording.ran}"
-    assert "sun_shadow" in ran and "froxel_integrate" not in ran
+    assert set(drawn) <= set(ran) and "froxel_integrate" not in ran
+    assert ("march_depth" in ran) == (integration == "spans")
     error = fog_apart(fog, slots["volumetric"])
-    print(f"spans fog: the pipeline's {error:.3g} of the peak from the harness's")
-    assert error <= SITE_SPANS_RELATIVE, f"{error:.3g} of the peak apart"
+    print(f"{integration} fog: the pipeline's {error:.3g} of the peak from the harness's")
+    assert error <= bound, f"{error:.3g} of the peak apart"
     page.close()
 
 

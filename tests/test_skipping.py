@@ -173,7 +173,7 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     raw = slots["volumetric_raw"]
     maps = {k: slots[k] for k in ("depth", "march_depth")}
     upsampled = image_pass.run_image_pass(
-        gl, "volumetric_upsample", dict(maps, volumetric_raw=raw), params["volumetric_upsample"]
+        gl, "volumetric_upsample", dict(maps, volumetric_raw=raw), params["volumetric_upsample"], window_wall
     )
     blended = image_pass.run_image_pass(
         gl,

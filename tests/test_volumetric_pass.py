@@ -361,10 +361,12 @@ def test_early_termination_skips_only_what_cannot_be_seen(gl, scene):
 
 def test_upsample_matches_reference(gl, ref, scene):
     slots = frame_loop.render_slots(gl, scene, (97, 55), "volumetric", {})  # odd: edge blocks clamp
+    fog = {k: gl.manifest.defaults("volumetric")[k] for k in ("integration", "resolution", "epipolar_slice_gap")}
     for mode in ("bilateral", "bilinear"):
         inputs = {k: slots[k] for k in ("depth", "march_depth", "volumetric_raw")}
-        shader = image_pass.run_image_pass(gl, "volumetric_upsample", inputs, {"upsample": mode})
-        expected = image_pass.run_image_pass(ref, "volumetric_upsample", inputs, {"upsample": mode})
+        values = dict(fog, upsample=mode)
+        shader = image_pass.run_image_pass(gl, "volumetric_upsample", inputs, values, scene)
+        expected = image_pass.run_image_pass(ref, "volumetric_upsample", inputs, values, scene)
         assert_informative(expected, "upsampled")
         # Weights are float32 exp() of the same depths: the light (measured 1.3e-7 of its
         # peak) and the density integral in alpha (its own peak: metres, not a fraction)

@@ -107,6 +107,26 @@ VOLUMETRIC_OUTLIER_STEPS = 1.0  # outliers within this many steps' share of the 
 # Measured worst 5.1e-6 (the forest's ground fog, whose peak is the lowest), 1.5e-6 with
 # the sun dimmed, 9.5e-7 undimmed, over the three scenes.
 SPANS_RELATIVE = 1e-5
+# Epipolar lines (lib/epipolar_lines.glsl) in float32 against their float64 twin, per
+# pixel of the origin's distance from the screen's corner plus its diagonal: a sample is
+# the origin plus a distance along the line to a border point, all rational, so a few
+# float32 epsilons (1.2e-7) of that scale. Measured 3.5e-8 to 1.4e-7 for positions and
+# 5.3e-8 to 2.0e-7 for the slice found again (in pixels of border), over a sun on and off
+# the screen, behind the camera and 90 degrees aside (the origin 19,000 px off). (Lines at
+# float32 angles through built-in sin and cos were 0.08 px off there: 4e-6 a pixel.)
+EPIPOLAR_LINES_PIXELS = 4e-7
+# The march at epipolar samples against its same-inputs reference, as fractions of the
+# peak (the light, and the density integral against its own): the spans' closed forms at
+# positions placed to float32 rounding. Measured at 97x55 worst 4.9e-6 (the sun 90
+# degrees aside) with no sample past 1e-5, but for the window wall's spot, marched in 16
+# jittered steps: 0.16 % of its samples, at most 1.2e-4, where a step's point falls on a
+# shadow-map texel's edge (as VOLUMETRIC_RELATIVE's outliers, within one step's share).
+EPIPOLAR_RELATIVE = 1e-5
+EPIPOLAR_OUTLIER_PERCENT = 0.5
+# The unwarp against its reference on the same samples, as fractions of the peak: float32
+# weights of distances and border coordinates. Measured 8e-7 at most, 1.5e-5 with the sun
+# 90 degrees aside (the lines' origin 19,000 px off, each distance rounded at that scale).
+EPIPOLAR_UNWARP_RELATIVE = 5e-5
 # A sun 0.006 degrees over the horizon with its light dimmed: the column's depth over L_y
 # reaches about 1e4 (tau0) and the rate sigma_t (1 - d_y / L_y) about -1e4 per unit u, so
 # the exponent at a span's end, tau0 + rate du, is a float32 difference of two numbers
@@ -252,6 +272,10 @@ SITE_FROXEL_RELATIVE = 1e-5
 # 64 steps): measured 1.8e-6; the same bound as the grid's, for the same few ulps of the
 # camera's matrices, which may move a shadow edge of the walk by a rounding of t.
 SITE_SPANS_RELATIVE = 1e-5
+# The same for the fog at epipolar samples (window_wall at 157x91, a third's rays, lines
+# 6 px apart), unwarped: measured 1.3e-6, the same bound for the same few ulps (here they
+# may also move a sample's position, and the lines' origin, by a rounding).
+SITE_EPIPOLAR_RELATIVE = 1e-5
 
 # Every other stage of the site's pipeline (passLab.open/step, ANGLE on Mesa: the
 # harness's rasteriser) against render_sequence, window_wall at 317x191, the second of

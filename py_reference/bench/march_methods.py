@@ -24,6 +24,14 @@ FROXEL_GRIDS = ((80, 45, 32), (80, 45, 64), (160, 90, 32), (160, 90, 64), (160, 
 # A held view: the grid's history blends jittered frames ((columns, up, slices), frames).
 FROXEL_HISTORY = (((80, 45, 64), 32), ((120, 68, 64), 32), ((160, 90, 64), 8), ((160, 90, 64), 32))
 SPANS_SPOT_STEPS = (16, 64)  # the spot light's steps with the sun in spans
+SPANS_RESOLUTIONS = ("full", "half", "third", "quarter")
+# Epipolar samples: as many rays as the resolution's grid (at full resolution a grid is
+# already exact), and the slices' gap at the screen's edge for each. Measured on the
+# scenes at 640x360 (HDR-FLIP p99 against the converged march, 2026-12-24): with a half
+# resolution's rays the forest read 0.030 at 4 px, 0.042 at 6 and 0.050 at 8; with a
+# quarter's, 0.197 at 4, 0.072 at 8 and 0.122 at 16 (fewer samples along each line hold
+# its depth breaks less well than fewer lines hold the shafts' edges across them).
+EPIPOLAR_CASES = (("half", 4.0), ("third", 6.0), ("quarter", 8.0))
 CONVERGED_STEPS = 1024
 BASELINE_STEPS = 64
 # The timed frame starts from the scene's maps, drawn before it (and again only when a
@@ -80,9 +88,12 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
             )
     # The sun in spans: its light exact, no steps; a spot is marched in `steps` (jittered:
     # without a history, grain in place of bands).
-    for resolution in ("full", "half", "quarter"):
+    for resolution in SPANS_RESOLUTIONS:
         for steps in SPANS_SPOT_STEPS if scene.spot is not None else SPANS_SPOT_STEPS[:1]:
             cases.append(spans_case(gl, scene, size, base, resolution, steps))
+    # The same at samples along the sun's epipolar lines, as many rays as the resolution's grid.
+    for resolution, gap in EPIPOLAR_CASES:
+        cases.append(spans_case(gl, scene, size, base, resolution, SPANS_SPOT_STEPS[0], epipolar_gap=gap))
     for grid in FROXEL_GRIDS:
         cases.append(froxel_case(gl, scene, size, base, grid, frames=1))
     for grid, frames in FROXEL_HISTORY:
@@ -91,18 +102,28 @@ def march_cases(gl: GLPasses, scene: Scene, size) -> tuple[list[Case], dict]:
     return cases, {"march look": converged}
 
 
-def spans_case(gl, scene, size, base, resolution: str, spot_steps: int) -> Case:
+def spans_case(gl, scene, size, base, resolution: str, spot_steps: int, epipolar_gap: float | None = None) -> Case:
     """The sun in spans at one resolution, the spot (where the scene has one) marched in
     spot_steps jittered steps; a single frame. A scene without a spot takes no steps (one
-    case per resolution)."""
-    values = dict(base, integration="spans", resolution=resolution, steps=spot_steps, jitter="blue_noise")
+    case per resolution). With epipolar_gap: the rays at samples along the sun's epipolar
+    lines, that far apart at the screen's edge (as many rays as the resolution's grid
+    has), unwarped."""
+    values = dict(base, resolution=resolution, steps=spot_steps, jitter="blue_noise")
+    if epipolar_gap is None:
+        values["integration"] = "spans"
+    else:
+        values.update(integration="epipolar", epipolar_slice_gap=epipolar_gap)
     divisor = gl.manifest.get_pass("volumetric").divisor(values)
     # Per pixel: the walk's texels (about 200-700 per ray, by the scene) are not known
     # before it runs; the spot's steps are.
     per_pixel = (spot_steps if scene.spot is not None else 0) / divisor**2
     extra = {"spot_steps": spot_steps, "resolution": resolution}
-    setting = f"{resolution}, spot {spot_steps} steps" if scene.spot is not None else f"{resolution}, no spot"
-    return _march_case(gl, scene, size, "sun in spans", setting, per_pixel, values, 1, extra)
+    spot = f"spot {spot_steps} steps" if scene.spot is not None else "no spot"
+    method, setting = "sun in spans", f"{resolution}, {spot}"
+    if epipolar_gap is not None:
+        method, setting = "sun in spans, epipolar", f"{resolution}, lines {epipolar_gap:g} px apart, {spot}"
+        extra["epipolar_slice_gap"] = epipolar_gap
+    return _march_case(gl, scene, size, method, setting, per_pixel, values, 1, extra)
 
 
 def froxel_values(base: dict, grid, history: bool) -> dict:

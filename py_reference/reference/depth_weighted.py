@@ -29,7 +29,10 @@ def depth_weighted(
             lx = np.clip(bx + i, 0, low_w - 1)
             ly = np.clip(by + j, 0, low_h - 1)
             gaps.append(depth_gap(low_depth[np.ix_(ly, lx)], full_depth))
-            weights.append(np.outer(fy if j else 1 - fy, fx if i else 1 - fx))
+            # Held above 0 as volumetric_upsample.frag holds it: at an odd divisor a pixel can
+            # sit on a texel's centre, where two of the four have no bilinear weight (at 2
+            # and 4 the least weight is 1/64, and this changes nothing).
+            weights.append(np.maximum(np.outer(fy if j else 1 - fy, fx if i else 1 - fx), 1e-6))
             taps.append(values[np.ix_(ly, lx)])
     if sigma is not None:
         # Relative to the best match: where every neighbour lies across an edge, the least

@@ -11,6 +11,7 @@ import numpy as np
 
 from ..sizes import ceil_div, reduced
 from .depth_weighted import depth_weighted
+from .epipolar import sample_rays, unwarp
 from .froxel import lookup
 from .lib.cone_segment import cone_segment
 from .lib.fog_density import fog_density
@@ -152,8 +153,11 @@ def jitter_offsets(params: dict, noise: np.ndarray, width: int, height: int, gol
     return np.mod(rows + params["frame"] * golden, 1.0).reshape(-1)
 
 
-def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict) -> np.ndarray:
-    """As volumetric_upsample.frag: depth-weighted bilinear from the low-resolution march."""
+def upsample(raw: np.ndarray, depth: np.ndarray, params: dict, constants: dict, bindings: dict | None = None):
+    """As volumetric_upsample.frag: depth-weighted bilinear from the low-resolution march,
+    or under epipolar integration the unwarp of its samples (epipolar.py)."""
+    if params.get("integration") == "epipolar":
+        return unwarp(raw, depth, bindings, params, constants)
     full_h, full_w = depth.shape[:2]
     low_h, low_w = raw.shape[:2]
     if (low_h, low_w) == (full_h, full_w):
@@ -170,20 +174,24 @@ def volumetric(
 ) -> np.ndarray:
     """divisor: the manifest's output_divisor for these params (1 full, 2 half)."""
     full_depth = inputs["depth"][..., 0].astype(np.float64)
-    # The GPU reads this from the march_depth pass; the reference derives it from the depth
-    # map itself, so a comparison also checks that pass and how the march reads it.
-    depth = march_depth(full_depth, divisor)
-    height, width = depth.shape
-    directions = view_directions_from(
-        bindings["projectionMatrixInverse"],
-        bindings["cameraMatrixWorld"],
-        width,
-        height,
-        scale=divisor,
-        full_size=full_depth.shape[::-1],
-    )
-    directions = directions.reshape(-1, 3)
-    surface = depth.reshape(-1)
+    used = None  # under epipolar integration, the texels that hold a sample
+    if params["integration"] == "epipolar":
+        directions, surface, used, (width, height) = sample_rays(full_depth, bindings, params, constants, divisor)
+    else:
+        # The GPU reads this from the march_depth pass; the reference derives it from the depth
+        # map itself, so a comparison also checks that pass and how the march reads it.
+        depth = march_depth(full_depth, divisor)
+        height, width = depth.shape
+        directions = view_directions_from(
+            bindings["projectionMatrixInverse"],
+            bindings["cameraMatrixWorld"],
+            width,
+            height,
+            scale=divisor,
+            full_size=full_depth.shape[::-1],
+        )
+        directions = directions.reshape(-1, 3)
+        surface = depth.reshape(-1)
     ray_end = np.where(surface > 0, np.minimum(surface, params["max_distance"]), params["max_distance"])
     offsets = jitter_offsets(params, inputs["blue_noise"], width, height, constants["GOLDEN_RATIO_FRACTION"])
     bias = constants["SHADOW_BIAS"]
@@ -201,7 +209,7 @@ def volumetric(
     )
     to_sun = np.asarray(bindings["sunDirection"], float) / np.linalg.norm(bindings["sunDirection"])
     part = None
-    sun_in_spans = params["integration"] == "spans" and params["noise_amount"] <= 0
+    sun_in_spans = params["integration"] in ("spans", "epipolar") and params["noise_amount"] <= 0
     if sun_in_spans:
         enter, exit_ = fog_segment(bindings["cameraPosition"], directions, ray_end, params["fog_top"])
         exit_ = np.maximum(exit_, enter)  # a ray that misses the layer: an empty segment
@@ -229,10 +237,11 @@ def volumetric(
         fraction = np.minimum(walked / inputs["sun_shadow"].shape[1], 1.0)
     if params["march_view"] == "steps":
         fraction = fraction[:, None]
-        return np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1).reshape(
-            height, width, 4
-        )
-    out = np.concatenate([inscattered, density_depth[:, None]], axis=1)
+        out = np.concatenate([np.repeat(fraction, 3, axis=1), np.ones_like(fraction)], axis=1)
+    else:
+        out = np.concatenate([inscattered, density_depth[:, None]], axis=1)
+    if used is not None:
+        out = np.where(used[:, None], out, 0.0)  # the target's texels past the last slice's samples
     return out.reshape(height, width, 4)
 
 
@@ -252,4 +261,4 @@ def volumetric_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict 
 
 def upsample_pass(manifest, pass_, inputs: dict, values: dict, bindings: dict | None) -> np.ndarray:
     """volumetric_upsample's reference, in the one signature of every image pass."""
-    return upsample(inputs["volumetric_raw"], inputs["depth"], values, manifest.constants)
+    return upsample(inputs["volumetric_raw"], inputs["depth"], values, manifest.constants, bindings)

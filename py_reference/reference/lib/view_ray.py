@@ -23,6 +23,12 @@ def view_directions_from(
         x = (np.arange(width) + 0.5) * scale / full_w
         y = (np.arange(height)[::-1] + 0.5) * scale / full_h
         u, v = np.broadcast_to(x[None, :], (height, width)), np.broadcast_to(y[:, None], (height, width))
+    return view_directions_at(projection_inverse, camera_to_world, np.stack([u, v], axis=-1))
+
+
+def view_directions_at(projection_inverse, camera_to_world, uv: np.ndarray) -> np.ndarray:
+    """(..., 3) rays through screen points uv (..., 2) in [0, 1]^2, GL's way up."""
+    u, v = uv[..., 0], uv[..., 1]
     ndc = np.stack([u * 2 - 1, v * 2 - 1, np.ones_like(u), np.ones_like(u)], axis=-1)
     far_point = ndc @ np.asarray(projection_inverse).T
     view_dir = far_point[..., :3] / far_point[..., 3:]

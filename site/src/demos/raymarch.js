@@ -60,11 +60,13 @@ const ESSENTIAL = new Set([
   "method",
 ]);
 // Controls that mean something under some integrations only: the march's (which the
-// spans keep, for the spot light and for fog with noise), and the grid's (its own history
-// replaces the per-pixel one). The others are hidden meanwhile.
-const MARCHED = ["per_pixel", "spans"];
+// spans keep, for the spot light and for fog with noise, and the epipolar samples too),
+// the lines' own, and the grid's (its own history replaces the per-pixel one). The others
+// are hidden meanwhile.
+const MARCHED = ["per_pixel", "spans", "epipolar"];
 const GRID = ["froxel"];
 const ONLY_UNDER = {
+  epipolar_slice_gap: ["epipolar"],
   steps: MARCHED,
   transmittance_cutoff: MARCHED,
   resolution: MARCHED,
@@ -93,6 +95,10 @@ const PRESETS = [
     values: { integration: "per_pixel", steps: 16, resolution: "half", temporal: "on" },
   },
   { label: "Marched: the sun sampled at each of the steps", values: { integration: "per_pixel" } },
+  {
+    label: "Epipolar: the sun in spans at samples along lines from its point, a third's rays",
+    values: { integration: "epipolar", resolution: "third", epipolar_slice_gap: 6 },
+  },
   { label: `Froxel grid: ${GRID_SIZE} cells`, values: { integration: "froxel" } },
   {
     // Unreal's volumetric fog blends 0.9 of the last frame (r.VolumetricFog.HistoryWeight).

@@ -147,6 +147,7 @@ export class SceneModel {
     const s = this.spot;
     return {
       projectionMatrixInverse: camera.projectionMatrixInverse,
+      viewProjectionMatrix: new Matrix4().multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse),
       cameraMatrixWorld: camera.matrixWorld,
       cameraPosition: new Vector3().setFromMatrixPosition(camera.matrixWorld),
       sunDirection: this.sun.direction,
