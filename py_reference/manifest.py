@@ -248,7 +248,11 @@ def _linked(passes: dict[str, Pass], sequence: dict[str, Param]) -> dict[str, Pa
             if set(picked) & set(shared):
                 raise HarnessError(f"manifest: pass {name}: reads_params_of reads one parameter twice")
             shared.update(picked)
-            divisors |= {s: other.output_divisor for s in other.outputs if other.output_divisor and s in pass_.inputs}
+            divisors |= {
+                s: (*other.output_divisor, other.divisor_only_when)
+                for s in other.outputs
+                if other.output_divisor and s in pass_.inputs
+            }
         if pass_.reads_params_of:
             pass_ = dataclasses.replace(pass_, shared_params=shared, input_divisors=divisors or None)
         linked[name] = dataclasses.replace(pass_, sequence_params=sequence)

@@ -48,8 +48,8 @@ class Pass:
     reads_params_of: tuple[tuple[str, tuple[str, ...] | None], ...] = ()
     shared_params: dict[str, Param] | None = None  # those parameters (filled in by load_manifest)
     input_with: dict[str, str] | None = None  # slot -> the slot that must be computed for it to be read
-    input_divisors: dict[str, tuple[str, dict[str, int]]] | None = None  # slot -> output_divisor of its
-    # producer, for inputs made by reads_params_of (whose values this pass knows): e.g. rays
+    input_divisors: dict[str, tuple[str, dict[str, int], dict | None]] | None = None  # slot -> output_divisor
+    # of its producer and its only_when, for inputs made by reads_params_of (whose values this pass knows): rays
     sequence_params: dict[str, Param] | None = None  # the manifest's sequence_params (frame), which every pass reads
     reads_frame_when: dict[str, tuple[str, ...]] | None = None  # the values under which the output moves with
     # the frame number (jitter); None: always, {}: never. Read for reusing a froxel grid of an earlier frame.
@@ -72,7 +72,9 @@ class Pass:
         """How many times smaller than the output an input is, where this pass knows it."""
         if slot not in (self.input_divisors or {}):
             return None
-        name, values = self.input_divisors[slot]
+        name, values, only_when = self.input_divisors[slot]
+        if only_when and not holds(only_when, params):
+            return 1  # as the producer's divisor (e.g. the march's under a froxel grid)
         return values[params[name]]
 
     @property

@@ -254,6 +254,12 @@ def test_verify_refuses_a_missing_file(tmp_path, capsys):
 def test_compare_holds_a_run_to_itself_and_names_a_target_that_moved(small_run, tmp_path, capsys):
     out, results = small_run
     assert main(["bench-compare", str(out / "results.json"), str(out / "results.json")]) == 0
+    # As if timed on a quiet machine: a group timed beside other work is marked drifted,
+    # which compare counts apart from a failure (the suite may run beside other work).
+    results = json.loads(json.dumps(results))
+    for g in results["groups"]:
+        g.update(drifted=False, others_cpu=0.0)
+    (tmp_path / "quiet.json").write_text(json.dumps(results))
     moved = json.loads(json.dumps(results))
     for t in results["targets"]:
         for r in moved["records"]:
@@ -263,7 +269,7 @@ def test_compare_holds_a_run_to_itself_and_names_a_target_that_moved(small_run, 
     path = tmp_path / "moved.json"
     path.write_text(json.dumps(moved))
     capsys.readouterr()
-    assert main(["bench-compare", str(out / "results.json"), str(path)]) == 1
+    assert main(["bench-compare", str(tmp_path / "quiet.json"), str(path)]) == 1
     assert "screen window_wall 160 90" in capsys.readouterr().err
 
 
