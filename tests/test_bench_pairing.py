@@ -409,8 +409,9 @@ def test_a_groups_rounds_are_split_into_visits(pairs, rounds):
     assert visit_rounds(pairs, visits=2) == rounds
 
 
-def test_every_group_is_visited_in_turn_then_in_reverse():
-    """Three groups, 5 pairs: a, b, c with 3 rounds each, then c, b, a with 2."""
+def test_every_group_is_visited_in_turn_twice_a_pass_apart():
+    """Three groups, 5 pairs: a, b, c with 3 rounds each, then a, b, c with 2 (in
+    reverse the last group's two visits would be back to back)."""
     from py_reference.bench.timing import time_in_visits
 
     order = []
@@ -423,7 +424,7 @@ def test_every_group_is_visited_in_turn_then_in_reverse():
             order.append((self.label, rounds))
 
     time_in_visits([Timer("a"), Timer("b"), Timer("c")], 5)
-    assert order == [("a", 3), ("b", 3), ("c", 3), ("c", 2), ("b", 2), ("a", 2)]
+    assert order == [("a", 3), ("b", 3), ("c", 3), ("a", 2), ("b", 2), ("c", 2)]
 
 
 def _visit(pairs: list[tuple[list[float], list[float]]], others, again=0) -> dict:

@@ -132,7 +132,11 @@ def _pairing(results: dict) -> str:
         text += f"; a draw timed in units of at least {unit:g} ms (several draws of a short one)"
     visits = results.get("visits", 1)
     if visits > 1:  # since 2026-12-24's second session: a group's rounds spread over the run
-        text += f"; the rounds in {visits} visits over the run, every group in turn, the second in reverse"
+        # Until 2026-12-24's third session the second pass went back over the groups in reverse.
+        if results.get("visit_order") == "same":
+            text += f"; the rounds in {visits} visits over the run, every group in turn in each, a pass apart"
+        else:
+            text += f"; the rounds in {visits} visits over the run, every group in turn, the second in reverse"
     return text
 
 

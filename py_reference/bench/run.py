@@ -164,6 +164,7 @@ def run(
             "pairs": repeats,
             "block_cases": BLOCK_CASES,
             "visits": len(visit_rounds(repeats)),
+            "visit_order": "same",  # time_in_visits: each pass over the groups in the first's order
             "unit_ms": UNIT_MS,
             "calibration": calibration,
             "baselines": {k: {"method": m, "setting": s} for k, (m, s) in BASELINES.items()},

@@ -65,15 +65,21 @@ BLOCK_RETIMES = 2
 # against 8.6x) and three more with intervals apart, no group marked.
 SHARED_BOUND = 0.10
 # A whole run times every group in this many visits, each some of its rounds (5 pairs:
-# 3 in a first pass over the run's groups, 2 in a second pass over them in reverse), and
-# a case's ratio and interval are over the pairs of all its visits. Why: this machine's
+# 3 in a first pass over the run's groups, 2 in a second pass over them in the same
+# order), and a case's ratio and interval are over the pairs of all its visits. Why: this machine's
 # state changes over minutes, and a group's rounds timed back to back sample one
 # stretch of it. Measured on this machine (2026-12-24, llvmpipe, 2 cores): in two runs
 # one after the other, the screen-space colonnade at 1280x720 (the first group timed)
 # read 11.1x (11.0-12.4) and 12.7x (12.5-12.8), and the march colonnade at 640x360 2.74x
 # (2.68-2.79) and 2.63x (2.60-2.66): each run's interval held its own minutes and not the
 # other's. With pairs tens of minutes apart an interval says what the run's span of
-# states did to the ratio, which is what a second run meets.
+# states did to the ratio, which is what a second run meets. The second pass keeps the
+# first's order, so that every group's visits are a whole pass apart: a pass back in
+# reverse left the groups at its turn two visits a minute or two apart, one stretch of
+# the machine again. Measured (2026-12-24, the reverse order): the last group of the
+# pass, screen space on the window wall at 640x360, had its visits 1.5 minutes apart,
+# and its target read 5.50x (4.94-5.95) in that run against 7.40x (6.48-7.54) in the
+# next, its 3 ms case 44 % slower throughout both visits while its baseline moved 7 %.
 VISITS = 2
 
 
@@ -151,11 +157,11 @@ def visit_rounds(pairs: int, visits: int = VISITS) -> list[int]:
 
 def time_in_visits(timers: list, pairs: int, progress=None) -> None:
     """Each timer (with .visit(rounds) and .label) visited VISITS times with its share of
-    the `pairs` rounds (visit_rounds): every group in turn, then every group in reverse
-    (a trend over the run weighs on the first and last groups' visits alike)."""
+    the `pairs` rounds (visit_rounds): every group in turn, and again in the same order,
+    so that each group's visits are a pass apart (VISITS)."""
     rounds = visit_rounds(pairs)
     for v, count in enumerate(rounds):
-        for timer in timers if v % 2 == 0 else timers[::-1]:
+        for timer in timers:
             if progress:
                 print(f"[timing] visit {v + 1} of {len(rounds)}: {timer.label}", file=progress, flush=True)
             timer.visit(count)
