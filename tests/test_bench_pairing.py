@@ -433,6 +433,28 @@ def _visit(pairs: list[tuple[list[float], list[float]]], others, again=0) -> dic
     return {"paired": paired, "drift": {**drift, "others_cpu": others}}
 
 
+def test_a_quoted_interval_is_the_pairs_widened_between_runs():
+    """Five pairs at 0.4-0.6: the pairs' interval is their least and greatest, the quoted
+    one that divided and multiplied by 1 + BETWEEN_RUNS; a run from before the quoted
+    intervals is widened the same way when its tables are written again, once."""
+    from py_reference.bench.pairing import BETWEEN_RUNS, widen_intervals
+
+    record = summarise([10.0] * 5, [4.0, 5.0, 6.0, 5.0, 5.0]).record()
+    assert (record["pairs_ratio_low"], record["pairs_ratio_high"]) == pytest.approx((0.4, 0.6))
+    quoted = (record["time_ratio_low"], record["time_ratio_high"])
+    assert quoted == pytest.approx((0.4 / (1 + BETWEEN_RUNS), 0.6 * (1 + BETWEEN_RUNS)))
+    older = {"records": [{"time_ratio": 0.5, "time_ratio_low": 0.4, "time_ratio_high": 0.6}]}
+    older["froxel"] = {"scaling": [{"speedup": 1.0, "speedup_low": 0.9, "speedup_high": 1.1}]}
+    widened = widen_intervals(older)
+    r, row = widened["records"][0], widened["froxel"]["scaling"][0]
+    assert (r["time_ratio_low"], r["time_ratio_high"]) == pytest.approx(quoted)
+    assert (r["pairs_ratio_low"], r["pairs_ratio_high"]) == (0.4, 0.6)
+    widen = 1 + BETWEEN_RUNS
+    assert (row["speedup_low"], row["speedup_high"]) == pytest.approx((0.9 / widen, 1.1 * widen))
+    assert widen_intervals(widened) == widened and widened["between_runs"] == BETWEEN_RUNS
+    assert older["records"][0]["time_ratio_low"] == 0.4  # the run read is left as it was
+
+
 def test_a_groups_visits_are_summarised_as_one_timing():
     """Two visits of two cases: each case's ratio is the median of all five of its pairs
     (a case at 0.5 of the baseline in the first visit and 0.6 in the second: 0.5, with
@@ -446,8 +468,8 @@ def test_a_groups_visits_are_summarised_as_one_timing():
     second["drift"]["load_before"] = [9, 9, 9]
     merged = merge_visits([first, second])
     a, b = merged["cases"]
-    assert a["pairs"] == 5 and a["time_ratio"] == 0.5 and (a["time_ratio_low"], a["time_ratio_high"]) == (0.5, 0.6)
-    assert b["time_ratio"] == b["time_ratio_low"] == b["time_ratio_high"] == pytest.approx(0.2)
+    assert a["pairs"] == 5 and a["time_ratio"] == 0.5 and (a["pairs_ratio_low"], a["pairs_ratio_high"]) == (0.5, 0.6)
+    assert b["time_ratio"] == b["pairs_ratio_low"] == b["pairs_ratio_high"] == pytest.approx(0.2)
     assert a["time_ms_median"] == 5.0 and (a["time_ms_min"], a["time_ms_max"]) == (5.0, 12.0)
     drift = merged["drift"]
     assert drift["others_cpu"] == 0.3 and drift["blocks_timed_again"] == 1 and drift["visits"] == 2

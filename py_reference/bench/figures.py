@@ -60,6 +60,8 @@ def article_figures(results: dict) -> dict[str, str]:
     }
     confidence = {r["interval_confidence"] for r in records if r.get("interval_confidence") is not None}
     out["interval_confidence"] = _percent(min(confidence)) if confidence else MISSING
+    # A run before the quoted intervals (2026-12-24's third session) quoted the pairs' own.
+    out["between_runs"] = _percent(results["between_runs"]) if results.get("between_runs") else MISSING
     for family, base in results["baselines"].items():
         out[f"{family}_baseline_count"] = base["setting"].split()[0]  # "64 taps, full": 64
     screen = [t for t in targets if t["family"] == "screen"]

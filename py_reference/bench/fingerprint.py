@@ -24,7 +24,7 @@ CANNOT_CHANGE_AN_ERROR = frozenset(
         f"py_reference/bench/{name}.py"
         for name in (
             *("report", "report_markdown", "report_plot", "figures", "targets", "pareto", "compare", "verify"),
-            *("clock", "pairing", "timing", "cpu_share", "calibration", "busy_core"),
+            *("clock", "pairing", "timing", "cpu_share", "calibration", "busy_core", "skips"),
             "fingerprint",
         )
     ]

@@ -14,8 +14,10 @@ baseline once per pair of each case (on llvmpipe the fog's baseline is most of a
 run's time). The interval is distribution-free: order statistics of the pair ratios
 that hold the median with at least INTERVAL_CONFIDENCE (for 5 pairs, their least and
 greatest: 1 - 2/2^5 = 93.75 %). That coverage assumes independent pairs; a case's
-consecutive pairs share the baseline draw between their rounds, so it is nominal, and
-what says whether a ratio holds is a second run (bench-compare) and --verify.
+consecutive pairs share the baseline draw between their rounds, so it is nominal; and a
+run's pairs sample its own minutes, not what differs from one run to the next, so the
+interval a table quotes is theirs widened by BETWEEN_RUNS, measured between runs. What
+says whether a ratio holds is a second run (bench-compare) and --verify.
 
 A short draw is timed in units of several draws (draws_per_unit): each glFinish-bracketed
 timing carries a fixed cost of its own (on llvmpipe, waking the rasteriser's threads and
@@ -34,6 +36,16 @@ from typing import Callable
 
 INTERVAL_CONFIDENCE = 0.90
 MAX_UNIT_DRAWS = 1024  # on a real GPU a draw can take microseconds: the timer query then counts many
+# A quoted interval is the pairs' interval widened by this share each way (below it
+# divided by 1 + BETWEEN_RUNS, above it times that): a run's pairs see its own minutes,
+# not what differs from one run to the next. Measured on this machine (2026-12-24,
+# llvmpipe, 2 cores): in two pairs of whole runs one after the other (594 and 620 cases
+# timed by both) the pairs' intervals were apart in 12.1 % and 6.8 % of the cases, the
+# gap between them up to 7.2 % and 8.1 % at the 99th percentile; widened by 4 % each
+# way, 0.7 % and 1.3 % of the cases were apart. A third pair, after this was set, had
+# 11.8 % of its cases apart (one target) with the pairs' intervals alone and 0.5 % (no
+# target) with the quoted ones. The pairs' own stay in the records beside them.
+BETWEEN_RUNS = 0.04
 
 
 @dataclass
@@ -47,17 +59,68 @@ class Paired:
     confidence: float  # the interval's coverage of the median (distribution-free)
     draws_per_unit: int = 1  # the case's draws in one timed unit (the times above are per draw)
 
+    @property
+    def quoted(self) -> tuple[float, float]:
+        """The interval a table quotes: the pairs' widened by BETWEEN_RUNS each way."""
+        return quoted_interval(self.low, self.high)
+
     def record(self) -> dict:
         """The fields a benchmark record keeps."""
+        low, high = self.quoted
         return {
             "time_ratio": self.ratio,
-            "time_ratio_low": self.low,
-            "time_ratio_high": self.high,
+            "time_ratio_low": low,
+            "time_ratio_high": high,
+            "pairs_ratio_low": self.low,
+            "pairs_ratio_high": self.high,
             "baseline_ms_median": statistics.median(self.baseline_ms),
             "pairs": len(self.ratios),
             "interval_confidence": self.confidence,
             "draws_per_unit": self.draws_per_unit,
         }
+
+
+def quoted_interval(low: float, high: float) -> tuple[float, float]:
+    """A pairs' interval of a ratio widened by BETWEEN_RUNS each way."""
+    return low / (1 + BETWEEN_RUNS), high * (1 + BETWEEN_RUNS)
+
+
+def widen_intervals(results: dict) -> dict:
+    """A run's results with every interval quoted (report.write_all, so a fresh run and
+    bench --rewrite alike): a record that holds only its pairs' interval (one from a run
+    before the quoted intervals) is widened by BETWEEN_RUNS, keeping the pairs' own beside
+    it as a record now does, and so is each row of the froxel scaling, which keeps its
+    pairs' own as pairs_speedup_low/high. Widened ones are left as they are."""
+    records = []
+    for r in results.get("records", []):
+        if "time_ratio_low" in r and "pairs_ratio_low" not in r:
+            low, high = quoted_interval(r["time_ratio_low"], r["time_ratio_high"])
+            r = dict(
+                r,
+                time_ratio_low=low,
+                time_ratio_high=high,
+                pairs_ratio_low=r["time_ratio_low"],
+                pairs_ratio_high=r["time_ratio_high"],
+            )
+        records.append(r)
+    out = dict(results, records=records)
+    out.setdefault("between_runs", BETWEEN_RUNS)
+    froxel = results.get("froxel")
+    if froxel and froxel.get("scaling"):
+        scaling = []
+        for row in froxel["scaling"]:
+            low, high = row.get("speedup_low"), row.get("speedup_high")
+            if low is not None and high is not None and "pairs_speedup_low" not in row:
+                row = dict(
+                    row,
+                    speedup_low=low / (1 + BETWEEN_RUNS),
+                    speedup_high=high * (1 + BETWEEN_RUNS),
+                    pairs_speedup_low=low,
+                    pairs_speedup_high=high,
+                )
+            scaling.append(row)
+        out["froxel"] = dict(froxel, scaling=scaling)
+    return out
 
 
 def median_interval(values: list[float], confidence: float = INTERVAL_CONFIDENCE) -> tuple[float, float, float]:

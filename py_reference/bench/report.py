@@ -92,9 +92,12 @@ def write_markdown(results: dict, path: Path) -> None:
 
 def write_all(results: dict, out_dir: Path) -> list[Path]:
     """Every output rendered first, then each renamed into place: a failure while
-    rendering leaves the old set whole."""
+    rendering leaves the old set whole. Every interval is written quoted (pairing.py's
+    widen_intervals: a run from before the quoted intervals is widened here)."""
     from ..errors import HarnessError
+    from .pairing import widen_intervals
 
+    results = widen_intervals(results)
     if not results["records"]:
         raise HarnessError("the benchmark measured nothing (every scene's sun behind the camera?); nothing written")
     staged = tempfile.mkdtemp(dir=out_dir if out_dir.is_dir() else None, prefix=".bench.")

@@ -140,6 +140,12 @@ def _pairing(results: dict) -> str:
     return text
 
 
+def _widened(results: dict) -> str:
+    """How the quoted intervals were widened past the pairs' own (since 2026-12-24's third session)."""
+    share = results.get("between_runs")
+    return f", widened by {share:.0%} each way for what differs between runs" if share else ""
+
+
 def markdown(results: dict) -> str:
     m = results["machine"]
     lines = [
@@ -148,7 +154,8 @@ def markdown(results: dict) -> str:
         f"clock: {m['clock']}; each case timed in {results.get('pairs', results['repeats'])} pairs with its "
         f"group's baseline after a warm-up ({_pairing(results)}): ms is the case's median (min-max in "
         f"brackets), the ratio the median of the pairs' ratios "
-        f"with its interval ({_confidence(results)} distribution-free interval of that median). Load average "
+        f"with its interval ({_confidence(results)} distribution-free interval of that median{_widened(results)}). "
+        f"Load average "
         f"{_load(m.get('load_average_start'))} at the start, {_load(m.get('load_average_end'))} at the end. "
         f"Errors against a converged reference of the same look: RMSE and max as fractions of the effect's "
         f"peak, PSNR in dB, mean HDR-FLIP. {tap_cost_text(results['calibration']['ns_per_tap'])}\n",

@@ -93,10 +93,11 @@ def _table(gl, size, repeats) -> None:
         # In pairs with the scene-only frame (pairing.py), so that a slow stretch of the
         # machine slows both sides of a ratio.
         paired = time_pairs(lambda f: f(), draw_baseline, draw, repeats, warm_case=False)
+        low, high = paired.quoted  # the pairs' interval widened by BETWEEN_RUNS, as the benchmark quotes it
         if name == baseline[0]:  # 1 by definition; its pairs with itself show the noise of a ratio here
-            ratio, interval = "1.00", f"against itself: {paired.ratio:.2f} ({paired.low:.2f}-{paired.high:.2f})"
+            ratio, interval = "1.00", f"against itself: {paired.ratio:.2f} ({low:.2f}-{high:.2f})"
         else:
-            ratio, interval = f"{paired.ratio:.2f}", f"{paired.low:.2f}-{paired.high:.2f}"
+            ratio, interval = f"{paired.ratio:.2f}", f"{low:.2f}-{high:.2f}"
         print(f"| {name} | {', '.join(ran)} | {statistics.median(paired.case_ms):.1f} | {ratio} | {interval} |")
 
 
