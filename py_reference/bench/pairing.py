@@ -111,13 +111,10 @@ def widen_intervals(results: dict) -> dict:
         for row in froxel["scaling"]:
             low, high = row.get("speedup_low"), row.get("speedup_high")
             if low is not None and high is not None and "pairs_speedup_low" not in row:
-                row = dict(
-                    row,
-                    speedup_low=low / (1 + BETWEEN_RUNS),
-                    speedup_high=high * (1 + BETWEEN_RUNS),
-                    pairs_speedup_low=low,
-                    pairs_speedup_high=high,
-                )
+                # A speed-up is a ratio's reciprocal: its interval widens the same way.
+                quoted_low, quoted_high = quoted_interval(low, high)
+                row = dict(row, speedup_low=quoted_low, speedup_high=quoted_high)
+                row.update(pairs_speedup_low=low, pairs_speedup_high=high)
             scaling.append(row)
         out["froxel"] = dict(froxel, scaling=scaling)
     return out

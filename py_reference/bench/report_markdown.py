@@ -143,7 +143,7 @@ def _pairing(results: dict) -> str:
 def _widened(results: dict) -> str:
     """How the quoted intervals were widened past the pairs' own (since 2026-12-24's third session)."""
     share = results.get("between_runs")
-    return f", widened by {share:.0%} each way for what differs between runs" if share else ""
+    return f", widened by {share * 100:g} % each way for what differs between runs" if share else ""
 
 
 def markdown(results: dict) -> str:
