@@ -9,6 +9,7 @@ import numpy as np
 
 from .errors import HarnessError
 from .froxel_grid import check_grid
+from .shadow_rows import rows_problem
 from .manifest import Manifest
 from .scene import Scene
 from .sizes import ceil_div, reduced
@@ -25,12 +26,12 @@ def _divided(manifest: Manifest, slot: str, width: int, height: int) -> list[tup
 
 def _free_size(manifest: Manifest, slot: str) -> bool:
     """Inputs of their own size: shadow maps, data textures, reduced-resolution results,
-    froxel grids (and their histories), a shadow map's tiles."""
+    froxel grids (and their histories), a shadow map's tiles and its rows."""
     if slot in manifest.data:
         return True
     slot = manifest.history_slots.get(slot, slot)
     return any(
-        slot in p.outputs and (p.size is not None or p.output_divisor or p.grid or p.tiles_of)
+        slot in p.outputs and (p.size is not None or p.output_divisor or p.grid or p.tiles_of or p.rows_of)
         for p in manifest.passes.values()
     )
 
@@ -136,8 +137,11 @@ def run_image_pass(
             # temporal pass reads historyValid 0 anyway.
             inputs[slot] = constant(width, height, EMPTY) if slot in manifest.history_slots else black(width, height)
     bindings = dict(scene.bindings(width, height), **(extra_bindings or {})) if pass_.needs_scene else None
-    divisor = pass_.divisor(params)
-    size = reduced((width, height), divisor)
+    size = pass_.output_size(params, (width, height))  # reduced by its divisor, or its rows' (rows_of)
+    if pass_.rows_of is not None:
+        problem = rows_problem(size, (width, height), getattr(executor, "max_size", None))
+        if problem:
+            raise HarnessError(f"pass {pass_name}: {problem}")
     return executor.run_image(pass_name, {s: inputs[s] for s in pass_.inputs}, params, bindings, size)
 
 

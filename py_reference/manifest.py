@@ -14,13 +14,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import shadow_tiles
+from . import shadow_rows, shadow_tiles
 from .errors import HarnessError
 from .froxel_grid import GRID_ROLES
 from .json_file import read_json
 from .manifest_shape import shape_problem
 from .params import SEQUENCE, VECTOR_SIZES, Param, shown
-from .pass_spec import OUTPUT_DIVISOR_DEFINE, Pass, Program, input_divisor_define
+from .pass_spec import LINES_DIVISOR_DEFINE, OUTPUT_DIVISOR_DEFINE, Pass, Program, input_divisor_define
 
 __all__ = ["SEQUENCE", "VECTOR_SIZES", "Manifest", "Param", "Pass", "Program", "load_manifest", "shown"]
 
@@ -179,6 +179,16 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
     if spec.get("size") is not None and spec["size"] not in constants:
         raise HarnessError(f"{where}: size {spec['size']!r} is not a constant")
     tiles_size = _tiles_size(where, spec, raw, constants)
+    rows_of = spec.get("rows_of") or {}
+    rows_map_size = _fixed_map_size(where, "rows_of", rows_of["input"], spec, raw, constants) if rows_of else None
+    rows_levels = None
+    if rows_of:
+        if rows_of["lines_of"] not in [read["pass"] for read in spec.get("reads_params_of", [])]:
+            raise HarnessError(f"{where}: rows_of's lines_of must be a pass it reads the parameters of (reads_params_of)")
+        if "SHADOW_ROW_LEVELS" not in constants:
+            raise HarnessError(f"{where}: rows_of needs the constant SHADOW_ROW_LEVELS")
+        rows_levels = int(constants["SHADOW_ROW_LEVELS"])
+        shadow_rows.check_levels(rows_levels, shadow_rows.row_samples(rows_map_size))
     divisor = _output_divisor(name, spec, raw)
     frame_when = spec.get("reads_frame_when")  # absent: always; false: never; {param: values}
     return Pass(
@@ -212,10 +222,23 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         grid=grid,
         tiles_of=(spec.get("tiles_of") or {}).get("input"),
         tiles_size=tiles_size,
+        rows_of=rows_of.get("input"),
+        rows_lines_of=rows_of.get("lines_of"),
+        rows_map_size=rows_map_size,
+        rows_levels=rows_levels,
         reference=spec.get("reference"),
         slice_sweep=sweep,
         reads_frame_when=_condition(frame_when or {}) if "reads_frame_when" in spec else None,
     )
+
+
+def _fixed_map_size(where: str, rule: str, slot: str, spec: dict, raw: dict, constants: dict) -> tuple[int, int]:
+    """The size of the map a tiles_of or rows_of rule reads: an input made by a pass of a fixed size."""
+    maps = [p for p in raw["passes"].values() if slot in p["outputs"] and p.get("size") in constants]
+    if slot not in spec["inputs"] or not maps:
+        raise HarnessError(f"{where}: {rule} names {slot!r}, not an input made by a pass of a fixed size")
+    n = int(constants[maps[0]["size"]])
+    return n, n
 
 
 def _tiles_size(where: str, spec: dict, raw: dict, constants: dict) -> tuple[int, int] | None:
@@ -223,11 +246,10 @@ def _tiles_size(where: str, spec: dict, raw: dict, constants: dict) -> tuple[int
     slot = (spec.get("tiles_of") or {}).get("input")
     if slot is None:
         return None
-    maps = [p for p in raw["passes"].values() if slot in p["outputs"] and p.get("size") in constants]
-    if slot not in spec["inputs"] or not maps or "SHADOW_TILE_LEVELS" not in constants:
-        raise HarnessError(f"{where}: tiles_of names {slot!r}, not an input made by a pass of a fixed size")
-    n = int(constants[maps[0]["size"]])
-    return shadow_tiles.atlas_size((n, n), int(constants["SHADOW_TILE_LEVELS"]))
+    map_size = _fixed_map_size(where, "tiles_of", slot, spec, raw, constants)
+    if "SHADOW_TILE_LEVELS" not in constants:
+        raise HarnessError(f"{where}: tiles_of needs the constant SHADOW_TILE_LEVELS")
+    return shadow_tiles.atlas_size(map_size, int(constants["SHADOW_TILE_LEVELS"]))
 
 
 def _linked(passes: dict[str, Pass], sequence: dict[str, Param]) -> dict[str, Pass]:
@@ -255,6 +277,14 @@ def _linked(passes: dict[str, Pass], sequence: dict[str, Param]) -> dict[str, Pa
             }
         if pass_.reads_params_of:
             pass_ = dataclasses.replace(pass_, shared_params=shared, input_divisors=divisors or None)
+        if pass_.rows_of is not None:
+            lines = passes[pass_.rows_lines_of]
+            if lines.output_divisor is None or "epipolar_slice_gap" not in shared:
+                raise HarnessError(
+                    f"manifest: pass {name}: rows_of's lines_of must name a pass with an output divisor "
+                    "and the parameter epipolar_slice_gap, read through reads_params_of"
+                )
+            pass_ = dataclasses.replace(pass_, lines_divisor=(*lines.output_divisor, lines.divisor_only_when))
         linked[name] = dataclasses.replace(pass_, sequence_params=sequence)
         for slot, needed in (pass_.input_with or {}).items():
             if slot not in pass_.inputs or needed not in pass_.inputs[: pass_.inputs.index(slot)]:
@@ -314,6 +344,7 @@ def _check_define_names(constants: dict, passes: dict[str, Pass]) -> None:
     preprocessor's one namespace; two meanings for one name would compile silently wrong."""
     seen: dict[str, str] = {name: "a constant" for name in constants}
     seen[OUTPUT_DIVISOR_DEFINE] = "a pass's output divisor"
+    seen[LINES_DIVISOR_DEFINE] = "the divisor of the march a pass's rows serve"
     for pass_ in passes.values():
         for slot in pass_.input_divisors or {}:
             seen[input_divisor_define(slot)] = f"the divisor of input {slot}"

@@ -9,9 +9,11 @@ from dataclasses import dataclass
 from .errors import HarnessError
 from .froxel_grid import atlas_size, grid_of
 from .params import Param, holds, shown
+from .shadow_rows import rows_size
 from .sizes import reduced
 
 OUTPUT_DIVISOR_DEFINE = "OUTPUT_DIVISOR"  # a pass with output_divisor gets its value as this #define
+LINES_DIVISOR_DEFINE = "LINES_DIVISOR"  # a rows_of pass gets the divisor of the march whose lines it serves
 
 
 @dataclass(frozen=True)
@@ -65,6 +67,13 @@ class Pass:
     tiles_of: str | None = None  # the manifest's tiles_of: the output is the tiles' atlas of this input's map
     # (shadow_tiles.py), not sized by the image
     tiles_size: tuple[int, int] | None = None  # that atlas's size (from the map's, by load_manifest)
+    rows_of: str | None = None  # the manifest's rows_of: the output is this input map's rows along the epipolar
+    # slices of the lines of rows_lines_of's march (shadow_rows.py), sized by the map, the screen and the slices
+    rows_lines_of: str | None = None
+    rows_map_size: tuple[int, int] | None = None  # the map's size (its producer's fixed size, by load_manifest)
+    rows_levels: int | None = None  # SHADOW_ROW_LEVELS
+    lines_divisor: tuple[str, dict[str, int], dict | None] | None = None  # rows_lines_of's output_divisor and
+    # its only_when (filled in by load_manifest)
     reference: str | None = None  # "module.function" of py_reference/reference/ that computes the output in
     # NumPy; None only for a geometry pass whose map is taken from GL (depth, shadow maps: rasterised only)
 
@@ -96,8 +105,16 @@ class Pass:
         name, values = self.output_divisor
         return values[params[name]]
 
+    def lines_divisor_of(self, params: dict) -> int:
+        """A rows_of pass: the divisor of the march whose lines its rows follow."""
+        name, values, only_when = self.lines_divisor
+        return 1 if only_when and not holds(only_when, params) else values[params[name]]
+
     def output_size(self, params: dict, screen: tuple[int, int]) -> tuple[int, int]:
         """The output's size for a full-resolution screen of this size."""
+        if self.rows_of is not None:
+            divisor, gap = self.lines_divisor_of(params), params["epipolar_slice_gap"]
+            return rows_size(screen, divisor, gap, self.rows_map_size, self.rows_levels)
         if self.grid is not None:
             return atlas_size(*grid_of(self.grid, params))
         if self.tiles_size is not None:
@@ -126,6 +143,8 @@ class Pass:
             defines[param.option_define] = param.options.index(param.check(params[name]))
         if self.output_divisor is not None:
             defines[OUTPUT_DIVISOR_DEFINE] = self.divisor(params)  # the shader's one source for it
+        if self.rows_of is not None:
+            defines[LINES_DIVISOR_DEFINE] = self.lines_divisor_of(params)
         for slot in self.input_divisors or {}:
             defines[input_divisor_define(slot)] = self.input_divisor(slot, params)  # e.g. RAYS_DIVISOR 2
         return defines

@@ -10,7 +10,8 @@
 // light, as per_pixel, where the density has noise: the spans' closed form holds for the
 // height profile alone). INTEGRATION epipolar integrates as spans, each texel the ray
 // through a sample of a line from the sun's point on the screen (lib/epipolar_lines.glsl)
-// rather than through its block's centre; volumetric_upsample unwarps them. Output: in-scattered radiance (rgb) and the density integrated
+// rather than through its block's centre, its spans from a walk along its line's row of
+// the sun's shadow map (sun_shadow_rows.frag); volumetric_upsample unwarps them. Output: in-scattered radiance (rgb) and the density integrated
 // along the ray, D (a, in metres at ground density), which the composite turns into each
 // channel's transmittance, exp(-(sigma_s + sigma_a) D): one float carries all three,
 // since every channel's extinction has the one height profile.
@@ -21,6 +22,7 @@
 #include "lib/fog_density.glsl"
 #include "lib/fog_segment.glsl"
 #include "lib/fog_lights.glsl"
+#include "lib/shadow_rows.glsl"
 #include "lib/sun_spans.glsl"
 #include "lib/cone_segment.glsl"
 #include "lib/froxel_sample.glsl"
@@ -65,19 +67,23 @@ void main() {
     ivec2 screen = textureSize(depth, 0);
     vec2 uv = gl_FragCoord.xy * float(divisor) / vec2(screen);
     float surface;
+    int slice = 0;
+    ShadowRow row;  // under INTEGRATION epipolar, the row of this sample's slice (sun_shadow_rows)
     if (INTEGRATION == INTEGRATION_EPIPOLAR) {
         // This texel is a sample of an epipolar line: its ray goes through that point of the
         // screen and stops at the surface seen there. The target's texels past the last
         // slice's samples are unused.
         ivec2 target = (screen + divisor - 1) / divisor;
-        EpipolarLines lines = epipolarLines(viewProjectionMatrix * vec4(normalize(sunDirection), 0.0),
-                                            vec2(screen), epipolarLayout(screen, target, epipolar_slice_gap));
+        EpipolarLines lines = epipolarLinesOfSun(viewProjectionMatrix, sunDirection, screen, target, epipolar_slice_gap);
         int index = pixel.y * target.x + pixel.x;
         if (index >= lines.slices * lines.samples) {
             fragColor = vec4(0.0);
             return;
         }
-        vec2 position = epipolarSample(lines, index / lines.samples, index % lines.samples);
+        slice = index / lines.samples;
+        row = shadowRowOf(lines, slice, projectionMatrixInverse, cameraMatrixWorld, cameraPosition, sunShadowViewMatrix,
+                          sunShadowProjectionMatrix, textureSize(sun_shadow, 0));
+        vec2 position = epipolarSample(lines, slice, index % lines.samples);
         uv = position / vec2(screen);
         surface = texelFetch(depth, clamp(ivec2(position), ivec2(0), screen - 1), 0).r;
     } else {
@@ -131,8 +137,11 @@ void main() {
     if (sunInSpans) {
         int walked = 0;
         if (scatters) {
-            sunSpans = sigma_s * sunSpansLight(lights, cameraPosition, direction, segment, sigmaT, fog_top,
-                                               height_falloff, walked);
+            sunSpans = sigma_s * (INTEGRATION == INTEGRATION_EPIPOLAR
+                                      ? sunSpansLightAlongRow(lights, cameraPosition, direction, segment, sigmaT,
+                                                              fog_top, height_falloff, row, walked)
+                                      : sunSpansLight(lights, cameraPosition, direction, segment, sigmaT, fog_top,
+                                                      height_falloff, walked));
         }
         spansBehind = fogSegmentDepth(cameraPosition + segment.x * direction, cameraPosition + segment.y * direction,
                                       fog_top, height_falloff);

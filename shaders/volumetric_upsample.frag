@@ -28,8 +28,8 @@ void main() {
     float gaps[4];
     float weights[4];  // bilinear
     if (INTEGRATION == INTEGRATION_EPIPOLAR) {
-        EpipolarLines lines = epipolarLines(viewProjectionMatrix * vec4(normalize(sunDirection), 0.0),
-                                            vec2(fullSize), epipolarLayout(fullSize, lowSize, epipolar_slice_gap));
+        EpipolarLines lines = epipolarLinesOfSun(viewProjectionMatrix, sunDirection, fullSize, lowSize,
+                                                 epipolar_slice_gap);
         float slice = epipolarSliceAt(lines, gl_FragCoord.xy);
         int first = int(floor(slice));
         float across = slice - float(first);

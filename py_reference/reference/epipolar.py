@@ -34,17 +34,19 @@ def depth_at(full_depth: np.ndarray, position: np.ndarray) -> np.ndarray:
 def sample_rays(full_depth: np.ndarray, bindings: dict, params: dict, constants: dict, divisor: int):
     """The march's rays under epipolar integration, one per texel of its target (image
     rows, flattened): directions (n, 3), the surface depth each stops at (n,), which texels
-    hold a sample (n,), and the target's (width, height)."""
+    hold a sample (n,), the target's (width, height), and each ray's slice (n,) of the
+    lines (el.Lines, the last)."""
     screen = full_depth.shape[::-1]
     width, height = reduced(screen, divisor)
     lines = lines_for(bindings, screen, (width, height), params, constants)
     rows, xs = np.mgrid[0:height, 0:width]
     index = ((height - 1 - rows) * width + xs).reshape(-1)  # the texel's index, counted in GL rows
     used = index < lines.slices * lines.samples
-    position = el.sample_positions(lines, np.minimum(index // lines.samples, lines.slices - 1), index % lines.samples)
+    slices = np.minimum(index // lines.samples, lines.slices - 1)
+    position = el.sample_positions(lines, slices, index % lines.samples)
     uv = position / lines.size
     directions = view_directions_at(bindings["projectionMatrixInverse"], bindings["cameraMatrixWorld"], uv)
-    return directions, depth_at(full_depth, position), used, (width, height)
+    return directions, depth_at(full_depth, position), used, (width, height), slices, lines
 
 
 def unwarp_taps(lines: el.Lines, position: np.ndarray) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:

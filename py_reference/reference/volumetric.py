@@ -14,6 +14,7 @@ from .depth_weighted import depth_weighted
 from .epipolar import sample_rays, unwarp
 from .froxel import lookup
 from .lib.cone_segment import cone_segment
+from .lib.shadow_rows import rows_of
 from .lib.fog_density import fog_density
 from .lib.fog_lights import fog_sun_depth, lights
 from .lib.fog_optical_depth import fog_optical_depth
@@ -100,13 +101,18 @@ def march(
     return inscattered, taken, density_depth
 
 
-def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, enter, exit_, to_sun):
+def spans(inputs: dict, params: dict, bindings: dict, constants: dict, directions, enter, exit_, to_sun, rows=None):
     """The sun's light along each ray's part in the fog, [enter, exit], exact span by span
     (lib/sun_spans.py), phase and colour applied; that part's density integral, in
-    closed form; and the fetches each walk made (texels and tiles)."""
+    closed form; and the fetches each walk made (texels and tiles, or samples and nodes).
+    rows: under epipolar integration, the lines' rows and each ray's slice (Rows, slices),
+    read from the sun_shadow_rows input."""
     origin = np.asarray(bindings["cameraPosition"], float)
     sigma_s = np.asarray(params["sigma_s"], float)
     light, walked = np.zeros((len(directions), 3)), np.zeros(len(directions))
+    along = None
+    if rows is not None:
+        along = (inputs["sun_shadow_rows"], *rows, int(constants["SHADOW_ROW_LEVELS"]), constants["SHADOW_ROW_DRIFT"])
     if np.any(sigma_s > 0):
         sums, walked = sun_spans(
             inputs["sun_shadow"],
@@ -122,6 +128,7 @@ def spans(inputs: dict, params: dict, bindings: dict, constants: dict, direction
             directions,
             enter,
             exit_,
+            along,
         )
         phase = henyey_greenstein(params["g"], to_sun, directions, constants["HG_MAX_ANISOTROPY"])[:, None]
         light = sigma_s * np.asarray(bindings["sunColor"], float) * phase * sums
@@ -175,8 +182,12 @@ def volumetric(
     """divisor: the manifest's output_divisor for these params (1 full, 2 half)."""
     full_depth = inputs["depth"][..., 0].astype(np.float64)
     used = None  # under epipolar integration, the texels that hold a sample
+    rows = None  # and the lines' rows of the sun's shadow map, each ray's slice's
     if params["integration"] == "epipolar":
-        directions, surface, used, (width, height) = sample_rays(full_depth, bindings, params, constants, divisor)
+        directions, surface, used, (width, height), slices, lines = sample_rays(
+            full_depth, bindings, params, constants, divisor
+        )
+        rows = rows_of(lines, bindings, inputs["sun_shadow"].shape[1::-1]), slices
     else:
         # The GPU reads this from the march_depth pass; the reference derives it from the depth
         # map itself, so a comparison also checks that pass and how the march reads it.
@@ -213,7 +224,7 @@ def volumetric(
     if sun_in_spans:
         enter, exit_ = fog_segment(bindings["cameraPosition"], directions, ray_end, params["fog_top"])
         exit_ = np.maximum(exit_, enter)  # a ray that misses the layer: an empty segment
-        exact = spans(inputs, params, bindings, constants, directions, enter, exit_, to_sun)
+        exact = spans(inputs, params, bindings, constants, directions, enter, exit_, to_sun, rows)
         sun_march = light_at
         light_at = lambda points, active: (np.zeros((len(points), 3)), sun_march(points, active)[1])  # noqa: E731
         part = spot_cone_part(bindings, params, directions, enter, exit_)

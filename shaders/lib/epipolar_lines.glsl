@@ -59,13 +59,24 @@ EpipolarLines epipolarLines(vec4 sunClip, vec2 size, ivec2 counts) {
     lines.first = 0.0;
     lines.span = dot(vec4(leaves), lengths);
     // Off the screen the sides it leaves across are consecutive (two or three of them): the
-    // share begins at the first one after one it does not.
-    for (int k = 0; k < 4; ++k) {
-        if (!lines.around && leaves[k] && !leaves[(k + 3) % 4]) {
-            lines.first = starts[k];
-        }
-    }
+    // share begins at the first one after one it does not. Side by side rather than in a
+    // loop over the sides: a CPU rasteriser indexes a vector by a loop's counter through
+    // memory, and the sun's shadow rows, which place their lines at every texel, took
+    // 14 ms for the loop alone at 640x360 on llvmpipe.
+    bvec4 before = leaves.wxyz;  // each side's predecessor in border order
+    bvec4 firstOne = bvec4(!lines.around && leaves.x && !before.x, !lines.around && leaves.y && !before.y,
+                           !lines.around && leaves.z && !before.z, !lines.around && leaves.w && !before.w);
+    lines.first = dot(vec4(firstOne), starts);  // at most one side begins the share
     return lines;
+}
+
+// The lines of a camera's screen of `screen` pixels for the sun toward `toSun`, their
+// samples laid out in a target of `target` texels, slices `sliceGap` apart
+// (epipolarLayout): what the march at the samples, the sun's shadow rows and the unwarp
+// all draw with.
+EpipolarLines epipolarLinesOfSun(mat4 viewProjection, vec3 toSun, ivec2 screen, ivec2 target, float sliceGap) {
+    return epipolarLines(viewProjection * vec4(normalize(toSun), 0.0), vec2(screen),
+                         epipolarLayout(screen, target, sliceGap));
 }
 
 // The point of the border at border coordinate `at` (taken modulo the perimeter).

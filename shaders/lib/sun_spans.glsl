@@ -9,11 +9,12 @@
 // closed form by stepIntegralDimmed (with its series where the span is thin), tau0 the
 // two depths at a. Off (SUN_TRANSMITTANCE), the sun's depth is 0 and the rate sigma_t.
 // The spans come from a walk through the sun's shadow map and its tiles
-// (shadow_walk_tiles.glsl), which gives where on the ray the visibility changes; runs of
-// lit texels are one span. Exact for
+// (shadow_walk_tiles.glsl), or along the ray's epipolar slice's row of the map and its
+// tree (shadow_walk_rows.glsl), which gives where on the ray the visibility changes; runs
+// of lit texels (or samples) are one span. Exact for
 // the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
 // sun instead when it has noise.
-// Needs: shadow_walk_tiles.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SHADOW_TILE_LEVELS, constant SUN_SPANS_BATCH.
+// Needs: shadow_walk_tiles.glsl, shadow_walk_rows.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SHADOW_TILE_LEVELS, constant SHADOW_ROW_LEVELS, constant SUN_SPANS_BATCH.
 // Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's default.
@@ -22,11 +23,13 @@
 #endif
 
 #include "shadow_walk_tiles.glsl"
+#include "shadow_walk_rows.glsl"
 #include "fog_lights.glsl"
 #include "fog_optical_depth.glsl"
 #include "step_integral_dimmed.glsl"
 
 uniform sampler2D sun_shadow_tiles;
+uniform sampler2D sun_shadow_rows;  // read only by sunSpansLightAlongRow
 
 // What stays the same over a ray's spans.
 struct SpanMedium {
@@ -65,16 +68,50 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
     return stepIntegralDimmed(m.rate, spanDepth, tau0);
 }
 
+// The lit runs the walk has noted and not integrated yet, and the light of those it
+// has. The walk only notes where each lit run begins and ends; the runs are integrated
+// in batches of SUN_SPANS_BATCH. Integrating a run where it ends, inside the walk, cost
+// four times the walk itself on a CPU rasteriser (llvmpipe: 2.4 s against 0.5 s at
+// 640x360 on the colonnade): its lanes run in lockstep, so every fetch at which any
+// lane's run ended made all of them wait for that lane's closed form. Globals, not a
+// struct handed to spanRunsNote: a CPU rasteriser copied its arrays in and out at every
+// call (the tile walk at half resolution took 127 ms against 77 at 640x360 on the forest).
+float spanLitFrom;  // where the lit run began, or -1 in shadow
+float spanRunStart[SUN_SPANS_BATCH + 1];  // one more for the run that the segment's end closes
+float spanRunEnd[SUN_SPANS_BATCH + 1];
+int spanRuns;
+vec3 spanSum;
+
+// A piece of the walk from tStart, lit up to tSplit where litFirst says and after it
+// where litSecond says; a full batch is integrated.
+void spanRunsNote(FogLights lights, SpanMedium m, float tStart, float tSplit, bool litFirst, bool litSecond) {
+    for (int piece = 0; piece < 2; ++piece) {
+        float at = piece == 0 ? tStart : tSplit;
+        bool lit = piece == 0 ? litFirst : litSecond;
+        if (lit && spanLitFrom < 0.0) {
+            spanLitFrom = at;
+        } else if (!lit && spanLitFrom >= 0.0) {
+            spanRunStart[spanRuns] = spanLitFrom;
+            spanRunEnd[spanRuns] = at;
+            ++spanRuns;
+            spanLitFrom = -1.0;
+        }
+    }
+    if (spanRuns == SUN_SPANS_BATCH) {
+        for (int k = 0; k < SUN_SPANS_BATCH; ++k) {
+            spanSum += sunSpan(lights, m, spanRunStart[k], spanRunEnd[k]);
+        }
+        spanRuns = 0;
+    }
+}
+
 // The sun's light scattered toward the eye along origin + t direction over t in
 // segment (the part inside the fog layer), per unit of sigma_s: phase and colour
-// applied. walked: the fetches the walk made (texels and tiles).
-// The walk only notes where each lit run begins and ends; the runs are integrated in
-// batches of SUN_SPANS_BATCH after it. Integrating a run where it ends, inside the walk,
-// cost four times the walk itself on a CPU rasteriser (llvmpipe: 2.4 s against 0.5 s at
-// 640x360 on the colonnade): its lanes run in lockstep, so every texel at which any
-// lane's run ended made all of them wait for that lane's closed form.
-vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, vec3 sigmaT, float fogTop,
-                   float heightFalloff, out int walked) {
+// applied. walked: the fetches the walk made (texels and tiles, or samples and nodes).
+// With alongRow, the walk follows `row` (the ray's epipolar slice's) where the ray does
+// (rowWalkBegin), and the tiles where it does not.
+vec3 sunSpansWalk(FogLights lights, vec3 origin, vec3 direction, vec2 segment, vec3 sigmaT, float fogTop,
+                  float heightFalloff, bool alongRow, ShadowRow row, out int walked) {
     // A sun at or below the horizon reaches no point of the layer (with its light dimmed;
     // fogSunDepth is 1e30 there); the depths' rate is then the view ray's alone.
     float lean = SUN_TRANSMITTANCE == SUN_TRANSMITTANCE_ON && lights.toSun.y > 1e-6 ? direction.y / lights.toSun.y
@@ -86,56 +123,64 @@ vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, 
     ShadowWalk texels;
     vec2 inMap = shadowWalkBegin(texels, sun_shadow, sunShadowViewMatrix, sunShadowProjectionMatrix, origin, direction,
                                  segment.x, segment.y);
-    TileWalk walk = tileWalkBegin(texels);
-    float litFrom = segment.x;  // where the lit run began, or -1 in shadow: lit up to the map
-    float runStart[SUN_SPANS_BATCH + 1];  // one more for the run that the segment's end closes
-    float runEnd[SUN_SPANS_BATCH + 1];
-    int runs = 0;
-    vec3 sum = vec3(0.0);
+    spanLitFrom = segment.x;  // lit up to the map
+    spanRuns = 0;
+    spanSum = vec3(0.0);
     walked = 0;
-    // The walk's own bound (shadow_walk_tiles.glsl): never what ends it.
-    int bound = 2 * (texels.size.x + texels.size.y + 2) + SHADOW_TILE_LEVELS;
-    for (int i = 0; i < bound; ++i) {
-        float tStart, tSplit, tNext;
-        bool moved, litFirst, litSecond;
+    bool moved, litFirst, litSecond;
+    float tStart, tSplit, tNext;
+    // Along the row where the ray follows it, through the tiles where not: two loops, each
+    // of no calls for the lanes that take the other, rather than one loop with a branch
+    // whose both sides a CPU rasteriser would run at every fetch. The walks' own bounds
+    // (shadow_walk_rows.glsl, shadow_walk_tiles.glsl) never end them.
+    RowWalk along;
+    bool rowed = alongRow && rowWalkBegin(along, texels, row);
+    int rowBound = rowed ? 2 * (row.samples + 2) + SHADOW_ROW_LEVELS : 0;
+    for (int i = 0; i < rowBound; ++i) {
+        if (!rowWalkNext(along, sun_shadow_rows, SHADOW_BIAS, moved, tStart, tSplit, tNext, litFirst, litSecond)) {
+            break;
+        }
+        walked = i + 1;
+        if (moved) {
+            spanRunsNote(lights, m, tStart, tSplit, litFirst, litSecond);
+        }
+    }
+    TileWalk walk = tileWalkBegin(texels);
+    int tileBound = rowed ? 0 : 2 * (texels.size.x + texels.size.y + 2) + SHADOW_TILE_LEVELS;
+    for (int i = 0; i < tileBound; ++i) {
         if (!tileWalkNext(walk, sun_shadow, sun_shadow_tiles, SHADOW_BIAS, moved, tStart, tSplit, tNext, litFirst,
                           litSecond)) {
             break;
         }
         walked = i + 1;
-        if (!moved) {
-            continue;
-        }
-        for (int piece = 0; piece < 2; ++piece) {
-            float at = piece == 0 ? tStart : tSplit;
-            bool lit = piece == 0 ? litFirst : litSecond;
-            if (lit && litFrom < 0.0) {
-                litFrom = at;
-            } else if (!lit && litFrom >= 0.0) {
-                runStart[runs] = litFrom;
-                runEnd[runs] = at;
-                ++runs;
-                litFrom = -1.0;
-            }
-        }
-        if (runs == SUN_SPANS_BATCH) {
-            for (int k = 0; k < SUN_SPANS_BATCH; ++k) {
-                sum += sunSpan(lights, m, runStart[k], runEnd[k]);
-            }
-            runs = 0;
+        if (moved) {
+            spanRunsNote(lights, m, tStart, tSplit, litFirst, litSecond);
         }
     }
     // Past the map the ray is lit; the segment's end closes the last run. The rest of
     // the runs are integrated here, after every lane's walk has ended (not where each
     // one's did).
-    if (litFrom < 0.0) {
-        litFrom = inMap.y;
+    if (spanLitFrom < 0.0) {
+        spanLitFrom = inMap.y;
     }
-    runStart[runs] = litFrom;
-    runEnd[runs] = segment.y;
-    ++runs;
-    for (int k = 0; k < runs; ++k) {
-        sum += sunSpan(lights, m, runStart[k], runEnd[k]);
+    spanRunStart[spanRuns] = spanLitFrom;
+    spanRunEnd[spanRuns] = segment.y;
+    ++spanRuns;
+    for (int k = 0; k < spanRuns; ++k) {
+        spanSum += sunSpan(lights, m, spanRunStart[k], spanRunEnd[k]);
     }
-    return sunColor * lights.sunPhase * sum;
+    return sunColor * lights.sunPhase * spanSum;
+}
+
+// The sun's light along the ray, its spans from the walk through the map's tiles.
+vec3 sunSpansLight(FogLights lights, vec3 origin, vec3 direction, vec2 segment, vec3 sigmaT, float fogTop,
+                   float heightFalloff, out int walked) {
+    ShadowRow none;
+    return sunSpansWalk(lights, origin, direction, segment, sigmaT, fogTop, heightFalloff, false, none, walked);
+}
+
+// The same for a ray of an epipolar slice, its spans from the walk along the slice's row.
+vec3 sunSpansLightAlongRow(FogLights lights, vec3 origin, vec3 direction, vec2 segment, vec3 sigmaT, float fogTop,
+                           float heightFalloff, ShadowRow row, out int walked) {
+    return sunSpansWalk(lights, origin, direction, segment, sigmaT, fogTop, heightFalloff, true, row, walked);
 }

@@ -6,18 +6,11 @@ counter-clockwise from the bottom-left corner; float64 throughout."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-
-def layout(screen: tuple[int, int], target: tuple[int, int], slice_gap: float) -> tuple[int, int]:
-    """(slices, samples per slice) of a target of `target` texels for a screen of
-    `screen` pixels: slices about slice_gap pixels apart along the screen's border."""
-    texels = target[0] * target[1]
-    slices = min(max(math.ceil(2.0 * (screen[0] + screen[1]) / max(slice_gap, 1e-3)), 1), texels)
-    return slices, texels // slices
+from ...epipolar_layout import layout  # noqa: F401 (epipolarLayout's twin, read by the planner's sizes too)
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,7 @@
 """NumPy twin of shaders/lib/sun_spans.glsl, float64, vectorised over rays: the sun's
 single scattering along each view ray, exact span by span of constant visibility, the
-spans from the walk through the sun's shadow map and its tiles (shadow_walk_tiles.py)."""
+spans from the walk through the sun's shadow map and its tiles (shadow_walk_tiles.py), or
+along the ray's epipolar slice's row of the map (shadow_walk_rows.py)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import numpy as np
 from .fog_lights import fog_sun_depth
 from .fog_optical_depth import fog_optical_depth
 from .shadow_walk import shadow_walk_begin
+from .shadow_walk_rows import row_walk_begin, row_walk_next
 from .shadow_walk_tiles import tile_walk_begin, tile_walk_next
 from .step_integral_dimmed import step_integral_dimmed
 
@@ -49,17 +51,31 @@ class _Runs:
 
 
 def sun_spans(
-    shadow_map, tiles, levels, empty, view, projection, bias, params, to_sun, origin, directions, enter, exit_
+    shadow_map, tiles, levels, empty, view, projection, bias, params, to_sun, origin, directions, enter, exit_, rows=None
 ):
     """The integral of rho T_view T_sun over the lit parts of each ray's [enter, exit]
     (n, 3), before sigma_s, phase and colour; and the fetches each walk made (n,).
-    tiles: the map's tiles (shadow_tiles.frag's atlas) of `levels` levels, `empty` SHADOW_TILE_EMPTY."""
+    tiles: the map's tiles (shadow_tiles.frag's atlas) of `levels` levels, `empty` SHADOW_TILE_EMPTY.
+    rows: for rays of epipolar slices, (texture, Rows, each ray's slice, SHADOW_ROW_LEVELS,
+    SHADOW_ROW_DRIFT): the rays that follow their slice's row walk it (sunSpansLightAlongRow)."""
     walk, _, leave = shadow_walk_begin(shadow_map, view, projection, origin, directions, enter, exit_)
     width, height = walk.size
-    walk = tile_walk_begin(walk, levels, empty)
     runs = _Runs(params, to_sun, origin, directions, enter)
     everyone = np.ones(len(directions), bool)
     walked = np.zeros(len(directions), np.int64)
+    on_row = np.zeros(len(directions), bool)
+    if rows is not None:
+        texture, lines_rows, slices, row_levels, drift = rows
+        along, on_row = row_walk_begin(walk, lines_rows, slices, row_levels, drift)
+        for _ in range(2 * (lines_rows.samples + 2) + row_levels):  # the walk's bound (shadow_walk_rows.glsl)
+            going, moved, t_start, t_split, t_next, lit_first, lit_second = row_walk_next(along, texture, bias)
+            if not going.any():
+                break
+            runs.at(going & moved, t_start, lit_first)
+            runs.at(going & moved, t_split, lit_second)
+            walked += going
+    walk = tile_walk_begin(walk, levels, empty)
+    walk.done = on_row.copy()  # those walked their rows
     for _ in range(2 * (width + height + 2) + levels):  # the walk's bound (shadow_walk_tiles.glsl)
         going, moved, t_start, t_split, t_next, lit_first, lit_second = tile_walk_next(walk, shadow_map, tiles, bias)
         if not going.any():
