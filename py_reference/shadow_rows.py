@@ -1,9 +1,9 @@
 """The layout of the sun's shadow map along the epipolar slices (lib/shadow_rows.glsl):
-one texture row per slice, its samples (a texel apart, as many as the map's diagonal and
-one more) four to a texel, then levels 3 to SHADOW_ROW_LEVELS of the row's min/max tree
-side by side, two nodes to a texel (levels 1 and 2 are in the samples' texels). The
-GLSL, site/src/core/shadow_rows.js and this file hold the same rules; the tests hold
-them together."""
+one texture row per slice, the map's texels its half-line crosses column by column along
+its major axis (two to a column at most), two columns to a texel, then levels 2 to
+SHADOW_ROW_LEVELS of the row's min/max tree side by side, two nodes to a texel (level 1
+is a texel of columns). The GLSL, site/src/core/shadow_rows.js and this file hold the
+same rules; the tests hold them together."""
 
 from __future__ import annotations
 
@@ -15,13 +15,14 @@ from .sizes import ceil_div, reduced
 
 
 def row_samples(map_size: tuple[int, int]) -> int:
-    """How many samples each row of a map of (width, height) texels has (shadowRowSamples)."""
-    return math.ceil(math.hypot(*map_size)) + 1
+    """How many columns a row of a map of (width, height) texels has room for: its
+    larger side (shadowRowSamples)."""
+    return max(map_size)
 
 
-def sample_texels(samples: int) -> int:
-    """How many texels hold a row's samples, four to a texel (shadowRowSampleTexels)."""
-    return ceil_div(samples, 4)
+def pair_texels(samples: int) -> int:
+    """How many texels hold a row's columns, two to a texel (shadowRowPairs)."""
+    return ceil_div(samples, 2)
 
 
 def level_nodes(samples: int, level: int) -> int:
@@ -30,9 +31,9 @@ def level_nodes(samples: int, level: int) -> int:
 
 
 def level_offset(samples: int, level: int) -> int:
-    """Where level L (3 to SHADOW_ROW_LEVELS) starts in a row's texture row; at
+    """Where level L (2 to SHADOW_ROW_LEVELS) starts in a row's texture row; at
     SHADOW_ROW_LEVELS + 1, the row's width (shadowRowOffset)."""
-    return sample_texels(samples) + sum(ceil_div(level_nodes(samples, m), 2) for m in range(3, level))
+    return pair_texels(samples) + sum(ceil_div(level_nodes(samples, m), 2) for m in range(2, level))
 
 
 def rows_size(
@@ -53,8 +54,8 @@ def rows_problem(size: tuple[int, int], screen: tuple[int, int], max_size: int |
         return None
     if size[0] > max_size:
         return (
-            f"the sun's shadow rows are {size[0]} texels long (the shadow map's diagonal in samples, four "
-            f"to a texel, and the tree), more than this GPU's largest texture ({max_size})"
+            f"the sun's shadow rows are {size[0]} texels long (the shadow map's side in columns, two to a "
+            f"texel, and their tree), more than this GPU's largest texture ({max_size})"
         )
     # The least gap whose slices (a perimeter over it) fit, in the parameter's steps of half a pixel.
     least = math.ceil(2.0 * (screen[0] + screen[1]) / max_size * 2.0) / 2.0
@@ -66,8 +67,8 @@ def rows_problem(size: tuple[int, int], screen: tuple[int, int], max_size: int |
 
 
 def check_levels(levels: int, samples: int) -> None:
-    """A HarnessError where SHADOW_ROW_LEVELS is below the 2 levels the samples' texels
-    hold, or leaves a level of one node or none."""
+    """A HarnessError where SHADOW_ROW_LEVELS is below the level the columns' texels hold,
+    or leaves a level of one node or none."""
     top = (samples - 1).bit_length()
-    if levels < 2 or levels > top:
-        raise HarnessError(f"SHADOW_ROW_LEVELS is {levels}: a row of {samples} samples takes 2 to {top} levels")
+    if levels < 1 or levels > top:
+        raise HarnessError(f"SHADOW_ROW_LEVELS is {levels}: a row of {samples} columns takes 1 to {top} levels")

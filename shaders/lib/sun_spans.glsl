@@ -69,40 +69,44 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
 }
 
 // The lit runs the walk has noted and not integrated yet, and the light of those it
-// has. The walk only notes where each lit run begins and ends; the runs are integrated
-// in batches of SUN_SPANS_BATCH. Integrating a run where it ends, inside the walk, cost
-// four times the walk itself on a CPU rasteriser (llvmpipe: 2.4 s against 0.5 s at
-// 640x360 on the colonnade): its lanes run in lockstep, so every fetch at which any
-// lane's run ended made all of them wait for that lane's closed form. Globals, not a
-// struct handed to spanRunsNote: a CPU rasteriser copied its arrays in and out at every
-// call (the tile walk at half resolution took 127 ms against 77 at 640x360 on the forest).
+// has. The walk only notes where each lit run begins and ends, and stops to integrate
+// them when SUN_SPANS_BATCH are held (then walks on), and after its end: the closed form
+// of a run is out of the walk's loop. A CPU rasteriser runs its lanes in lockstep, and
+// in the loop the closed form cost every fetch: integrating a run where it ended cost
+// four times the walk itself (llvmpipe: 2.4 s against 0.5 s at 640x360 on the
+// colonnade), and a batch integrated inside the loop, under an if, 22 ms against 14 for
+// the row walk on the forest. Globals, not a struct handed to spanRunsNote: a CPU
+// rasteriser copied its arrays in and out at every call (the tile walk at half
+// resolution took 127 ms against 64).
 float spanLitFrom;  // where the lit run began, or -1 in shadow
-float spanRunStart[SUN_SPANS_BATCH + 1];  // one more for the run that the segment's end closes
-float spanRunEnd[SUN_SPANS_BATCH + 1];
+// A call of spanRunsNote ends two runs at most, and the segment's end closes one more.
+float spanRunStart[SUN_SPANS_BATCH + 2];
+float spanRunEnd[SUN_SPANS_BATCH + 2];
 int spanRuns;
 vec3 spanSum;
 
-// A piece of the walk from tStart, lit up to tSplit where litFirst says and after it
-// where litSecond says; a full batch is integrated.
-void spanRunsNote(FogLights lights, SpanMedium m, float tStart, float tSplit, bool litFirst, bool litSecond) {
-    for (int piece = 0; piece < 2; ++piece) {
-        float at = piece == 0 ? tStart : tSplit;
-        bool lit = piece == 0 ? litFirst : litSecond;
-        if (lit && spanLitFrom < 0.0) {
-            spanLitFrom = at;
-        } else if (!lit && spanLitFrom >= 0.0) {
+// The walk's next stretch: the light is lit[i] from at[i] on, for the first `points` of
+// four (two for a tile walk's piece, four for a column's two texels: a constant at each
+// call, so that the loop unrolls to just those).
+void spanRunsNote(vec4 at, bvec4 lit, int points) {
+    for (int piece = 0; piece < points; ++piece) {
+        if (lit[piece] && spanLitFrom < 0.0) {
+            spanLitFrom = at[piece];
+        } else if (!lit[piece] && spanLitFrom >= 0.0) {
             spanRunStart[spanRuns] = spanLitFrom;
-            spanRunEnd[spanRuns] = at;
+            spanRunEnd[spanRuns] = at[piece];
             ++spanRuns;
             spanLitFrom = -1.0;
         }
     }
-    if (spanRuns == SUN_SPANS_BATCH) {
-        for (int k = 0; k < SUN_SPANS_BATCH; ++k) {
-            spanSum += sunSpan(lights, m, spanRunStart[k], spanRunEnd[k]);
-        }
-        spanRuns = 0;
+}
+
+// Integrate the runs held, and hold none.
+void spanRunsIntegrate(FogLights lights, SpanMedium m) {
+    for (int k = 0; k < spanRuns; ++k) {
+        spanSum += sunSpan(lights, m, spanRunStart[k], spanRunEnd[k]);
     }
+    spanRuns = 0;
 }
 
 // The sun's light scattered toward the eye along origin + t direction over t in
@@ -127,48 +131,53 @@ vec3 sunSpansWalk(FogLights lights, vec3 origin, vec3 direction, vec2 segment, v
     spanRuns = 0;
     spanSum = vec3(0.0);
     walked = 0;
-    bool moved, litFirst, litSecond;
-    float tStart, tSplit, tNext;
+    bool moved, litFirst, litSecond, litThird, litFourth;
+    float tStart, tSplit, tMiddle, tSplit2, tNext;
     // Along the row where the ray follows it, through the tiles where not: two loops, each
     // of no calls for the lanes that take the other, rather than one loop with a branch
-    // whose both sides a CPU rasteriser would run at every fetch. The walks' own bounds
-    // (shadow_walk_rows.glsl, shadow_walk_tiles.glsl) never end them.
+    // whose both sides a CPU rasteriser would run at every fetch. Each stops when it holds
+    // a batch of runs, to integrate them out of its loop, and goes on. The walks' own
+    // bounds (shadow_walk_rows.glsl, shadow_walk_tiles.glsl) never end them.
     RowWalk along;
     bool rowed = alongRow && rowWalkBegin(along, texels, row);
-    int rowBound = rowed ? 2 * (row.samples + 2) + SHADOW_ROW_LEVELS : 0;
-    for (int i = 0; i < rowBound; ++i) {
-        if (!rowWalkNext(along, sun_shadow_rows, SHADOW_BIAS, moved, tStart, tSplit, tNext, litFirst, litSecond)) {
-            break;
-        }
-        walked = i + 1;
-        if (moved) {
-            spanRunsNote(lights, m, tStart, tSplit, litFirst, litSecond);
-        }
-    }
+    int rowCalls = rowed ? 2 * (row.samples + 2) + SHADOW_ROW_LEVELS : 0;
     TileWalk walk = tileWalkBegin(texels);
-    int tileBound = rowed ? 0 : 2 * (texels.size.x + texels.size.y + 2) + SHADOW_TILE_LEVELS;
-    for (int i = 0; i < tileBound; ++i) {
-        if (!tileWalkNext(walk, sun_shadow, sun_shadow_tiles, SHADOW_BIAS, moved, tStart, tSplit, tNext, litFirst,
-                          litSecond)) {
-            break;
+    int tileCalls = rowed ? 0 : 2 * (texels.size.x + texels.size.y + 2) + SHADOW_TILE_LEVELS;
+    while (rowCalls > 0 || tileCalls > 0) {
+        while (rowCalls > 0 && spanRuns < SUN_SPANS_BATCH) {
+            --rowCalls;
+            if (!rowWalkNext(along, sun_shadow_rows, SHADOW_BIAS, moved, tStart, tSplit, tMiddle, tSplit2, tNext,
+                             litFirst, litSecond, litThird, litFourth)) {
+                rowCalls = 0;
+                break;
+            }
+            ++walked;
+            if (moved) {
+                spanRunsNote(vec4(tStart, tSplit, tMiddle, tSplit2), bvec4(litFirst, litSecond, litThird, litFourth), 4);
+            }
         }
-        walked = i + 1;
-        if (moved) {
-            spanRunsNote(lights, m, tStart, tSplit, litFirst, litSecond);
+        while (tileCalls > 0 && spanRuns < SUN_SPANS_BATCH) {
+            --tileCalls;
+            if (!tileWalkNext(walk, sun_shadow, sun_shadow_tiles, SHADOW_BIAS, moved, tStart, tSplit, tNext,
+                              litFirst, litSecond)) {
+                tileCalls = 0;
+                break;
+            }
+            ++walked;
+            if (moved) {
+                spanRunsNote(vec4(tStart, tSplit, 0.0, 0.0), bvec4(litFirst, litSecond, false, false), 2);
+            }
         }
+        spanRunsIntegrate(lights, m);
     }
-    // Past the map the ray is lit; the segment's end closes the last run. The rest of
-    // the runs are integrated here, after every lane's walk has ended (not where each
-    // one's did).
+    // Past the map the ray is lit; the segment's end closes the last run.
     if (spanLitFrom < 0.0) {
         spanLitFrom = inMap.y;
     }
-    spanRunStart[spanRuns] = spanLitFrom;
-    spanRunEnd[spanRuns] = segment.y;
-    ++spanRuns;
-    for (int k = 0; k < spanRuns; ++k) {
-        spanSum += sunSpan(lights, m, spanRunStart[k], spanRunEnd[k]);
-    }
+    spanRunStart[0] = spanLitFrom;
+    spanRunEnd[0] = segment.y;
+    spanRuns = 1;
+    spanRunsIntegrate(lights, m);
     return sunColor * lights.sunPhase * spanSum;
 }
 

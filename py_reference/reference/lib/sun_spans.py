@@ -68,11 +68,12 @@ def sun_spans(
         texture, lines_rows, slices, row_levels, drift = rows
         along, on_row = row_walk_begin(walk, lines_rows, slices, row_levels, drift)
         for _ in range(2 * (lines_rows.samples + 2) + row_levels):  # the walk's bound (shadow_walk_rows.glsl)
-            going, moved, t_start, t_split, t_next, lit_first, lit_second = row_walk_next(along, texture, bias)
+            going, moved, *pieces = row_walk_next(along, texture, bias)
             if not going.any():
                 break
-            runs.at(going & moved, t_start, lit_first)
-            runs.at(going & moved, t_split, lit_second)
+            for t_start, t_split, lit_first, lit_second in pieces:
+                runs.at(going & moved, t_start, lit_first)
+                runs.at(going & moved, t_split, lit_second)
             walked += going
     walk = tile_walk_begin(walk, levels, empty)
     walk.done = on_row.copy()  # those walked their rows
