@@ -39,7 +39,9 @@ GOLDEN_SIZE = (160, 90)
 # checked through the fog that reads them: a new pass of the default graph has a golden
 # without a line here. Its settings add everything the composite can: the fog beside the
 # rays. The second draws the fog through the froxel grid and keeps what differs (its
-# atlases, and the fog and composite under other names).
+# atlases, and the fog and composite under other names); the third and the fourth the
+# fog in spans and at epipolar samples (whose sun's shadow rows, holding 1e30 where no
+# occluder is, are checked through the fog that reads them, as the tiles are).
 GOLDEN_SETTINGS = {"method": "both", "integration": "per_pixel"}
 GOLDEN_RUNS = (
     (GOLDEN_SETTINGS, None),
@@ -55,6 +57,10 @@ GOLDEN_RUNS = (
     (
         dict(GOLDEN_SETTINGS, integration="spans"),
         {"volumetric": "volumetric_spans", "composite": "composite_spans"},
+    ),
+    (
+        dict(GOLDEN_SETTINGS, integration="epipolar", resolution="half"),
+        {"volumetric": "volumetric_epipolar", "composite": "composite_epipolar"},
     ),
 )
 

@@ -122,7 +122,7 @@ def test_the_layout_takes_the_slices_from_the_gap_and_shares_the_target():
 
 
 SIZE = (97, 55)  # odd: the target's last texels are partly unused
-FOG_SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow")
+FOG_SLOTS = ("depth", "sun_shadow", "sun_shadow_tiles", "sun_shadow_rows", "spot_shadow")
 
 
 def turned(scene, sun: str):

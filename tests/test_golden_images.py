@@ -42,10 +42,13 @@ def test_matches_golden(rendered, scene_name, stage):
 def test_every_stage_is_covered(gl):
     from py_reference import pass_graph
 
-    # Checked through the fog that reads them: the fixed-size shadow maps and the sun's
-    # tiles (which the spans' goldens read).
+    # Checked through the fog that reads them: the fixed-size shadow maps, the sun's
+    # tiles (which the spans' goldens read) and its rows (the epipolar goldens').
     fixed = {
-        slot for p in gl.manifest.passes.values() if p.size is not None or p.tiles_of is not None for slot in p.outputs
+        slot
+        for p in gl.manifest.passes.values()
+        if p.size is not None or p.tiles_of is not None or p.rows_of is not None
+        for slot in p.outputs
     }
     kept = {slot for _, slots in goldens.golden_runs(gl.manifest) for slot in slots}
     assert kept | fixed == set(pass_graph.stages(gl.manifest))

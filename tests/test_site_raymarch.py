@@ -84,7 +84,7 @@ def test_the_froxel_grid_is_a_method_of_its_own(demo):
     assert slices.is_visible() and not steps.is_visible()
     demo.screenshot("#raymarch", "raymarch-froxel")
     assert "ms" in demo.page.locator("#raymarch .status").inner_text()
-    assert "gridProblem" not in demo.page.eval_on_selector("#raymarch", "e => JSON.stringify(e.dataset)")
+    assert "fitProblem" not in demo.page.eval_on_selector("#raymarch", "e => JSON.stringify(e.dataset)")
     change(demo, "integration", "per_pixel")
     assert steps.is_visible()
     assert demo.own_messages() == []

@@ -31,6 +31,19 @@ DECLARED = {
             "tilesOutputSize": "the atlas of a tiles_of pass; Python's loader fills Pass.tiles_size with it",
         },
     },
+    "shadow_rows": {
+        "python": {
+            "rowSamples": "a row's columns, for the reference that reads the rows; the site only sizes them",
+            "pairTexels": "as rowSamples",
+            "levelNodes": "as rowSamples",
+            "levelOffset": "as rowSamples",
+            "checkLevels": "the Python loader's check of SHADOW_ROW_LEVELS",
+        },
+        "js": {
+            "epipolarLayout": "Python's layout in py_reference/epipolar_layout.py, which the reference's lines read too",
+            "rowsOutputSize": "the rows of a rows_of pass; Python's Pass.output_size calls rows_size",
+        },
+    },
     "froxel_grid": {
         "python": {
             "GRID_ROLES": "the roles the Python loader checks a grid's parameters against",
@@ -64,6 +77,8 @@ DECLARED = {
             "Program": "a pass's program's files, typed",
             "SCHEMA_NAME": "the schema's file beside the manifest; the site bundles it by its path",
             "OUTPUT_DIVISOR_DEFINE": "written as a literal in optionDefines",
+            "LINES_DIVISOR_DEFINE": "written as a literal in optionDefines",
+            "linesDivisorOf": "Pass.lines_divisor_of; JS takes outputDivisor of the rows_of pass's lines_of",
             "allParams": "Pass.all_params; JS passParams",
             "divisor": "Pass.divisor; JS outputDivisor",
             "fixedSize": "Manifest.fixed_size; JS outputSize (core/pass_graph.js) reads the size constant",

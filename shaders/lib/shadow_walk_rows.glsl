@@ -16,7 +16,7 @@
 // Bound: every piece ends at a node's bound or the walk's end, so at most samples + 2
 // pieces; every step down follows a step up but SHADOW_ROW_LEVELS of them: 2 (samples + 2)
 // + SHADOW_ROW_LEVELS calls.
-// Needs: shadow_walk.glsl, shadow_rows.glsl, constant SHADOW_ROW_LEVELS, constant SHADOW_ROW_DRIFT.
+// Needs: shadow_walk.glsl, shadow_rows.glsl, constant SHADOW_ROW_DRIFT, constant SHADOW_ROW_LEVELS.
 // Options: none.
 
 #include "shadow_walk.glsl"

@@ -14,7 +14,7 @@
 // of lit texels (or samples) are one span. Exact for
 // the density without noise (fog_density.glsl with noise_amount 0): the pass marches the
 // sun instead when it has noise.
-// Needs: shadow_walk_tiles.glsl, shadow_walk_rows.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SHADOW_TILE_LEVELS, constant SHADOW_ROW_LEVELS, constant SUN_SPANS_BATCH.
+// Needs: shadow_walk_tiles.glsl, shadow_walk_rows.glsl, fog_lights.glsl, fog_optical_depth.glsl, step_integral_dimmed.glsl, constant SHADOW_BIAS, constant SHADOW_ROW_LEVELS, constant SHADOW_TILE_LEVELS, constant SUN_SPANS_BATCH.
 // Options: SUN_TRANSMITTANCE (volumetric's sun_transmittance).
 
 // Without a pass's #defines (compiled by itself), the manifest's default.

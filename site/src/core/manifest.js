@@ -13,14 +13,14 @@ const mapEach = (object, f) => Object.fromEntries(Object.entries(object ?? {}).m
 
 /** The manifest with the prose taken out of its maps: the sections of constants,
  * bindings, data and parameters, and each pass's conditions, input_with, grid,
- * slice_sweep and tiles_of. A rule's own prose (skip_when.about, the planner's reason)
+ * slice_sweep, tiles_of and rows_of. A rule's own prose (skip_when.about, the planner's reason)
  * stays. Its shape must have been checked (manifest_shape.js checkedManifest; the site's
  * bundled manifest when the site was built). */
 export function loadManifest(raw) {
   const pass = (spec) => {
     const out = { ...spec, params: withoutAbout(spec.params) };
     if (spec.input_when) out.input_when = mapEach(spec.input_when, withoutAbout);
-    for (const key of ["input_with", "grid", "slice_sweep", "tiles_of"])
+    for (const key of ["input_with", "grid", "slice_sweep", "tiles_of", "rows_of"])
       if (spec[key]) out[key] = withoutAbout(spec[key]);
     // {"as": other}: that pass's divisor (the Python loader refuses one that names none).
     const divisor = spec.output_divisor?.as ? raw.passes[spec.output_divisor.as].output_divisor : spec.output_divisor;
@@ -121,8 +121,9 @@ export function glslDefines(manifest) {
 
 /** The #defines that pick a pass's program for these values, as Pass.option_defines
  * (which says why enums are compiled in): each enum's option index under its name in
- * capitals (MODE 1), the output divisor as OUTPUT_DIVISOR, and the divisor of an input
- * made by the pass whose values it reads (RAYS_DIVISOR). */
+ * capitals (MODE 1), the output divisor as OUTPUT_DIVISOR, the divisor of an input
+ * made by the pass whose values it reads (RAYS_DIVISOR), and for a rows_of pass the
+ * divisor of the march whose lines it follows (LINES_DIVISOR). */
 export function optionDefines(manifest, passName, values) {
   const pass = manifest.passes[passName];
   const defines = {};
@@ -133,6 +134,7 @@ export function optionDefines(manifest, passName, values) {
     defines[name.toUpperCase()] = p.options.indexOf(check({ ...p, name }, values[name]));
   }
   if (pass.output_divisor) defines.OUTPUT_DIVISOR = outputDivisor(pass, values);
+  if (pass.rows_of) defines.LINES_DIVISOR = outputDivisor(manifest.passes[pass.rows_of.lines_of], values);
   for (const read of pass.reads_params_of ?? []) {
     const other = manifest.passes[read.pass];
     if (!other.output_divisor) continue;

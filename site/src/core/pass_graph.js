@@ -6,6 +6,7 @@ import { historySlots, outputDivisor, producerOf } from "./manifest.js";
 import { holds } from "./params.js";
 import { atlasSize, gridOf } from "./froxel_grid.js";
 import { tilesOutputSize } from "./shadow_tiles.js";
+import { rowsOutputSize } from "./shadow_rows.js";
 
 /** Slots a viewer can look at: every pass output but the display step's (display_pass). */
 export function stages(manifest) {
@@ -20,7 +21,8 @@ export function needs(manifest, passName, slot, values) {
 }
 
 /** A pass's output size for full-resolution size [width, height]: its fixed size (the
- * shadow maps), its froxel grid's atlas, a shadow map's tiles' atlas (tiles_of), else ceil(n / divisor) with the divisor its
+ * shadow maps), its froxel grid's atlas, a shadow map's tiles' atlas (tiles_of) or its rows along
+ * the epipolar slices (rows_of), else ceil(n / divisor) with the divisor its
  * output_divisor names, as Pass.output_size (pass_spec.py) sizes them (e.g. rays at quarter resolution,
  * 157x91 -> 40x23). */
 export function outputSize(manifest, pass, values, [width, height]) {
@@ -30,6 +32,7 @@ export function outputSize(manifest, pass, values, [width, height]) {
   }
   if (pass.grid) return atlasSize(...gridOf(pass.grid, values));
   if (pass.tiles_of) return tilesOutputSize(manifest, pass);
+  if (pass.rows_of) return rowsOutputSize(manifest, pass, values, [width, height]);
   const divisor = outputDivisor(pass, values);
   if (!divisor)
     throw new Error(`no output divisor for ${pass.output_divisor.param} = ${values[pass.output_divisor.param]}`);
@@ -38,12 +41,12 @@ export function outputSize(manifest, pass, values, [width, height]) {
 
 /** Input slots of their own size, not the output's (_free_size in image_pass.py): data
  * textures, shadow maps, reduced-resolution results, froxel grids (and their histories)
- * and a shadow map's tiles. */
+ * and a shadow map's tiles and rows. */
 export function freeSize(manifest, slot) {
   if (manifest.data?.[slot]) return true;
   const made = historySlots(manifest)[slot] ?? slot;
   return Object.values(manifest.passes).some(
-    (p) => p.outputs.includes(made) && (p.size || p.output_divisor || p.grid || p.tiles_of),
+    (p) => p.outputs.includes(made) && (p.size || p.output_divisor || p.grid || p.tiles_of || p.rows_of),
   );
 }
 

@@ -7,7 +7,7 @@ import { presetControl, rangeControl, toggleButton } from "../ui/controls.js";
 import { parameterControls } from "../ui/parameter_form.js";
 import { createSway, sunAngles, sunDirection } from "../ui/sun_motion.js";
 import { DemoView, reducedMotion } from "./demo_view.js";
-import { GridError, Pipeline } from "../gl/pipeline.js";
+import { FitError, Pipeline } from "../gl/pipeline.js";
 import { FrameTimer } from "../gl/frame_timer.js";
 import { announcer } from "../ui/announcer.js";
 import { orbitControls } from "../ui/orbit_controls.js";
@@ -187,13 +187,13 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       try {
         drawViews(v, width, height);
       } catch (error) {
-        if (!(error instanceof GridError)) throw error;
+        if (!(error instanceof FitError)) throw error;
         end();
-        root.dataset.gridProblem = error.message;
+        root.dataset.fitProblem = error.message;
         say(`Not drawn: ${error.message}.`);
         return;
       }
-      delete root.dataset.gridProblem;
+      delete root.dataset.fitProblem;
       end();
       shown = v;
       drawnScale = v.drawScale;

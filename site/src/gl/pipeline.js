@@ -14,6 +14,7 @@ import { manifest } from "./shader_library.js";
 import { producerOf as producerIn } from "../core/manifest.js";
 import { makeTarget, stretch } from "./targets.js";
 import { gridProblem } from "../core/froxel_grid.js";
+import { rowsProblem } from "../core/shadow_rows.js";
 
 const producerOf = (slot) => producerIn(manifest, slot);
 // Passes whose output is black when an input slot's colour is black everywhere (the
@@ -53,10 +54,11 @@ function viewOf(scenePasses, camera) {
   };
 }
 
-/** A froxel grid this browser cannot draw (its atlas is larger than the largest
- * texture, or its first slice is not in front of its far end): the message says which
- * grids fit. */
-export class GridError extends Error {}
+/** A pass's target this browser cannot draw: a froxel grid whose atlas is larger than
+ * the largest texture or whose first slice is not in front of its far end (the message
+ * says which grids fit), or the sun's shadow rows of more epipolar slices than the
+ * largest texture is high (it says which slice gap fits). */
+export class FitError extends Error {}
 
 export class Pipeline {
   /** `files`: the shader files to build from (default the bundled ones). */
@@ -179,7 +181,11 @@ export class Pipeline {
     const slot = pass.outputs[0];
     if (pass.grid) {
       const problem = gridProblem(pass.grid, frame.values, this.maxTextureSize);
-      if (problem) throw new GridError(problem);
+      if (problem) throw new FitError(problem);
+    }
+    if (pass.rows_of) {
+      const problem = rowsProblem(this.sizeOf(pass, frame.values), this.size, this.maxTextureSize);
+      if (problem) throw new FitError(problem);
     }
     if (step.do !== "draw") {
       if (step.do === "absent")
