@@ -127,6 +127,18 @@ EPIPOLAR_OUTLIER_PERCENT = 0.5
 # weights of distances and border coordinates. Measured 8e-7 at most, 1.5e-5 with the sun
 # 90 degrees aside (the lines' origin 19,000 px off, each distance rounded at that scale).
 EPIPOLAR_UNWARP_RELATIVE = 5e-5
+# The sun's shadow rows (sun_shadow_rows.frag) against their float64 twin: a column's
+# texels are the floors of the line's minor coordinate at the column's bounds, so the
+# two pick different texels only where the line passes within float32 rounding of a
+# texel's edge. Measured 3 of 245,824 texels (1.2e-5) on the forest at 640x360 (a third's
+# lines 6 px apart), 0 at the tests' sizes; bound 1e-4 of the texels.
+ROWS_TIE_FRACTION = 1e-4
+# The walk along the rows against the tile walk of the same rays (both GL, every ray of
+# the lines of a half and a third at 640x360): the same texels in the same order, each
+# boundary's t from a column's bound or a crossing rather than a texel's edge, so the
+# spans' closed forms move by float32 rounding of t. Measured at most 7.6e-6 of the peak
+# (forest, half), p99 9.4e-7, over the three scenes; bound 3e-5.
+ROWS_AGAINST_TILES_RELATIVE = 3e-5
 # A sun 0.006 degrees over the horizon with its light dimmed: the column's depth over L_y
 # reaches about 1e4 (tau0) and the rate sigma_t (1 - d_y / L_y) about -1e4 per unit u, so
 # the exponent at a span's end, tau0 + rate du, is a float32 difference of two numbers
@@ -291,6 +303,10 @@ SITE_EPIPOLAR_RELATIVE = 1e-5
 # - sun_shadow 1.1e-6 (9 ulps of a distance along the sun's axis); bound 4e-6.
 # - sun_shadow_tiles 1.1e-6: the nearest and farthest of sun_shadow's own values, its
 #   error (the empty tiles, SHADOW_TILE_EMPTY, the same in both); bound sun_shadow's.
+# - sun_shadow_rows 1.1e-6 (the lines of a third 6 px apart): sun_shadow's own values at
+#   texels picked by float32 floors of the same expressions, the empty ones the same in
+#   both; bound sun_shadow's, but for texels picked across an edge's rounding
+#   (ROWS_TIE_FRACTION of them at most).
 # - volumetric_raw 2.8e-7, volumetric_frame 2.8e-7 (the per-pixel march at half
 #   resolution and its upsample): the march's depths as above; its shadow lookups take
 #   the nearest texel, so a sample on a texel's edge could flip (none measured); bound
@@ -308,6 +324,7 @@ SITE_STAGE_RELATIVE = {
     "depth": 2e-6,
     "sun_shadow": 4e-6,
     "sun_shadow_tiles": 4e-6,  # the nearest and farthest of sun_shadow's own values: its bound
+    "sun_shadow_rows": 4e-6,  # sun_shadow's own values (but ROWS_TIE_FRACTION of the texels)
     "volumetric_raw": 1e-5,
     "volumetric_frame": 1e-5,
     "volumetric": 1e-4,
