@@ -9,9 +9,9 @@ import numpy as np
 
 from .errors import HarnessError
 from .froxel_grid import check_grid
-from .shadow_rows import rows_problem
 from .manifest import Manifest
 from .scene import Scene
+from .shadow_rows import rows_problem
 from .sizes import ceil_div, reduced
 
 

@@ -184,7 +184,7 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
     rows_levels = None
     if rows_of:
         if rows_of["lines_of"] not in [read["pass"] for read in spec.get("reads_params_of", [])]:
-            raise HarnessError(f"{where}: rows_of's lines_of must be a pass it reads the parameters of (reads_params_of)")
+            raise HarnessError(f"{where}: rows_of's lines_of must name a pass in its reads_params_of")
         if "SHADOW_ROW_LEVELS" not in constants:
             raise HarnessError(f"{where}: rows_of needs the constant SHADOW_ROW_LEVELS")
         rows_levels = int(constants["SHADOW_ROW_LEVELS"])

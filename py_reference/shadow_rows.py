@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import math
 
-from .errors import HarnessError
 from .epipolar_layout import layout
+from .errors import HarnessError
 from .sizes import ceil_div, reduced
 
 

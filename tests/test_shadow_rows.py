@@ -101,7 +101,7 @@ def test_the_row_walk_gives_the_tile_walks_light_in_fewer_fetches(gl, gl_ctx, tm
         fetches[walk] = float(steps["volumetric_raw"][..., 0].mean()) * 1024  # over the map's width
     peak = float(np.abs(light["tiles"][..., :3]).max())
     apart = float(np.abs(light["rows"] - light["tiles"])[..., :3].max()) / peak
-    print(f"{name}: rows {apart:.2e} of the peak from tiles; fetches {fetches['rows']:.0f} against {fetches['tiles']:.0f}")
+    print(f"{name}: rows {apart:.2e} of the peak from tiles; fetches {fetches['rows']:.0f} / {fetches['tiles']:.0f}")
     assert peak > 0 and apart <= ROWS_AGAINST_TILES_RELATIVE, f"{name}: {apart:.3g} of the peak apart"
     np.testing.assert_array_equal(light["rows"][..., 3], light["tiles"][..., 3])  # the density: no walk
     assert fetches["rows"] <= 0.75 * fetches["tiles"], fetches

@@ -40,7 +40,7 @@ DECLARED = {
             "checkLevels": "the Python loader's check of SHADOW_ROW_LEVELS",
         },
         "js": {
-            "epipolarLayout": "Python's layout in py_reference/epipolar_layout.py, which the reference's lines read too",
+            "epipolarLayout": "Python's layout in py_reference/epipolar_layout.py (the reference's lines read it too)",
             "rowsOutputSize": "the rows of a rows_of pass; Python's Pass.output_size calls rows_size",
         },
     },

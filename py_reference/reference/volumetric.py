@@ -14,7 +14,6 @@ from .depth_weighted import depth_weighted
 from .epipolar import sample_rays, unwarp
 from .froxel import lookup
 from .lib.cone_segment import cone_segment
-from .lib.shadow_rows import rows_of
 from .lib.fog_density import fog_density
 from .lib.fog_lights import fog_sun_depth, lights
 from .lib.fog_optical_depth import fog_optical_depth
@@ -22,6 +21,7 @@ from .lib.fog_segment import fog_segment
 from .lib.henyey_greenstein import henyey_greenstein
 from .lib.march_depth import march_depth
 from .lib.shadow_lookup import shadow_visibility
+from .lib.shadow_rows import rows_of
 from .lib.step_integral import step_integral
 from .lib.step_integral_dimmed import step_integral_dimmed
 from .lib.sun_spans import sun_spans

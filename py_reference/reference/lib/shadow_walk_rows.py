@@ -40,8 +40,9 @@ def row_walk_begin(walk: ShadowWalk, rows: row_lib.Rows, slices: np.ndarray, lev
     rate = np.where(swap, walk.texel_rate[:, ::-1], walk.texel_rate)
     ends = np.stack([walk.t, walk.t_end], axis=1)
     with np.errstate(invalid="ignore"):
-        line = rows.origin[slices, 1, None] + (at0[:, :1] + rate[:, :1] * ends - rows.origin[slices, 0, None]) * (
-            rows.slope[slices, None]
+        line = (
+            rows.origin[slices, 1, None]
+            + (at0[:, :1] + rate[:, :1] * ends - rows.origin[slices, 0, None]) * (rows.slope[slices, None])
         )
         off = np.abs(at0[:, 1:] + rate[:, 1:] * ends - line).max(axis=1)
     step = rows.step[slices]

@@ -51,8 +51,9 @@ class _Runs:
 
 
 def sun_spans(
-    shadow_map, tiles, levels, empty, view, projection, bias, params, to_sun, origin, directions, enter, exit_, rows=None
-):
+    shadow_map, tiles, levels, empty, view, projection, bias, params, to_sun, origin, directions, enter, exit_,
+    rows=None,
+):  # fmt: skip
     """The integral of rho T_view T_sun over the lit parts of each ray's [enter, exit]
     (n, 3), before sigma_s, phase and colour; and the fetches each walk made (n,).
     tiles: the map's tiles (shadow_tiles.frag's atlas) of `levels` levels, `empty` SHADOW_TILE_EMPTY.
