@@ -1,8 +1,9 @@
 """The ray-marching variants, each a list of GPU steps over the resident depth and shadow
 maps: the march, the upsample when it runs at half resolution, and the temporal blend
-when frames accumulate. Times count those passes; the depth and shadow maps are the
-same for every variant (and are drawn again only when a light moves) and are not
-counted. Every variant converges to the same look: the march of the same shadow maps
+when frames accumulate. Times count those passes; the depth and shadow maps and the
+sun's map's tiles are the same for every variant (and are drawn again only when a light
+moves: the site keeps the tiles while the map holds) and are not counted. The sun's
+rows along the epipolar lines turn with the camera, and are. Every variant converges to the same look: the march of the same shadow maps
 with CONVERGED_STEPS midpoint steps at full resolution, analytic step integrals and no
 early exit.
 """
@@ -36,7 +37,13 @@ CONVERGED_STEPS = 1024
 BASELINE_STEPS = 64
 # The timed frame starts from the scene's maps, drawn before it (and again only when a
 # light moves).
-MARCH_GIVEN = {"depth": "depth", "sun_shadow": "sun_shadow", "spot_shadow": "spot_shadow", "blue_noise": "blue_noise"}
+MARCH_GIVEN = {
+    "depth": "depth",
+    "sun_shadow": "sun_shadow",
+    "sun_shadow_tiles": "sun_shadow_tiles",
+    "spot_shadow": "spot_shadow",
+    "blue_noise": "blue_noise",
+}
 
 
 def march_steps(gl: GLPasses, chain: GpuChain, scene: Scene, size, values: dict, frame: int = 0) -> list[PassStep]:

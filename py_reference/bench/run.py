@@ -60,11 +60,12 @@ def upload_scene(gl: GLPasses, chain: GpuChain, scene: Scene, size) -> dict[str,
         "occlusion": frame_loop.render(gl, scene, size, "occlusion", {}),
         "depth": slots["depth"],
         "sun_shadow": slots["sun_shadow"],
+        "sun_shadow_tiles": slots["sun_shadow_tiles"],
         "spot_shadow": slots["spot_shadow"],
         "blue_noise": gl.load_data("blue_noise"),
         "scene": slots["scene"],
     }
-    for name in ("occlusion", "depth", "sun_shadow", "spot_shadow", "blue_noise"):
+    for name in ("occlusion", "depth", "sun_shadow", "sun_shadow_tiles", "spot_shadow", "blue_noise"):
         chain.upload(name, np.ascontiguousarray(inputs[name]))
     chain.upload("black_full", np.broadcast_to(np.float32([0, 0, 0, 1]), (size[1], size[0], 4)).copy())
     chain.upload(

@@ -116,11 +116,15 @@ bool rowWalkNext(inout RowWalk walk, sampler2D rows, float bias, out bool moved,
         moved = true;
         tNext = leave;
         // In a column, A up to the crossing and B after it; a node above is one piece.
-        float crossing = shadowRowCrossing(row, walk.node);
-        float x = walk.x0 + walk.xRate * walk.t;
-        float tCross = moving ? clamp((crossing - walk.x0) / walk.xRate, walk.t, leave)
-                              : (float(row.step) * (x - crossing) < 0.0 ? leave : walk.t);
-        tMiddle = level == 0 ? tCross : leave;
+        // (A loop of one pass or none, not an if: a CPU rasteriser runs an if's body under
+        // a mask even where no lane takes it, and leaves a loop once none goes on.)
+        tMiddle = leave;
+        for (int once = level == 0 ? 1 : 0; once > 0; --once) {
+            float crossing = shadowRowCrossing(row, walk.node);
+            float x = walk.x0 + walk.xRate * walk.t;
+            tMiddle = moving ? clamp((crossing - walk.x0) / walk.xRate, walk.t, leave)
+                             : (float(row.step) * (x - crossing) < 0.0 ? leave : walk.t);
+        }
         rowWalkTexel(walk, range.x, bias, walk.t, tMiddle, tSplit, litFirst, litSecond);
         rowWalkTexel(walk, level == 0 ? range.y : range.x, bias, tMiddle, leave, tSplit2, litThird, litFourth);
         walk.t = leave;
