@@ -3,9 +3,9 @@ maps: the march, the upsample when it runs at half resolution, and the temporal 
 when frames accumulate. Times count those passes; the depth and shadow maps and the
 sun's map's tiles are the same for every variant (and are drawn again only when a light
 moves: the site keeps the tiles while the map holds) and are not counted. The sun's
-rows along the epipolar lines turn with the camera, and are. Every variant converges to the same look: the march of the same shadow maps
-with CONVERGED_STEPS midpoint steps at full resolution, analytic step integrals and no
-early exit.
+rows along the epipolar lines turn with the camera, and are. Every variant converges to
+the same look: the march of the same shadow maps with CONVERGED_STEPS midpoint steps at
+full resolution, analytic step integrals and no early exit.
 """
 
 from __future__ import annotations
