@@ -1,6 +1,6 @@
 """How many epipolar slices and samples a target holds (epipolarLayout in
 shaders/lib/epipolar_lines.glsl): read by the NumPy twin of the lines and by the sizes of
-the sun's shadow rows (shadow_rows.py), which are two texture rows a slice."""
+the sun's shadow rows (shadow_rows.py), which are a texture row a slice."""
 
 from __future__ import annotations
 

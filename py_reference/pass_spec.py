@@ -81,10 +81,7 @@ class Pass:
         """How many times smaller than the output an input is, where this pass knows it."""
         if slot not in (self.input_divisors or {}):
             return None
-        name, values, only_when = self.input_divisors[slot]
-        if only_when and not holds(only_when, params):
-            return 1  # as the producer's divisor (e.g. the march's under a froxel grid)
-        return values[params[name]]
+        return _divisor(self.input_divisors[slot], params)
 
     @property
     def all_params(self) -> dict[str, Param]:
@@ -107,8 +104,7 @@ class Pass:
 
     def lines_divisor_of(self, params: dict) -> int:
         """A rows_of pass: the divisor of the march whose lines its rows follow."""
-        name, values, only_when = self.lines_divisor
-        return 1 if only_when and not holds(only_when, params) else values[params[name]]
+        return _divisor(self.lines_divisor, params)
 
     def output_size(self, params: dict, screen: tuple[int, int]) -> tuple[int, int]:
         """The output's size for a full-resolution screen of this size."""
@@ -153,6 +149,13 @@ class Pass:
         """Whether this pass reads `slot` with these parameter values."""
         condition = (self.input_when or {}).get(slot)
         return condition is None or holds(condition, params)
+
+
+def _divisor(divisor: tuple[str, dict[str, int], dict | None], params: dict) -> int:
+    """Another pass's output divisor (param, value -> divisor, only_when) for these values:
+    1 where its only_when does not hold (e.g. the march's under a froxel grid)."""
+    name, values, only_when = divisor
+    return 1 if only_when and not holds(only_when, params) else values[params[name]]
 
 
 def input_divisor_define(slot: str) -> str:

@@ -68,7 +68,7 @@ def rows_problem(size: tuple[int, int], screen: tuple[int, int], max_size: int |
 
 def check_levels(levels: int, samples: int) -> None:
     """A HarnessError where SHADOW_ROW_LEVELS is below the level the columns' texels hold,
-    or leaves a level of one node or none."""
+    or above the level of a single node (more levels would add only copies of it)."""
     top = (samples - 1).bit_length()
     if levels < 1 or levels > top:
         raise HarnessError(f"SHADOW_ROW_LEVELS is {levels}: a row of {samples} columns takes 1 to {top} levels")

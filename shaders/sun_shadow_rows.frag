@@ -1,8 +1,8 @@
 // The sun's shadow map along each epipolar slice (lib/shadow_rows.glsl): for every slice
 // of the march's lines, its row of the map's texels column by column and the row's
 // min/max tree, for the span walk of the rays at the slice's samples
-// (lib/shadow_walk_rows.glsl). Drawn every frame the camera moves, since the slices turn
-// with it; the lines are the march's (its resolution's target and epipolar_slice_gap:
+// (lib/shadow_walk_rows.glsl). Drawn every frame, since the slices turn with the camera
+// (nothing keeps them); the lines are the march's (its resolution's target and epipolar_slice_gap:
 // LINES_DIVISOR is its divisor). A node of level L reads its 2^L columns from the map
 // itself rather than from the columns' texels (one pass, no reads of its own target): the
 // columns and each level from 2 on cost two fetches of the map a column.

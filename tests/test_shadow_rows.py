@@ -6,6 +6,7 @@ the messages for rows that do not fit."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 
@@ -14,7 +15,12 @@ import pytest
 from support.node import run_node
 from support.scenes import shipped_scene
 from test_skipping import Recording
-from thresholds import ROWS_AGAINST_TILES_RELATIVE, ROWS_TIE_FRACTION
+from thresholds import (
+    ROWS_AGAINST_TILES_F64_RELATIVE,
+    ROWS_AGAINST_TILES_RELATIVE,
+    ROWS_FETCH_SHARE,
+    ROWS_TIE_FRACTION,
+)
 
 from py_reference import frame_loop, image_pass, shadow_rows
 from py_reference.errors import HarnessError
@@ -104,7 +110,37 @@ def test_the_row_walk_gives_the_tile_walks_light_in_fewer_fetches(gl, gl_ctx, tm
     print(f"{name}: rows {apart:.2e} of the peak from tiles; fetches {fetches['rows']:.0f} / {fetches['tiles']:.0f}")
     assert peak > 0 and apart <= ROWS_AGAINST_TILES_RELATIVE, f"{name}: {apart:.3g} of the peak apart"
     np.testing.assert_array_equal(light["rows"][..., 3], light["tiles"][..., 3])  # the density: no walk
-    assert fetches["rows"] <= 0.75 * fetches["tiles"], fetches
+    assert fetches["rows"] <= ROWS_FETCH_SHARE * fetches["tiles"], fetches
+
+
+@pytest.mark.parametrize("fraction", [0.02, 0.98])
+def test_rays_from_an_eye_beside_a_columns_edge_read_its_column(gl, gl_ctx, tmp_path, fraction):
+    """The eye's point in the map within a fiftieth of a texel of a column's edge, the sun
+    ahead on the screen so that the rays near its point barely move across the map (their
+    whole walk in the eye's column): every row still starts at the eye's column, and the
+    light is the tile walk's."""
+    base = shipped_scene("colonnade")
+    bindings = base.bindings(*SIZE)
+    view, projection = np.asarray(bindings["sunShadowViewMatrix"]), np.asarray(bindings["sunShadowProjectionMatrix"])
+    eye = row_lib.map_point(base.camera_position, view, projection, (1024, 1024))
+    per_metre = projection[0, 0] * 0.5 * 1024  # texels a metre along the light's x axis
+    shift = (np.floor(eye[0]) + fraction - eye[0]) / per_metre
+    along = shift * view[0, :3]  # the light's x axis in the world
+    scene = dataclasses.replace(base, camera_position=base.camera_position + along, camera_target=base.camera_target + along)
+    moved = row_lib.map_point(scene.camera_position, view, projection, (1024, 1024))
+    assert abs(moved[0] - np.floor(moved[0]) - fraction) < 1e-3
+    params = dict(gl.manifest.defaults("volumetric"), **dict(THIRD, resolution="half", epipolar_slice_gap=4.0))
+    lines = epipolar.lines_for(scene.bindings(*SIZE), SIZE, (80, 45), params, gl.manifest.constants)
+    rows = row_lib.rows_of(lines, scene.bindings(*SIZE), (1024, 1024))
+    assert rows.meets.all() and (0 <= moved).all() and (moved < 1024).all(), "the eye should be inside the map"
+    column = np.floor(np.where(rows.major == 0, moved[0], moved[1])).astype(int)
+    np.testing.assert_array_equal(rows.first, column)  # every row starts at the eye's own column
+    tiles = GLPasses(gl_ctx, _tile_walk_only(tmp_path))
+    values = dict(THIRD, resolution="half", epipolar_slice_gap=4.0)
+    rows = frame_loop.render_slots(gl, scene, SIZE, "volumetric", values)["volumetric_raw"]
+    walked = frame_loop.render_slots(tiles, scene, SIZE, "volumetric", values)["volumetric_raw"]
+    apart = float(np.abs(rows - walked)[..., :3].max()) / float(np.abs(walked[..., :3]).max())
+    assert apart <= ROWS_AGAINST_TILES_RELATIVE, f"{apart:.3g} of the peak apart"
 
 
 def test_a_ray_off_its_row_takes_the_tile_walk(gl):
@@ -144,8 +180,9 @@ def test_a_ray_off_its_row_takes_the_tile_walk(gl):
     assert (~follows & meets).mean() > 0.5, "most rays should leave a row that is not theirs"
     tiles, misled, own = light(None), light(wrong), light(slices)
     np.testing.assert_array_equal(misled[~follows], tiles[~follows])
-    peak = np.abs(tiles).max()
-    assert np.abs(own - tiles).max() <= ROWS_AGAINST_TILES_RELATIVE * peak  # float64: closer still
+    apart = np.abs(own - tiles).max() / np.abs(tiles).max()
+    print(f"float64: the rows' light {apart:.2e} of the peak from the tiles'")
+    assert apart <= ROWS_AGAINST_TILES_F64_RELATIVE
 
 
 def test_the_rows_are_drawn_for_epipolar_samples_only(gl):
@@ -173,6 +210,6 @@ def test_rows_that_do_not_fit_are_refused_with_the_gap_that_fits(gl, monkeypatch
 
 
 @pytest.mark.parametrize("levels", [0, 11, -1])
-def test_a_tree_of_no_nodes_is_refused(levels):
+def test_a_tree_of_no_level_or_past_its_root_is_refused(levels):
     with pytest.raises(HarnessError, match=f"SHADOW_ROW_LEVELS is {levels}: a row of 1024 columns takes 1 to 10"):
         shadow_rows.check_levels(levels, 1024)

@@ -413,18 +413,22 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
         page.evaluate("passLab.close()")
         harness, site = frames[1][stage], decode(second["image"])
         assert site.shape == harness.shape, f"{stage}: {site.shape} against {harness.shape}"
-        if stage in ("sun_shadow_tiles", "sun_shadow_rows"):
-            # A tile or a row's texel with nothing in it holds SHADOW_TILE_EMPTY (1e30), in
-            # both or neither; the rest are depths, measured against the farthest of them.
-            # A row's texel is picked by a floor of the line, which may fall the other way
-            # for a line within rounding of a texel's edge: those texels are left out.
-            empty = harness == gl.manifest.constants["SHADOW_TILE_EMPTY"]
-            tie = np.zeros(harness.shape, bool)
-            if stage == "sun_shadow_rows":
-                tie = np.abs(site - harness) > SITE_STAGE_RELATIVE[stage] * float(harness[~empty].max())
-                assert tie.any(axis=-1).mean() <= ROWS_TIE_FRACTION, f"{stage}: {tie.any(axis=-1).mean():.2e} ties"
-            np.testing.assert_array_equal((site == gl.manifest.constants["SHADOW_TILE_EMPTY"])[~tie], empty[~tie])
-            harness, site = np.where(empty | tie, 0.0, harness), np.where(empty | tie, 0.0, site)
+        empty = harness == gl.manifest.constants["SHADOW_TILE_EMPTY"]
+        if stage == "sun_shadow_rows":
+            # A row's texel is one of the map's, picked by a floor of the line, which may fall
+            # the other way where a line passes within rounding of a texel's edge: the share
+            # of texels off by more than the map's own bound (an empty one against a depth
+            # among them) is the measure.
+            scale = float(np.abs(np.where(empty, 0.0, harness)).max())
+            off = (np.abs(site - harness) > SITE_STAGE_RELATIVE["sun_shadow"] * scale).any(axis=-1)
+            measured[stage] = float(off.mean())
+            assert measured[stage] <= ROWS_TIE_FRACTION, f"{stage}: {measured[stage]:.2e} of the texels apart"
+            continue
+        if stage == "sun_shadow_tiles":
+            # A tile with nothing in it holds SHADOW_TILE_EMPTY (1e30), in both or neither;
+            # the rest are depths, measured against the farthest of them.
+            np.testing.assert_array_equal(site == gl.manifest.constants["SHADOW_TILE_EMPTY"], empty)
+            harness, site = np.where(empty, 0.0, harness), np.where(empty, 0.0, site)
         peak = float(np.abs(harness).max())
         assert peak > 0, f"{stage}: the harness's image is black"
         fog = stage.startswith("volumetric")  # light and density integral, each against its own peak
@@ -440,6 +444,8 @@ def test_the_pipeline_draws_every_stage_as_the_harness(launch, site_origin, gl):
         measured[f"display/{tonemap}"] = float(np.abs(site - harness).max()) / float(np.abs(harness).max())
     print({k: f"{v:.3g}" for k, v in measured.items()})
     for stage, error in measured.items():
+        if stage == "sun_shadow_rows":
+            continue  # its share of texels apart, held above
         bound = SITE_STAGE_RELATIVE[stage.split("/")[0]]
         assert error <= bound, f"{stage}: {error:.3g} of the peak apart, more than {bound:.3g}"
     page.close()

@@ -139,6 +139,14 @@ ROWS_TIE_FRACTION = 1e-4
 # spans' closed forms move by float32 rounding of t. Measured at most 7.6e-6 of the peak
 # (forest, half), p99 9.4e-7, over the three scenes; bound 3e-5.
 ROWS_AGAINST_TILES_RELATIVE = 3e-5
+# The same in float64 (the NumPy twins of both walks on the forest's rays at 160x90): the
+# closed forms of the same spans, their ends from other expressions. Measured 3.5e-15;
+# bound 1e-9.
+ROWS_AGAINST_TILES_F64_RELATIVE = 1e-9
+# The row walk's fetches a ray over the tile walk's, at 160x90 with a half's lines 4 px
+# apart: measured 0.44 (colonnade), 0.52 (forest), 0.61 (window wall); the walk is worth
+# its pass only well below 1: bound 0.75.
+ROWS_FETCH_SHARE = 0.75
 # A sun 0.006 degrees over the horizon with its light dimmed: the column's depth over L_y
 # reaches about 1e4 (tau0) and the rate sigma_t (1 - d_y / L_y) about -1e4 per unit u, so
 # the exponent at a span's end, tau0 + rate du, is a float32 difference of two numbers
@@ -303,10 +311,9 @@ SITE_EPIPOLAR_RELATIVE = 1e-5
 # - sun_shadow 1.1e-6 (9 ulps of a distance along the sun's axis); bound 4e-6.
 # - sun_shadow_tiles 1.1e-6: the nearest and farthest of sun_shadow's own values, its
 #   error (the empty tiles, SHADOW_TILE_EMPTY, the same in both); bound sun_shadow's.
-# - sun_shadow_rows 1.1e-6 (the lines of a third 6 px apart): sun_shadow's own values at
-#   texels picked by float32 floors of the same expressions, the empty ones the same in
-#   both; bound sun_shadow's, but for texels picked across an edge's rounding
-#   (ROWS_TIE_FRACTION of them at most).
+# - sun_shadow_rows (the lines of a third 6 px apart): sun_shadow's own values at texels
+#   picked by float32 floors of the same expressions, so measured as the share of texels
+#   off by more than sun_shadow's bound: 0 measured; bound ROWS_TIE_FRACTION.
 # - volumetric_raw 2.8e-7, volumetric_frame 2.8e-7 (the per-pixel march at half
 #   resolution and its upsample): the march's depths as above; its shadow lookups take
 #   the nearest texel, so a sample on a texel's edge could flip (none measured); bound
@@ -324,7 +331,6 @@ SITE_STAGE_RELATIVE = {
     "depth": 2e-6,
     "sun_shadow": 4e-6,
     "sun_shadow_tiles": 4e-6,  # the nearest and farthest of sun_shadow's own values: its bound
-    "sun_shadow_rows": 4e-6,  # sun_shadow's own values (but ROWS_TIE_FRACTION of the texels)
     "volumetric_raw": 1e-5,
     "volumetric_frame": 1e-5,
     "volumetric": 1e-4,

@@ -22,15 +22,17 @@
 // fetch also gives the tree's node of two columns (level 1). Levels 2 to
 // SHADOW_ROW_LEVELS follow side by side, two nodes to a texel: node m of level L covers
 // columns m 2^L to (m + 1) 2^L - 1, its nearest and farthest occluder in r and g of texel
-// m / 2 of its level for m even, in b and a for m odd. Packed so, because a CPU
-// rasteriser pays for every texel a pass draws: at one value a texel (1450 x 668 at
-// 640x360) the pass cost 14 ms on llvmpipe drawing nothing.
+// m / 2 of its level for m even, in b and a for m odd. Packed so, because every texel
+// works out its row's line again (shadowRowOf), the same for all of a row's texels: the
+// fewer texels a row takes, the fewer times (at 640x360 with a half's lines on llvmpipe
+// that work and the target's own cost were about 5.6 ms of the pass's 13).
 // (py_reference/reference/lib/shadow_rows.py holds the same rules.)
-// Needs: epipolar_lines.glsl, view_ray.glsl, constant SHADOW_TILE_EMPTY.
+// Needs: epipolar_lines.glsl, view_ray.glsl, shadow_walk.glsl, constant SHADOW_TILE_EMPTY.
 // Options: none.
 
 #include "epipolar_lines.glsl"
 #include "view_ray.glsl"
+#include "shadow_walk.glsl"
 
 // A slice's row: the half-line origin + u direction of the map (in texels), from where it
 // enters the map, in coordinates along its major axis and across it.
@@ -120,13 +122,6 @@ float shadowRowCrossing(ShadowRow row, int k) {
     return row.origin.x + (boundary - row.origin.y) / row.slope;
 }
 
-// The eye's point in an orthographic map, in texels: as shadowWalkBegin places a ray's
-// origin, so that a ray from the eye starts on its rows.
-vec2 shadowMapPoint(vec3 point, mat4 lightView, mat4 lightProjection, ivec2 mapSize) {
-    vec2 clip = (lightProjection * (lightView * vec4(point, 1.0))).xy;
-    return (clip * 0.5 + 0.5) * vec2(mapSize);
-}
-
 // The row of slice `slice` of these lines, for a camera at `eye` (whose inverse
 // projection and world matrix give its rays). Its direction is that of the ray through
 // the slice's end at the screen's border, the farthest of its points from the sun's (so
@@ -160,7 +155,9 @@ ShadowRow shadowRowOf(EpipolarLines lines, int slice, mat4 projectionInverse, ma
         }
     }
     row.meets = enter < leave;
-    row.first = clamp(int(floor(row.origin.x + (enter + 1e-4 * (leave - enter)) * d.x)), 0, row.size.x - 1);
+    // The column it goes into from there (a ten-thousandth of a texel on, so that a start
+    // on a column's bound counts for the column ahead, as the texel walk's first texel does).
+    row.first = clamp(int(floor(row.origin.x + (enter + 1e-4) * d.x)), 0, row.size.x - 1);
     return row;
 }
 

@@ -17,6 +17,14 @@ struct ShadowWalk {
     ivec2 size;
 };
 
+// A world point's place in an orthographic map of `mapSize` texels, in texels: where a
+// ray from it starts its walk, and the eye's point that the sun's rows start from
+// (shadow_rows.glsl).
+vec2 shadowMapPoint(vec3 point, mat4 lightView, mat4 lightProjection, ivec2 mapSize) {
+    vec2 clip = (lightProjection * (lightView * vec4(point, 1.0))).xy;
+    return (clip * 0.5 + 0.5) * vec2(mapSize);
+}
+
 // The walk over t in [tStart, tEnd] of origin + t direction, clipped to where the ray's
 // projection lies inside the map: the returned vec2 is that part ([tEnd, tEnd] if none);
 // outside it, the ray is lit.
@@ -30,9 +38,8 @@ vec2 shadowWalkBegin(out ShadowWalk walk, sampler2D shadowMap, mat4 lightView, m
     // Orthographic: map position and depth are affine in the world point, so in t.
     vec4 view0 = lightView * vec4(origin, 1.0);
     vec4 viewRate = lightView * vec4(direction, 0.0);
-    vec2 clip0 = (lightProjection * view0).xy;
     vec2 clipRate = (lightProjection * viewRate).xy;
-    walk.texel0 = (clip0 * 0.5 + 0.5) * size;
+    walk.texel0 = shadowMapPoint(origin, lightView, lightProjection, walk.size);
     walk.texelRate = clipRate * 0.5 * size;
     walk.depth0 = -view0.z;
     walk.depthRate = -viewRate.z;

@@ -34,10 +34,6 @@ struct RowWalk {
     int node;  // the node of that level the walk is in
 };
 
-float shadowRowCross(vec2 a, vec2 b) {
-    return a.x * b.y - a.y * b.x;
-}
-
 // The walk along `row` of the ray of `texels` (shadowWalkBegin's: its part inside the
 // map), if the ray follows the row; false if it does not (then walk it through the tiles).
 bool rowWalkBegin(out RowWalk walk, ShadowWalk texels, ShadowRow row) {

@@ -79,9 +79,10 @@ vec3 sunSpan(FogLights lights, SpanMedium m, float a, float b) {
 // rasteriser copied its arrays in and out at every call (the tile walk at half
 // resolution took 127 ms against 64).
 float spanLitFrom;  // where the lit run began, or -1 in shadow
-// A call of spanRunsNote ends two runs at most, and the segment's end closes one more.
-float spanRunStart[SUN_SPANS_BATCH + 2];
-float spanRunEnd[SUN_SPANS_BATCH + 2];
+// The walk stops to integrate once it holds a batch, and a call of spanRunsNote ends two
+// runs at most, so it holds SUN_SPANS_BATCH + 1 at most.
+float spanRunStart[SUN_SPANS_BATCH + 1];
+float spanRunEnd[SUN_SPANS_BATCH + 1];
 int spanRuns;
 vec3 spanSum;
 

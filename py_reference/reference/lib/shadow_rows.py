@@ -59,7 +59,7 @@ def rows_of(lines: el.Lines, bindings: dict, map_size: tuple[int, int]) -> Rows:
         leave = np.where(moving, np.minimum(leave, np.maximum(a, b)), np.where(outside, -1.0, leave))
     meets = enter < leave
     with np.errstate(invalid="ignore", over="ignore"):
-        entry = o[:, 0] + (enter + 1e-4 * (leave - enter)) * d[:, 0]
+        entry = o[:, 0] + (enter + 1e-4) * d[:, 0]
     first = np.clip(np.floor(np.nan_to_num(entry)), 0, sizes[:, 0] - 1).astype(np.int64)
     with np.errstate(divide="ignore", invalid="ignore"):
         slope = d[:, 1] / d[:, 0]

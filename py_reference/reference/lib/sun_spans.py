@@ -41,7 +41,7 @@ class _Runs:
         return np.where((b > a)[:, None], out, 0.0)
 
     def at(self, going, a, lit):
-        """The next stretch from a of each going ray, lit or not (spanRunAt)."""
+        """The next stretch from a of each going ray, lit or not (spanRunsNote)."""
         starts = going & lit & np.isnan(self.lit_from)
         ends = np.flatnonzero(going & ~lit & ~np.isnan(self.lit_from))
         if len(ends):
