@@ -126,7 +126,8 @@ def test_rays_from_an_eye_beside_a_columns_edge_read_its_column(gl, gl_ctx, tmp_
     per_metre = projection[0, 0] * 0.5 * 1024  # texels a metre along the light's x axis
     shift = (np.floor(eye[0]) + fraction - eye[0]) / per_metre
     along = shift * view[0, :3]  # the light's x axis in the world
-    scene = dataclasses.replace(base, camera_position=base.camera_position + along, camera_target=base.camera_target + along)
+    eye_at, target_at = base.camera_position + along, base.camera_target + along
+    scene = dataclasses.replace(base, camera_position=eye_at, camera_target=target_at)
     moved = row_lib.map_point(scene.camera_position, view, projection, (1024, 1024))
     assert abs(moved[0] - np.floor(moved[0]) - fraction) < 1e-3
     params = dict(gl.manifest.defaults("volumetric"), **dict(THIRD, resolution="half", epipolar_slice_gap=4.0))
