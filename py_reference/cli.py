@@ -78,12 +78,14 @@ def cmd_render(args) -> None:
 
 def cmd_figure_spans(args) -> None:
     from .pass_graph import passes_for, resolve_params
-    from .spans_figure import write_spans_figure
+    from .spans_figure import FIND_SIZE, write_spans_figure
 
     executor = _executor(args)
     manifest = executor.manifest
     overrides = _pairs(args.set, "--set")
-    params = resolve_params(manifest, passes_for(manifest, "volumetric"), overrides, from_scene_allowed=False)
+    params = resolve_params(
+        manifest, passes_for(manifest, "volumetric"), overrides, from_scene_allowed=False, screen=FIND_SIZE
+    )
     walk = write_spans_figure(executor, load_scene(args.scene), params["volumetric"], Path(args.out))
     print(f"wrote {args.out}: {len(walk.fetches)} fetches, {len(walk.runs)} lit spans")
 
@@ -102,8 +104,9 @@ def cmd_pass(args) -> None:
         overrides, display = _split_display(manifest, overrides)
     else:
         display = {}
-    params = pass_graph.resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[pass_.name]
     inputs = {slot: read_image(path) for slot, path in _pairs(args.inputs, "--in").items()}
+    screen = image_pass.screen_of(manifest, pass_, inputs)  # for an option it chooses (resolution auto)
+    params = pass_graph.resolve_params(manifest, [pass_], overrides, from_scene_allowed=True, screen=screen)[pass_.name]
     executor = _executor(args)
     image = image_pass.run_image_pass(executor, pass_.name, inputs, params)
     _finish(executor, image, out, display)

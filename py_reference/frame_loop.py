@@ -79,7 +79,7 @@ def render_frame(
         raise HarnessError(f"unknown stage {stage!r}; stages are {', '.join(stages(manifest))}")
     if previous is not None and tuple(previous.size) != tuple(size):
         previous = None  # a new size: nothing of the old one fits
-    params = resolve_params(manifest, passes_for(manifest, stage), overrides, from_scene_allowed=False)
+    params = resolve_params(manifest, passes_for(manifest, stage), overrides, from_scene_allowed=False, screen=size)
     order, constants = plan(manifest, scene, size, stage, params)
     record = frames.frame_record(
         manifest,
@@ -189,5 +189,6 @@ def display(executor: Executor, image: np.ndarray, overrides: dict[str, Any]) ->
     """The display step (tone map, sRGB) of a linear HDR image."""
     manifest = executor.manifest
     pass_ = manifest.get_pass(manifest.display_pass)
-    params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True)[pass_.name]
-    return executor.run_image(pass_.name, {pass_.inputs[0]: image}, params, None, image.shape[1::-1])
+    size = image.shape[1::-1]
+    params = resolve_params(manifest, [pass_], overrides, from_scene_allowed=True, screen=size)[pass_.name]
+    return executor.run_image(pass_.name, {pass_.inputs[0]: image}, params, None, size)

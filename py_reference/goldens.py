@@ -41,8 +41,10 @@ GOLDEN_SIZE = (160, 90)
 # rays. The second draws the fog through the froxel grid and keeps what differs (its
 # atlases, and the fog and composite under other names); the third and the fourth the
 # fog in spans and at epipolar samples (whose sun's shadow rows, holding 1e30 where no
-# occluder is, are checked through the fog that reads them, as the tiles are).
-GOLDEN_SETTINGS = {"method": "both", "integration": "per_pixel"}
+# occluder is, are checked through the fog that reads them, as the tiles are). The march
+# is at half resolution, so that the upsample is checked: the default (auto) chooses full
+# on a screen this small.
+GOLDEN_SETTINGS = {"method": "both", "integration": "per_pixel", "resolution": "half"}
 GOLDEN_RUNS = (
     (GOLDEN_SETTINGS, None),
     (
@@ -87,7 +89,9 @@ def golden_runs(manifest) -> list[tuple[dict, dict[str, str]]]:
             for stage in ends(manifest):
                 values = _run_values(manifest, settings, stage)
                 passes = pass_graph.passes_for(manifest, stage)
-                params = pass_graph.resolve_params(manifest, passes, values, from_scene_allowed=False)
+                params = pass_graph.resolve_params(
+                    manifest, passes, values, from_scene_allowed=False, screen=GOLDEN_SIZE
+                )
                 for pass_ in pass_graph.passes_for(manifest, stage, params):
                     if pass_.size is None:
                         kept.update({slot: slot for slot in pass_.outputs})

@@ -10,6 +10,7 @@ import numpy as np
 from .errors import HarnessError
 from .froxel_grid import check_grid
 from .manifest import Manifest
+from .pass_graph import choose_by_rays
 from .scene import Scene
 from .shadow_rows import rows_problem
 from .sizes import ceil_div, reduced
@@ -34,6 +35,13 @@ def _free_size(manifest: Manifest, slot: str) -> bool:
         slot in p.outputs and (p.size is not None or p.output_divisor or p.grid or p.tiles_of or p.rows_of)
         for p in manifest.passes.values()
     )
+
+
+def screen_of(manifest: Manifest, pass_, inputs: dict[str, np.ndarray]) -> tuple[int, int] | None:
+    """The full-resolution size of a pass's given inputs (those not of their own size):
+    the first one's, or None where none is given. run_image_pass checks that they agree."""
+    sized = [inputs[s] for s in pass_.inputs if s in inputs and not _free_size(manifest, s)]
+    return tuple(sized[0].shape[1::-1]) if sized else None
 
 
 def run_image_pass(
@@ -98,6 +106,7 @@ def run_image_pass(
     if not sizes:
         raise HarnessError(f"pass {pass_name} needs at least one of {', '.join(pass_.inputs)}")
     width, height = next(iter(sizes.values()))
+    params = choose_by_rays(manifest, params, (width, height))  # e.g. resolution auto, for a pass run alone
     for slot in pass_.inputs:
         known = pass_.input_divisor(slot, params)
         if slot in inputs and known is not None:

@@ -20,7 +20,7 @@ from .froxel_grid import GRID_ROLES
 from .json_file import read_json
 from .manifest_shape import shape_problem
 from .params import SEQUENCE, VECTOR_SIZES, Param, shown
-from .pass_spec import LINES_DIVISOR_DEFINE, OUTPUT_DIVISOR_DEFINE, Pass, Program, input_divisor_define
+from .pass_spec import LINES_DIVISOR_DEFINE, OUTPUT_DIVISOR_DEFINE, ByRays, Pass, Program, input_divisor_define
 
 __all__ = ["SEQUENCE", "VECTOR_SIZES", "Manifest", "Param", "Pass", "Program", "load_manifest", "shown"]
 
@@ -136,6 +136,27 @@ def _output_divisor(name: str, spec: dict, raw: dict) -> dict | None:
     return other
 
 
+def _by_rays(where: str, divisor: dict | None, params: dict[str, Param]) -> ByRays | None:
+    """The output divisor's by_rays rule, checked: an option of the pass's own parameter
+    that names no divisor, standing for divisors that are its values."""
+    rule = (divisor or {}).get("by_rays")
+    if rule is None:
+        return None
+    param = params.get(divisor["param"])
+    values = divisor["values"]
+    if param is None or param.type != "enum" or rule["option"] not in param.options or rule["option"] in values:
+        raise HarnessError(
+            f"{where}: output_divisor's by_rays option must be an option of its own parameter "
+            f"{divisor['param']} that names no divisor"
+        )
+    if not set(rule["choices"]) <= set(values):
+        raise HarnessError(f"{where}: output_divisor's by_rays choices must be among its values")
+    missing = [o for o in param.options if o not in values and o != rule["option"]]
+    if missing:
+        raise HarnessError(f"{where}: output_divisor has no value for {', '.join(missing)}")
+    return ByRays(divisor["param"], rule["option"], rule["least_rays"], tuple(rule["choices"]), dict(values))
+
+
 def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, folder: Path, params: dict) -> Pass:
     """One pass, typed, with the rules that tie it to the rest of the manifest checked."""
     where = f"manifest: pass {name}"
@@ -205,6 +226,7 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         input_when=input_when or None,
         output_divisor=(divisor["param"], divisor["values"]) if divisor else None,
         divisor_only_when=_condition(divisor.get("only_when")) or None if divisor else None,
+        by_rays=_by_rays(where, spec.get("output_divisor"), params),
         history=spec.get("history"),
         held_view_history="held_view_history" in spec,
         light_history="light_history" in spec,

@@ -48,11 +48,17 @@ def passes_for(manifest: Manifest, slot: str, params: dict[str, dict] | None = N
 
 
 def resolve_params(
-    manifest: Manifest, passes: list[Pass], overrides: dict[str, Any], from_scene_allowed: bool
+    manifest: Manifest,
+    passes: list[Pass],
+    overrides: dict[str, Any],
+    from_scene_allowed: bool,
+    screen: tuple[int, int] | None,
 ) -> dict[str, dict[str, Any]]:
     """Manifest defaults of each pass with the user's checked overrides on top. A pass
     that reads another's parameters (reads_params_of) gets that pass's values too, and
-    every pass gets the sequence's (frame)."""
+    every pass gets the sequence's (frame). An option chosen by the screen (by_rays: the
+    march's resolution auto) becomes its choice for `screen`, the full-resolution size
+    (None: not known here, and such an option is refused)."""
     shared = {other for p in passes for other, _ in p.reads_params_of}
     own = [p.name for p in passes] + sorted(shared)
     resolved = {name: {n: p.default for n, p in manifest.passes[name].params.items()} for name in own}
@@ -69,6 +75,7 @@ def resolve_params(
             )
         checked = param.parse(value) if isinstance(value, str) else param.check(value)
         (sequence if param.pass_name == SEQUENCE else resolved[param.pass_name])[name] = checked
+    resolved = {name: choose_by_rays(manifest, values, screen) for name, values in resolved.items()}
     return {
         p.name: {
             **sequence,
@@ -77,6 +84,25 @@ def resolve_params(
         }
         for p in passes
     }
+
+
+def choose_by_rays(manifest: Manifest, values: dict[str, Any], screen: tuple[int, int] | None) -> dict[str, Any]:
+    """The values with every option that the screen chooses (an output divisor's by_rays:
+    the march's resolution auto) replaced by its choice for a full-resolution screen of
+    this size (ByRays.choice); None, where the size is not known, refuses such an option.
+    The twin of chooseByRays in site/src/core/pass_graph.js."""
+    chosen = values
+    for pass_ in manifest.passes.values():
+        rule = pass_.by_rays
+        if rule is None or values.get(rule.param) != rule.option:
+            continue
+        if screen is None:
+            raise HarnessError(
+                f"parameter {rule.param}: {rule.option} is chosen by the screen's size, which is not known here; "
+                f"give one of {', '.join(rule.choices)}"
+            )
+        chosen = dict(chosen, **{rule.param: rule.choice(screen)})
+    return chosen
 
 
 def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, params: dict):

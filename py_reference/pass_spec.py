@@ -23,6 +23,29 @@ class Program:
 
 
 @dataclass(frozen=True)
+class ByRays:
+    """An option of an output divisor's parameter that is no divisor of its own (the
+    manifest's by_rays): on a given screen it stands for the first of `choices` whose grid
+    of rays has at least `least_rays` of them, else the last (the march's resolution auto:
+    half, or full on a screen too small for half). Its twin is chooseByRays in
+    site/src/core/manifest.js."""
+
+    param: str
+    option: str
+    least_rays: int
+    choices: tuple[str, ...]
+    divisors: dict[str, int]  # the output divisor's values
+
+    def choice(self, screen: tuple[int, int]) -> str:
+        """The option `option` stands for on a screen of this size."""
+        for choice in self.choices:
+            width, height = reduced(screen, self.divisors[choice])
+            if width * height >= self.least_rays:
+                return choice
+        return self.choices[-1]
+
+
+@dataclass(frozen=True)
 class Pass:
     name: str
     kind: str
@@ -37,6 +60,7 @@ class Pass:
     input_when: dict[str, dict[str, tuple[str, ...]]] | None = None  # slot -> {param: values}
     output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
     divisor_only_when: dict[str, tuple[str, ...]] | None = None  # output_divisor's only_when: else 1
+    by_rays: ByRays | None = None  # output_divisor's by_rays, on the pass that owns its parameter
     history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
     held_view_history: bool = False  # its history is of the same view: carried only while camera and sun hold
     light_history: bool = False  # its history is of the same lights: carried only while sun and spot hold
@@ -100,7 +124,7 @@ class Pass:
         if self.divisor_only_when and not holds(self.divisor_only_when, params):
             return 1  # e.g. a froxel grid, read at full resolution
         name, values = self.output_divisor
-        return values[params[name]]
+        return divisor_value(name, values, params)
 
     def lines_divisor_of(self, params: dict) -> int:
         """A rows_of pass: the divisor of the march whose lines its rows follow."""
@@ -155,7 +179,17 @@ def _divisor(divisor: tuple[str, dict[str, int], dict | None], params: dict) -> 
     """Another pass's output divisor (param, value -> divisor, only_when) for these values:
     1 where its only_when does not hold (e.g. the march's under a froxel grid)."""
     name, values, only_when = divisor
-    return 1 if only_when and not holds(only_when, params) else values[params[name]]
+    return 1 if only_when and not holds(only_when, params) else divisor_value(name, values, params)
+
+
+def divisor_value(name: str, values: dict[str, int], params: dict) -> int:
+    """The divisor that parameter `name`'s value names; a HarnessError for an option the
+    screen chooses (resolution auto), which resolve_params replaces first (the message
+    is outputDivisor's in site/src/core/manifest.js)."""
+    value = params[name]
+    if value not in values:
+        raise HarnessError(f"parameter {name}: {shown(value)} names no divisor; the screen's size chooses one")
+    return values[value]
 
 
 def input_divisor_define(slot: str) -> str:

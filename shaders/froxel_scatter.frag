@@ -11,7 +11,7 @@
 // With froxel_history on, the froxel's history is read where its centre fell in the
 // previous frame's grid and blended in, so that the jittered samples of many frames
 // average within the froxel; a centre that was outside that grid starts again, and one
-// that moved by a froxel or more keeps none of it (FROXEL_HISTORY_MOTION).
+// that moved FROXEL_HISTORY_MOTION froxels or more keeps none of it.
 #include "lib/froxel_sample.glsl"
 #include "lib/view_ray.glsl"
 #include "lib/fog_density.glsl"

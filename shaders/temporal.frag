@@ -1,19 +1,14 @@
-// Temporal accumulation of the ray-marched light: each frame jitters its march anew, and
-// this pass blends the frame into the history of earlier ones, reprojected with the
-// previous frame's camera. The history is clamped to the range of this frame's 3x3
-// neighbourhood first, so that light that is no longer there (ghosts of moved edges)
-// cannot linger. Without a valid history (the first frame, a camera cut) it passes the
-// frame through.
-#include "lib/view_ray.glsl"
+// Temporal accumulation of the ray-marched light on a held view: each frame jitters its
+// march anew, and this pass blends the frame into the history of the earlier frames of
+// the same view (the manifest's held_view_history: a runtime starts it again whenever the
+// camera or a light moved), so that the jitter averages out. A held view needs no
+// reprojection: the history is read at the pixel itself, clamped first to the range of
+// this frame's 3x3 neighbourhood, so that light a changed setting took away (a slider
+// moved on a held view) cannot linger. Without a valid history (the first frame, a cut,
+// a view that moved) it passes the frame through.
 
 uniform sampler2D volumetric_frame;
 uniform sampler2D history;
-uniform sampler2D depth;
-uniform mat4 projectionMatrixInverse;
-uniform mat4 cameraMatrixWorld;
-uniform vec3 cameraPosition;
-uniform mat4 previousViewMatrix;
-uniform mat4 previousProjectionMatrix;
 uniform int historyValid;
 // Option, compiled in (see shaders/README.md): TEMPORAL.
 uniform float temporal_blend;
@@ -28,17 +23,6 @@ void main() {
         fragColor = current;
         return;
     }
-    // Where this pixel's surface (or, for the sky, its direction) was a frame ago.
-    vec2 uv = gl_FragCoord.xy / vec2(size);
-    vec3 direction = viewRayDirection(uv, projectionMatrixInverse, cameraMatrixWorld);
-    float d = texelFetch(depth, pixel, 0).r;
-    vec4 world = d > 0.0 ? vec4(cameraPosition + d * direction, 1.0) : vec4(direction, 0.0);
-    vec4 clip = previousProjectionMatrix * (previousViewMatrix * world);
-    vec2 previousUv = clip.xy / clip.w * 0.5 + 0.5;
-    if (clip.w <= 0.0 || any(lessThan(previousUv, vec2(0.0))) || any(greaterThan(previousUv, vec2(1.0)))) {
-        fragColor = current;  // nothing was seen there last frame
-        return;
-    }
     vec4 low = current;
     vec4 high = current;
     for (int dy = -1; dy <= 1; ++dy) {
@@ -48,6 +32,6 @@ void main() {
             high = max(high, n);
         }
     }
-    vec4 previous = clamp(texture(history, previousUv), low, high);
+    vec4 previous = clamp(texelFetch(history, pixel, 0), low, high);
     fragColor = mix(previous, current, temporal_blend);
 }

@@ -89,6 +89,16 @@ def test_the_ray_marching_demo_opens_with_the_integration_the_article_says():
     assert re.search(r'<code id="integration-default">integration</code> <code>spans</code>', ARTICLE)
 
 
+def test_the_march_resolution_is_auto_by_the_rule_the_article_states():
+    """#spans and the demo's hint: resolution auto keeps half only where it leaves as many
+    rays as half of 640x360 has, else full (the manifest's output_divisor by_rays)."""
+    rule = MANIFEST.get_pass("volumetric").by_rays
+    assert DEFAULTS["resolution"] == rule.option == "auto" and rule.choices == ("half", "full")
+    assert rule.least_rays == (640 // 2) * (360 // 2)
+    assert "<code>auto</code> keeps half only where it leaves as many rays as half of 640×360 has" in ARTICLE
+    assert '<code id="resolution-default">resolution</code> <code>auto</code> is half, or full' in ARTICLE
+
+
 def test_no_sentence_of_the_step_integral_loses_a_digit_it_keeps():
     """#step-integral: 6e-8 / 1e-3 = 6e-5: three digits lost, about four kept (issue 23, item 4)."""
     assert re.search(

@@ -467,6 +467,29 @@ def test_the_orbit_figures_say_where_a_history_is_better_and_by_how_much():
     assert figures["froxel_history_worse_on"] == (
         "the forest (0.028 / 0.14 against 0.029 / 0.13) and the window wall (0.0303 / 0.119 against 0.0282 / 0.114)"
     )
-    assert figures["per_pixel_history_worse"] == "3"
+    assert figures["per_pixel_history_ratio"] == "3"
+    assert figures["per_pixel_history_worse_on"] == "the window wall (0.06 / 0.3 against 0.02 / 0.1)"
+    assert figures["histories_no_worse_on"] == "no scene"  # the per-pixel one has the window wall only, the grid's not
     assert (figures["frames"], figures["size"], figures["degrees"]) == ("12", "320x180", "1")
     assert orbit_figures([])["froxel_history_better_on"] == "not measured"
+
+
+def test_a_history_within_even_of_none_is_neither_better_nor_worse():
+    """orbit_study.EVEN: a history a hair from none (the grid's under the orbit, which keeps
+    only froxels that hardly moved) is even with it, whichever side it lies on."""
+    from py_reference.bench.orbit_study import EVEN, FROXEL_PAIR, PER_PIXEL_PAIR, orbit_figures
+
+    rows = []
+    for scene, share in (("Colonnade", 1 + EVEN / 3), ("Forest", 1 - EVEN / 3)):
+        rows += [
+            _orbit_row(scene, FROXEL_PAIR[0], 0.02 * share, 0.1 * share),
+            _orbit_row(scene, FROXEL_PAIR[1], 0.02, 0.1),
+        ]
+        rows += [_orbit_row(scene, PER_PIXEL_PAIR[0], 0.03, 0.2), _orbit_row(scene, PER_PIXEL_PAIR[1], 0.03, 0.2)]
+    rows.append(_orbit_row("Window wall", FROXEL_PAIR[0], 0.02 * (1 + 2 * EVEN), 0.1))
+    rows.append(_orbit_row("Window wall", FROXEL_PAIR[1], 0.02, 0.1))
+    figures = orbit_figures(rows)
+    assert figures["froxel_history_better_on"] == "no scene"
+    assert figures["froxel_history_worse_on"].startswith("the window wall (")
+    assert figures["histories_no_worse_on"] == "the colonnade and the forest"
+    assert figures["per_pixel_history_ratio"] == "1"

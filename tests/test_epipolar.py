@@ -177,11 +177,16 @@ def test_no_march_depth_is_drawn_under_epipolar_integration(gl):
     planner draws no march_depth pass for them or for the unwarp."""
     from test_skipping import Recording
 
+    half = {"resolution": "half"}  # at full resolution a grid of rays needs no march_depth either
     recording = Recording(gl)
-    frame_loop.render_slots(recording, shipped_scene("colonnade"), (64, 36), "volumetric", {"integration": "epipolar"})
+    frame_loop.render_slots(
+        recording, shipped_scene("colonnade"), (64, 36), "volumetric", {"integration": "epipolar", **half}
+    )
     assert "march_depth" not in recording.ran and "volumetric_upsample" in recording.ran
     recording = Recording(gl)
-    frame_loop.render_slots(recording, shipped_scene("colonnade"), (64, 36), "volumetric", {"integration": "spans"})
+    frame_loop.render_slots(
+        recording, shipped_scene("colonnade"), (64, 36), "volumetric", {"integration": "spans", **half}
+    )
     assert "march_depth" in recording.ran
 
 
@@ -199,7 +204,8 @@ def test_what_lies_behind_is_dimmed_by_the_unwarped_density(gl):
         return fog_transmittance(frame_loop.render(gl, scene, SIZE, "volumetric", dict(coloured, **values)), extinction)
 
     exact = behind({"integration": "spans", "resolution": "full"})
-    epipolar, grid = behind({"integration": "epipolar"}), behind({"integration": "spans"})
+    half = {"resolution": "half"}  # the docstring's rays (auto chooses full at this size)
+    epipolar, grid = behind({"integration": "epipolar", **half}), behind({"integration": "spans", **half})
     assert np.ptp(epipolar, axis=-1).max() > 0.05, "the channels should be dimmed differently"
     apart, grid_apart = np.abs(epipolar - exact), np.abs(grid - exact)
     assert np.median(apart) <= np.median(grid_apart) and np.percentile(apart, 99) <= 1.2 * np.percentile(grid_apart, 99)

@@ -113,7 +113,9 @@ def python_records(name):
     stage, frames_ = _frames(name)
     records, previous = [], None
     for scene, values, view, same_shot, _, i in frames_:
-        params = resolve_params(MANIFEST, passes_for(MANIFEST, stage), dict(values, frame=i), from_scene_allowed=False)
+        params = resolve_params(
+            MANIFEST, passes_for(MANIFEST, stage), dict(values, frame=i), from_scene_allowed=False, screen=SIZE
+        )
         order, constants = plan(MANIFEST, scene, SIZE, stage, params)
         previous = frames.frame_record(
             MANIFEST, stage, params, [p.name for p in order], constants, view, previous, i, same_shot
@@ -139,6 +141,7 @@ def js_records():
             {
                 "call": "frames",
                 "stage": stage,
+                "screen": list(SIZE),
                 "frames": [
                     {"values": values, "light": light, "view": view, "sameShot": same_shot}
                     for _, values, view, same_shot, light, _ in frames_
@@ -210,8 +213,9 @@ def test_kept_maps_and_grids_only_while_what_they_depend_on_holds():
 def test_a_history_of_the_lights_starts_again_when_a_light_moves():
     """The fog's histories (the manifest's light_history: the temporal pass's, the froxel
     grid's) hold the light of one sun: the frame after the sun moved reads neither, the
-    frames around it do, and the held view's mean (held_view_history) starts again with
-    them. Decided in frames.* alone: the ray-marching demo no longer cuts on a sun move."""
+    frames around it do, and the held views' histories (held_view_history: the composite's
+    mean, the temporal pass's) start again with them, and with any move of the camera.
+    Decided in frames.* alone: the ray-marching demo no longer cuts on a sun move."""
 
     def history_inputs(name, pass_name):
         out = []
@@ -222,6 +226,7 @@ def test_a_history_of_the_lights_starts_again_when_a_light_moves():
 
     assert history_inputs("the sun moves under the per-pixel history", "temporal") == [False, True, False, True]
     assert history_inputs("the sun moves at frame 2", "froxel_scatter") == [False, True, False, True]
-    assert history_inputs("camera moving every frame", "temporal") == [False, True, True, True]  # reprojected
+    # The per-pixel history is of a held view too (held_view_history), as the composite's.
+    assert history_inputs("camera moving every frame", "temporal") == [False, False, False, False]
     assert history_inputs("held view, fog and rays with histories", "composite") == [False, True, True, True]
     assert history_inputs("camera moving every frame", "composite") == [False, False, False, False]

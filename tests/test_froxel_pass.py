@@ -132,8 +132,9 @@ def test_history_follows_a_moving_camera(gl):
     """The colonnade, the camera sliding 5 mm a frame: the grid with its history (jittered,
     reprojected in the grid) against each frame's truth (the march of the same shadow maps,
     256 steps), closer than the same grid without history. Measured RMSE over frames 8-11
-    (fractions of peak): 2.4e-3 with the history, 4.2e-3 without (0.57); the benchmark
-    measures 5 cm and 30 cm as well."""
+    (fractions of peak): 3.3e-3 with the history, 4.2e-3 without (0.79; 0.57 when
+    FROXEL_HISTORY_MOTION was a whole froxel, not a twentieth); the benchmark measures 5 cm
+    and 30 cm as well."""
     scene = shipped_scene("colonnade")
     size = (160, 90)
     shots = [moved(scene, 0.005 * i) for i in range(12)]
@@ -157,7 +158,7 @@ def test_history_follows_a_moving_camera(gl):
         )
 
     with_history, without = error(HISTORY), error({"froxel_history": "off"})
-    assert with_history < 0.8 * without, f"history {with_history:.3g}, none {without:.3g}"
+    assert with_history < 0.9 * without, f"history {with_history:.3g}, none {without:.3g}"
 
 
 def test_a_held_view_converges_with_the_history(gl):

@@ -17,18 +17,33 @@ from py_reference.errors import HarnessError
 from py_reference.gl_passes import GLPasses
 from py_reference.glsl_include import build_source, flatten
 from py_reference.manifest import load_manifest
+from py_reference.pass_graph import choose_by_rays
 from py_reference.paths import SHADERS_DIR
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
+# A program is compiled for a screen: an option the screen chooses (resolution auto) is
+# compiled as its choice there, here the benchmark's smaller size (half); its other
+# choices are options of their own below.
+SCREEN = (640, 360)
+
+
+def settled(values: dict) -> dict:
+    return choose_by_rays(MANIFEST, values, SCREEN)
+
+
+def defaults(pass_name: str) -> dict:
+    return settled(MANIFEST.defaults(pass_name))
 
 
 def option_values(pass_) -> list[tuple[str, dict]]:
     """(label, values): the defaults, then each enum option alone."""
-    defaults = MANIFEST.defaults(pass_.name)
-    variants = [("defaults", defaults)]
+    default = defaults(pass_.name)
+    variants = [("defaults", default)]
     for name, param in pass_.all_params.items():
         if param.type == "enum":
-            variants += [(f"{name}={o}", dict(defaults, **{name: o})) for o in param.options if o != param.default]
+            variants += [
+                (f"{name}={o}", settled(dict(default, **{name: o}))) for o in param.options if o != param.default
+            ]
     return variants
 
 
@@ -106,18 +121,18 @@ def test_every_parameter_reaches_a_shader(gl, pass_name):
     (reads_params_of: the froxel grid's passes read the fog's) count."""
     pass_ = MANIFEST.passes[pass_name]
     readers = [pass_] + [p for p in MANIFEST.passes.values() if pass_name in dict(p.reads_params_of)]
-    defaults = MANIFEST.defaults(pass_name)
+    default = defaults(pass_name)
     # A uniform may serve one option only (accumulate_frames, with accumulate on): the
     # programs at the defaults and with each option alone.
-    values = [defaults] + [
-        dict(defaults, **{name: option}) for name, p in pass_.params.items() if p.type == "enum" for option in p.options
+    values = [default] + [
+        dict(default, **{name: option}) for name, p in pass_.params.items() if p.type == "enum" for option in p.options
     ]
     active = {
         name
         for v in values
         for reader in readers
         for role in reader.programs
-        for name in gl.program(reader.name, role, dict(MANIFEST.defaults(reader.name), **v))
+        for name in gl.program(reader.name, role, settled(dict(MANIFEST.defaults(reader.name), **v)))
     }
     uniforms = {name for name, p in pass_.params.items() if p.type != "enum"}
     assert uniforms <= active, f"unused: {uniforms - active}"

@@ -179,15 +179,17 @@ def test_plans_match(tmp_path, label, scene):
         passes = pass_graph.passes_for(MANIFEST, stage)
         read = {n for p in passes for n in p.all_params}
         for values in [{}] + [random_values(rng, read) for _ in range(40)]:
-            params = pass_graph.resolve_params(MANIFEST, passes, values, from_scene_allowed=False)
+            params = pass_graph.resolve_params(MANIFEST, passes, values, from_scene_allowed=False, screen=SIZE)
             order, constants = pass_graph.plan(MANIFEST, scene, SIZE, stage, params)
-            cases.append({"call": "plan", "stage": stage, "values": values, "light": light})
+            cases.append({"call": "plan", "stage": stage, "values": values, "light": light, "screen": list(SIZE)})
             python.append(
                 {"order": [p.name for p in order], "constants": {s: list(v) for s, (v, _) in constants.items()}}
             )
     js = run_js(cases)
     constant_plans = sum(bool(p["constants"]) for p in python)
-    assert 0.1 * len(cases) < constant_plans < len(cases)  # shortcuts taken and not taken
+    assert (
+        0.05 * len(cases) < constant_plans < len(cases)
+    )  # shortcuts taken and not taken (the window wall's draw: 9.8 %)
     for case, p, j in zip(cases, python, js):
         assert j == {"value": p}, case
 

@@ -61,7 +61,7 @@ def test_site_and_harness_plan_alike(chromium, site_origin, tmp_path, name, raw)
     assert len(site) == len(cases) > 80  # every stage, each with the variants of the passes it runs
     for (stage, values), js in zip(cases, site):
         params = pass_graph.resolve_params(
-            MANIFEST, pass_graph.passes_for(MANIFEST, stage), values, from_scene_allowed=False
+            MANIFEST, pass_graph.passes_for(MANIFEST, stage), values, from_scene_allowed=False, screen=SIZE
         )
         order, constants = pass_graph.plan(MANIFEST, scene, SIZE, stage, params)
         where = f"{name}, {stage}, {values}"

@@ -9,7 +9,11 @@ import pytest
 from image_checks import assert_informative
 from site_page import OpenedPage
 
+from py_reference.manifest import load_manifest
+from py_reference.paths import SHADERS_DIR
+
 RAYMARCH = "#raymarch .demo-view"
+MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +43,13 @@ def change(demo, name, value):
 def test_draws_with_its_frame_time(demo):
     demo.page.wait_for_function("Number(document.querySelector('#raymarch').dataset.frameMs) > 0")
     assert_informative(demo.canvas("#raymarch canvas"), "ray-marching demo")
-    assert "ms" in demo.page.locator("#raymarch .status").inner_text()
+    status = demo.page.locator("#raymarch .status").inner_text()
+    assert "ms" in status
+    # Its resolution auto chose as the harness would for its drawing buffer's size.
+    size = tuple(demo.page.eval_on_selector("#raymarch canvas", "c => [c.width, c.height]"))
+    chosen = MANIFEST.get_pass("volumetric").by_rays.choice(size)
+    assert demo.page.eval_on_selector("#raymarch", "r => r.dataset.marchResolution") == chosen, size
+    assert f"marched at {chosen} resolution (auto)" in status, status
     demo.screenshot("#raymarch", "raymarch")
 
 
@@ -48,7 +58,8 @@ def test_each_optimisation_changes_the_picture(demo):
     # It goes on last, over jittered frames (a history of identical frames blends to the
     # same picture), and off again, so that the views below draw one frame each.
     before = demo.canvas("#raymarch canvas")
-    changes = (("jitter", "none"), ("upsample", "bilinear"), ("resolution", "full"), ("jitter", "blue_noise"))
+    # resolution quarter: auto is half or full by the canvas's size, and quarter is neither.
+    changes = (("jitter", "none"), ("upsample", "bilinear"), ("resolution", "quarter"), ("jitter", "blue_noise"))
     for name, value in changes + (("temporal", "on"), ("temporal", "off")):
         after = change(demo, name, value)
         assert np.abs(after - before).max() > 1 / 255, f"{name}={value} changed nothing"

@@ -169,7 +169,9 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     recording = Recording(gl)
     slots = frame_loop.render_slots(recording, window_wall, SIZE, "volumetric", values)
     assert recording.ran == ["depth", "sun_shadow", "spot_shadow", "volumetric"]
-    params = pass_graph.resolve_params(gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False)
+    params = pass_graph.resolve_params(
+        gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False, SIZE
+    )
     raw = slots["volumetric_raw"]
     maps = {k: slots[k] for k in ("depth", "march_depth")}
     upsampled = image_pass.run_image_pass(

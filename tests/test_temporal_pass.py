@@ -1,5 +1,5 @@
-"""Temporal accumulation: against its reference, toward the ground truth on a held
-camera, and a camera cut that leaves no trace of the old view."""
+"""Temporal accumulation on a held view: against its reference, toward the ground truth,
+and a moved view, a moved sun or a camera cut that leaves no trace of the old one."""
 
 from __future__ import annotations
 
@@ -29,24 +29,18 @@ def moved(scene, dx):
 
 
 def test_shader_matches_reference(gl, ref, colonnade):
-    shots = [moved(colonnade, 0.0), moved(colonnade, 0.1)]
-    frames = frame_loop.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
+    # Two jittered frames of a held view: the second reads the first as its history.
+    frames = frame_loop.render_sequence(gl, [colonnade] * 2, SIZE, "volumetric", FEW_STEPS)
     last, before = frames[-1], frames[0]
-    bindings = {
-        "previousViewMatrix": shots[0].view(),
-        "previousProjectionMatrix": shots[0].projection(*SIZE),
-        "historyValid": 1,
-    }
-    inputs = {"volumetric_frame": last["volumetric_frame"], "history": before["volumetric"], "depth": last["depth"]}
-    expected = image_pass.run_image_pass(
-        ref, "temporal", inputs, dict(gl.manifest.defaults("temporal"), temporal="on"), shots[1], bindings
-    )
+    inputs = {"volumetric_frame": last["volumetric_frame"], "history": before["volumetric"]}
+    values = dict(gl.manifest.defaults("temporal"), temporal="on")
+    expected = image_pass.run_image_pass(ref, "temporal", inputs, values, colonnade, {"historyValid": 1})
     assert_informative(expected, "temporal reference")
-    # Reprojection, a bilinear history tap, clamp and blend in float32: measured 2.6e-6 of
-    # the light's peak; the density integral in alpha against its own peak (metres).
+    # A clamp and a blend in float32, against float64: measured 5.5e-8 of the light's peak
+    # (a unit or so in the last place), 3.2e-8 of the density integral's in alpha (metres).
     error = np.abs(last["volumetric"] - expected)
-    assert error[..., :3].max() <= 1e-5 * peak(expected)
-    assert error[..., 3].max() <= 1e-5 * np.abs(expected[..., 3]).max()
+    assert error[..., :3].max() <= 1e-6 * peak(expected)
+    assert error[..., 3].max() <= 1e-6 * np.abs(expected[..., 3]).max()
     assert np.abs(last["volumetric"] - last["volumetric_frame"]).max() > 1e-3 * peak(expected), "history had no effect"
 
 
@@ -66,17 +60,26 @@ def test_accumulated_jitter_approaches_the_ground_truth(gl, colonnade):
     assert accumulated < 0.25 * single and accumulated < dense, (single, dense, accumulated)
 
 
-def test_accumulation_on_a_short_camera_path(gl, colonnade):
-    """32 frames sliding 5 mm each: still well under one frame's error, though above the
-    held camera's. Measured RMSE: 2.5e-2 one frame, 1.1e-2 accumulated. (Reprojecting
-    in-scattered light by the surface depth is only approximate: shafts float in front
-    of the surfaces; see the note on the issue.)"""
-    shots = [moved(colonnade, 0.005 * (i - 31)) for i in range(32)]
-    params = dict(gl.manifest.defaults("volumetric"), jitter="none", resolution="full")
-    truth = ground_truth(shots[-1], SIZE, params, gl.manifest.constants, steps=256)
-    error = lambda image: float(np.sqrt(((image - truth)[..., :3] ** 2).mean())) / peak(truth)  # noqa: E731
-    frames = frame_loop.render_sequence(gl, shots, SIZE, "volumetric", FEW_STEPS)
-    assert error(frames[-1]["volumetric"]) < 0.6 * error(frames[-1]["volumetric_frame"])
+@pytest.mark.parametrize(
+    "label, shots",
+    [
+        ("the eye slid 5 mm", lambda scene: [scene, moved(scene, 0.005)]),
+        (
+            "the view turned about the eye",
+            lambda scene: [scene, dataclasses.replace(scene, camera_target=scene.camera_target + (0.05, 0.0, 0.0))],
+        ),
+    ],
+)
+def test_a_view_that_moved_starts_its_history_again(gl, colonnade, label, shots):
+    """The history is of a held view (the manifest's held_view_history): a pixel's light
+    was gathered along its whole ray, which no reprojection by one depth follows (the
+    manifest says what that cost under each motion tried). On the frame after any move
+    the output is that frame alone, as after a cut; the next held frame blends again."""
+    moving = shots(colonnade)
+    frames = frame_loop.render_sequence(gl, moving + [moving[-1]], SIZE, "volumetric", FEW_STEPS)
+    assert_informative(frames[1]["volumetric"], label)
+    np.testing.assert_array_equal(frames[1]["volumetric"], frames[1]["volumetric_frame"])
+    assert np.abs(frames[2]["volumetric"] - frames[2]["volumetric_frame"]).max() > 1e-3 * peak(frames[2]["volumetric"])
 
 
 def test_camera_cut_leaves_no_trace(gl, colonnade, tmp_path):
@@ -107,15 +110,11 @@ def test_temporal_off_passes_the_frame_through(gl, colonnade):
     history that differs everywhere, TEMPORAL off returns this frame exactly, and on
     blends the history in."""
     frames = frame_loop.render_sequence(gl, [colonnade] * 2, SIZE, "volumetric", FEW_STEPS)
-    bindings = {
-        "previousViewMatrix": colonnade.view(),
-        "previousProjectionMatrix": colonnade.projection(*SIZE),
-        "historyValid": 1,
-    }
+    bindings = {"historyValid": 1}
     frame = frames[-1]["volumetric_frame"]
     history = frame[..., :3].max() - frame  # a history unlike the frame at every pixel
     history[..., 3] = 1.0
-    inputs = {"volumetric_frame": frame, "history": history, "depth": frames[-1]["depth"]}
+    inputs = {"volumetric_frame": frame, "history": history}
     values = gl.manifest.defaults("temporal")
     off = image_pass.run_image_pass(gl, "temporal", inputs, dict(values, temporal="off"), colonnade, bindings)
     on = image_pass.run_image_pass(gl, "temporal", inputs, dict(values, temporal="on"), colonnade, bindings)

@@ -394,7 +394,7 @@ def test_bilateral_upsample_keeps_fog_off_foreground_edges(gl, scene):
     assert edges.mean() > 0.01
     errors = {}
     for mode in ("bilateral", "bilinear"):
-        half = frame_loop.render(gl, scene, size, "volumetric", {**common, "upsample": mode})
+        half = frame_loop.render(gl, scene, size, "volumetric", {**common, "upsample": mode, "resolution": "half"})
         errors[mode] = float(np.sqrt(((half - full["volumetric"])[..., :3][edges] ** 2).mean()))
     assert errors["bilateral"] < errors["bilinear"], errors
 

@@ -213,7 +213,7 @@ def _froxel(results: dict) -> dict:
     for r in study["moving_camera"]:
         moving.setdefault(r["step_m"], {})[r["method"]] = r["rmse"]
     worse = [
-        rows["per-pixel march + its history (surface reprojection)"] / rows["per-pixel march, no history"]
+        rows["per-pixel march + its history"] / rows["per-pixel march, jittered, no history"]
         for rows in moving.values()
     ]
     steps = sorted(moving)

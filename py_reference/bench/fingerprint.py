@@ -5,8 +5,9 @@ to every digit), so a later run whose sources are all the same may take them fro
 (`bench --errors-from`) and only time; a run with any source changed refuses them. The
 modules that cannot change an error are left out: those that only read finished records
 (the tables, plot, figures, targets, verify and compare), those that only time (the
-clock, the pairing, the timing of a group, the CPU share, the tap calibration, the busy core) and this
-bookkeeping (this file, the command line), so that mending a report or the timing keeps
+clock, the pairing, the timing of a group, the CPU share, the tap calibration, the busy core), the
+moving-camera study (bench-orbit's, which no case of bench runs) and this bookkeeping (this file, the
+command line), so that mending a report or the timing keeps
 a run's errors usable, and a run's own timing is what a second run checks."""
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ CANNOT_CHANGE_AN_ERROR = frozenset(
         for name in (
             *("report", "report_markdown", "report_plot", "figures", "targets", "pareto", "compare", "verify"),
             *("clock", "pairing", "timing", "cpu_share", "calibration", "busy_core", "skips"),
+            "orbit_study",  # bench-orbit's own study, a command of its own: no case of bench runs it
             "fingerprint",
         )
     ]

@@ -144,7 +144,8 @@ def moving_camera(
         "froxel grid, jittered, no history": {"integration": "froxel", "froxel_history": "off"},
         "froxel grid + its history": {"integration": "froxel", "froxel_history": "on"},
         "per-pixel march, no history": {**PER_PIXEL, "temporal": "off", "jitter": "none"},
-        "per-pixel march + its history (surface reprojection)": {**PER_PIXEL},
+        "per-pixel march, jittered, no history": {**PER_PIXEL, "temporal": "off"},
+        "per-pixel march + its history": {**PER_PIXEL, "temporal": "on"},
     }
     truth_values = {
         "integration": "per_pixel",

@@ -136,7 +136,7 @@ def graph_steps(
     stage's texture gets, unless a history carries it."""
     manifest = gl.manifest
     params = resolve_params(
-        manifest, passes_for(manifest, stage), dict(overrides, frame=frame), from_scene_allowed=False
+        manifest, passes_for(manifest, stage), dict(overrides, frame=frame), from_scene_allowed=False, screen=size
     )
     order, constants = plan(manifest, scene, size, stage, params)
     keys = frame_loop.view_keys(scene, size)

@@ -14,9 +14,10 @@ import statistics
 
 import numpy as np
 
-from .. import frame_loop
+from .. import frame_loop, pass_graph
 from ..gl_passes import GLPasses
 from ..scene import Scene
+from ..sizes import reduced
 from .march_methods import BASELINE_STEPS
 from .metrics import flip_map, looks_converged
 
@@ -34,9 +35,10 @@ CONVERGED = {
     "temporal": "off",
 }
 # The demo's default (the manifest's), and each method with a history, with it and without.
+DEFAULT = "the demo's default (the manifest's: sun in spans, resolution auto)"
 MARCH = {"integration": "per_pixel", "steps": BASELINE_STEPS, "resolution": "half"}
 METHODS = {
-    "the demo's default (the manifest's: sun in spans)": {},
+    DEFAULT: {},
     "per-pixel march, jittered, no history": {**MARCH, "temporal": "off"},
     "per-pixel march + its history": {**MARCH, "temporal": "on"},
     "froxel grid, no history": {"integration": "froxel", "froxel_history": "off"},
@@ -79,9 +81,16 @@ def orbit(
     for name, values in methods.items():
         drawn = frame_loop.render_sequence(gl, shots, size, "composite", {**values, **fog_alone})
         maps = [flip_map(truths[i], drawn[i]["composite"]) for i in scored]
+        march = pass_graph.resolve_params(
+            gl.manifest, pass_graph.passes_for(gl.manifest, "volumetric"), values, False, screen=size
+        )["volumetric"]
+        width, height = reduced(size, gl.manifest.get_pass("volumetric").divisor(march))
         row = {
             "scene": scene.name,
             "method": name,
+            "integration": march["integration"],
+            "resolution": march["resolution"],  # as drawn: resolution auto's choice at this size
+            "rays": width * height,  # the march's output's pixels (under a froxel grid, a lookup each)
             "flip": statistics.mean(float(m.mean()) for m in maps),
             "flip_p99": statistics.mean(float(np.percentile(m, 99)) for m in maps),
             "frames": frames,
@@ -121,11 +130,31 @@ def _pairs(rows: list[dict], pair: tuple[str, str]) -> list[tuple[dict, dict]]:
     return [(by[(s, pair[0])], by[(s, pair[1])]) for s in scenes if (s, pair[0]) in by and (s, pair[1]) in by]
 
 
+# A history within this share of no history, by FLIP mean and p99 both, is even with it:
+# the article quotes three digits, which cannot tell them apart. (The per-pixel history
+# starts again whenever the view moves, so under the orbit it is none; the grid's drops
+# what moved FROXEL_HISTORY_MOTION froxels or more, and kept only froxels that hardly
+# moved: within 0.03 % of none on the shipped scenes.)
+EVEN = 1e-3
+
+
 def history_helps(rows: list[dict], pair: tuple[str, str]) -> dict[str, bool]:
     """Per scene: whether the method with its history is closer to each frame's truth than
-    the same method without it, by FLIP mean and by p99 both (a history that trades a
-    lower mean for worse blocks or trails is not better)."""
-    return {w["scene"]: w["flip"] < o["flip"] and w["flip_p99"] < o["flip_p99"] for w, o in _pairs(rows, pair)}
+    the same method without it, by FLIP mean and by p99 both, by more than EVEN (a history
+    that trades a lower mean for worse blocks or trails is not better, nor one even with none)."""
+    return {
+        w["scene"]: w["flip"] < o["flip"] * (1 - EVEN) and w["flip_p99"] < o["flip_p99"] * (1 - EVEN)
+        for w, o in _pairs(rows, pair)
+    }
+
+
+def history_no_worse(rows: list[dict], pair: tuple[str, str]) -> dict[str, bool]:
+    """Per scene: whether the method with its history is no further from each frame's
+    truth than the same method without it, by FLIP mean and p99 both, up to EVEN."""
+    return {
+        w["scene"]: w["flip"] <= o["flip"] * (1 + EVEN) and w["flip_p99"] <= o["flip_p99"] * (1 + EVEN)
+        for w, o in _pairs(rows, pair)
+    }
 
 
 def _listed(scenes: list[str]) -> str:
@@ -139,25 +168,41 @@ def orbit_figures(rows: list[dict]) -> dict[str, str]:
     """The figures the article quotes from an orbit run, each derived here (the site's
     build puts them where the text writes {{orbit.NAME}}); "not measured" where the run
     lacks the methods."""
-    from .figures import MISSING, _n, _range
+    from .figures import MISSING, _n, _percent, _range
 
     froxel = history_helps(rows, FROXEL_PAIR)
-    worse = [
-        f"{w['scene']} ({_n(w['flip'], 3)} / {_n(w['flip_p99'], 3)} against {_n(o['flip'], 3)} / "
-        f"{_n(o['flip_p99'], 3)})"
-        for w, o in _pairs(rows, FROXEL_PAIR)
-        if not froxel[w["scene"]]
-    ]
+
+    def worse(pair):
+        no_worse = history_no_worse(rows, pair)
+        return [
+            f"{w['scene']} ({_n(w['flip'], 3)} / {_n(w['flip_p99'], 3)} against {_n(o['flip'], 3)} / "
+            f"{_n(o['flip_p99'], 3)})"
+            for w, o in _pairs(rows, pair)
+            if not no_worse[w["scene"]]
+        ]
+
     per_pixel = [w["flip"] / o["flip"] for w, o in _pairs(rows, PER_PIXEL_PAIR) if o["flip"] > 0]
+    histories = [history_no_worse(rows, pair) for pair in (FROXEL_PAIR, PER_PIXEL_PAIR)]
+    even = [s for s in histories[0] if all(h.get(s) for h in histories)]
     size = {f"{r['width']}x{r['height']}" for r in rows}
+    default = [r for r in rows if r["method"] == DEFAULT]
     return {
+        "default_resolution": ", ".join(sorted({r.get("resolution", MISSING) for r in default})) or MISSING,
+        "default_rays": ", ".join(sorted({f"{r['rays']:,}" for r in default if "rays" in r})) or MISSING,
+        "default_flip": _range([r["flip"] for r in default], 2),
+        "default_flip_p99": _range([r["flip_p99"] for r in default], 2),
+        "default_converged_on": _listed([r["scene"] for r in default if r["looks_converged"]]) if default else MISSING,
+        "default_scenes": str(len(default)) if default else MISSING,
         "degrees": _n(ORBIT_DEGREES, 3),
         "frames": str(rows[0]["frames"]) if rows else MISSING,
         "size": ", ".join(sorted(size)) or MISSING,
         "froxel_history_better_on": _listed([s for s, won in froxel.items() if won]) if froxel else MISSING,
         "froxel_history_scenes": str(len(froxel)) if froxel else MISSING,
-        "froxel_history_worse_on": _listed(worse) if froxel else MISSING,
-        "per_pixel_history_worse": _range(per_pixel, 2) if per_pixel else MISSING,
+        "froxel_history_worse_on": _listed(worse(FROXEL_PAIR)) if froxel else MISSING,
+        "per_pixel_history_worse_on": _listed(worse(PER_PIXEL_PAIR)) if per_pixel else MISSING,
+        "per_pixel_history_ratio": _range(per_pixel, 3) if per_pixel else MISSING,
+        "histories_no_worse_on": _listed(even) if all(histories) else MISSING,
+        "even": _percent(EVEN),
     }
 
 

@@ -15,7 +15,7 @@ import {
 } from "three";
 import { ImagePasses } from "./gl/image_passes.js";
 import { defaults } from "./gl/params.js";
-import { freeSize, outputSize, plan } from "./core/pass_graph.js";
+import { chooseByRays, freeSize, outputSize, plan } from "./core/pass_graph.js";
 import { Pipeline } from "./gl/pipeline.js";
 import { ScenePasses, makeCamera } from "./gl/scene_passes.js";
 import { manifest } from "./gl/shader_library.js";
@@ -77,11 +77,12 @@ window.passLab = {
     if (full.size !== 1)
       throw new Error(`${passName}: full-resolution inputs must be one size, not ${[...full].join(", ") || "none"}`);
     const [width, height] = [...full][0].split("x").map(Number);
-    const size = outputSize(manifest, manifest.passes[passName], { ...defaults(passName), ...values }, [width, height]);
+    const own = chooseByRays(manifest, { ...defaults(passName), ...values }, [width, height]);
+    const size = outputSize(manifest, manifest.passes[passName], own, [width, height]);
     const target = half
       ? new WebGLRenderTarget(size[0], size[1], { type: HalfFloatType, format: RGBAFormat, depthBuffer: false })
       : makeTarget(renderer, size[0], size[1], false);
-    passes.run(passName, textures, { ...defaults(passName), ...values }, target, [0, 0, size[0], size[1]]);
+    passes.run(passName, textures, own, target, [0, 0, size[0], size[1]]);
     const out = read(target);
     target.dispose();
     for (const t of Object.values(textures)) t.dispose();
@@ -120,7 +121,7 @@ window.passLab = {
     const { order, constants } = plan(
       manifest,
       stage,
-      { ...allDefaults, ...values },
+      chooseByRays(manifest, { ...allDefaults, ...values }, [width, height]),
       { light: () => scenePasses.lightUv(camera) },
     );
     scenePasses.dispose();

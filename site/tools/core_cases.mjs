@@ -3,13 +3,15 @@
 // tests/test_site_core.py holds them to py_reference/manifest.py, params.py and pass_graph.py, and the frames
 // to frames.py (tests/test_frames_parity.py).
 // A case: {call: "check", name, value} | {call: "parse", name, text} |
-// {call: "optionDefines", pass, values} | {call: "plan", stage, values, light: {uv, w}} |
-// {call: "frames", stage, frames: [{values, light, view, sameShot}]}: a sequence's records.
+// {call: "optionDefines", pass, values} | {call: "chooseByRays", values, screen} |
+// {call: "plan", stage, values, light: {uv, w}, screen} |
+// {call: "frames", stage, screen, frames: [{values, light, view, sameShot}]}: a sequence's records
+// (screen: [width, height], for the options it chooses: resolution auto).
 import { readFileSync } from "node:fs";
 import { defaults, optionDefines, param } from "../src/core/manifest.js";
 import { checkedManifest } from "../src/core/manifest_shape.js";
 import { check, parse } from "../src/core/params.js";
-import { plan } from "../src/core/pass_graph.js";
+import { chooseByRays, plan } from "../src/core/pass_graph.js";
 import { frameRecord } from "../src/core/frames.js";
 
 const read = (file) => JSON.parse(readFileSync(new URL(`../../shaders/${file}`, import.meta.url), "utf8"));
@@ -20,14 +22,16 @@ const calls = {
   check: ({ name, value }) => check(param(manifest, name), value),
   parse: ({ name, text }) => parse(param(manifest, name), text),
   optionDefines: ({ pass, values }) => optionDefines(manifest, pass, values),
-  plan: ({ stage, values, light }) => {
-    const { order, constants } = plan(manifest, stage, { ...every, ...values }, { light: () => light });
+  chooseByRays: ({ values, screen }) => chooseByRays(manifest, { ...every, ...values }, screen),
+  plan: ({ stage, values, light, screen }) => {
+    const all = chooseByRays(manifest, { ...every, ...values }, screen);
+    const { order, constants } = plan(manifest, stage, all, { light: () => light });
     return { order, constants };
   },
-  frames: ({ stage, frames }) => {
+  frames: ({ stage, screen, frames }) => {
     let previous = null;
     return frames.map(({ values, light, view, sameShot }, frame) => {
-      const all = { ...every, ...values, frame };
+      const all = chooseByRays(manifest, { ...every, ...values, frame }, screen);
       previous = frameRecord(
         manifest,
         stage,

@@ -151,5 +151,9 @@ export function outputDivisor(pass, values) {
   const d = pass.output_divisor;
   if (!d) return 1;
   if (!holds(d.only_when, values)) return 1;
-  return d.values[values[d.param]];
+  const value = values[d.param];
+  // An option the screen chooses (resolution auto): chooseByRays (pass_graph.js) replaces it first.
+  if (!Object.hasOwn(d.values, value))
+    throw new Error(`parameter ${d.param}: ${shown(value)} names no divisor; the screen's size chooses one`);
+  return d.values[value];
 }

@@ -39,6 +39,22 @@ export function outputSize(manifest, pass, values, [width, height]) {
   return [Math.ceil(width / divisor), Math.ceil(height / divisor)];
 }
 
+/** The values with every option that the screen chooses (an output divisor's by_rays:
+ * the march's resolution auto) replaced by its choice for a full-resolution screen of
+ * [width, height]: the first of its choices whose grid of rays has at least least_rays
+ * of them, else the last, as resolve_params (pass_graph.py, ByRays.choice) does. */
+export function chooseByRays(manifest, values, [width, height]) {
+  let chosen = values;
+  for (const pass of Object.values(manifest.passes)) {
+    const { param, values: divisors, by_rays: rule } = pass.output_divisor ?? {};
+    if (!rule || values[param] !== rule.option) continue;
+    const rays = (d) => Math.ceil(width / d) * Math.ceil(height / d);
+    const choice = rule.choices.find((c) => rays(divisors[c]) >= rule.least_rays) ?? rule.choices.at(-1);
+    chosen = { ...chosen, [param]: choice };
+  }
+  return chosen;
+}
+
 /** Input slots of their own size, not the output's (_free_size in image_pass.py): data
  * textures, shadow maps, reduced-resolution results, froxel grids (and their histories)
  * and a shadow map's tiles and rows. */

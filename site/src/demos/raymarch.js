@@ -172,8 +172,15 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       ms !== null && measuredScale < 1
         ? `, at ${Math.round(100 * measuredScale)} % of the width while the view moves`
         : "";
+    // resolution auto: what the pipeline chose for this frame's size (chooseByRays).
+    const chosen = shown.pipeline.lastValues?.resolution;
+    root.dataset.marchResolution = chosen ?? "";
+    const auto =
+      values.resolution === "auto" && chosen && values.integration !== "froxel"
+        ? `, marched at ${chosen} resolution (auto)`
+        : "";
     say(
-      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}${scaled}); the sun is ${where}.${
+      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}${scaled}${auto}); the sun is ${where}.${
         compare ? " Left: screen-space rays. Right: ray-marched fog." : ""
       }`,
     );

@@ -6,7 +6,7 @@
 // decided here.
 import { Matrix4 } from "three";
 import { ImagePasses } from "./image_passes.js";
-import { outputSize, plan } from "../core/pass_graph.js";
+import { chooseByRays, outputSize, plan } from "../core/pass_graph.js";
 import { frameRecord } from "../core/frames.js";
 import { blueNoiseTexture } from "./data_textures.js";
 import { OcclusionQueries } from "./occlusion_queries.js";
@@ -131,7 +131,9 @@ export class Pipeline {
     // As renderer.render does: the occlusion map's key and the sun's projection are then
     // of the matrices the frame draws with, never stale ones.
     if (camera.parent === null && camera.matrixWorldAutoUpdate) camera.updateMatrixWorld();
-    const frame = { scenePasses, camera, values: { ...values, frame: this.frame } };
+    // An option the screen chooses (resolution auto) is chosen once, here, for every pass.
+    const frame = { scenePasses, camera, values: chooseByRays(manifest, { ...values, frame: this.frame }, this.size) };
+    this.lastValues = frame.values;
     const light = () => (this.lastLight = scenePasses.lightUv(camera));
     const keys = {};
     frame.drawKey = (passName) => (keys[passName] ??= this.drawKey(passName, frame));
