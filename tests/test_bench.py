@@ -230,7 +230,7 @@ def test_the_froxel_study_at_a_small_scale(gl, tmp_path):
     finally:
         chain.release()
     moving = froxel_study.moving_camera(gl, scene, size=(32, 18), frames=3, scored=range(1, 3))
-    assert len(moving) == 3 * 5 and all(np.isfinite(r["rmse"]) and r["rmse"] > 0 for r in moving)
+    assert len(moving) == 3 * 6 and all(np.isfinite(r["rmse"]) and r["rmse"] > 0 for r in moving)
     results = {
         "froxel": {"scene": "colonnade", "closed_form": closed, "scaling": scaling, "moving_camera": moving},
         "records": [],

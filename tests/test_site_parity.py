@@ -323,8 +323,13 @@ def test_the_pipeline_draws_the_froxel_grid_as_the_harness(launch, site_origin, 
 
 
 SUN_IN_SPANS = {
-    # The walk through the sun's shadow map, the spot marched, on a grid of rays.
-    "spans": ({"integration": "spans"}, ("sun_shadow", "sun_shadow_tiles", "march_depth"), SITE_SPANS_RELATIVE),
+    # The walk through the sun's shadow map, the spot marched, on a grid of rays at half
+    # resolution (auto chooses full at this small size, where no march_depth is drawn).
+    "spans": (
+        {"integration": "spans", "resolution": "half"},
+        ("sun_shadow", "sun_shadow_tiles", "march_depth"),
+        SITE_SPANS_RELATIVE,
+    ),
     # The same at samples along the sun's epipolar lines, unwarped (no march_depth).
     "epipolar": (
         {"integration": "epipolar", "resolution": "third", "epipolar_slice_gap": 6.0},

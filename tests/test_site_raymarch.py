@@ -58,8 +58,9 @@ def test_each_optimisation_changes_the_picture(demo):
     # It goes on last, over jittered frames (a history of identical frames blends to the
     # same picture), and off again, so that the views below draw one frame each.
     before = demo.canvas("#raymarch canvas")
-    # resolution quarter: auto is half or full by the canvas's size, and quarter is neither.
-    changes = (("jitter", "none"), ("upsample", "bilinear"), ("resolution", "quarter"), ("jitter", "blue_noise"))
+    # resolution quarter first: auto is half or full by the canvas's size (full on this
+    # narrow page, with nothing to upsample), and quarter is neither.
+    changes = (("jitter", "none"), ("resolution", "quarter"), ("upsample", "bilinear"), ("jitter", "blue_noise"))
     for name, value in changes + (("temporal", "on"), ("temporal", "off")):
         after = change(demo, name, value)
         assert np.abs(after - before).max() > 1 / 255, f"{name}={value} changed nothing"

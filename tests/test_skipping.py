@@ -180,7 +180,7 @@ def test_no_copy_passes_for_a_full_resolution_march_without_a_blend(gl, window_w
     blended = image_pass.run_image_pass(
         gl,
         "temporal",
-        {"volumetric_frame": upsampled, "history": raw, "depth": slots["depth"]},
+        {"volumetric_frame": upsampled, "history": raw},
         params["temporal"],
         window_wall,
     )

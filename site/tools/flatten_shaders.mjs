@@ -8,6 +8,7 @@ import { fileURLToPath } from "node:url";
 import { buildSource } from "../src/core/glsl_include.js";
 import { glslDefines, optionDefines, passParams } from "../src/core/manifest.js";
 import { checkedManifest } from "../src/core/manifest_shape.js";
+import { chooseByRays } from "../src/core/pass_graph.js";
 
 const shaders = fileURLToPath(new URL("../../shaders/", import.meta.url));
 const files = {};
@@ -28,15 +29,19 @@ for (const entry of Object.keys(files).sort()) {
   flattened[entry] = {};
   for (const dialect of ["webgl2", "gl330"]) flattened[entry][dialect] = buildSource(files, entry, dialect, defines);
 }
+// A program is compiled for a screen: an option the screen chooses (resolution auto) as
+// its choice at the benchmark's smaller size, 640x360 (as tests/test_shader_compile.py).
+const SCREEN = [640, 360];
 const options = {};
 for (const passName of Object.keys(manifest.passes)) {
   const params = passParams(manifest, passName);
   const defaults = Object.fromEntries(Object.entries(params).map(([k, p]) => [k, p.default]));
-  options[passName] = [{ values: defaults, defines: optionDefines(manifest, passName, defaults) }];
+  const settled = (values) => chooseByRays(manifest, values, SCREEN);
+  options[passName] = [{ values: settled(defaults), defines: optionDefines(manifest, passName, settled(defaults)) }];
   for (const [name, param] of Object.entries(params)) {
     if (param.type !== "enum") continue;
     for (const option of param.options) {
-      const values = { ...defaults, [name]: option };
+      const values = settled({ ...defaults, [name]: option });
       options[passName].push({ values, defines: optionDefines(manifest, passName, values) });
     }
   }

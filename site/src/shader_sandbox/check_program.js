@@ -109,15 +109,34 @@ export function checkProgram(gl, files, program, defines, manifestParams = {}) {
   return problems;
 }
 
+/** The values with an option the screen chooses (resolution auto: chooseByRays) set to
+ * each of its choices in turn: the preview may be drawn at any size. */
+function everyChoice(values) {
+  let sets = [values];
+  for (const pass of Object.values(manifest.passes)) {
+    const divisor = pass.output_divisor;
+    const rule = divisor?.by_rays;
+    if (!rule || values[divisor.param] !== rule.option) continue;
+    sets = sets.flatMap((v) => rule.choices.map((choice) => ({ ...v, [divisor.param]: choice })));
+  }
+  return sets;
+}
+
 /** Every program the preview may run with these values (each pass's, with its option
- * #defines), checked with the browser's compiler: their problems, each once. */
+ * #defines, at any size), checked with the browser's compiler: their problems, each once. */
 export function checkEveryProgram(gl, files, values) {
   const found = [];
   for (const [name, pass] of Object.entries(manifest.passes)) {
-    const defines = { ...glslDefines(manifest), ...optionDefines(manifest, name, values) };
-    for (const program of Object.values(pass.programs)) {
-      for (const p of checkProgram(gl, files, program, defines, params)) {
-        if (!found.some((q) => q.file === p.file && q.line === p.line && q.message === p.message)) found.push(p);
+    const checked = new Set(); // a pass that reads no chosen option has one program for all of them
+    for (const chosen of everyChoice(values)) {
+      const defines = { ...glslDefines(manifest), ...optionDefines(manifest, name, chosen) };
+      const key = JSON.stringify(defines);
+      if (checked.has(key)) continue;
+      checked.add(key);
+      for (const program of Object.values(pass.programs)) {
+        for (const p of checkProgram(gl, files, program, defines, params)) {
+          if (!found.some((q) => q.file === p.file && q.line === p.line && q.message === p.message)) found.push(p);
+        }
       }
     }
   }
