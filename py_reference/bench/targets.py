@@ -6,6 +6,7 @@ bench-compare."""
 
 from __future__ import annotations
 
+from .orbit_study import EVEN
 from .pareto import pareto_front
 
 TARGETS = {"screen": ((1280, 10.0), (0, 5.0)), "march": ((0, 4.0),)}
@@ -129,10 +130,13 @@ def froxel_targets(results: dict) -> dict | None:
     moving = {}
     for r in study["moving_camera"]:
         moving.setdefault(r["step_m"], {})[r["method"]] = r
-    # Against the better of the grid's two frames without history: at the froxels' centres or jittered.
+    # Against the better of the grid's two frames without history (at the froxels' centres or
+    # jittered), by more than orbit_study.EVEN: a history that dropped nearly all it held (the
+    # froxels moved FROXEL_HISTORY_MOTION or more) is even with none, not a win.
     history_wins = {
         step: rows["froxel grid + its history"]["rmse"]
-        < min(
+        < (1 - EVEN)
+        * min(
             rows[name]["rmse"]
             for name in ("froxel grid, no history", "froxel grid, jittered, no history")
             if name in rows
