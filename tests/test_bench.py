@@ -475,7 +475,7 @@ def test_the_orbit_figures_say_where_a_history_is_better_and_by_how_much():
 
 
 def test_a_history_within_even_of_none_is_neither_better_nor_worse():
-    """orbit_study.EVEN: a history a hair from none (the grid's under the orbit, which keeps
+    """targets.EVEN: a history a hair from none (the grid's under the orbit, which keeps
     only froxels that hardly moved) is even with it, whichever side it lies on."""
     from py_reference.bench.orbit_study import EVEN, FROXEL_PAIR, PER_PIXEL_PAIR, orbit_figures
 

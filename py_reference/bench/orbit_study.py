@@ -20,6 +20,7 @@ from ..scene import Scene
 from ..sizes import reduced
 from .march_methods import BASELINE_STEPS
 from .metrics import flip_map, looks_converged
+from .targets import EVEN
 
 ORBIT_DEGREES = 1.0  # a frame: a slow drag of the demo's orbit controls
 ORBIT_FRAMES = 12
@@ -128,14 +129,6 @@ def _pairs(rows: list[dict], pair: tuple[str, str]) -> list[tuple[dict, dict]]:
     by = {(r["scene"], r["method"]): r for r in rows}
     scenes = dict.fromkeys(r["scene"] for r in rows)
     return [(by[(s, pair[0])], by[(s, pair[1])]) for s in scenes if (s, pair[0]) in by and (s, pair[1]) in by]
-
-
-# A history within this share of no history, by FLIP mean and p99 both, is even with it:
-# the article quotes three digits, which cannot tell them apart. (The per-pixel history
-# starts again whenever the view moves, so under the orbit it is none; the grid's drops
-# what moved FROXEL_HISTORY_MOTION froxels or more, and kept only froxels that hardly
-# moved: within 0.03 % of none on the shipped scenes.)
-EVEN = 1e-3
 
 
 def history_helps(rows: list[dict], pair: tuple[str, str]) -> dict[str, bool]:

@@ -6,7 +6,6 @@ bench-compare."""
 
 from __future__ import annotations
 
-from .orbit_study import EVEN
 from .pareto import pareto_front
 
 TARGETS = {"screen": ((1280, 10.0), (0, 5.0)), "march": ((0, 4.0),)}
@@ -95,6 +94,13 @@ def targets(results: dict) -> list[dict]:
 # 64 steps at half resolution; its history closer to each frame's truth than none.
 FROXEL_CLOSED_FORM_P99 = 1e-2
 FROXEL_SPEEDUP = 4.0
+# A history within this share of no history (by FLIP mean and p99 both under bench-orbit,
+# by RMSE in the moving-camera table) is even with it: the article quotes three digits,
+# which cannot tell them apart. (The per-pixel history
+# starts again whenever the view moves, so under the orbit it is none; the grid's drops
+# what moved FROXEL_HISTORY_MOTION froxels or more, and kept only froxels that hardly
+# moved: within 0.03 % of none on the shipped scenes.)
+EVEN = 1e-3
 PER_PIXEL_HALF = ("half resolution + bilateral upsample", "64 steps, half")
 
 
@@ -131,7 +137,7 @@ def froxel_targets(results: dict) -> dict | None:
     for r in study["moving_camera"]:
         moving.setdefault(r["step_m"], {})[r["method"]] = r
     # Against the better of the grid's two frames without history (at the froxels' centres or
-    # jittered), by more than orbit_study.EVEN: a history that dropped nearly all it held (the
+    # jittered), by more than EVEN: a history that dropped nearly all it held (the
     # froxels moved FROXEL_HISTORY_MOTION or more) is even with none, not a win.
     history_wins = {
         step: rows["froxel grid + its history"]["rmse"]

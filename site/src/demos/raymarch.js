@@ -177,10 +177,10 @@ export function mountRaymarch(root, sceneName = "window_wall") {
     root.dataset.marchResolution = chosen ?? "";
     const auto =
       values.resolution === "auto" && chosen && values.integration !== "froxel"
-        ? `, marched at ${chosen} resolution (auto)`
+        ? `; marched at ${chosen} resolution (auto)`
         : "";
     say(
-      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}${scaled}${auto}); the sun is ${where}.${
+      `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}${scaled})${auto}; the sun is ${where}.${
         compare ? " Left: screen-space rays. Right: ray-marched fog." : ""
       }`,
     );
