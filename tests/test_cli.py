@@ -270,3 +270,21 @@ def test_goldens_update_refuses_another_shader_folder(tmp_path, capsys):
     shaders = tmp_path / "shaders"
     shutil.copytree(SHADERS_DIR, shaders)
     run_bad(["goldens", "update", "--shaders", str(shaders)], capsys, "never made them")
+
+
+@pytest.mark.parametrize("size, blocks", [((640, 360), (320, 180)), ((320, 180), (320, 180))])
+def test_pass_chooses_resolution_auto_by_its_inputs(tmp_path, capsys, size, blocks):
+    """`pass march_depth` at the defaults: resolution auto is chosen from the full-size
+    input's size, as a frame would choose it (half at 640x360, full at 320x180), and the
+    depth blocks are those `render --stage march_depth` draws at that size."""
+    depth, blocks_file, rendered = (tmp_path / n for n in ("depth.exr", "blocks.exr", "rendered.exr"))
+    at = f"{size[0]}x{size[1]}"
+    run_ok(["render", SCENE, "--size", at, "--stage", "depth", "--out", str(depth)], capsys)
+    run_ok(["render", SCENE, "--size", at, "--stage", "march_depth", "--out", str(rendered)], capsys)
+    run_ok(["pass", "march_depth", "--in", f"depth={depth}", "--out", str(blocks_file)], capsys)
+    made = read_image(blocks_file)
+    assert made.shape[1::-1] == blocks
+    # The blocks' depth, in red: at full resolution a frame passes the depth map on (the
+    # pass's identity_when), whose alpha the pass's own program does not keep.
+    np.testing.assert_array_equal(made[..., 0], read_image(rendered)[..., 0])
+    assert made[..., 0].max() > 0
