@@ -154,7 +154,7 @@ def _by_rays(where: str, divisor: dict | None, params: dict[str, Param]) -> ByRa
     missing = [o for o in param.options if o not in values and o != rule["option"]]
     if missing:
         raise HarnessError(f"{where}: output_divisor has no value for {', '.join(missing)}")
-    return ByRays(divisor["param"], rule["option"], rule["least_rays"], tuple(rule["choices"]), dict(values))
+    return ByRays(divisor["param"], rule["option"], rule["least_rays"], tuple(rule["choices"]))
 
 
 def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, folder: Path, params: dict) -> Pass:

@@ -101,7 +101,7 @@ def choose_by_rays(manifest: Manifest, values: dict[str, Any], screen: tuple[int
                 f"parameter {rule.param}: {rule.option} is chosen by the screen's size, which is not known here; "
                 f"give one of {', '.join(rule.choices)}"
             )
-        chosen = dict(chosen, **{rule.param: rule.choice(screen)})
+        chosen = dict(chosen, **{rule.param: pass_.by_rays_choice(screen)})
     return chosen
 
 

@@ -28,18 +28,18 @@ class ByRays:
     manifest's by_rays): on a given screen it stands for the first of `choices` whose grid
     of rays has at least `least_rays` of them, else the last (the march's resolution auto:
     half, or full on a screen too small for half). Its twin is chooseByRays in
-    site/src/core/manifest.js."""
+    site/src/core/pass_graph.js."""
 
     param: str
     option: str
     least_rays: int
     choices: tuple[str, ...]
-    divisors: dict[str, int]  # the output divisor's values
 
-    def choice(self, screen: tuple[int, int]) -> str:
-        """The option `option` stands for on a screen of this size."""
+    def choice(self, screen: tuple[int, int], divisors: dict[str, int]) -> str:
+        """The option `option` stands for on a screen of this size, `divisors` the output
+        divisor's values (Pass.by_rays_choice)."""
         for choice in self.choices:
-            width, height = reduced(screen, self.divisors[choice])
+            width, height = reduced(screen, divisors[choice])
             if width * height >= self.least_rays:
                 return choice
         return self.choices[-1]
@@ -125,6 +125,10 @@ class Pass:
             return 1  # e.g. a froxel grid, read at full resolution
         name, values = self.output_divisor
         return divisor_value(name, values, params)
+
+    def by_rays_choice(self, screen: tuple[int, int]) -> str:
+        """What its by_rays option stands for on a screen of this size."""
+        return self.by_rays.choice(screen, self.output_divisor[1])
 
     def lines_divisor_of(self, params: dict) -> int:
         """A rows_of pass: the divisor of the march whose lines its rows follow."""

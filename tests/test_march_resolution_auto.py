@@ -18,7 +18,9 @@ from py_reference.paths import SHADERS_DIR
 from py_reference.sizes import reduced
 
 MANIFEST = load_manifest(SHADERS_DIR / "manifest.json")
-RULE = MANIFEST.get_pass("volumetric").by_rays
+MARCH = MANIFEST.get_pass("volumetric")
+RULE = MARCH.by_rays
+DIVISORS = MARCH.output_divisor[1]
 # Sizes about the rule's edge (the least rays, 57,600, are 320x180: half of 640x360, and
 # of 639x359 by ceil), the orbit study's, the goldens', the benchmark's, and extremes.
 SCREENS = [(1, 1), (160, 90), (320, 180), (638, 358), (639, 359), (640, 360), (641, 200), (1280, 720), (3840, 2160)]
@@ -28,10 +30,10 @@ def test_the_default_is_auto_and_it_chooses_by_the_rays():
     assert MANIFEST.param(RULE.param).default == RULE.option
     assert RULE.choices == ("half", "full")  # what the values below are written for
     for screen in SCREENS:
-        width, height = reduced(screen, RULE.divisors["half"])
-        assert RULE.choice(screen) == ("half" if width * height >= RULE.least_rays else "full"), screen
+        width, height = reduced(screen, DIVISORS["half"])
+        assert MARCH.by_rays_choice(screen) == ("half" if width * height >= RULE.least_rays else "full"), screen
     # The orbit study's size is marched at full, the benchmark's two at half.
-    assert [RULE.choice(s) for s in ((320, 180), (640, 360), (1280, 720))] == ["full", "half", "half"]
+    assert [MARCH.by_rays_choice(s) for s in ((320, 180), (640, 360), (1280, 720))] == ["full", "half", "half"]
 
 
 def test_the_site_chooses_as_the_harness():
@@ -52,7 +54,7 @@ def test_a_frame_at_auto_is_the_frame_at_its_choice(gl, screen, chosen):
     scene = shipped_scene("forest")
     auto = frame_loop.render_slots(gl, scene, screen, "volumetric", {})
     chosen_frame = frame_loop.render_slots(gl, scene, screen, "volumetric", {"resolution": chosen})
-    assert auto["volumetric_raw"].shape[1::-1] == reduced(screen, RULE.divisors[chosen])
+    assert auto["volumetric_raw"].shape[1::-1] == reduced(screen, DIVISORS[chosen])
     np.testing.assert_array_equal(auto["volumetric"], chosen_frame["volumetric"])
     assert auto["volumetric"][..., :3].max() > 0.01  # the forest's shafts, not black
 

@@ -47,7 +47,7 @@ def test_draws_with_its_frame_time(demo):
     assert "ms" in status
     # Its resolution auto chose as the harness would for its drawing buffer's size.
     size = tuple(demo.page.eval_on_selector("#raymarch canvas", "c => [c.width, c.height]"))
-    chosen = MANIFEST.get_pass("volumetric").by_rays.choice(size)
+    chosen = MANIFEST.get_pass("volumetric").by_rays_choice(size)
     assert demo.page.eval_on_selector("#raymarch", "r => r.dataset.marchResolution") == chosen, size
     assert f"marched at {chosen} resolution (auto)" in status, status
     demo.screenshot("#raymarch", "raymarch")
