@@ -20,7 +20,15 @@ from .froxel_grid import GRID_ROLES
 from .json_file import read_json
 from .manifest_shape import shape_problem
 from .params import SEQUENCE, VECTOR_SIZES, Param, shown
-from .pass_spec import LINES_DIVISOR_DEFINE, OUTPUT_DIVISOR_DEFINE, ByRays, Pass, Program, input_divisor_define
+from .pass_spec import (
+    LINES_DIVISOR_DEFINE,
+    OUTPUT_DIVISOR_DEFINE,
+    ByRays,
+    OptionByRays,
+    Pass,
+    Program,
+    input_divisor_define,
+)
 
 __all__ = ["SEQUENCE", "VECTOR_SIZES", "Manifest", "Param", "Pass", "Program", "load_manifest", "shown"]
 
@@ -157,6 +165,26 @@ def _by_rays(where: str, divisor: dict | None, params: dict[str, Param]) -> ByRa
     return ByRays(divisor["param"], rule["option"], rule["least_rays"], tuple(rule["choices"]))
 
 
+def _option_by_rays(where: str, spec: dict, params: dict[str, Param], by_rays: ByRays | None) -> OptionByRays | None:
+    """The pass's option_by_rays rule, checked: an option of one of its own enum
+    parameters standing for two of its others, counted at a value of its output divisor
+    that has a by_rays rule of its own (which the first choice sets)."""
+    rule = spec.get("option_by_rays")
+    if rule is None:
+        return None
+    param = params.get(rule["param"])
+    if param is None or param.type != "enum" or rule["option"] not in param.options:
+        raise HarnessError(f"{where}: option_by_rays option must be an option of one of its own enum parameters")
+    if rule["option"] in rule["choices"] or not set(rule["choices"]) <= set(param.options):
+        raise HarnessError(f"{where}: option_by_rays choices must be other options of {rule['param']}")
+    divisor = spec.get("output_divisor") or {}
+    if by_rays is None or rule["at"] not in divisor.get("values", {}):
+        raise HarnessError(
+            f"{where}: option_by_rays at must be a value of its output divisor, which needs a by_rays rule"
+        )
+    return OptionByRays(rule["param"], rule["option"], rule["least_rays"], rule["at"], tuple(rule["choices"]))
+
+
 def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, folder: Path, params: dict) -> Pass:
     """One pass, typed, with the rules that tie it to the rest of the manifest checked."""
     where = f"manifest: pass {name}"
@@ -226,7 +254,8 @@ def _pass(name: str, spec: dict, raw: dict, constants: dict, bindings: dict, fol
         input_when=input_when or None,
         output_divisor=(divisor["param"], divisor["values"]) if divisor else None,
         divisor_only_when=_condition(divisor.get("only_when")) or None if divisor else None,
-        by_rays=_by_rays(where, spec.get("output_divisor"), params),
+        by_rays=(by_rays := _by_rays(where, spec.get("output_divisor"), params)),
+        option_by_rays=_option_by_rays(where, spec, params, by_rays),
         history=spec.get("history"),
         held_view_history="held_view_history" in spec,
         light_history="light_history" in spec,

@@ -87,22 +87,38 @@ def resolve_params(
 
 
 def choose_by_rays(manifest: Manifest, values: dict[str, Any], screen: tuple[int, int] | None) -> dict[str, Any]:
-    """The values with every option that the screen chooses (an output divisor's by_rays:
-    the march's resolution auto) replaced by its choice for a full-resolution screen of
-    this size (ByRays.choice); None, where the size is not known, refuses such an option.
-    The twin of chooseByRays in site/src/core/pass_graph.js."""
-    chosen = values
+    """The values with every option that the screen chooses replaced by its choice for a
+    full-resolution screen of this size: first a pass's option_by_rays (the march's
+    integration auto, OptionByRays), which may set its divisor's by_rays option too, then
+    an output divisor's by_rays (resolution auto, ByRays.choice); None, where the size is
+    not known, refuses such an option. The twin of chooseByRays in site/src/core/pass_graph.js."""
+    chosen = dict(values)
+    for pass_ in manifest.passes.values():
+        rule = pass_.option_by_rays
+        if rule is None or chosen.get(rule.param) != rule.option:
+            continue
+        _refuse_unknown_screen(screen, rule.param, rule.option, rule.choices)
+        if not rule.first_fits(screen, pass_.output_divisor[1]):
+            chosen[rule.param] = rule.choices[1]
+            continue
+        chosen[rule.param] = rule.choices[0]
+        if chosen.get(pass_.by_rays.param) == pass_.by_rays.option:
+            chosen[pass_.by_rays.param] = rule.at
     for pass_ in manifest.passes.values():
         rule = pass_.by_rays
-        if rule is None or values.get(rule.param) != rule.option:
+        if rule is None or chosen.get(rule.param) != rule.option:
             continue
-        if screen is None:
-            raise HarnessError(
-                f"parameter {rule.param}: {rule.option} is chosen by the screen's size, which is not known here; "
-                f"give one of {', '.join(rule.choices)}"
-            )
-        chosen = dict(chosen, **{rule.param: pass_.by_rays_choice(screen)})
+        _refuse_unknown_screen(screen, rule.param, rule.option, rule.choices)
+        chosen[rule.param] = pass_.by_rays_choice(screen)
     return chosen
+
+
+def _refuse_unknown_screen(screen, param: str, option: str, choices) -> None:
+    if screen is None:
+        raise HarnessError(
+            f"parameter {param}: {option} is chosen by the screen's size, which is not known here; "
+            f"give one of {', '.join(choices)}"
+        )
 
 
 def plan(manifest: Manifest, scene: Scene, size: tuple[int, int], stage: str, params: dict):

@@ -46,6 +46,27 @@ class ByRays:
 
 
 @dataclass(frozen=True)
+class OptionByRays:
+    """An option of a parameter that stands for one of two of its others by the screen's
+    size (the manifest's option_by_rays): the first of `choices` where the grid of rays at
+    the output divisor's value `at` has at least `least_rays` of them (and there the
+    divisor's by_rays option stands for `at`), else the second (the march's integration
+    auto: epipolar at a third on a large screen, else spans). Its twin is chooseByRays in
+    site/src/core/pass_graph.js."""
+
+    param: str
+    option: str
+    least_rays: int
+    at: str
+    choices: tuple[str, str]
+
+    def first_fits(self, screen: tuple[int, int], divisors: dict[str, int]) -> bool:
+        """Whether the first choice is the one on a screen of this size."""
+        width, height = reduced(screen, divisors[self.at])
+        return width * height >= self.least_rays
+
+
+@dataclass(frozen=True)
 class Pass:
     name: str
     kind: str
@@ -61,6 +82,7 @@ class Pass:
     output_divisor: tuple[str, dict[str, int]] | None = None  # (param, value -> divisor)
     divisor_only_when: dict[str, tuple[str, ...]] | None = None  # output_divisor's only_when: else 1
     by_rays: ByRays | None = None  # output_divisor's by_rays, on the pass that owns its parameter
+    option_by_rays: OptionByRays | None = None  # an option of another of its parameters chosen by the screen
     history: dict[str, str] | None = None  # input slot -> the slot whose previous frame it is
     held_view_history: bool = False  # its history is of the same view: carried only while camera and sun hold
     light_history: bool = False  # its history is of the same lights: carried only while sun and spot hold
@@ -121,10 +143,11 @@ class Pass:
         """How many times smaller than its first input this pass's output is."""
         if self.output_divisor is None:
             return 1
+        name, values = self.output_divisor
+        divisor = divisor_value(name, values, params)  # refused first: an option the screen chooses is chosen first
         if self.divisor_only_when and not holds(self.divisor_only_when, params):
             return 1  # e.g. a froxel grid, read at full resolution
-        name, values = self.output_divisor
-        return divisor_value(name, values, params)
+        return divisor
 
     def by_rays_choice(self, screen: tuple[int, int]) -> str:
         """What its by_rays option stands for on a screen of this size."""
@@ -183,7 +206,8 @@ def _divisor(divisor: tuple[str, dict[str, int], dict | None], params: dict) -> 
     """Another pass's output divisor (param, value -> divisor, only_when) for these values:
     1 where its only_when does not hold (e.g. the march's under a froxel grid)."""
     name, values, only_when = divisor
-    return 1 if only_when and not holds(only_when, params) else divisor_value(name, values, params)
+    value = divisor_value(name, values, params)  # refused first, as Pass.divisor does
+    return 1 if only_when and not holds(only_when, params) else value
 
 
 def divisor_value(name: str, values: dict[str, int], params: dict) -> int:

@@ -6,7 +6,7 @@
 // reads the froxel grid, integrated already (froxel_integrate.frag), at the ray's end:
 // one lookup per pixel. INTEGRATION spans takes the sun's light exactly, span by span of
 // constant visibility found by walking the sun's shadow map (lib/sun_spans.glsl), and
-// marches only the spot, in `steps` steps over the ray's part inside its cone (all the
+// marches only the spot, in `spot_steps` steps over the ray's part inside its cone (all the
 // light, as per_pixel, where the density has noise: the spans' closed form holds for the
 // height profile alone). INTEGRATION epipolar integrates as spans, each texel the ray
 // through a sample of a line from the sun's point on the screen (lib/epipolar_lines.glsl)
@@ -41,6 +41,7 @@ uniform vec3 sigma_s;
 uniform vec3 sigma_a;
 uniform float g;
 uniform int steps;
+uniform int spot_steps;
 uniform float fog_top;
 uniform float height_falloff;
 uniform float noise_amount;
@@ -156,7 +157,9 @@ void main() {
             return;
         }
     }
-    float dt = (marched.y - marched.x) / float(steps);
+    // Under spans the steps are the spot's alone, over its cone's short stretch of the ray.
+    int marchSteps = sunInSpans ? spot_steps : steps;
+    float dt = (marched.y - marched.x) / float(marchSteps);
 
     // Where in each step the medium is sampled: its middle, or a blue-noise offset that
     // moves on by the golden ratio each frame (banding becomes fine, shifting noise).
@@ -184,7 +187,7 @@ void main() {
     vec3 transmittance = exp(-sigmaT * densityDepth);
     vec3 inscattered = vec3(0.0);
     int taken = 0;
-    for (int i = 0; i < steps; ++i) {
+    for (int i = 0; i < marchSteps; ++i) {
         if (max(transmittance.r, max(transmittance.g, transmittance.b)) < transmittance_cutoff) {
             break;  // nothing further along can be seen
         }

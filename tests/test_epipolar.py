@@ -205,7 +205,9 @@ def test_what_lies_behind_is_dimmed_by_the_unwarped_density(gl):
 
     exact = behind({"integration": "spans", "resolution": "full"})
     half = {"resolution": "half"}  # the docstring's rays (auto chooses full at this size)
-    epipolar, grid = behind({"integration": "epipolar", **half}), behind({"integration": "spans", **half})
+    # lines 4 px apart: half's rays as the benchmark lays them (a gap of two rays' widths)
+    epipolar = behind({"integration": "epipolar", "epipolar_slice_gap": 4.0, **half})
+    grid = behind({"integration": "spans", **half})
     assert np.ptp(epipolar, axis=-1).max() > 0.05, "the channels should be dimmed differently"
     apart, grid_apart = np.abs(epipolar - exact), np.abs(grid - exact)
     assert np.median(apart) <= np.median(grid_apart) and np.percentile(apart, 99) <= 1.2 * np.percentile(grid_apart, 99)

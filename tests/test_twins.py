@@ -78,6 +78,8 @@ DECLARED = {
             "ByRays": "an output divisor's by_rays rule, typed; JS reads the loaded JSON",
             "choice": "ByRays.choice; JS chooseByRays (core/pass_graph.js) works it out",
             "byRaysChoice": "Pass.by_rays_choice; JS chooseByRays (core/pass_graph.js) works it out",
+            "OptionByRays": "a pass's option_by_rays rule, typed; JS reads the loaded JSON",
+            "firstFits": "OptionByRays.first_fits; JS chooseByRays (core/pass_graph.js) works it out",
             "divisorValue": "the divisor a value names, or the error for one the screen chooses: in outputDivisor",
             "SCHEMA_NAME": "the schema's file beside the manifest; the site bundles it by its path",
             "OUTPUT_DIVISOR_DEFINE": "written as a literal in optionDefines",

@@ -115,7 +115,7 @@ def spans_case(gl, scene, size, base, resolution: str, spot_steps: int, epipolar
     case per resolution). With epipolar_gap: the rays at samples along the sun's epipolar
     lines, that far apart at the screen's edge (as many rays as the resolution's grid
     has), unwarped."""
-    values = dict(base, resolution=resolution, steps=spot_steps, jitter="blue_noise")
+    values = dict(base, resolution=resolution, spot_steps=spot_steps, jitter="blue_noise")
     if epipolar_gap is None:
         values["integration"] = "spans"
     else:

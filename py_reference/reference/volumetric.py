@@ -236,6 +236,7 @@ def volumetric(
         params,
         light_at,
         to_sun,
+        steps=params["spot_steps"] if sun_in_spans else params["steps"],  # under spans, the spot's alone
         clip_to_fog=clip_to_fog,
         part=part,
     )

@@ -150,10 +150,10 @@ export function optionDefines(manifest, passName, values) {
 export function outputDivisor(pass, values) {
   const d = pass.output_divisor;
   if (!d) return 1;
-  if (!holds(d.only_when, values)) return 1;
   const value = values[d.param];
-  // An option the screen chooses (resolution auto): chooseByRays (pass_graph.js) replaces it first.
+  // An option the screen chooses (resolution auto): chooseByRays (pass_graph.js) replaces
+  // it first, and before only_when, whose own values it may choose too (integration auto).
   if (!Object.hasOwn(d.values, value))
     throw new Error(`parameter ${d.param}: ${shown(value)} names no divisor; the screen's size chooses one`);
-  return d.values[value];
+  return holds(d.only_when, values) ? d.values[value] : 1;
 }

@@ -39,18 +39,28 @@ export function outputSize(manifest, pass, values, [width, height]) {
   return [Math.ceil(width / divisor), Math.ceil(height / divisor)];
 }
 
-/** The values with every option that the screen chooses (an output divisor's by_rays:
- * the march's resolution auto) replaced by its choice for a full-resolution screen of
- * [width, height]: the first of its choices whose grid of rays has at least least_rays
- * of them, else the last, as resolve_params (pass_graph.py, ByRays.choice) does. */
+/** The values with every option that the screen chooses replaced by its choice for a
+ * full-resolution screen of [width, height], as choose_by_rays (pass_graph.py) does:
+ * first a pass's option_by_rays (integration auto), the first of its choices where the
+ * grid of rays at its divisor value `at` has at least least_rays of them (setting the
+ * divisor's by_rays option to `at` too), else the second; then an output divisor's
+ * by_rays (resolution auto), the first of its choices whose grid has at least least_rays
+ * rays, else the last. */
 export function chooseByRays(manifest, values, [width, height]) {
-  let chosen = values;
+  const chosen = { ...values };
+  const rays = (d) => Math.ceil(width / d) * Math.ceil(height / d);
+  for (const pass of Object.values(manifest.passes)) {
+    const rule = pass.option_by_rays;
+    if (!rule || chosen[rule.param] !== rule.option) continue;
+    const { param, values: divisors, by_rays: own } = pass.output_divisor;
+    const first = rays(divisors[rule.at]) >= rule.least_rays;
+    chosen[rule.param] = rule.choices[first ? 0 : 1];
+    if (first && chosen[param] === own.option) chosen[param] = rule.at;
+  }
   for (const pass of Object.values(manifest.passes)) {
     const { param, values: divisors, by_rays: rule } = pass.output_divisor ?? {};
-    if (!rule || values[param] !== rule.option) continue;
-    const rays = (d) => Math.ceil(width / d) * Math.ceil(height / d);
-    const choice = rule.choices.find((c) => rays(divisors[c]) >= rule.least_rays) ?? rule.choices.at(-1);
-    chosen = { ...chosen, [param]: choice };
+    if (!rule || chosen[param] !== rule.option) continue;
+    chosen[param] = rule.choices.find((c) => rays(divisors[c]) >= rule.least_rays) ?? rule.choices.at(-1);
   }
   return chosen;
 }

@@ -24,6 +24,7 @@ const CONTROLLED = {
     "sigma_a",
     "g",
     "steps",
+    "spot_steps",
     "fog_top",
     "height_falloff",
     "noise_amount",
@@ -53,6 +54,7 @@ const ESSENTIAL = new Set([
   "sigma_s",
   "g",
   "steps",
+  "spot_steps",
   "resolution",
   "temporal",
   "froxel_slices",
@@ -63,10 +65,11 @@ const ESSENTIAL = new Set([
 // spans keep, for the spot light and for fog with noise, and the epipolar samples too),
 // the lines' own, and the grid's (its own history replaces the per-pixel one). The others
 // are hidden meanwhile.
-const MARCHED = ["per_pixel", "spans", "epipolar"];
+const MARCHED = ["auto", "per_pixel", "spans", "epipolar"];
 const GRID = ["froxel"];
 const ONLY_UNDER = {
-  epipolar_slice_gap: ["epipolar"],
+  epipolar_slice_gap: ["auto", "epipolar"],
+  spot_steps: ["auto", "spans", "epipolar"],
   steps: MARCHED,
   transmittance_cutoff: MARCHED,
   resolution: MARCHED,
@@ -97,7 +100,7 @@ const PRESETS = [
   { label: "Marched: the sun sampled at each of the steps", values: { integration: "per_pixel" } },
   {
     label: "Epipolar: the sun in spans at samples along lines from its point, a third's rays",
-    values: { integration: "epipolar", resolution: "third", epipolar_slice_gap: 6 },
+    values: { integration: "epipolar", resolution: "third" },
   },
   { label: `Froxel grid: ${GRID_SIZE} cells`, values: { integration: "froxel" } },
   {
@@ -172,12 +175,15 @@ export function mountRaymarch(root, sceneName = "window_wall") {
       ms !== null && measuredScale < 1
         ? `, at ${Math.round(100 * measuredScale)} % of the width while the view moves`
         : "";
-    // resolution auto: what the pipeline chose for this frame's size (chooseByRays).
-    const chosen = shown.pipeline.lastValues?.resolution;
+    // integration and resolution auto: what the pipeline chose for this frame's size
+    // (chooseByRays), said where either is auto.
+    const { integration: how, resolution: chosen } = shown.pipeline.lastValues ?? {};
+    root.dataset.marchIntegration = how ?? "";
     root.dataset.marchResolution = chosen ?? "";
+    const chose = values.integration === "auto" ? `${how} (auto), ` : "";
     const auto =
-      values.resolution === "auto" && chosen && values.integration !== "froxel"
-        ? `; marched at ${chosen} resolution (auto)`
+      chosen && values.integration !== "froxel" && (chose || values.resolution === "auto")
+        ? `; ${chose}marched at ${chosen} resolution${values.resolution === "auto" ? " (auto)" : ""}`
         : "";
     say(
       `Frame ${ms === null ? "being measured" : `${ms.toFixed(1)} ms`} (${timer.kind}${scaled})${auto}; the sun is ${where}.${

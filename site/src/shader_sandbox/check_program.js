@@ -109,15 +109,25 @@ export function checkProgram(gl, files, program, defines, manifestParams = {}) {
   return problems;
 }
 
-/** The values with an option the screen chooses (resolution auto: chooseByRays) set to
- * each of its choices in turn: the preview may be drawn at any size. */
+/** The values with an option the screen chooses (integration and resolution auto:
+ * chooseByRays) set to each of its choices in turn: the preview may be drawn at any size. */
 function everyChoice(values) {
   let sets = [values];
   for (const pass of Object.values(manifest.passes)) {
+    const rule = pass.option_by_rays;
+    if (!rule || values[rule.param] !== rule.option) continue;
+    const { param, by_rays: own } = pass.output_divisor;
+    sets = sets.flatMap((v) => [
+      { ...v, [rule.param]: rule.choices[0], ...(v[param] === own.option ? { [param]: rule.at } : {}) },
+      { ...v, [rule.param]: rule.choices[1] },
+    ]);
+  }
+  for (const pass of Object.values(manifest.passes)) {
     const divisor = pass.output_divisor;
     const rule = divisor?.by_rays;
-    if (!rule || values[divisor.param] !== rule.option) continue;
-    sets = sets.flatMap((v) => rule.choices.map((choice) => ({ ...v, [divisor.param]: choice })));
+    sets = sets.flatMap((v) =>
+      rule && v[divisor.param] === rule.option ? rule.choices.map((c) => ({ ...v, [divisor.param]: c })) : [v],
+    );
   }
   return sets;
 }
