@@ -84,9 +84,19 @@ def test_the_froxel_history_default_follows_the_orbit_study():
 
 
 def test_the_ray_marching_demo_opens_with_the_integration_the_article_says():
-    """The demo's hint says it opens with the sun in spans: the manifest's default."""
-    assert MANIFEST.defaults("volumetric")["integration"] == "spans"
-    assert re.search(r'<code id="integration-default">integration</code> <code>spans</code>', ARTICLE)
+    """The demo's hint says it opens with integration auto, and the epipolar item states its
+    rule: the lines on a screen whose third has 1280x720's rays (the pass's option_by_rays),
+    6 px apart (epipolar_slice_gap's default), else the grid of spans."""
+    rule = MANIFEST.get_pass("volumetric").option_by_rays
+    assert DEFAULTS["integration"] == rule.option == "auto" and rule.choices == ("epipolar", "spans")
+    assert rule.at == "third" and rule.least_rays == 427 * 240 == -(-1280 // 3) * -(-720 // 3)
+    assert '<code id="integration-default">integration</code> <code>auto</code>' in ARTICLE
+    assert "On a screen as large as 1280×720 they go to samples along lines" in ARTICLE
+    assert "as many as a grid at a third of the resolution has (<code>epipolar</code>" in ARTICLE
+    assert "whose third has as many rays as 1280×720's (427×240)" in ARTICLE
+    assert f"on lines {DEFAULTS['epipolar_slice_gap']:g} px apart, looks converged" in ARTICLE
+    # The spot's own steps under spans, the demo's control the hint names.
+    assert DEFAULTS["spot_steps"] < DEFAULTS["steps"] and "in its own <code>spot_steps</code>" in ARTICLE
 
 
 def test_the_march_resolution_is_auto_by_the_rule_the_article_states():
@@ -96,7 +106,8 @@ def test_the_march_resolution_is_auto_by_the_rule_the_article_states():
     assert DEFAULTS["resolution"] == rule.option == "auto" and rule.choices == ("half", "full")
     assert rule.least_rays == (640 // 2) * (360 // 2)
     assert "<code>auto</code> keeps half only where it leaves as many rays as half of 640×360 has" in ARTICLE
-    assert '<code id="resolution-default">resolution</code> <code>auto</code> is half, or full' in ARTICLE
+    assert '<code id="resolution-default">resolution</code> <code>auto</code> choose by the screen' in ARTICLE
+    assert "a grid at half resolution (<code>spans</code>), or at full resolution on a screen too small" in ARTICLE
 
 
 def test_no_sentence_of_the_step_integral_loses_a_digit_it_keeps():

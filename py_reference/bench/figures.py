@@ -11,6 +11,7 @@ import statistics
 
 from ..manifest import load_manifest
 from ..paths import SHADERS_DIR
+from .march_default import describe, march_default, verdict
 from .metrics import LOOKS_CONVERGED
 from .targets import froxel_targets
 
@@ -97,6 +98,8 @@ def article_figures(results: dict) -> dict[str, str]:
         "; ".join(sorted({f"{t['best_method']}, {t['best_setting']}" for t in march if t["speedup"]})) or MISSING
     )
     out["march_drifted"] = str(sum(t["drifted"] for t in march))
+    for width, height in ARTICLE_SIZES:
+        out.update(_march_default(results, width, height))
     out.update(_froxel(results))
     for key, method in (("threejs", "three.js legacy"), ("unreal", "Unreal light shafts"), ("pmndrs", "pmndrs/")):
         setting = next((r["setting"] for r in records if r["method"].startswith(method)), None)
@@ -136,6 +139,23 @@ def _default_case(results: dict) -> dict:
             else f"in {converged} of the {len(groups)} scenes and sizes"
         ),
         "default_ratio": _range([r["time_ratio"] for r in mine], 2) if mine else MISSING,
+    }
+
+
+def _march_default(results: dict, width: int, height: int) -> dict:
+    """The ray-marching demo's default at this size: its setting, its speed-ups, where it
+    looks converged, and whether it is the winner (march_default.py)."""
+    found = march_default(results, width, height)
+    keys = ("march_default", "march_default_speedup", "march_default_converged", "march_default_verdict")
+    if found is None or not found["measured"]:
+        return {f"{k}_{width}": MISSING for k in keys}
+    mine = list(found["scenes"].values())
+    converged, count = found["converged"], found["scene_count"]
+    return {
+        f"march_default_{width}": describe(found["values"]),
+        f"march_default_speedup_{width}": _range([1 / r["time_ratio"] for r in mine if r["time_ratio"]], 3) + " times",
+        f"march_default_converged_{width}": "on every scene" if converged == count else f"on {converged} of {count}",
+        f"march_default_verdict_{width}": verdict(found),
     }
 
 

@@ -25,6 +25,7 @@ CANNOT_CHANGE_AN_ERROR = frozenset(
         f"py_reference/bench/{name}.py"
         for name in (
             *("report", "report_markdown", "report_plot", "figures", "targets", "pareto", "compare", "verify"),
+            "march_default",  # reads finished records, as the figures do
             *("clock", "pairing", "timing", "cpu_share", "calibration", "busy_core", "skips"),
             "orbit_study",  # bench-orbit's own study, a command of its own: no case of bench runs it
             "fingerprint",

@@ -36,7 +36,7 @@ CONVERGED = {
     "temporal": "off",
 }
 # The demo's default (the manifest's), and each method with a history, with it and without.
-DEFAULT = "the demo's default (the manifest's: sun in spans, resolution auto)"
+DEFAULT = "the demo's default (the manifest's: integration and resolution auto)"
 MARCH = {"integration": "per_pixel", "steps": BASELINE_STEPS, "resolution": "half"}
 METHODS = {
     DEFAULT: {},
@@ -180,6 +180,7 @@ def orbit_figures(rows: list[dict]) -> dict[str, str]:
     size = {f"{r['width']}x{r['height']}" for r in rows}
     default = [r for r in rows if r["method"] == DEFAULT]
     return {
+        "default_integration": ", ".join(sorted({r.get("integration", MISSING) for r in default})) or MISSING,
         "default_resolution": ", ".join(sorted({r.get("resolution", MISSING) for r in default})) or MISSING,
         "default_rays": ", ".join(sorted({f"{r['rays']:,}" for r in default if "rays" in r})) or MISSING,
         "default_flip": _range([r["flip"] for r in default], 2),

@@ -4,6 +4,7 @@ times, paired ratios and errors, the targets, the drift checks and the froxel st
 from __future__ import annotations
 
 from .calibration import tap_cost_text
+from .march_default import describe, march_default, verdict
 from .metrics import LOOKS_CONVERGED
 from .targets import FROXEL_CLOSED_FORM_P99, FROXEL_SPEEDUP, PER_PIXEL_HALF, front_of, froxel_targets, groups, targets
 
@@ -146,6 +147,43 @@ def _widened(results: dict) -> str:
     return f", widened by {share * 100:g} % each way for what differs between runs" if share else ""
 
 
+def march_default_table(results: dict) -> list[str]:
+    """The ray-marching demo's default at each size against the winner (march_default.py)."""
+    lines = [
+        "\n## The ray-marching demo's default\n\nThe fog at the manifest's defaults, as the screen's size "
+        "chooses them (integration and resolution auto), against the winner: of the single-frame settings "
+        "that look converged on every scene of the size, the one whose slowest scene is the fastest. "
+        "Speed-ups over the baseline, with their intervals.\n\n"
+        "| size | default | its speed-up by scene | converged | winner | its speed-up by scene | verdict |\n"
+        "|---|---|---|---|---|---|---|"
+    ]
+    sizes = sorted({(r["width"], r["height"]) for r in results["records"] if r["family"] == "march"}, reverse=True)
+    for width, height in sizes:
+        found = march_default(results, width, height)
+        if found is None:
+            continue
+
+        def by_scene(records: dict) -> str:
+            return "; ".join(f"{s} {_speedup_text(_as_speedup(r)) if r else '-'}" for s, r in records.items())
+
+        lines.append(
+            f"| {width}x{height} | {describe(found['values'])} | {by_scene(found['scenes'])} | "
+            f"{found['converged']} of {found['scene_count']} | {found['winner'] or '-'} | "
+            f"{by_scene(found['winner_scenes']) or '-'} | {verdict(found)} |"
+        )
+    return lines
+
+
+def _as_speedup(record: dict) -> dict:
+    if not record.get("time_ratio"):
+        return {"speedup": None}
+    return {
+        "speedup": 1 / record["time_ratio"],
+        "speedup_low": 1 / record["time_ratio_high"],
+        "speedup_high": 1 / record["time_ratio_low"],
+    }
+
+
 def markdown(results: dict) -> str:
     m = results["machine"]
     lines = [
@@ -184,6 +222,7 @@ def markdown(results: dict) -> str:
             f"{t['best'] or '-'} | {_number(t['best_flip'])} / {_number(t['best_flip_p99'])} | "
             f"{_speedup_text(t)} | {t['target']:g}x | {'yes' if t['met'] else 'no'} | {held} |"
         )
+    lines += march_default_table(results)
     if results.get("upsample_floors"):
         lines.append(
             "\n## Upsample floors\n\nThe error reduced-resolution rays keep however many taps they take: the "
