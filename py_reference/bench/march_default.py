@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from ..manifest import load_manifest
 from ..pass_graph import choose_by_rays
 from ..paths import SHADERS_DIR
+from .march_methods import spans_label
 
 _SPOT = re.compile(r", (no spot|spot (\d+) steps)$")
 
@@ -62,14 +63,14 @@ def _record_of(cases: list[dict], setting: Setting) -> dict | None:
 
 
 def _default_setting(values: dict) -> Setting | None:
-    """The benchmark's name of the fog at these (chosen) values, where it has such a case:
-    the sun in spans, on a grid of rays or at epipolar samples."""
-    if values["integration"] == "spans":
-        return Setting("sun in spans", values["resolution"], values["spot_steps"])
-    if values["integration"] == "epipolar":
-        gap = f"{values['epipolar_slice_gap']:g}"
-        return Setting("sun in spans, epipolar", f"{values['resolution']}, lines {gap} px apart", values["spot_steps"])
-    return None
+    """The fog at these (chosen) values as a setting of the benchmark's, named as its cases
+    are (spans_label), where it has such cases: the sun in spans, on a grid of rays or at
+    epipolar samples."""
+    if values["integration"] not in ("spans", "epipolar"):
+        return None
+    gap = values["epipolar_slice_gap"] if values["integration"] == "epipolar" else None
+    method, setting = spans_label(values["resolution"], values["spot_steps"], gap)
+    return Setting(*_split({"method": method, "setting": setting}))
 
 
 def _speedup(record: dict) -> tuple[float, float, float] | None:

@@ -125,12 +125,19 @@ def spans_case(gl, scene, size, base, resolution: str, spot_steps: int, epipolar
     # before it runs; the spot's steps are.
     per_pixel = (spot_steps if scene.spot is not None else 0) / divisor**2
     extra = {"spot_steps": spot_steps, "resolution": resolution}
-    spot = f"spot {spot_steps} steps" if scene.spot is not None else "no spot"
-    method, setting = "sun in spans", f"{resolution}, {spot}"
     if epipolar_gap is not None:
-        method, setting = "sun in spans, epipolar", f"{resolution}, lines {epipolar_gap:g} px apart, {spot}"
         extra["epipolar_slice_gap"] = epipolar_gap
+    method, setting = spans_label(resolution, spot_steps if scene.spot is not None else None, epipolar_gap)
     return _march_case(gl, scene, size, method, setting, per_pixel, values, 1, extra)
+
+
+def spans_label(resolution: str, spot_steps: int | None, epipolar_gap: float | None = None) -> tuple[str, str]:
+    """A spans case's (method, setting) as the benchmark names it; spot_steps None: a scene
+    without a spot ("no spot"). The demo's default is found by it (march_default.py)."""
+    spot = f"spot {spot_steps} steps" if spot_steps is not None else "no spot"
+    if epipolar_gap is None:
+        return "sun in spans", f"{resolution}, {spot}"
+    return "sun in spans, epipolar", f"{resolution}, lines {epipolar_gap:g} px apart, {spot}"
 
 
 def froxel_values(base: dict, grid, history: bool) -> dict:
